@@ -1,0 +1,66 @@
+cmake_minimum_required(VERSION 3.25)
+project(whip VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(WHIP_BUILD_TESTS "Build the Catch2 tests" ON)
+option(WHIP_BUILD_BENCH "Build the Google Benchmark binary" ON)
+option(WHIP_NATIVE "Compile for the build machine's CPU (-march=native)" OFF)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+
+include(cmake/WhipWarnings.cmake)
+include(cmake/EmbedPresets.cmake)
+
+# ---- the library: whip::whip ------------------------------------------------
+file(GLOB WHIP_CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
+file(GLOB WHIP_DYNAMICS_SOURCES CONFIGURE_DEPENDS dynamics/*.cpp)
+file(GLOB WHIP_INTEGRATOR_SOURCES CONFIGURE_DEPENDS integrators/*.cpp)
+file(GLOB WHIP_CONTROL_SOURCES CONFIGURE_DEPENDS control/*.cpp)
+file(GLOB WHIP_OPTIMIZE_SOURCES CONFIGURE_DEPENDS optimize/*.cpp)
+
+whip_embed_presets(${CMAKE_CURRENT_SOURCE_DIR}/data/presets ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_presets.cpp)
+
+add_library(whip_lib
+  ${WHIP_CORE_SOURCES} ${WHIP_DYNAMICS_SOURCES} ${WHIP_INTEGRATOR_SOURCES}
+  ${WHIP_CONTROL_SOURCES} ${WHIP_OPTIMIZE_SOURCES}
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_presets.cpp)
+add_library(whip::whip ALIAS whip_lib)
+set_target_properties(whip_lib PROPERTIES OUTPUT_NAME whip)
+target_include_directories(whip_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(whip_lib PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
+whip_set_warnings(whip_lib)
+if(WHIP_NATIVE)
+  target_compile_options(whip_lib PUBLIC -march=native)
+endif()
+
+# ---- the executable: whip ---------------------------------------------------
+file(GLOB WHIP_APP_SOURCES CONFIGURE_DEPENDS apps/*.cpp)
+add_executable(whip ${WHIP_APP_SOURCES})
+target_link_libraries(whip PRIVATE whip::whip CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+whip_set_warnings(whip)
+
+# ---- benchmarks and tests ---------------------------------------------------
+if(WHIP_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_executable(whip_bench apps/bench/bench_dynamics.cpp)
+    target_link_libraries(whip_bench PRIVATE whip::whip benchmark::benchmark)
+  else()
+    message(STATUS "Google Benchmark not found: whip_bench is not built")
+  endif()
+endif()
+
+if(WHIP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,174 @@
+#include "core/builders.hpp"
+
+#include <cmath>
+#include <numeric>
+
+#include <fmt/format.h>
+
+namespace whip {
+namespace {
+
+const Vec3 kPlanarAxis(0.0, -1.0, 0.0);
+
+void check_positive(double x, const std::string& what) {
+  if (!std::isfinite(x) || x <= 0.0) throw InputError(fmt::format("{} = {}: expected a finite number > 0", what, x));
+}
+void check_non_negative(double x, const std::string& what) {
+  if (!std::isfinite(x) || x < 0.0) throw InputError(fmt::format("{} = {}: expected a finite number >= 0", what, x));
+}
+
+Inertia node_inertia(double mass, double length, double radius) {
+  Inertia I;
+  I.mass = mass;
+  I.com = Vec3(0.0, 0.0, -length);
+  I.inertia_com = Mat3::Identity() * (0.4 * mass * radius * radius);  // solid sphere
+  return I;
+}
+
+Inertia limb_inertia(double mass, double com, const Vec3& principal) {
+  Inertia I;
+  I.mass = mass;
+  I.com = Vec3(0.0, 0.0, -com);
+  I.inertia_com = principal.asDiagonal();
+  return I;
+}
+
+}  // namespace
+
+WhipSpec WhipSpec::uniform(int nodes, double length, double mass, double stiffness, double damping) {
+  if (nodes < 1) throw InputError(fmt::format("nodes = {}: expected N >= 1", nodes));
+  WhipSpec w;
+  const auto n = static_cast<std::size_t>(nodes);
+  w.mass.assign(n, mass);
+  w.length.assign(n, length);
+  w.stiffness.assign(n, stiffness);
+  w.damping.assign(n, damping);
+  return w;
+}
+
+double WhipSpec::total_mass() const { return std::accumulate(mass.begin(), mass.end(), 0.0); }
+double WhipSpec::total_length() const { return std::accumulate(length.begin(), length.end(), 0.0); }
+
+void WhipSpec::validate() const {
+  const std::size_t n = mass.size();
+  if (n < 1) throw InputError("nodes = 0: expected N >= 1");
+  if (length.size() != n || stiffness.size() != n || damping.size() != n)
+    throw InputError(fmt::format("per-node vectors have sizes m:{} l:{} k:{} b:{}: expected all equal to N", n,
+                                 length.size(), stiffness.size(), damping.size()));
+  for (std::size_t i = 0; i < n; ++i) {
+    check_positive(mass[i], fmt::format("node {} mass", i + 1));
+    check_positive(length[i], fmt::format("node {} length", i + 1));
+    check_non_negative(stiffness[i], fmt::format("node {} stiffness", i + 1));
+    check_non_negative(damping[i], fmt::format("node {} damping", i + 1));
+  }
+  check_non_negative(node_radius, "node radius");
+}
+
+void ArmSpec::validate() const {
+  check_positive(upper_mass, "upper-arm mass");
+  check_positive(upper_length, "upper-arm length");
+  check_non_negative(upper_com, "upper-arm COM distance");
+  check_positive(fore_mass, "forearm mass");
+  check_positive(fore_length, "forearm length");
+  check_non_negative(fore_com, "forearm COM distance");
+  for (int k = 0; k < 3; ++k) {
+    check_non_negative(upper_inertia[k], "upper-arm principal inertia");
+    check_non_negative(fore_inertia[k], "forearm principal inertia");
+  }
+}
+
+int add_whip(ModelBuilder& builder, const WhipSpec& whip, int parent, const Vec3& origin, bool handle_free) {
+  whip.validate();
+  ModelSummary& s = builder.summary();
+  s.whip_nodes = whip.nodes();
+  s.spatial_whip = whip.spatial;
+  s.first_whip_joint = builder.size();
+  s.whip_mass = whip.total_mass();
+  s.whip_length = whip.total_length();
+  s.node_radius = whip.node_radius;
+  s.node_bodies.clear();
+  Vec3 at = origin;
+  for (int i = 0; i < whip.nodes(); ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    const bool free = handle_free && i == 0;
+    const double k = free ? 0.0 : whip.stiffness[u];
+    const double b = free ? 0.0 : whip.damping[u];
+    const double scale = whip.mass[u] * whip.length[u] * whip.length[u];
+    HingeSpec h;
+    h.origin = at;
+    h.stiffness = k;
+    h.damping = b;
+    h.pivot_scale = scale;
+    h.parent = parent;
+    if (whip.spatial) {  // hinge about (1, 0, 0), then (0, -1, 0) at the same point
+      h.axis = Vec3(1.0, 0.0, 0.0);
+      h.name = fmt::format("node {} x", i + 1);
+      h.parent = builder.add_hinge(h);
+      h.origin = Vec3::Zero();
+    }
+    h.axis = kPlanarAxis;
+    h.body = node_inertia(whip.mass[u], whip.length[u], whip.node_radius);
+    h.name = whip.spatial ? fmt::format("node {} y", i + 1) : fmt::format("node {}", i + 1);
+    parent = builder.add_hinge(h);
+    s.node_bodies.push_back(parent);
+    at = Vec3(0.0, 0.0, -whip.length[u]);
+  }
+  builder.set_tip(parent, at);
+  return parent;
+}
+
+int add_arm(ModelBuilder& builder, ArmKind kind, const ArmSpec& arm) {
+  arm.validate();
+  ModelSummary& s = builder.summary();
+  const double upper_scale = arm.upper_mass * arm.upper_length * arm.upper_length;
+  const double fore_scale = arm.fore_mass * arm.fore_length * arm.fore_length;
+  HingeSpec h;
+  h.pivot_scale = upper_scale;
+  int parent = -1;
+  if (kind == ArmKind::spatial) {  // J1 (0,-1,0), J2 (-1,0,0), then J3 (0,0,1) carries the upper arm
+    h.axis = kPlanarAxis;
+    h.name = "shoulder J1";
+    h.parent = builder.add_hinge(h);
+    h.axis = Vec3(-1.0, 0.0, 0.0);
+    h.name = "shoulder J2";
+    h.parent = builder.add_hinge(h);
+    h.axis = Vec3(0.0, 0.0, 1.0);
+    h.name = "shoulder J3";
+  } else {
+    h.axis = kPlanarAxis;
+    h.name = "shoulder";
+  }
+  h.body = limb_inertia(arm.upper_mass, arm.upper_com, arm.upper_inertia);
+  parent = builder.add_hinge(h);
+  const int upper = parent;
+
+  HingeSpec e;
+  e.parent = parent;
+  e.origin = Vec3(0.0, 0.0, -arm.upper_length);
+  e.axis = kPlanarAxis;
+  e.body = limb_inertia(arm.fore_mass, arm.fore_com, arm.fore_inertia);
+  e.pivot_scale = fore_scale;
+  e.name = "elbow";
+  const int fore = builder.add_hinge(e);
+  s.arm_dof = builder.size();
+  s.arm_mass = arm.upper_mass + arm.fore_mass;
+  s.arm_bodies = {upper, fore};
+  return fore;
+}
+
+Model build_model(const WhipSpec& whip, ArmKind arm, const ArmSpec& arm_spec) {
+  ModelBuilder builder;
+  if (arm == ArmKind::none) {
+    add_whip(builder, whip, -1, Vec3::Zero(), false);
+  } else {
+    if (arm == ArmKind::spatial && !whip.spatial)
+      throw InputError("arm = spatial with a planar whip: expected a spatial whip (--spatial)");
+    if (arm == ArmKind::planar && whip.spatial)
+      throw InputError("arm = planar with a spatial whip: expected a planar whip or --arm spatial");
+    const int fore = add_arm(builder, arm, arm_spec);
+    add_whip(builder, whip, fore, Vec3(0.0, 0.0, -arm_spec.fore_length), true);
+  }
+  return builder.build();
+}
+
+}  // namespace whip

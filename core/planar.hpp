@@ -1,0 +1,68 @@
+// Planar spatial algebra in the x-z plane: motion [w; vx; vz], force [n; fx; fz].
+// Angles are about -y, so with 2-D coordinates (x, z) this is standard 2-D
+// rigid-body algebra: (x, z, -y) is right-handed.
+#pragma once
+#include <cmath>
+
+#include <Eigen/Core>
+
+namespace whip::planar {
+
+using Vec2 = Eigen::Vector2d;
+using Mat2 = Eigen::Matrix2d;
+using Vec3 = Eigen::Vector3d;  // planar motion or force
+using Mat3 = Eigen::Matrix3d;  // planar inertia or transform
+
+inline Vec2 perp(const Vec2& r) { return Vec2(-r.y(), r.x()); }       // w x r = w * perp(r)
+inline double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// Parent -> child transform for a hinge at `origin` (parent coordinates) turned by q.
+struct Transform {
+  double c = 1.0, s = 0.0;  // cos q, sin q: child axes in the parent are columns of [c -s; s c]
+  Vec2 r = Vec2::Zero();
+
+  Vec2 rotate_in(const Vec2& p) const { return Vec2(c * p.x() + s * p.y(), -s * p.x() + c * p.y()); }   // E p
+  Vec2 rotate_out(const Vec2& p) const { return Vec2(c * p.x() - s * p.y(), s * p.x() + c * p.y()); }   // E^T p
+
+  Vec3 apply_motion(const Vec3& m) const {
+    const Vec2 v = rotate_in(m.tail<2>() + m[0] * perp(r));  // v + w x r
+    return Vec3(m[0], v.x(), v.y());
+  }
+  Vec3 transpose_apply_force(const Vec3& f) const {
+    const Vec2 fo = rotate_out(f.tail<2>());
+    return Vec3(f[0] + cross(r, fo), fo.x(), fo.y());
+  }
+  Mat3 matrix() const {
+    Mat3 X;
+    const Vec2 pr = rotate_in(perp(r));
+    X << 1.0, 0.0, 0.0,  //
+        pr.x(), c, s,    //
+        pr.y(), -s, c;
+    return X;
+  }
+  Mat3 transpose_congruence(const Mat3& I) const {
+    const Mat3 X = matrix();
+    return X.transpose() * I * X;
+  }
+};
+
+inline Vec3 cross_motion(const Vec3& m1, const Vec3& m2) {
+  const Vec2 v = m1[0] * perp(m2.tail<2>()) - m2[0] * perp(m1.tail<2>());
+  return Vec3(0.0, v.x(), v.y());
+}
+
+inline Vec3 cross_force(const Vec3& m, const Vec3& f) {
+  const Vec2 t = m[0] * perp(f.tail<2>());
+  return Vec3(cross(m.tail<2>(), f.tail<2>()), t.x(), t.y());
+}
+
+inline Mat3 inertia_matrix(double mass, const Vec2& com, double inertia_com) {
+  const Vec2 pc = perp(com);
+  Mat3 I;
+  I << inertia_com + mass * com.squaredNorm(), mass * pc.x(), mass * pc.y(),  //
+      mass * pc.x(), mass, 0.0,                                                //
+      mass * pc.y(), 0.0, mass;
+  return I;
+}
+
+}  // namespace whip::planar

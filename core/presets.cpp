@@ -1,0 +1,101 @@
+#include "core/presets.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+namespace whip {
+namespace {
+
+using nlohmann::json;
+
+std::vector<double> per_node(const json& w, const char* key, int nodes, const std::string& source, bool required,
+                             double fallback) {
+  if (!w.contains(key)) {
+    if (required) throw InputError(fmt::format("{}: whip.{} is missing: expected a number or a list of {}", source, key, nodes));
+    return std::vector<double>(static_cast<std::size_t>(nodes), fallback);
+  }
+  const json& v = w.at(key);
+  if (v.is_number()) return std::vector<double>(static_cast<std::size_t>(nodes), v.get<double>());
+  if (v.is_array() && static_cast<int>(v.size()) == nodes) {
+    std::vector<double> out;
+    for (const json& x : v) {
+      if (!x.is_number()) throw InputError(fmt::format("{}: whip.{} holds {}: expected numbers", source, key, x.dump()));
+      out.push_back(x.get<double>());
+    }
+    return out;
+  }
+  throw InputError(fmt::format("{}: whip.{} = {}: expected a number or a list of {} numbers", source, key, v.dump(), nodes));
+}
+
+}  // namespace
+
+const char* to_string(ArmKind kind) {
+  switch (kind) {
+    case ArmKind::planar: return "planar";
+    case ArmKind::spatial: return "spatial";
+    default: return "none";
+  }
+}
+
+ArmKind parse_arm_kind(const std::string& name) {
+  if (name == "none") return ArmKind::none;
+  if (name == "planar") return ArmKind::planar;
+  if (name == "spatial") return ArmKind::spatial;
+  throw InputError(fmt::format("arm '{}' is unknown: expected none, planar or spatial", name));
+}
+
+std::vector<std::string> preset_names() {
+  std::vector<std::string> names;
+  for (const auto& p : detail::embedded_presets()) names.emplace_back(p.name);
+  return names;
+}
+
+ModelConfig preset(const std::string& name) {
+  for (const auto& p : detail::embedded_presets())
+    if (name == p.name) return parse_model_json(p.json, fmt::format("preset '{}'", name));
+  throw InputError(fmt::format("whip preset '{}' is unknown: expected one of {}", name, fmt::join(preset_names(), ", ")));
+}
+
+ModelConfig parse_model_json(const std::string& text, const std::string& source) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw InputError(fmt::format("{}: not valid JSON ({})", source, e.what()));
+  }
+  if (!j.is_object() || !j.contains("whip") || !j.at("whip").is_object())
+    throw InputError(fmt::format("{}: expected an object with a \"whip\" object", source));
+  const json& w = j.at("whip");
+  ModelConfig c;
+  try {
+    if (!w.contains("nodes") || !w.at("nodes").is_number_integer())
+      throw InputError(fmt::format("{}: whip.nodes is missing or not an integer", source));
+    const int n = w.at("nodes").get<int>();
+    if (n < 1) throw InputError(fmt::format("{}: whip.nodes = {}: expected N >= 1", source, n));
+    c.whip.length = per_node(w, "length", n, source, true, 0.0);
+    c.whip.mass = per_node(w, "mass", n, source, true, 0.0);
+    c.whip.stiffness = per_node(w, "stiffness", n, source, false, 0.0);
+    c.whip.damping = per_node(w, "damping", n, source, false, 0.0);
+    c.whip.spatial = w.value("spatial", false);
+    c.whip.node_radius = w.value("node_radius", c.whip.spatial ? default_spatial_node_radius : 0.0);
+    c.arm = parse_arm_kind(j.value("arm", std::string("none")));
+    c.description = j.value("description", std::string());
+  } catch (const json::exception& e) {
+    throw InputError(fmt::format("{}: {}", source, e.what()));
+  }
+  c.whip.validate();
+  return c;
+}
+
+ModelConfig load_model_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(fmt::format("model file '{}' cannot be read: expected a readable JSON file", path));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_model_json(ss.str(), path);
+}
+
+}  // namespace whip

@@ -1,0 +1,38 @@
+// Named presets (data/presets/*.json, embedded at build time) and the JSON
+// model file format.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "core/builders.hpp"
+
+namespace whip {
+
+namespace detail {
+struct EmbeddedPreset {
+  const char* name;
+  const char* json;
+};
+const std::vector<EmbeddedPreset>& embedded_presets();
+}  // namespace detail
+
+struct ModelConfig {
+  WhipSpec whip;
+  ArmKind arm = ArmKind::none;
+  ArmSpec arm_spec;
+  std::string description;
+  Model build() const { return build_model(whip, arm, arm_spec); }
+};
+
+std::vector<std::string> preset_names();
+// Throws InputError naming the unknown preset and listing the known ones.
+ModelConfig preset(const std::string& name);
+// Model file: {"whip": {"nodes": N, "length": l | [l_1..l_N], "mass": …, "stiffness": …,
+// "damping": …, "node_radius": r, "spatial": bool}, "arm": "none" | "planar" | "spatial"}.
+ModelConfig parse_model_json(const std::string& text, const std::string& source);
+ModelConfig load_model_file(const std::string& path);
+
+ArmKind parse_arm_kind(const std::string& name);
+const char* to_string(ArmKind kind);
+
+}  // namespace whip

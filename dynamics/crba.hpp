@@ -1,0 +1,14 @@
+// Composite-rigid-body algorithm: the joint-space mass matrix M(q).
+#pragma once
+#include "core/data.hpp"
+#include "core/model.hpp"
+#include "dynamics/kinematics.hpp"
+
+namespace whip {
+
+// Result (full, symmetric) in data.M.
+const Eigen::MatrixXd& crba(const Model& model, Data& data, const VectorRef& q);
+const Eigen::MatrixXd& crba_general(const Model& model, Data& data, const VectorRef& q);
+const Eigen::MatrixXd& crba_planar(const Model& model, Data& data, const VectorRef& q);
+
+}  // namespace whip

@@ -1,0 +1,26 @@
+// Forward kinematics: joint transforms, body poses, points and the whip tip.
+#pragma once
+#include <Eigen/Core>
+
+#include "core/data.hpp"
+#include "core/model.hpp"
+
+namespace whip {
+
+using VectorRef = Eigen::Ref<const Eigen::VectorXd>;
+
+// Fills data.X (parent -> body transforms) for configuration q.
+void update_joint_transforms(const Model& model, Data& data, const VectorRef& q);
+// Fills data.X, data.world_rotation and data.world_position.
+void forward_kinematics(const Model& model, Data& data, const VectorRef& q);
+
+// World position of `local` (body frame) after forward_kinematics.
+inline Vec3 body_point(const Data& data, int body, const Vec3& local) {
+  return data.world_position[body] + data.world_rotation[body] * local;
+}
+// The whip tip (the last point mass) after forward_kinematics.
+inline Vec3 tip_position(const Model& model, const Data& data) {
+  return body_point(data, model.tip_body, model.tip_offset);
+}
+
+}  // namespace whip
