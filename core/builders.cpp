@@ -153,6 +153,7 @@ int add_arm(ModelBuilder& builder, ArmKind kind, const ArmSpec& arm) {
   s.arm_dof = builder.size();
   s.arm_mass = arm.upper_mass + arm.fore_mass;
   s.arm_bodies = {upper, fore};
+  s.hand_offset = Vec3(0.0, 0.0, -arm.fore_length);
   return fore;
 }
 

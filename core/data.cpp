@@ -23,7 +23,6 @@ Data::Data(const Model& model) {
   c2.assign(n, Eigen::Vector3d::Zero());
   pA2.assign(n, Eigen::Vector3d::Zero());
   U2.assign(n, Eigen::Vector3d::Zero());
-  R2.assign(n, Eigen::Matrix2d::Identity());
   qdd = Eigen::VectorXd::Zero(model.nv);
   tau = Eigen::VectorXd::Zero(model.nv);
   M = Eigen::MatrixXd::Zero(model.nv, model.nv);

@@ -29,7 +29,6 @@ struct Data {
   std::vector<planar::Transform> X2;
   std::vector<Eigen::Matrix3d> IA2;
   std::vector<Eigen::Vector3d> v2, a2, c2, pA2, U2;
-  std::vector<Eigen::Matrix2d> R2;  // parent -> body rotation (planar)
   // Outputs.
   Eigen::VectorXd qdd;
   Eigen::VectorXd tau;

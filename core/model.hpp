@@ -23,6 +23,7 @@ struct ModelSummary {
   double node_radius = 0.0;
   std::vector<int> node_bodies;  // the body carrying each node mass, proximal first
   std::vector<int> arm_bodies;   // the upper arm and forearm bodies (if any)
+  Vec3 hand_offset = Vec3::Zero();  // the hand (whip attachment) in the forearm frame
 };
 
 // Planar data in the x-z plane, filled when every hinge is about (0, -1, 0).
@@ -43,6 +44,7 @@ struct Model {
   // just the joint origin in the parent frame; any hinge tree fits this form.
   std::vector<Vec3> joint_origin;
   std::vector<Vec3> axis;           // unit hinge axis (same in parent and body frame)
+  std::vector<int> axis_index;      // k when axis = +-e_k, else -1
   std::vector<Mat6> body_matrix;    // 6x6 inertia of each body, cached
   std::vector<Inertia> inertia;     // body inertia, in the body frame
   Eigen::VectorXd stiffness;        // k_i, rest angle 0

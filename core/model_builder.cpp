@@ -61,6 +61,10 @@ int ModelBuilder::add_hinge(const HingeSpec& spec) {
   model_.parent.push_back(spec.parent);
   model_.joint_origin.push_back(spec.origin);
   model_.axis.push_back(spec.axis);
+  int axis_index = -1;
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(spec.axis[k]) == 1.0 && spec.axis.squaredNorm() == 1.0) axis_index = k;
+  model_.axis_index.push_back(axis_index);
   model_.inertia.push_back(spec.body);
   model_.body_matrix.push_back(spec.body.matrix());
   model_.pivot_scale.push_back(spec.pivot_scale);

@@ -40,9 +40,25 @@ struct Transform {
         pr.y(), -s, c;
     return X;
   }
+  // X^T I X with X = [1 0; a E], a = E perp(r), I = [alpha beta^T; beta G]:
+  // [alpha + a.(beta + b), (E^T b)^T; E^T b, E^T G E] with b = beta + G a.
   Mat3 transpose_congruence(const Mat3& I) const {
-    const Mat3 X = matrix();
-    return X.transpose() * I * X;
+    const Vec2 a = rotate_in(perp(r));
+    const Vec2 beta = I.block<2, 1>(1, 0);
+    const Mat2 G = I.block<2, 2>(1, 1);
+    const Vec2 b = beta + G * a;
+    const Vec2 top = rotate_out(b);
+    // E^T G E for symmetric G, E = [c s; -s c].
+    const double g00 = G(0, 0), g01 = G(0, 1), g11 = G(1, 1);
+    const double cc = c * c, ss = s * s, cs = c * s;
+    Mat3 out;
+    out(0, 0) = I(0, 0) + a.dot(beta + b);
+    out(1, 0) = out(0, 1) = top.x();
+    out(2, 0) = out(0, 2) = top.y();
+    out(1, 1) = cc * g00 - 2.0 * cs * g01 + ss * g11;
+    out(2, 2) = ss * g00 + 2.0 * cs * g01 + cc * g11;
+    out(1, 2) = out(2, 1) = cs * (g00 - g11) + (cc - ss) * g01;
+    return out;
   }
 };
 

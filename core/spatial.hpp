@@ -34,9 +34,37 @@ inline Mat3 axis_rotation(const Vec3& axis, double angle) {
 
 // Plücker transform from frame A to frame B: E rotates A coordinates into B
 // coordinates and r is B's origin in A coordinates. Never formed as 6x6.
+// R A R^T for R the rotation by (c, s) = (cos, sin) about coordinate axis k:
+// two row and two column updates instead of two 3x3 products.
+inline Mat3 rotate_about_coordinate_axis(const Mat3& A, int k, double c, double s) {
+  const int i = (k + 1) % 3, j = (k + 2) % 3;
+  Mat3 B = A;
+  for (int col = 0; col < 3; ++col) {
+    const double ai = A(i, col), aj = A(j, col);
+    B(i, col) = c * ai - s * aj;
+    B(j, col) = s * ai + c * aj;
+  }
+  for (int row = 0; row < 3; ++row) {
+    const double bi = B(row, i), bj = B(row, j);
+    B(row, i) = c * bi - s * bj;
+    B(row, j) = s * bi + c * bj;
+  }
+  return B;
+}
+
 struct Transform {
   Mat3 E = Mat3::Identity();
   Vec3 r = Vec3::Zero();
+  // Set when E^T is a rotation by (c, s) about coordinate axis `axis_index`:
+  // enables the cheap congruence. -1: general rotation.
+  int axis_index = -1;
+  double c = 1.0, s = 0.0;
+  bool translates = true;  // false when r = 0
+
+  Mat3 rotate_out(const Mat3& M) const {  // E^T M E
+    if (axis_index >= 0) return rotate_about_coordinate_axis(M, axis_index, c, s);
+    return E.transpose() * M * E;
+  }
 
   Motion apply_motion(const Motion& m) const {
     Motion out;
@@ -60,12 +88,16 @@ struct Transform {
   }
   // X^T I X for a symmetric 6x6 B-frame inertia: the same inertia in frame A.
   Mat6 transpose_congruence(const Mat6& I) const {
-    const Mat3 A = E.transpose() * I.topLeftCorner<3, 3>() * E;
-    const Mat3 B = E.transpose() * I.topRightCorner<3, 3>() * E;
-    const Mat3 C = E.transpose() * I.bottomRightCorner<3, 3>() * E;
+    const Mat3 A = rotate_out(I.topLeftCorner<3, 3>());
+    const Mat3 B = rotate_out(I.topRightCorner<3, 3>());
+    const Mat3 C = rotate_out(I.bottomRightCorner<3, 3>());
+    Mat6 out;
+    if (!translates) {
+      out << A, B, B.transpose(), C;
+      return out;
+    }
     const Mat3 rx = skew(r);
     const Mat3 top_right = B + rx * C;
-    Mat6 out;
     out.topLeftCorner<3, 3>() = A + rx * B.transpose() - top_right * rx;
     out.topRightCorner<3, 3>() = top_right;
     out.bottomLeftCorner<3, 3>() = top_right.transpose();

@@ -2,16 +2,43 @@
 
 namespace whip {
 
-void update_joint_transforms(const Model& model, Data& data, const VectorRef& q) {
-  for (int i = 0; i < model.nv; ++i) {
-    data.X[i].E.noalias() = axis_rotation(model.axis[i], q[i]).transpose();
-    data.X[i].r = model.joint_origin[i];
+namespace {
+
+void update_joint_transforms_prefix(const Model& model, Data& data, const VectorRef& q, int count) {
+  for (int i = 0; i < count; ++i) {
+    Transform& X = data.X[i];
+    const int k = model.axis_index[i];
+    X.r = model.joint_origin[i];
+    X.translates = !X.r.isZero();
+    X.axis_index = k;
+    if (k < 0) {
+      X.E.noalias() = axis_rotation(model.axis[i], q[i]).transpose();
+      continue;
+    }
+    X.c = std::cos(q[i]);
+    X.s = model.axis[i][k] * std::sin(q[i]);  // axis = +-e_k
+    const int a = (k + 1) % 3, b = (k + 2) % 3;
+    X.E.setIdentity();  // E = R^T, R the rotation about +e_k by (c, s)
+    X.E(a, a) = X.c;
+    X.E(b, b) = X.c;
+    X.E(a, b) = X.s;
+    X.E(b, a) = -X.s;
   }
 }
 
+}  // namespace
+
+void update_joint_transforms(const Model& model, Data& data, const VectorRef& q) {
+  update_joint_transforms_prefix(model, data, q, model.nv);
+}
+
 void forward_kinematics(const Model& model, Data& data, const VectorRef& q) {
-  update_joint_transforms(model, data, q);
-  for (int i = 0; i < model.nv; ++i) {
+  forward_kinematics_prefix(model, data, q, model.nv);
+}
+
+void forward_kinematics_prefix(const Model& model, Data& data, const VectorRef& q, int count) {
+  update_joint_transforms_prefix(model, data, q, count);
+  for (int i = 0; i < count; ++i) {
     const int p = model.parent[i];
     if (p < 0) {
       data.world_rotation[i] = data.X[i].E.transpose();

@@ -13,6 +13,8 @@ using VectorRef = Eigen::Ref<const Eigen::VectorXd>;
 void update_joint_transforms(const Model& model, Data& data, const VectorRef& q);
 // Fills data.X, data.world_rotation and data.world_position.
 void forward_kinematics(const Model& model, Data& data, const VectorRef& q);
+// The same for bodies 0 .. count-1 only (parents precede children), e.g. the arm.
+void forward_kinematics_prefix(const Model& model, Data& data, const VectorRef& q, int count);
 
 // World position of `local` (body frame) after forward_kinematics.
 inline Vec3 body_point(const Data& data, int body, const Vec3& local) {

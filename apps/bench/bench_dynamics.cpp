@@ -1,2 +1,89 @@
+// ABA, RNEA and CRBA cost per DOF, arm attached. Reported as ns/DOF through
+// the "ns_per_dof" counter (inverted rate).
+#include <random>
+
 #include <benchmark/benchmark.h>
+
+#include "core/builders.hpp"
+#include "dynamics/aba.hpp"
+#include "dynamics/crba.hpp"
+#include "dynamics/rnea.hpp"
+
+namespace {
+
+using namespace whip;
+
+struct Fixture {
+  Model model;
+  Data data;
+  Eigen::VectorXd q, qd, tau;
+  explicit Fixture(int nodes, bool spatial)
+      : model(make(nodes, spatial)), data(model), q(model.nv), qd(model.nv), tau(model.nv) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-0.5, 0.5);
+    for (int i = 0; i < model.nv; ++i) {
+      q[i] = u(rng);
+      qd[i] = u(rng);
+      tau[i] = 0.1 * u(rng);
+    }
+  }
+  static Model make(int nodes, bool spatial) {
+    WhipSpec w = WhipSpec::uniform(nodes, 0.072, 0.012, 0.242, 0.092);
+    w.spatial = spatial;
+    w.node_radius = spatial ? default_spatial_node_radius : 0.0;
+    return build_model(w, spatial ? ArmKind::spatial : ArmKind::planar);
+  }
+};
+
+void report(benchmark::State& state, int dof) {
+  state.counters["dof"] = dof;
+  state.counters["ns_per_dof"] =
+      benchmark::Counter(static_cast<double>(dof) * 1e-9, benchmark::Counter::kIsIterationInvariantRate |
+                                                              benchmark::Counter::kInvert);
+}
+
+template <bool Spatial>
+void BM_aba(benchmark::State& state) {
+  Fixture f(static_cast<int>(state.range(0)), Spatial);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(aba(f.model, f.data, f.q, f.qd, f.tau));
+    benchmark::DoNotOptimize(f.data.qdd.data());
+  }
+  report(state, f.model.nv);
+}
+
+template <bool Spatial>
+void BM_rnea(benchmark::State& state) {
+  Fixture f(static_cast<int>(state.range(0)), Spatial);
+  for (auto _ : state) benchmark::DoNotOptimize(rnea(f.model, f.data, f.q, f.qd, f.tau).data());
+  report(state, f.model.nv);
+}
+
+template <bool Spatial>
+void BM_crba(benchmark::State& state) {
+  Fixture f(static_cast<int>(state.range(0)), Spatial);
+  for (auto _ : state) benchmark::DoNotOptimize(crba(f.model, f.data, f.q).data());
+  report(state, f.model.nv);
+}
+
+// A general-path reference on the planar model: what the specialisation saves.
+void BM_aba_general_on_planar(benchmark::State& state) {
+  Fixture f(static_cast<int>(state.range(0)), false);
+  for (auto _ : state) benchmark::DoNotOptimize(aba_general(f.model, f.data, f.q, f.qd, f.tau));
+  report(state, f.model.nv);
+}
+
+#define WHIP_PLANAR_SIZES ->Arg(5)->Arg(10)->Arg(25)->Arg(50)->Arg(100)->Arg(200)
+#define WHIP_SPATIAL_SIZES ->Arg(25)->Arg(50)
+
+BENCHMARK_TEMPLATE(BM_aba, false) WHIP_PLANAR_SIZES;
+BENCHMARK_TEMPLATE(BM_aba, true) WHIP_SPATIAL_SIZES;
+BENCHMARK(BM_aba_general_on_planar)->Arg(25);
+BENCHMARK_TEMPLATE(BM_rnea, false) WHIP_PLANAR_SIZES;
+BENCHMARK_TEMPLATE(BM_rnea, true) WHIP_SPATIAL_SIZES;
+BENCHMARK_TEMPLATE(BM_crba, false) WHIP_PLANAR_SIZES;
+BENCHMARK_TEMPLATE(BM_crba, true) WHIP_SPATIAL_SIZES;
+
+}  // namespace
+
 BENCHMARK_MAIN();

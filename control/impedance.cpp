@@ -1,0 +1,68 @@
+#include "control/impedance.hpp"
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+
+namespace whip {
+
+ImpedanceGains ImpedanceGains::planar() {
+  ImpedanceGains g;
+  g.K.resize(2, 2);
+  g.K << 29.50, 14.30, 14.30, 39.30;  // eq. 7.2
+  g.B = 0.1 * g.K;
+  return g;
+}
+
+ImpedanceGains ImpedanceGains::spatial() {
+  ImpedanceGains g;
+  g.K.resize(4, 4);
+  g.K << 17.4, 4.7, -1.9, 8.4,  // eq. 8.2
+      9.0, 33.0, 4.4, 0.0,      //
+      -13.6, 3.0, 27.7, 0.0,    //
+      8.4, 0.0, 0.0, 23.2;
+  g.B = 0.05 * g.K;
+  return g;
+}
+
+void ImpedanceGains::validate(int arm_dof) const {
+  if (K.rows() != arm_dof || K.cols() != arm_dof || B.rows() != arm_dof || B.cols() != arm_dof)
+    throw InputError(fmt::format("impedance K is {}x{} and B is {}x{}: expected {}x{} for this arm", K.rows(), K.cols(),
+                                 B.rows(), B.cols(), arm_dof, arm_dof));
+  if (!K.allFinite() || !B.allFinite()) throw InputError("impedance K or B holds a non-finite value: expected finite numbers");
+}
+
+ImpedanceController::ImpedanceController(const Model& model, ImpedanceGains gains, ZeroTorqueTrajectory trajectory,
+                                         double activation_time)
+    : model_(&model),
+      data_(model),
+      gravity_(model),
+      gains_(std::move(gains)),
+      trajectory_(std::move(trajectory)),
+      activation_time_(activation_time),
+      arm_dof_(model.summary.arm_dof) {
+  gains_.validate(arm_dof_);
+  if (trajectory_.dim() != arm_dof_)
+    throw InputError(fmt::format("zero-torque trajectory has {} coordinates: expected {} (the arm's DOF)",
+                                 trajectory_.dim(), arm_dof_));
+  phi_ = trajectory_.initial();
+  phid_ = Eigen::VectorXd::Zero(arm_dof_);
+  tau_g_ = Eigen::VectorXd::Zero(arm_dof_);
+  error_ = Eigen::VectorXd::Zero(arm_dof_);
+}
+
+void ImpedanceController::operator()(double t, const VectorRef& q, const VectorRef& qd,
+                                     Eigen::Ref<Eigen::VectorXd> tau) {
+  tau.setZero();
+  gravity_.compute(*model_, data_, q, tau_g_);
+  trajectory_.evaluate(t, phi_, phid_);
+  auto arm = tau.head(arm_dof_);
+  arm = tau_g_;
+  if (t < activation_time_) return;
+  error_ = phi_ - q.head(arm_dof_);
+  arm.noalias() += gains_.K * error_;
+  error_ = phid_ - qd.head(arm_dof_);
+  arm.noalias() += gains_.B * error_;
+}
+
+}  // namespace whip

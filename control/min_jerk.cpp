@@ -1,0 +1,59 @@
+#include "control/min_jerk.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+
+namespace whip {
+
+double min_jerk_position(double u) {
+  if (u <= 0.0) return 0.0;
+  if (u >= 1.0) return 1.0;
+  return u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
+}
+
+double min_jerk_velocity(double u) {
+  if (u <= 0.0 || u >= 1.0) return 0.0;
+  const double w = u * (1.0 - u);
+  return 30.0 * w * w;
+}
+
+ZeroTorqueTrajectory::ZeroTorqueTrajectory(Eigen::VectorXd initial, std::vector<Submovement> submovements)
+    : initial_(std::move(initial)), submovements_(std::move(submovements)) {
+  for (const Submovement& s : submovements_) {
+    if (s.displacement.size() != initial_.size())
+      throw InputError(fmt::format("submovement has {} coordinates: expected {}", s.displacement.size(), initial_.size()));
+    if (!(s.duration > 0.0) || !std::isfinite(s.duration))
+      throw InputError(fmt::format("submovement duration D = {}: expected a finite number > 0", s.duration));
+    if (!std::isfinite(s.start)) throw InputError(fmt::format("submovement start = {}: expected a finite time", s.start));
+  }
+}
+
+ZeroTorqueTrajectory ZeroTorqueTrajectory::discrete(const Eigen::VectorXd& initial, const Eigen::VectorXd& final,
+                                                    double t0, double duration) {
+  return ZeroTorqueTrajectory(initial, {Submovement{final - initial, t0, duration}});
+}
+
+void ZeroTorqueTrajectory::evaluate(double t, Eigen::Ref<Eigen::VectorXd> phi,
+                                    Eigen::Ref<Eigen::VectorXd> phid) const {
+  phi = initial_;
+  phid.setZero();
+  for (const Submovement& s : submovements_) {
+    const double u = (t - s.start) / s.duration;
+    phi += min_jerk_position(u) * s.displacement;
+    phid += (min_jerk_velocity(u) / s.duration) * s.displacement;
+  }
+}
+
+std::vector<double> ZeroTorqueTrajectory::breakpoints() const {
+  std::vector<double> times;
+  for (const Submovement& s : submovements_) {
+    times.push_back(s.start);
+    times.push_back(s.start + s.duration);
+  }
+  return times;
+}
+
+}  // namespace whip
