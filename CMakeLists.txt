@@ -17,6 +17,15 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(SUNDIALS REQUIRED COMPONENTS cvode nvecserial sunlinsoldense sunmatrixdense)
+
+# NLopt's C++ build (libnlopt_cxx): only it has AGS and StoGO. Debian ships
+# two NLoptConfig.cmake; pick the C++ one.
+find_package(NLopt CONFIG REQUIRED
+  PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx /usr/local/lib/cmake/nlopt_cxx NO_DEFAULT_PATH)
+if(NOT TARGET NLopt::nlopt_cxx)
+  message(FATAL_ERROR "NLopt's C++ library (Debian libnlopt-cxx-dev) was not found")
+endif()
 
 include(cmake/WhipWarnings.cmake)
 include(cmake/EmbedPresets.cmake)
@@ -38,6 +47,8 @@ add_library(whip::whip ALIAS whip_lib)
 set_target_properties(whip_lib PROPERTIES OUTPUT_NAME whip)
 target_include_directories(whip_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(whip_lib PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(whip_lib PRIVATE NLopt::nlopt_cxx)
+target_link_libraries(whip_lib PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense)
 whip_set_warnings(whip_lib)
 if(WHIP_NATIVE)
   target_compile_options(whip_lib PUBLIC -march=native)
@@ -48,6 +59,7 @@ file(GLOB WHIP_APP_SOURCES CONFIGURE_DEPENDS apps/*.cpp)
 add_executable(whip ${WHIP_APP_SOURCES})
 target_link_libraries(whip PRIVATE whip::whip CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 whip_set_warnings(whip)
+target_compile_definitions(whip PRIVATE WHIP_VERSION="${PROJECT_VERSION}")
 
 # ---- benchmarks and tests ---------------------------------------------------
 if(WHIP_BUILD_BENCH)

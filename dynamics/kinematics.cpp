@@ -50,4 +50,22 @@ void forward_kinematics_prefix(const Model& model, Data& data, const VectorRef& 
   }
 }
 
+Vec3 point_position(const Model& model, const VectorRef& q, int body, const Vec3& local) {
+  Vec3 p = local;
+  for (int j = body; j >= 0; j = model.parent[j]) {  // p in body j's frame -> parent's frame
+    const int k = model.axis_index[j];
+    if (k < 0) {
+      p = axis_rotation(model.axis[j], q[j]) * p;
+    } else {
+      const double c = std::cos(q[j]), s = model.axis[j][k] * std::sin(q[j]);
+      const int a = (k + 1) % 3, b = (k + 2) % 3;
+      const double pa = p[a], pb = p[b];
+      p[a] = c * pa - s * pb;
+      p[b] = s * pa + c * pb;
+    }
+    p += model.joint_origin[j];
+  }
+  return p;
+}
+
 }  // namespace whip

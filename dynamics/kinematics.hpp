@@ -16,6 +16,10 @@ void forward_kinematics(const Model& model, Data& data, const VectorRef& q);
 // The same for bodies 0 .. count-1 only (parents precede children), e.g. the arm.
 void forward_kinematics_prefix(const Model& model, Data& data, const VectorRef& q, int count);
 
+// World position of `local` in `body` for configuration q, walking from the
+// body up to the root: no Data, one sin/cos per joint on the path.
+Vec3 point_position(const Model& model, const VectorRef& q, int body, const Vec3& local);
+
 // World position of `local` (body frame) after forward_kinematics.
 inline Vec3 body_point(const Data& data, int body, const Vec3& local) {
   return data.world_position[body] + data.world_rotation[body] * local;

@@ -1,0 +1,43 @@
+// The model options shared by every `whip` subcommand that needs a model:
+//   --whip short|medium|long|fitted  |  --model FILE  |  --nodes N --length L --mass M
+//   [--stiffness K] [--damping B] [--spatial] [--node-radius R] [--arm none|planar|spatial]
+// Use in a subcommand:
+//   add_model_options(*sub, opts->model);          // when registering
+//   const whip::Model model = resolve_model(opts->model).build();   // in the callback
+#pragma once
+#include <optional>
+#include <string>
+
+#include "core/presets.hpp"
+
+namespace CLI {
+class App;
+}
+
+namespace whip::cli {
+
+// What the user gave; an empty optional means "not given".
+struct ModelOptions {
+  std::optional<std::string> preset;                       // --whip NAME
+  std::optional<std::string> model_file;                   // --model FILE
+  std::optional<int> nodes;                                // --nodes N
+  std::optional<double> length, mass, stiffness, damping;  // per node, same for all nodes
+  std::optional<double> node_radius;                       // --node-radius R
+  bool spatial = false;                                    // --spatial
+  std::optional<std::string> arm;                          // --arm none|planar|spatial
+};
+
+// Largest --nodes accepted (protects against runaway allocations).
+constexpr int max_nodes = 100000;
+
+// Registers the model options on `app` (in a "Model" group); they write into
+// `options`, which must outlive the parse.
+void add_model_options(CLI::App& app, ModelOptions& options);
+
+// The model the options describe. Explicit values override the preset's or the
+// model file's: --length/--mass/--stiffness/--damping set every node; --nodes
+// with a preset or file resizes the whip to N nodes, all with node 1's values.
+// Throws whip::InputError (one line, naming the value) on bad or missing input.
+ModelConfig resolve_model(const ModelOptions& options);
+
+}  // namespace whip::cli

@@ -1,0 +1,104 @@
+#include "optimize/optimizer.hpp"
+
+#include <chrono>
+#include <limits>
+#include <map>
+
+#include <fmt/format.h>
+#include <nlopt.hpp>
+
+#include "core/error.hpp"
+
+namespace whip {
+namespace {
+
+const std::map<std::string, nlopt::algorithm>& algorithm_table() {
+  static const std::map<std::string, nlopt::algorithm> table = {
+      {"direct-l", nlopt::GN_DIRECT_L},       {"direct", nlopt::GN_DIRECT},
+      {"direct-l-rand", nlopt::GN_DIRECT_L_RAND}, {"esch", nlopt::GN_ESCH},
+      {"ags", nlopt::GN_AGS},                 {"isres", nlopt::GN_ISRES},
+      {"crs2", nlopt::GN_CRS2_LM},            {"nelder-mead", nlopt::LN_NELDERMEAD},
+      {"sbplx", nlopt::LN_SBPLX},             {"bobyqa", nlopt::LN_BOBYQA}};
+  return table;
+}
+
+using Clock = std::chrono::steady_clock;
+
+struct Context {
+  const Objective* objective;
+  const EvaluationCallback* on_evaluation;
+  int count = 0;
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::VectorXd best_x;
+};
+
+double trampoline(unsigned n, const double* x, double* grad, void* data) {
+  (void)grad;  // derivative-free algorithms only
+  auto& ctx = *static_cast<Context*>(data);
+  const Eigen::VectorXd p = Eigen::Map<const Eigen::VectorXd>(x, n);
+  const auto start = Clock::now();
+  bool ok = true;
+  const double value = (*ctx.objective)(p, ok);
+  const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+  ++ctx.count;
+  if (value < ctx.best) {
+    ctx.best = value;
+    ctx.best_x = p;
+  }
+  if (*ctx.on_evaluation) (*ctx.on_evaluation)(EvaluationRecord{ctx.count, p, value, wall, ok});
+  return value;
+}
+
+}  // namespace
+
+std::vector<std::string> optimizer_algorithms() {
+  std::vector<std::string> names;
+  for (const auto& [name, _] : algorithm_table()) names.push_back(name);
+  return names;
+}
+
+bool algorithm_is_stochastic(const std::string& name) {
+  return name == "esch" || name == "isres" || name == "crs2" || name == "direct-l-rand";
+}
+
+void OptimizerOptions::validate() const {
+  if (!algorithm_table().count(algorithm))
+    throw InputError(fmt::format("algorithm '{}' is unknown: expected one of {}", algorithm,
+                                 fmt::join(optimizer_algorithms(), ", ")));
+  if (max_evaluations < 1) throw InputError(fmt::format("evaluations = {}: expected >= 1", max_evaluations));
+}
+
+OptimizerResult minimize(const Objective& objective, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
+                         Eigen::VectorXd x0, const OptimizerOptions& options, const EvaluationCallback& on_evaluation) {
+  options.validate();
+  const auto n = static_cast<unsigned>(lower.size());
+  if (x0.size() == 0) x0 = 0.5 * (lower + upper);
+  nlopt::opt opt(algorithm_table().at(options.algorithm), n);
+  opt.set_lower_bounds(std::vector<double>(lower.data(), lower.data() + n));
+  opt.set_upper_bounds(std::vector<double>(upper.data(), upper.data() + n));
+  opt.set_maxeval(options.max_evaluations);
+  nlopt::srand(options.seed);
+  Context ctx{&objective, &on_evaluation};
+  opt.set_min_objective(trampoline, &ctx);
+  std::vector<double> x(x0.data(), x0.data() + n);
+  double value = 0.0;
+  OptimizerResult result;
+  const auto start = Clock::now();
+  try {
+    const nlopt::result r = opt.optimize(x, value);
+    result.stop_reason = r == nlopt::MAXEVAL_REACHED ? "evaluation budget reached" : fmt::format("nlopt code {}", static_cast<int>(r));
+  } catch (const nlopt::roundoff_limited&) {
+    result.stop_reason = "round-off limited";
+  } catch (const std::exception& e) {
+    if (ctx.count == 0) throw InputError(fmt::format("NLopt {} failed: {}", options.algorithm, e.what()));
+    result.stop_reason = fmt::format("stopped: {}", e.what());
+  }
+  result.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  result.best_value = ctx.best;
+  result.best_params = ctx.best_x;
+  result.evaluations = ctx.count;
+  result.algorithm = options.algorithm;
+  return result;
+}
+
+}  // namespace whip

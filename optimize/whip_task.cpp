@@ -1,0 +1,167 @@
+#include "optimize/whip_task.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "dynamics/kinematics.hpp"
+
+namespace whip {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+int arm_dof_of(TaskKind kind) { return kind == TaskKind::planar ? 2 : 4; }
+
+}  // namespace
+
+TaskKind parse_task_kind(const std::string& name) {
+  if (name == "planar") return TaskKind::planar;
+  if (name == "spatial") return TaskKind::spatial;
+  throw InputError(fmt::format("task '{}' is unknown: expected planar or spatial", name));
+}
+
+const char* to_string(TaskKind kind) { return kind == TaskKind::planar ? "planar" : "spatial"; }
+
+int task_parameter_count(TaskKind kind) { return 2 * arm_dof_of(kind) + 1; }
+
+std::vector<std::string> task_parameter_names(TaskKind kind) {
+  if (kind == TaskKind::planar) return {"phi_1i", "phi_2i", "phi_1f", "phi_2f", "D"};
+  return {"phi_1i", "phi_2i", "phi_3i", "phi_4i", "phi_1f", "phi_2f", "phi_3f", "phi_4f", "D"};
+}
+
+void task_bounds(TaskKind kind, Eigen::VectorXd& lower, Eigen::VectorXd& upper) {
+  const double h = kPi / 2;
+  if (kind == TaskKind::planar) {  // table 7.2
+    lower.resize(5);
+    upper.resize(5);
+    lower << -h, 0.0, 0.0, 0.0, 0.4;
+    upper << 0.0, kPi, kPi, kPi, 1.2;
+  } else {  // table 8.1
+    lower.resize(9);
+    upper.resize(9);
+    lower << -h, -h, -h, 0.0, 0.1 * kPi, -h, -h, 0.0, 0.4;
+    upper << -0.1 * kPi, h, h, 0.9 * kPi, kPi, h, h, 0.9 * kPi, 1.5;
+  }
+}
+
+Vec3 default_target(const Model& model, TaskKind kind, int target_index) {
+  const ModelSummary& s = model.summary;
+  if (s.arm_bodies.size() != 2) throw InputError("the whip task needs an arm: expected --arm planar or spatial");
+  const double upper = model.joint_origin[s.arm_bodies[1]].norm();
+  const double reach = upper + s.hand_offset.norm() + s.whip_length + 0.01;
+  if (kind == TaskKind::planar) return Vec3(reach, 0.0, 0.0);
+  if (target_index < 1 || target_index > 3)
+    throw InputError(fmt::format("target index {} is unknown: expected 1, 2 or 3", target_index));
+  const double azimuth = target_index == 1 ? 0.0 : kPi / 4;
+  const double elevation = target_index == 3 ? kPi / 4 : 0.0;
+  return reach * Vec3(std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
+                      std::sin(elevation));
+}
+
+WhipTask::WhipTask(const Model& model, TaskKind kind, TaskOptions options)
+    : model_(&model), kind_(kind), options_(std::move(options)) {
+  const int arm = arm_dof_of(kind);
+  if (model.summary.arm_dof != arm)
+    throw InputError(fmt::format("the {} task needs a {}-DOF arm: the model has {}", to_string(kind), arm,
+                                 model.summary.arm_dof));
+  options_.gains.validate(arm);
+  options_.integrator.validate();
+  if (!(options_.duration > 0.0)) throw InputError(fmt::format("task duration {} must be > 0", options_.duration));
+  if (!options_.target.allFinite()) throw InputError("target holds a non-finite value: expected finite coordinates");
+}
+
+void WhipTask::check_parameters(const Eigen::VectorXd& params) const {
+  const int n = task_parameter_count(kind_);
+  if (params.size() != n)
+    throw InputError(fmt::format("{} parameters given: the {} task expects {} ({})", params.size(), to_string(kind_), n,
+                                 fmt::join(task_parameter_names(kind_), ", ")));
+  if (!params.allFinite()) throw InputError("a movement parameter is not finite: expected finite numbers");
+  if (!(params[n - 1] > 0.0)) throw InputError(fmt::format("D = {}: expected a duration > 0", params[n - 1]));
+}
+
+void WhipTask::initial_state(const Eigen::VectorXd& phi_i, Eigen::VectorXd& q0) const {
+  const Model& m = *model_;
+  const int arm = arm_dof_of(kind_);
+  const int handle = m.summary.first_whip_joint;
+  q0 = Eigen::VectorXd::Zero(m.nv);
+  q0.head(arm) = phi_i;
+  if (kind_ == TaskKind::planar) {
+    q0[handle] = -(phi_i[0] + phi_i[1]);  // handle link straight down in the world
+    return;
+  }
+  // Hand rotation R; the node pair's link direction is R Rx(a) R_{-y}(b) (0,0,-1)
+  // = R (sin b, cos b sin a, -cos b cos a). Solve it equal to (0, 0, -1).
+  Mat3 R = Mat3::Identity();
+  for (int j = m.summary.arm_bodies[1]; j >= 0; j = m.parent[j]) R = axis_rotation(m.axis[j], q0[j]) * R;
+  const Vec3 d = R.transpose() * Vec3(0.0, 0.0, -1.0);
+  const double cos_b = std::hypot(d.y(), d.z());
+  if (cos_b < 1e-9)
+    throw InputError(fmt::format("phi_i puts the straight-down handle at the two-hinge singularity (beta = {:+.6f}): "
+                                 "expected an initial posture away from it",
+                                 std::asin(std::clamp(d.x(), -1.0, 1.0))));
+  q0[handle] = std::atan2(d.y(), -d.z());
+  q0[handle + 1] = std::atan2(d.x(), cos_b);  // beta in (-pi/2, pi/2)
+}
+
+TaskEvaluation WhipTask::evaluate(const Eigen::VectorXd& params, const TaskSampleFn& sample, int sample_every) const {
+  check_parameters(params);
+  const Model& m = *model_;
+  const int arm = arm_dof_of(kind_);
+  const double t0 = options_.activation_time;
+  const Eigen::VectorXd phi_i = params.head(arm), phi_f = params.segment(arm, arm);
+  const double D = params[2 * arm];
+
+  ImpedanceController controller(m, options_.gains, ZeroTorqueTrajectory::discrete(phi_i, phi_f, t0, D), t0);
+  Inputs inputs;
+  inputs.torque = [&controller](double t, const VectorRef& q, const VectorRef& qd, Eigen::Ref<Eigen::VectorXd> tau) {
+    controller(t, q, qd, tau);
+  };
+  inputs.breakpoints = {t0, t0 + D};
+  auto integrator = make_integrator(m, std::move(inputs), options_.integrator);
+
+  Eigen::VectorXd q0, qd0 = Eigen::VectorXd::Zero(m.nv);
+  initial_state(phi_i, q0);
+  integrator->reset(0.0, q0, qd0);
+
+  const double h = options_.integrator.dt;
+  const long steps = std::lround(options_.duration / h);
+  const Vec3& target = options_.target;
+  TaskEvaluation result;
+  auto consider = [&](long k) {
+    const Vec3 tip = point_position(m, integrator->q(), m.tip_body, m.tip_offset);
+    const double d = (tip - target).norm();
+    if (k == 0 || d < result.L_star) {
+      result.L_star = d;
+      result.t_star = static_cast<double>(k) * h;
+      result.tip_at_min = tip;
+    }
+  };
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(m.nv);
+  auto record = [&](long k) {
+    if (!sample || k % sample_every != 0) return;
+    const double t = static_cast<double>(k) * h;
+    controller(t, integrator->q(), integrator->qd(), tau);
+    sample(TaskSample{t, integrator->q(), integrator->qd(), controller.phi(), tau});
+  };
+  consider(0);
+  record(0);
+  for (long k = 1; k <= steps; ++k) {
+    const StepStatus st = integrator->advance_to(static_cast<double>(k) * h);
+    if (!st.ok()) {
+      result.ok = false;
+      result.message = st.message;
+      result.L_star = failed_evaluation_penalty;
+      result.steps = k;
+      return result;
+    }
+    consider(k);
+    record(k);
+  }
+  result.steps = steps;
+  return result;
+}
+
+}  // namespace whip

@@ -1,0 +1,84 @@
+// The whip-targeting task (thesis ch. 7, 8), as the authors' implementation runs
+// it: arm at phi_i at rest, the whip hanging straight down in the world, tau_G
+// only before t0, then one minimum-jerk movement over D; L* is the minimum over
+// all steps of the tip-to-target distance (state after step k has time k h).
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "control/impedance.hpp"
+#include "core/model.hpp"
+#include "integrators/integrator.hpp"
+
+namespace whip {
+
+enum class TaskKind { planar, spatial };
+TaskKind parse_task_kind(const std::string& name);
+const char* to_string(TaskKind kind);
+
+// Parameters: planar (phi_1i, phi_2i, phi_1f, phi_2f, D); spatial phi_i (4), phi_f (4), D.
+int task_parameter_count(TaskKind kind);
+// Table 7.2 (planar) and table 8.1 (spatial).
+void task_bounds(TaskKind kind, Eigen::VectorXd& lower, Eigen::VectorXd& upper);
+std::vector<std::string> task_parameter_names(TaskKind kind);
+
+// Target: (L1 + L2 + whip length + 0.01, 0, 0) planar; spatial index 1, 2, 3 is
+// (R, azimuth, elevation) = (R, 0, 0), (R, 45 deg, 0), (R, 45 deg, 45 deg).
+Vec3 default_target(const Model& model, TaskKind kind, int target_index = 1);
+
+// Finite objective value given to an evaluation that diverged (see docs).
+constexpr double failed_evaluation_penalty = 10.0;
+
+struct TaskOptions {
+  double activation_time = 0.1;  // t0
+  double duration = 3.0;         // T
+  IntegratorOptions integrator;  // semi-implicit Euler at 1e-4 by default
+  Vec3 target = Vec3::Zero();
+  ImpedanceGains gains;
+};
+
+struct TaskSample {
+  double t;
+  const Eigen::VectorXd& q;
+  const Eigen::VectorXd& qd;
+  const Eigen::VectorXd& phi;
+  const Eigen::VectorXd& tau;
+};
+using TaskSampleFn = std::function<void(const TaskSample&)>;
+
+struct TaskEvaluation {
+  bool ok = true;
+  std::string message;  // why it failed
+  double L_star = failed_evaluation_penalty;
+  double t_star = 0.0;
+  Vec3 tip_at_min = Vec3::Zero();
+  long steps = 0;
+};
+
+class WhipTask {
+ public:
+  // The model must carry an arm of the kind's shape; options.gains of the arm's size.
+  WhipTask(const Model& model, TaskKind kind, TaskOptions options);
+
+  // Thread-safe: each call has its own integrator and workspace. `sample`, when
+  // given, is called every `sample_every` steps (and at step 0).
+  TaskEvaluation evaluate(const Eigen::VectorXd& params, const TaskSampleFn& sample = {}, int sample_every = 1) const;
+  // Arm at phi_i, whip straight down in the world, at rest. Throws InputError
+  // when the straight-down handle is at the two-hinge singularity.
+  void initial_state(const Eigen::VectorXd& phi_i, Eigen::VectorXd& q0) const;
+  void check_parameters(const Eigen::VectorXd& params) const;
+
+  const Model& model() const { return *model_; }
+  TaskKind kind() const { return kind_; }
+  const TaskOptions& options() const { return options_; }
+
+ private:
+  const Model* model_;
+  TaskKind kind_;
+  TaskOptions options_;
+};
+
+}  // namespace whip

@@ -1,0 +1,75 @@
+// The planar whip task: the objective on a hand-checked trajectory, the arm held
+// still by gravity compensation, and the thesis's optima (table 7.3).
+#include <catch2/catch.hpp>
+
+#include "core/presets.hpp"
+#include "dynamics/kinematics.hpp"
+#include "optimize/whip_task.hpp"
+
+using namespace whip;
+
+namespace {
+
+TaskOptions planar_options(const Model& model) {
+  TaskOptions o;
+  o.gains = ImpedanceGains::planar();
+  o.target = default_target(model, TaskKind::planar);
+  return o;
+}
+
+Eigen::VectorXd params(std::initializer_list<double> v) {
+  Eigen::VectorXd p(static_cast<Eigen::Index>(v.size()));
+  int i = 0;
+  for (double x : v) p[i++] = x;
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("planar target sits 0.01 m beyond the reach", "[task]") {
+  const Model model = build_model(preset("fitted").whip, ArmKind::planar);
+  const Vec3 target = default_target(model, TaskKind::planar);
+  REQUIRE(target.x() == Approx(0.294 + 0.291 + 25 * 0.072 + 0.01).epsilon(1e-15));
+  REQUIRE(target.y() == 0.0);
+  REQUIRE(target.z() == 0.0);
+}
+
+TEST_CASE("a held posture gives the hand-computed objective and keeps the arm still", "[task]") {
+  // phi_i = phi_f: gravity compensation balances the arm with the whip hanging
+  // straight down, so nothing moves; the tip sits whip_length below the hand.
+  const Model model = build_model(preset("fitted").whip, ArmKind::planar);
+  WhipTask task(model, TaskKind::planar, planar_options(model));
+  const double a = -0.9, b = 1.1;
+  const Eigen::VectorXd p = params({a, b, a, b, 0.8});
+  double worst_arm = 0.0;
+  const TaskEvaluation e = task.evaluate(
+      p, [&](const TaskSample& s) {
+        if (s.t <= 1.0) worst_arm = std::max(worst_arm, std::max(std::abs(s.q[0] - a), std::abs(s.q[1] - b)));
+      });
+  REQUIRE(e.ok);
+  REQUIRE(worst_arm < 1e-9);
+  // Hand at L1 (sin a, -cos a) + L2 (sin(a+b), -cos(a+b)) in (x, z).
+  const Vec3 hand(0.294 * std::sin(a) + 0.291 * std::sin(a + b), 0.0, -0.294 * std::cos(a) - 0.291 * std::cos(a + b));
+  const Vec3 tip = hand + Vec3(0.0, 0.0, -25 * 0.072);
+  const Vec3 target(0.294 + 0.291 + 1.8 + 0.01, 0.0, 0.0);
+  REQUIRE(e.L_star == Approx((tip - target).norm()).epsilon(1e-9));
+  REQUIRE((e.tip_at_min - tip).norm() < 1e-9);
+}
+
+TEST_CASE("the thesis's planar optima reproduce (table 7.3, within 0.002 m)", "[task][slow]") {
+  struct Case {
+    const char* preset;
+    Eigen::VectorXd p;
+    double L;
+  };
+  const Case cases[] = {{"short", params({-1.312, 1.670, 1.565, 0.000, 0.667}), 0.032},
+                        {"fitted", params({-1.367, 0.015, 1.571, 0.054, 0.810}), 0.015}};
+  for (const Case& c : cases) {
+    const Model model = build_model(preset(c.preset).whip, ArmKind::planar);
+    WhipTask task(model, TaskKind::planar, planar_options(model));
+    const TaskEvaluation e = task.evaluate(c.p);
+    CAPTURE(c.preset, e.L_star, e.t_star);
+    REQUIRE(e.ok);
+    REQUIRE(std::abs(e.L_star - c.L) <= 0.002);
+  }
+}
