@@ -17,6 +17,7 @@ Data::Data(const Model& model) {
   D = Eigen::VectorXd::Zero(model.nv);
   u = Eigen::VectorXd::Zero(model.nv);
   X2.resize(n);
+  aba2.resize(n);
   IA2.assign(n, Eigen::Matrix3d::Zero());
   v2.assign(n, Eigen::Vector3d::Zero());
   a2.assign(n, Eigen::Vector3d::Zero());

@@ -27,6 +27,7 @@ struct Data {
   Eigen::VectorXd D, u;
   // Planar scratch.
   std::vector<planar::Transform> X2;
+  std::vector<planar::AbaScratch> aba2;
   std::vector<Eigen::Matrix3d> IA2;
   std::vector<Eigen::Vector3d> v2, a2, c2, pA2, U2;
   // Outputs.

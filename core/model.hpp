@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "core/planar.hpp"
 #include "core/spatial.hpp"
 
 namespace whip {
@@ -34,6 +35,7 @@ struct PlanarModel {
   std::vector<double> mass;
   std::vector<double> inertia_com;  // about -y (= Iyy)
   std::vector<Eigen::Matrix3d> body_matrix;  // 3x3 planar inertia, cached
+  std::vector<planar::Sym3> body_sym;         // the same, upper triangle
   Eigen::Vector2d gravity = Eigen::Vector2d::Zero();
 };
 

@@ -37,6 +37,7 @@ void fill_planar(Model& m) {
     p.mass.push_back(m.inertia[i].mass);
     p.inertia_com.push_back(m.inertia[i].inertia_com(1, 1));
     p.body_matrix.push_back(planar::inertia_matrix(p.mass.back(), p.com.back(), p.inertia_com.back()));
+    p.body_sym.push_back(planar::Sym3::from(p.body_matrix.back()));
   }
   p.gravity = Eigen::Vector2d(m.gravity.x(), m.gravity.z());
 }

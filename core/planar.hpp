@@ -62,6 +62,22 @@ struct Transform {
   }
 };
 
+// Symmetric 3x3 planar inertia, upper triangle.
+struct Sym3 {
+  double a00 = 0, a01 = 0, a02 = 0, a11 = 0, a12 = 0, a22 = 0;
+  static Sym3 from(const Mat3& m) { return {m(0, 0), m(0, 1), m(0, 2), m(1, 1), m(1, 2), m(2, 2)}; }
+};
+
+// Per-joint scratch of the scalar planar ABA, kept together for locality.
+struct AbaScratch {
+  double c = 1, s = 0;           // cos q, sin q
+  double v[3] = {0, 0, 0};       // body velocity
+  double bias[3] = {0, 0, 0};    // velocity-product acceleration c_i
+  double p[3] = {0, 0, 0};       // articulated bias force
+  double a[3] = {0, 0, 0};       // body acceleration
+  Sym3 I;                        // articulated inertia
+};
+
 inline Vec3 cross_motion(const Vec3& m1, const Vec3& m2) {
   const Vec2 v = m1[0] * perp(m2.tail<2>()) - m2[0] * perp(m1.tail<2>());
   return Vec3(0.0, v.x(), v.y());
