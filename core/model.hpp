@@ -47,6 +47,7 @@ struct Model {
   std::vector<Vec3> joint_origin;
   std::vector<Vec3> axis;           // unit hinge axis (same in parent and body frame)
   std::vector<int> axis_index;      // k when axis = +-e_k, else -1
+  std::vector<int> origin_axis;     // k when joint_origin = d e_k, else -1
   std::vector<Mat6> body_matrix;    // 6x6 inertia of each body, cached
   std::vector<Inertia> inertia;     // body inertia, in the body frame
   Eigen::VectorXd stiffness;        // k_i, rest angle 0

@@ -66,6 +66,10 @@ int ModelBuilder::add_hinge(const HingeSpec& spec) {
   for (int k = 0; k < 3; ++k)
     if (std::abs(spec.axis[k]) == 1.0 && spec.axis.squaredNorm() == 1.0) axis_index = k;
   model_.axis_index.push_back(axis_index);
+  int origin_axis = -1;
+  for (int k = 0; k < 3; ++k)
+    if (spec.origin[(k + 1) % 3] == 0.0 && spec.origin[(k + 2) % 3] == 0.0) origin_axis = k;
+  model_.origin_axis.push_back(origin_axis);
   model_.inertia.push_back(spec.body);
   model_.body_matrix.push_back(spec.body.matrix());
   model_.pivot_scale.push_back(spec.pivot_scale);

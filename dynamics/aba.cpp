@@ -30,17 +30,21 @@ Status aba_general(const Model& model, Data& data, const VectorRef& q, const Vec
   }
   for (int i = n - 1; i >= 0; --i) {  // articulated inertias
     const Vec3& s = model.axis[i];
-    data.U[i].noalias() = data.IA[i].leftCols<3>() * s;
+    const int k = model.axis_index[i];
+    if (k >= 0)  // s = +-e_k: U is a signed column
+      data.U[i] = s[k] * data.IA[i].col(k);
+    else
+      data.U[i].noalias() = data.IA[i].leftCols<3>() * s;
     data.D[i] = s.dot(data.U[i].head<3>()) + detail::armature_of(options, i);
     if (detail::is_singular(model, data, i)) return Status::singular;
     data.u[i] = tau[i] - model.stiffness[i] * q[i] - model.damping[i] * qd[i] - s.dot(data.pA[i].head<3>());
     const int p = model.parent[i];
     if (p < 0) continue;
     const double inv_d = 1.0 / data.D[i];
-    Mat6 Ia = data.IA[i];
+    Mat6& Ia = data.IA[i];  // no longer needed as I^A: becomes Ia in place
     Ia.noalias() -= (inv_d * data.U[i]) * data.U[i].transpose();
     const Force pa = data.pA[i] + Ia * data.c[i] + (data.u[i] * inv_d) * data.U[i];
-    data.IA[p] += data.X[i].transpose_congruence(Ia);
+    data.X[i].add_transpose_congruence(Ia, data.IA[p]);
     data.pA[p] += data.X[i].transpose_apply_force(pa);
   }
   Motion a0 = Motion::Zero();

@@ -12,7 +12,7 @@ const Eigen::MatrixXd& crba_general(const Model& model, Data& data, const Vector
   for (int i = 0; i < n; ++i) data.IA[i] = model.body_matrix[i];  // composite inertias
   for (int i = n - 1; i >= 0; --i) {
     const int p = model.parent[i];
-    if (p >= 0) data.IA[p] += data.X[i].transpose_congruence(data.IA[i]);
+    if (p >= 0) data.X[i].add_transpose_congruence(data.IA[i], data.IA[p]);
   }
   for (int i = 0; i < n; ++i) {
     Force F = data.IA[i].leftCols<3>() * model.axis[i];

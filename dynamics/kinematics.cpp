@@ -10,6 +10,7 @@ void update_joint_transforms_prefix(const Model& model, Data& data, const Vector
     const int k = model.axis_index[i];
     X.r = model.joint_origin[i];
     X.translates = !X.r.isZero();
+    X.translation_axis = model.origin_axis[i];
     X.axis_index = k;
     if (k < 0) {
       X.E.noalias() = axis_rotation(model.axis[i], q[i]).transpose();
