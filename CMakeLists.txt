@@ -29,6 +29,7 @@ endif()
 
 include(cmake/WhipWarnings.cmake)
 include(cmake/EmbedPresets.cmake)
+include(cmake/EmbedData.cmake)
 
 # ---- the library: whip::whip ------------------------------------------------
 file(GLOB WHIP_CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
@@ -38,16 +39,20 @@ file(GLOB WHIP_CONTROL_SOURCES CONFIGURE_DEPENDS control/*.cpp)
 file(GLOB WHIP_OPTIMIZE_SOURCES CONFIGURE_DEPENDS optimize/*.cpp)
 
 whip_embed_presets(${CMAKE_CURRENT_SOURCE_DIR}/data/presets ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_presets.cpp)
+whip_embed_thesis_data(${CMAKE_CURRENT_SOURCE_DIR}/data/thesis ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_thesis_data.cpp)
 
 add_library(whip_lib
   ${WHIP_CORE_SOURCES} ${WHIP_DYNAMICS_SOURCES} ${WHIP_INTEGRATOR_SOURCES}
   ${WHIP_CONTROL_SOURCES} ${WHIP_OPTIMIZE_SOURCES}
-  ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_presets.cpp)
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_presets.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_thesis_data.cpp)
 add_library(whip::whip ALIAS whip_lib)
 set_target_properties(whip_lib PROPERTIES OUTPUT_NAME whip)
 target_include_directories(whip_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(whip_lib PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
 target_link_libraries(whip_lib PRIVATE NLopt::nlopt_cxx)
+find_package(Threads REQUIRED)
+target_link_libraries(whip_lib PUBLIC Threads::Threads)  # the landscape grid and compare-optimizers thread pools
 target_link_libraries(whip_lib PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense)
 whip_set_warnings(whip_lib)
 if(WHIP_NATIVE)

@@ -34,5 +34,11 @@ class NumericalError : public std::runtime_error {
 
 void register_info(CLI::App& app);
 void register_forward(CLI::App& app);
+void register_evaluate(CLI::App& app);
+void register_optimize(CLI::App& app);
+void register_simulate(CLI::App& app);
+void register_energy(CLI::App& app);
+void register_landscape(CLI::App& app);
+void register_compare_optimizers(CLI::App& app);
 
 }  // namespace whip::cli

@@ -42,6 +42,12 @@ int main(int argc, char** argv) {
     // ---- subcommands: one register line each (declared in apps/commands.hpp) ----
     register_info(app);
     register_forward(app);
+    register_evaluate(app);
+    register_optimize(app);
+    register_simulate(app);
+    register_energy(app);
+    register_landscape(app);
+    register_compare_optimizers(app);
 
     // Name an unknown or missing command (CLI11 would only say "A subcommand is required").
     std::vector<std::string> commands;

@@ -1,0 +1,63 @@
+#!/usr/bin/env python3
+"""Figures in the manner of thesis figures 4-3, 4-4 and 4-5 from `whip energy --out DIR`.
+
+    whip energy --method release --node-counts 1,5,10,15,20 --out out/release
+    python3 apps/plots/plot_energy.py out/release --out release.png
+
+One curve per N: the total energy E(t) minus E0, relative to the chain's dynamic
+energy |E0 - E_rest| (|E0| itself is dominated by the gravity datum at the pivot);
+--absolute plots E(t) in joules instead; excite: --from-time 1.6 (t0 + w).
+Needs python3-matplotlib (Debian; where pyenv shadows it, run /usr/bin/python3).
+"""
+import argparse
+import csv
+import glob
+import os
+import re
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read(path):
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    return [float(r["t"]) for r in rows], [float(r["total"]) for r in rows], float(rows[0].get("rest", "nan"))
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("dir", help="directory written by whip energy --out")
+    p.add_argument("--out", default="energy.png", help="image file (default energy.png)")
+    p.add_argument("--absolute", action="store_true", help="plot E(t) [J] instead of the relative change")
+    p.add_argument("--from-time", type=float, default=0.0, help="E0 is E at this time (excite: t0 + w)")
+    p.add_argument("--title", default="")
+    a = p.parse_args()
+    files = glob.glob(os.path.join(a.dir, "energy_*_N*.csv"))
+    if not files:
+        raise SystemExit(f"no energy_*_N*.csv in {a.dir}")
+    files.sort(key=lambda f: int(re.search(r"_N(\d+)\.csv$", f).group(1)))
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    for f in files:
+        n = int(re.search(r"_N(\d+)\.csv$", f).group(1))
+        t, e, rest = read(f)
+        i0 = next(i for i, x in enumerate(t) if x >= a.from_time - 1e-9)
+        if a.absolute:
+            ax.plot(t, e, lw=0.8, label=f"N = {n}")
+        else:
+            scale = abs(e[i0] - rest) if rest == rest else abs(e[i0])  # no rest column: |E0|
+            ax.plot(t[i0:], [(x - e[i0]) / scale for x in e[i0:]], lw=0.8, label=f"N = {n}")
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("total energy [J]" if a.absolute else "(E - E0) / dynamic energy")
+    ax.set_title(a.title)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(a.out, dpi=150)
+    print(a.out)
+
+
+if __name__ == "__main__":
+    main()

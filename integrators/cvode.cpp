@@ -1,0 +1,188 @@
+#include "integrators/cvode.hpp"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+namespace whip {
+
+struct Cvode::Impl {
+  Cvode* self = nullptr;
+  IntegratorOptions options;
+  int n = 0;  // joints; the state is [q, qd, W, W_abs]
+  SUNContext ctx = nullptr;
+  void* mem = nullptr;
+  N_Vector y = nullptr, abstol = nullptr;
+  SUNMatrix A = nullptr;
+  SUNLinearSolver LS = nullptr;
+  bool initialised = false;
+  std::vector<double> breakpoints;
+  std::size_t next_bp = 0;    // first breakpoint after the current time
+  double segment_start = 0.0;
+  std::string error;          // the last CVODE or right-hand-side error
+  int singular_joint = -1;
+  long steps_done = 0, nonlin_done = 0;  // counters of earlier segments (ReInit clears them)
+
+  ~Impl() {
+    if (mem) CVodeFree(&mem);
+    if (LS) SUNLinSolFree(LS);
+    if (A) SUNMatDestroy(A);
+    if (abstol) N_VDestroy(abstol);
+    if (y) N_VDestroy(y);
+    if (ctx) SUNContext_Free(&ctx);
+  }
+
+  static int rhs(realtype t, N_Vector yv, N_Vector ydot, void* user) {
+    return static_cast<Impl*>(user)->evaluate(t, N_VGetArrayPointer(yv), N_VGetArrayPointer(ydot));
+  }
+  static void on_error(int code, const char* module, const char* function, char* msg, void* user) {
+    if (code < 0) static_cast<Impl*>(user)->error = fmt::format("{} {}: {}", module, function, msg);
+  }
+
+  int evaluate(double t, const double* yp, double* dp) {
+    System& sys = self->system_;
+    const Eigen::Map<const Eigen::VectorXd> q(yp, n), qd(yp + n, n);
+    if (sys.acceleration(t, q, qd) != Status::ok) {
+      singular_joint = sys.data().singular_joint;
+      return -1;  // unrecoverable
+    }
+    const Eigen::VectorXd& qdd = sys.data().qdd;
+    if (!qdd.allFinite()) return 1;  // recoverable: CVODE retries with a smaller step
+    const double P = sys.input_power(t, q, qd, sys.tau());
+    Eigen::Map<Eigen::VectorXd>(dp, n) = qd;
+    Eigen::Map<Eigen::VectorXd>(dp + n, n) = qdd;
+    dp[2 * n] = P;
+    dp[2 * n + 1] = std::abs(P);
+    return 0;
+  }
+
+  void check(int flag, const char* what) const {
+    if (flag < 0) throw std::runtime_error(fmt::format("CVODE {} failed: {}", what, CVodeGetReturnFlagName(flag)));
+  }
+
+  double next_breakpoint() const {
+    return next_bp < breakpoints.size() ? breakpoints[next_bp] : std::numeric_limits<double>::infinity();
+  }
+  void begin_segment(double t) {
+    segment_start = t;
+    self->system_.set_interval(t, next_breakpoint());
+    // No tstop past the last breakpoint: a far one keeps an earlier tstop from lingering.
+    const double stop = next_breakpoint();
+    check(CVodeSetStopTime(mem, std::isfinite(stop) ? stop : std::numeric_limits<double>::max()), "SetStopTime");
+  }
+  void save_counters() {
+    long s = 0, it = 0;
+    CVodeGetNumSteps(mem, &s);
+    CVodeGetNumNonlinSolvIters(mem, &it);
+    steps_done += s;
+    nonlin_done += it;
+  }
+  void restart(double t) {  // at a breakpoint, or a new run
+    if (initialised) {
+      save_counters();
+      check(CVodeReInit(mem, t, y), "ReInit");
+    } else {
+      check(CVodeInit(mem, rhs, t, y), "Init");
+      check(CVodeSVtolerances(mem, options.rtol, abstol), "SVtolerances");
+      check(CVodeSetLinearSolver(mem, LS, A), "SetLinearSolver");
+      check(CVodeSetUserData(mem, this), "SetUserData");
+      check(CVodeSetErrHandlerFn(mem, on_error, this), "SetErrHandlerFn");
+      check(CVodeSetMaxNumSteps(mem, options.max_steps), "SetMaxNumSteps");
+      if (options.max_step > 0.0) check(CVodeSetMaxStep(mem, options.max_step), "SetMaxStep");
+      initialised = true;
+    }
+    begin_segment(t);
+  }
+};
+
+Cvode::Cvode(System system, const IntegratorOptions& options) : Integrator(std::move(system)), impl_(new Impl) {
+  Impl& m = *impl_;
+  m.self = this;
+  m.options = options;
+  m.n = system_.nv();
+  m.breakpoints = system_.inputs().all_breakpoints();
+  const sunindextype len = 2 * m.n + 2;
+  if (SUNContext_Create(nullptr, &m.ctx) != 0) throw std::runtime_error("SUNContext_Create failed");
+  m.y = N_VNew_Serial(len, m.ctx);
+  m.abstol = N_VNew_Serial(len, m.ctx);
+  m.A = SUNDenseMatrix(len, len, m.ctx);
+  m.LS = SUNLinSol_Dense(m.y, m.A, m.ctx);
+  m.mem = CVodeCreate(options.adams ? CV_ADAMS : CV_BDF, m.ctx);
+  if (!m.y || !m.abstol || !m.A || !m.LS || !m.mem) throw std::runtime_error("CVODE allocation failed");
+  double* a = N_VGetArrayPointer(m.abstol);
+  for (int i = 0; i < 2 * m.n; ++i) a[i] = options.atol;
+  a[2 * m.n] = a[2 * m.n + 1] = 1e30;  // work integrals: no error control
+}
+
+Cvode::~Cvode() = default;
+
+void Cvode::reset(double t0, const VectorRef& q, const VectorRef& qd) {
+  Integrator::reset(t0, q, qd);
+  Impl& m = *impl_;
+  double* y = N_VGetArrayPointer(m.y);
+  Eigen::Map<Eigen::VectorXd>(y, m.n) = q;
+  Eigen::Map<Eigen::VectorXd>(y + m.n, m.n) = qd;
+  y[2 * m.n] = y[2 * m.n + 1] = 0.0;
+  m.next_bp = 0;
+  while (m.next_bp < m.breakpoints.size() && m.breakpoints[m.next_bp] <= t0) ++m.next_bp;
+  m.steps_done = m.nonlin_done = 0;
+  m.singular_joint = -1;
+  m.error.clear();
+  if (m.initialised) {  // a new run on the same solver
+    m.check(CVodeReInit(m.mem, t0, m.y), "ReInit");
+    m.begin_segment(t0);
+  } else {
+    m.restart(t0);
+  }
+}
+
+StepStatus Cvode::advance_to(double t_out) {
+  Impl& m = *impl_;
+  double* y = N_VGetArrayPointer(m.y);
+  while (t_ < t_out) {
+    const double bp = m.next_breakpoint();
+    const double target = bp <= t_out ? bp : t_out;
+    realtype t_ret = t_;
+    const int flag = CVode(m.mem, target, m.y, &t_ret, CV_NORMAL);
+    if (flag < 0) {
+      if (m.singular_joint >= 0)
+        return failure(StepCode::singular, t_ret,
+                       "singular configuration at joint '" +
+                           model().joint_names[static_cast<std::size_t>(m.singular_joint)] + "'");
+      return failure(StepCode::solver_failure, t_ret, fmt::format("{} ({})", CVodeGetReturnFlagName(flag), m.error));
+    }
+    t_ = target;  // the stop time, or the dense output at t_out
+    if (target == bp) {
+      ++m.next_bp;
+      m.restart(bp);
+    }
+  }
+  const int n = m.n;
+  q_ = Eigen::Map<const Eigen::VectorXd>(y, n);
+  qd_ = Eigen::Map<const Eigen::VectorXd>(y + n, n);
+  work_ = y[2 * n];
+  work_abs_ = y[2 * n + 1];
+  return check_state(t_, q_, qd_);
+}
+
+IntegratorStats Cvode::stats() const {
+  IntegratorStats s = Integrator::stats();
+  long steps = 0, it = 0;
+  if (impl_->initialised) {
+    CVodeGetNumSteps(impl_->mem, &steps);
+    CVodeGetNumNonlinSolvIters(impl_->mem, &it);
+  }
+  s.steps = impl_->steps_done + steps;
+  s.newton_iterations = impl_->nonlin_done + it;
+  return s;
+}
+
+}  // namespace whip

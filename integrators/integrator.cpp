@@ -1,0 +1,138 @@
+#include "integrators/integrator.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "integrators/cvode.hpp"
+#include "integrators/rk4.hpp"
+#include "integrators/semi_implicit_euler.hpp"
+#include "integrators/symplectic.hpp"
+
+namespace whip {
+
+IntegratorKind parse_integrator(const std::string& name) {
+  for (IntegratorKind k : {IntegratorKind::semi_implicit_euler, IntegratorKind::symplectic, IntegratorKind::rk4,
+                           IntegratorKind::cvode})
+    if (name == to_string(k)) return k;
+  throw InputError(fmt::format("integrator '{}' is unknown: expected semi-implicit-euler, symplectic, rk4 or cvode", name));
+}
+
+const char* to_string(IntegratorKind kind) {
+  switch (kind) {
+    case IntegratorKind::semi_implicit_euler: return "semi-implicit-euler";
+    case IntegratorKind::symplectic: return "symplectic";
+    case IntegratorKind::rk4: return "rk4";
+    case IntegratorKind::cvode: return "cvode";
+  }
+  return "?";
+}
+
+void IntegratorOptions::validate() const {
+  auto positive = [](double x, const char* what) {
+    if (!std::isfinite(x) || x <= 0.0) throw InputError(fmt::format("{} = {}: expected a finite number > 0", what, x));
+  };
+  positive(dt, "dt");
+  positive(rtol, "rtol");
+  positive(atol, "atol");
+  positive(max_velocity, "max velocity");
+  if (!std::isfinite(max_step) || max_step < 0.0)
+    throw InputError(fmt::format("max step = {}: expected a finite number >= 0", max_step));
+  if (max_steps < 1) throw InputError(fmt::format("max steps = {}: expected >= 1", max_steps));
+}
+
+Integrator::Integrator(System system)
+    : system_(std::move(system)), q_(Eigen::VectorXd::Zero(system_.nv())), qd_(Eigen::VectorXd::Zero(system_.nv())) {}
+
+void Integrator::reset(double t0, const VectorRef& q, const VectorRef& qd) {
+  if (q.size() != q_.size() || qd.size() != qd_.size())
+    throw InputError(fmt::format("initial state has sizes q:{} qd:{}: expected {} each", q.size(), qd.size(), q_.size()));
+  t_ = t0;
+  q_ = q;
+  qd_ = qd;
+  work_ = work_abs_ = 0.0;
+  steps_ = 0;
+  system_.reset_evaluations();
+}
+
+IntegratorStats Integrator::stats() const {
+  IntegratorStats s;
+  s.steps = steps_;
+  s.evaluations = system_.evaluations();
+  return s;
+}
+
+StepStatus Integrator::failure(StepCode code, double t, const std::string& what) const {
+  StepStatus s;
+  s.code = code;
+  s.time = t;
+  s.message = fmt::format("{} at t = {:.6f} s: {}", name(), t, what);
+  return s;
+}
+
+StepStatus Integrator::check_state(double t, const VectorRef& q, const VectorRef& qd) const {
+  if (!q.allFinite() || !qd.allFinite()) return failure(StepCode::nonfinite, t, "non-finite state");
+  Eigen::Index i = 0;
+  const double v = qd.cwiseAbs().maxCoeff(&i);
+  if (v > max_velocity_)
+    return failure(StepCode::velocity_limit, t,
+                   fmt::format("|qd| = {:.3g} rad/s at joint '{}' exceeds {:.3g}", v,
+                               model().joint_names[static_cast<std::size_t>(i)], max_velocity_));
+  return {};
+}
+
+FixedStepIntegrator::FixedStepIntegrator(System system, double h) : Integrator(std::move(system)), h_(h) {
+  if (!std::isfinite(h) || h <= 0.0) throw InputError(fmt::format("dt = {}: expected a finite number > 0", h));
+}
+
+void FixedStepIntegrator::reset(double t0, const VectorRef& q, const VectorRef& qd) {
+  Integrator::reset(t0, q, qd);
+  t0_ = t0;
+  k_ = 0;
+}
+
+StepStatus FixedStepIntegrator::step_raw() {
+  const double t = t0_ + static_cast<double>(k_) * h_;
+  const double t1 = t0_ + static_cast<double>(k_ + 1) * h_;
+  system_.set_interval(t, t1, 1e-9 * h_);
+  StepStatus s = do_step(t, t1, h_);
+  if (s.ok()) s = check_state(t1, q_, step_velocity());
+  if (!s.ok()) return s;
+  ++k_;
+  ++steps_;
+  t_ = t1;
+  return s;
+}
+
+StepStatus FixedStepIntegrator::step() {
+  StepStatus s = step_raw();
+  sync_state();
+  return s;
+}
+
+StepStatus FixedStepIntegrator::advance_to(double t_out) {
+  const long k_out = std::lround((t_out - t0_) / h_);
+  StepStatus s;
+  while (k_ < k_out && s.ok()) s = step_raw();
+  sync_state();
+  return s;
+}
+
+std::unique_ptr<Integrator> make_integrator(const Model& model, Inputs inputs, const IntegratorOptions& options) {
+  options.validate();
+  System system(model, std::move(inputs));
+  std::unique_ptr<Integrator> out;
+  switch (options.kind) {
+    case IntegratorKind::semi_implicit_euler:
+      out = std::make_unique<SemiImplicitEuler>(std::move(system), options.dt, options.explicit_damping);
+      break;
+    case IntegratorKind::symplectic: out = std::make_unique<Symplectic>(std::move(system), options.dt); break;
+    case IntegratorKind::rk4: out = std::make_unique<Rk4>(std::move(system), options.dt); break;
+    case IntegratorKind::cvode: out = std::make_unique<Cvode>(std::move(system), options); break;
+  }
+  out->set_max_velocity(options.max_velocity);
+  return out;
+}
+
+}  // namespace whip

@@ -1,0 +1,126 @@
+// The common integrator interface. An integrator owns the state (t, q, qd),
+// starts from reset() and advances it with advance_to(t_out): fixed-step schemes
+// take steps of h to the grid time t0 + k h nearest t_out (time is always k h,
+// never an accumulated sum); CVODE integrates adaptively and interpolates.
+// Along the way it accumulates W = int P dt and int |P| dt of the input power
+// P (System::input_power), for the simulator's energy-balance check.
+#pragma once
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "integrators/system.hpp"
+
+namespace whip {
+
+enum class IntegratorKind { semi_implicit_euler, symplectic, rk4, cvode };
+
+// "semi-implicit-euler", "symplectic", "rk4", "cvode"; throws InputError on others.
+IntegratorKind parse_integrator(const std::string& name);
+const char* to_string(IntegratorKind kind);
+
+struct IntegratorOptions {
+  IntegratorKind kind = IntegratorKind::semi_implicit_euler;
+  double dt = 1e-4;               // fixed step h
+  bool explicit_damping = false;  // semi-implicit Euler ablation: damping not implicit
+  // CVODE.
+  double rtol = 1e-8, atol = 1e-10;
+  bool adams = false;             // Adams-Moulton instead of BDF
+  double max_step = 0.0;          // 0: unlimited
+  long max_steps = 10000000;      // per output interval
+  // All: |qd_i| above this is divergence.
+  double max_velocity = 1e6;
+  void validate() const;          // throws InputError naming the value
+};
+
+enum class StepCode { ok, singular, nonfinite, velocity_limit, solver_failure };
+
+struct StepStatus {
+  StepCode code = StepCode::ok;
+  double time = 0.0;   // where it failed
+  std::string message;  // filled on failure only, names the time
+  bool ok() const { return code == StepCode::ok; }
+};
+
+struct IntegratorStats {
+  long steps = 0;
+  long evaluations = 0;     // dynamics evaluations (ABA calls; VI residuals)
+  long newton_iterations = 0;
+  long factorizations = 0;  // Newton matrix factorizations (symplectic)
+};
+
+class Integrator {
+ public:
+  explicit Integrator(System system);
+  virtual ~Integrator() = default;
+  Integrator(const Integrator&) = delete;
+  Integrator& operator=(const Integrator&) = delete;
+
+  virtual const char* name() const = 0;
+  virtual bool fixed_step() const = 0;
+  // Starts a run: state, work integrals and statistics are reset.
+  virtual void reset(double t0, const VectorRef& q, const VectorRef& qd);
+  virtual StepStatus advance_to(double t_out) = 0;
+
+  double time() const { return t_; }
+  const Eigen::VectorXd& q() const { return q_; }
+  const Eigen::VectorXd& qd() const { return qd_; }
+  double work() const { return work_; }
+  double work_abs() const { return work_abs_; }
+  virtual IntegratorStats stats() const;
+  System& system() { return system_; }
+  const Model& model() const { return system_.model(); }
+  void set_max_velocity(double v) { max_velocity_ = v; }
+
+ protected:
+  StepStatus failure(StepCode code, double t, const std::string& what) const;
+  // Non-finite or too fast qd at t: the failure, else ok.
+  StepStatus check_state(double t, const VectorRef& q, const VectorRef& qd) const;
+  void add_work(double h, double power) { add_work(h, power, std::abs(power)); }
+  void add_work(double h, double power, double power_abs) {
+    work_ += h * power;
+    work_abs_ += h * power_abs;
+  }
+
+  System system_;
+  double max_velocity_ = 1e6;
+  double t_ = 0.0;
+  Eigen::VectorXd q_, qd_;
+  double work_ = 0.0, work_abs_ = 0.0;
+  long steps_ = 0;
+};
+
+// Steps of h on the grid t = t0 + k h. Subclasses implement one step from
+// (t_k, q_, qd_) to t_{k+1}.
+class FixedStepIntegrator : public Integrator {
+ public:
+  FixedStepIntegrator(System system, double h);
+  bool fixed_step() const override { return true; }
+  void reset(double t0, const VectorRef& q, const VectorRef& qd) override;
+  StepStatus advance_to(double t_out) override;
+  // One step; time() becomes t0 + (k + 1) h.
+  StepStatus step();
+  double h() const { return h_; }
+  long step_index() const { return k_; }
+
+ protected:
+  // Advance the state from t = t0 + k h to t_next = t0 + (k + 1) h.
+  virtual StepStatus do_step(double t, double t_next, double h) = 0;
+  // The velocity checked after each step (a scheme may keep qd_ lazily).
+  virtual const Eigen::VectorXd& step_velocity() const { return qd_; }
+  // Makes qd_ current after a run of steps.
+  virtual void sync_state() {}
+
+  double h_;
+  double t0_ = 0.0;
+  long k_ = 0;
+
+ private:
+  StepStatus step_raw();
+};
+
+std::unique_ptr<Integrator> make_integrator(const Model& model, Inputs inputs, const IntegratorOptions& options);
+
+}  // namespace whip
