@@ -1,9 +1,22 @@
 #!/usr/bin/env bash
-# Fresh Debian 12 machine to a first result: installs what is missing, builds,
-# and runs the built-in default job (the fitted whip held by the planar arm).
+# Fresh Debian 12 machine to the flagship result: installs what is missing,
+# builds, and runs the main job: the planar whip-targeting optimisation of the
+# fitted whip (thesis ch. 7), 600 DIRECT-L evaluations, with its live progress
+# line, result, convergence plot and a time-lapse of the best movement.
+# WHIP_OUT overrides the output folder (default out/fitted).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 ./scripts/install-deps.sh
 ./scripts/build.sh
-"${WHIP_BUILD_DIR:-build}/whip" info --whip fitted --arm planar
+whip="${WHIP_BUILD_DIR:-build}/whip"
+out="${WHIP_OUT:-out/fitted}"
+python=/usr/bin/python3
+[ -x "$python" ] || python=python3
+
+"$whip" optimize --task planar --whip fitted --algorithm direct-l --evals 600 --out "$out"
+params=$("$python" -c 'import json,sys; print(",".join(repr(x) for x in json.load(open(sys.argv[1]))["params"]))' "$out/best.json")
+"$whip" evaluate --task planar --whip fitted --params="$params" --trajectory "$out/trajectory.csv" --trajectory-rate 200
+"$python" apps/plots/plot_convergence.py "$out" --out "$out/convergence.png"
+"$python" apps/plots/plot_timelapse.py "$out/trajectory.csv" --out "$out/timelapse.png"
+echo "results in $out: evaluations.csv, best.json, trajectory.csv, convergence.png, timelapse.png"
