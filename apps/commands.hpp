@@ -38,7 +38,10 @@ void register_evaluate(CLI::App& app);
 void register_optimize(CLI::App& app);
 void register_simulate(CLI::App& app);
 void register_energy(CLI::App& app);
+void register_integrators(CLI::App& app);
 void register_landscape(CLI::App& app);
 void register_compare_optimizers(CLI::App& app);
+void register_modes(CLI::App& app);
+void register_fit(CLI::App& app);
 
 }  // namespace whip::cli

@@ -46,8 +46,11 @@ int main(int argc, char** argv) {
     register_optimize(app);
     register_simulate(app);
     register_energy(app);
+    register_integrators(app);
     register_landscape(app);
     register_compare_optimizers(app);
+    register_modes(app);
+    register_fit(app);
 
     // Name an unknown or missing command (CLI11 would only say "A subcommand is required").
     std::vector<std::string> commands;

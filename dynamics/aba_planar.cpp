@@ -41,10 +41,9 @@ Status aba_planar(const Model& model, Data& data, const VectorRef& q, const Vect
     j.bias[1] = w * v2;
     j.bias[2] = -w * v1;
     const planar::Sym3& b = pm.body_sym[i];
-    const double h0 = b.a00 * v0 + b.a01 * v1 + b.a02 * v2;  // h = I v
-    const double h1 = b.a01 * v0 + b.a11 * v1 + b.a12 * v2;
+    const double h1 = b.a01 * v0 + b.a11 * v1 + b.a12 * v2;  // linear part of h = I v
     const double h2 = b.a02 * v0 + b.a12 * v1 + b.a22 * v2;
-    j.p[0] = v1 * h2 - v2 * h1;  // v x* h
+    j.p[0] = v1 * h2 - v2 * h1;  // v x* h (the angular h0 drops out in 2-D)
     j.p[1] = -v0 * h2;
     j.p[2] = v0 * h1;
     j.I = b;

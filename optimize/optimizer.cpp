@@ -25,8 +25,8 @@ const std::map<std::string, nlopt::algorithm>& algorithm_table() {
 using Clock = std::chrono::steady_clock;
 
 struct Context {
-  const Objective* objective;
-  const EvaluationCallback* on_evaluation;
+  const Objective* objective = nullptr;
+  const EvaluationCallback* on_evaluation = nullptr;
   int count = 0;
   double best = std::numeric_limits<double>::infinity();
   Eigen::VectorXd best_x;
@@ -78,7 +78,9 @@ OptimizerResult minimize(const Objective& objective, const Eigen::VectorXd& lowe
   opt.set_upper_bounds(std::vector<double>(upper.data(), upper.data() + n));
   opt.set_maxeval(options.max_evaluations);
   nlopt::srand(options.seed);
-  Context ctx{&objective, &on_evaluation};
+  Context ctx;
+  ctx.objective = &objective;
+  ctx.on_evaluation = &on_evaluation;
   opt.set_min_objective(trampoline, &ctx);
   std::vector<double> x(x0.data(), x0.data() + n);
   double value = 0.0;

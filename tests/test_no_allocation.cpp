@@ -1,7 +1,8 @@
 // The step path allocates nothing: count global operator new calls around the
-// dynamics and the controller after warm-up.
+// dynamics, the controller and the fixed-step integrators after warm-up.
 #include <atomic>
 #include <cstdlib>
+#include <memory>
 #include <new>
 
 #include <catch2/catch.hpp>
@@ -12,6 +13,7 @@
 #include "dynamics/crba.hpp"
 #include "dynamics/energy.hpp"
 #include "dynamics/rnea.hpp"
+#include "integrators/integrator.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -55,5 +57,49 @@ TEST_CASE("dynamics and control allocate nothing per step", "[alloc]") {
     CAPTURE(spatial);
     REQUIRE(all_ok);
     REQUIRE(allocations == 0);
+  }
+}
+
+// A few hundred steps of every fixed-step scheme (semi-implicit Euler, RK4 and
+// the symplectic variational integrator, which refactors its Newton matrix
+// every 16 steps) on the fitted whip held by the planar arm, driven by an
+// impedance controller through the Inputs torque callback, through step() and
+// advance_to(), after the first steps.
+TEST_CASE("fixed-step integrators allocate nothing per step", "[alloc][integrators]") {
+  const Model model = build_model(WhipSpec::uniform(25, 0.072, 0.012, 0.242, 0.092), ArmKind::planar);
+  const int arm = model.summary.arm_dof;
+  const Eigen::VectorXd phi_i = Eigen::VectorXd::Constant(arm, 0.1), phi_f = Eigen::VectorXd::Constant(arm, 0.5);
+  // The movement starts within the counted steps; the controller is active from t = 0.
+  auto controller = std::make_shared<ImpedanceController>(
+      model, ImpedanceGains::planar(), ZeroTorqueTrajectory::discrete(phi_i, phi_f, 0.01, 0.8), 0.0);
+  Inputs inputs;
+  inputs.torque = [controller](double t, const VectorRef& q, const VectorRef& qd, Eigen::Ref<Eigen::VectorXd> tau) {
+    (*controller)(t, q, qd, tau);
+  };
+  for (IntegratorKind kind : {IntegratorKind::semi_implicit_euler, IntegratorKind::rk4, IntegratorKind::symplectic}) {
+    IntegratorOptions options;
+    options.kind = kind;
+    options.dt = 1e-4;
+    const long before_make = g_allocations.load();
+    std::unique_ptr<Integrator> integrator = make_integrator(model, inputs, options);
+    REQUIRE(g_allocations.load() > before_make);  // the counter sees the library's allocations
+    auto* fixed = dynamic_cast<FixedStepIntegrator*>(integrator.get());
+    REQUIRE(fixed != nullptr);
+    Eigen::VectorXd q0 = Eigen::VectorXd::Constant(model.nv, 0.05), qd0 = Eigen::VectorXd::Constant(model.nv, 0.1);
+    q0.head(arm) = phi_i;
+    fixed->reset(0.0, q0, qd0);
+    bool all_ok = true;
+    for (int k = 0; k < 20; ++k) all_ok = fixed->step().ok() && all_ok;  // warm-up
+    const long before = g_allocations.load();  // no Catch2 assertion inside: it allocates
+    for (int k = 0; k < 300; ++k) all_ok = fixed->step().ok() && all_ok;
+    const long by_step = g_allocations.load() - before;
+    const long before_advance = g_allocations.load();
+    all_ok = fixed->advance_to(fixed->time() + 300 * options.dt).ok() && all_ok;
+    const long by_advance = g_allocations.load() - before_advance;
+    CAPTURE(to_string(kind), fixed->step_index(), fixed->stats().factorizations);
+    REQUIRE(all_ok);
+    REQUIRE(fixed->step_index() == 620);
+    REQUIRE(by_step == 0);
+    REQUIRE(by_advance == 0);
   }
 }

@@ -1,0 +1,141 @@
+#!/usr/bin/env python3
+"""Convergence plots: thesis figure 7-10 (and 7-11, 7-15) from `whip optimize --out DIR`,
+figures C-1 to C-3 from `whip compare-optimizers --out DIR`.
+
+    whip optimize --task planar --whip short --evals 600 --out out/short
+    python3 apps/plots/plot_convergence.py out/short out/medium out/long --out convergence.png
+
+    whip compare-optimizers --out out/compare
+    python3 apps/plots/plot_convergence.py out/compare --out compare.png [--from-eval 400] [--raw]
+
+Each argument is an evaluations.csv, a convergence.csv, or a directory holding one.
+evaluations.csv: one panel per run, L per evaluation (dots) and the best so far (line);
+--threshold 0.05 shades L < 0.05 m as figure 7-11 does. convergence.csv: one panel per
+whip, one colour per algorithm: the best L so far, the mean over the seeds as a line
+and their min..max as a band (--raw: each run's L per evaluation instead;
+--seed S: only seed S, as the thesis ran one seed; DIRECT-L and AGS are seed 0).
+Needs python3-matplotlib (Debian; where pyenv shadows it, run /usr/bin/python3).
+"""
+import argparse
+import csv
+import os
+from collections import OrderedDict, defaultdict
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def resolve(path):
+    if os.path.isdir(path):
+        for name in ("evaluations.csv", "convergence.csv"):
+            p = os.path.join(path, name)
+            if os.path.exists(p):
+                return p
+        raise SystemExit(f"{path}: no evaluations.csv or convergence.csv in it")
+    return path
+
+
+def read_rows(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def plot_evaluations(ax, path, label, args):
+    rows = read_rows(path)
+    k = np.array([int(r["index"]) for r in rows])
+    L = np.array([float(r["L"]) for r in rows])
+    best = np.minimum.accumulate(L)
+    keep = k >= args.from_eval
+    ax.plot(k[keep], L[keep], ".", ms=3, color="tab:blue", alpha=0.6, label="L per evaluation")
+    ax.plot(k[keep], best[keep], "-", color="tab:red", lw=1.5, label=f"best so far ({best[-1]:.4f} m)")
+    if args.threshold:
+        ax.axhspan(0, args.threshold, color="tab:green", alpha=0.12, label=f"L < {args.threshold} m")
+        n = int(np.sum(L < args.threshold))
+        ax.text(0.99, 0.97, f"{n} evaluations with L < {args.threshold}", transform=ax.transAxes, ha="right", va="top")
+    ax.set_title(label)
+    ax.set_ylabel("L [m]")
+    if args.log:
+        ax.set_yscale("log")
+    elif args.ymax:
+        ax.set_ylim(0, args.ymax)
+    ax.legend(loc="upper center", fontsize=8)
+
+
+def plot_comparison(path, args):
+    rows = read_rows(path)
+    runs = OrderedDict()  # whip -> algorithm -> seed -> (k, L, best)
+    for r in rows:
+        if args.seed is not None and r["seed"] != str(args.seed):
+            continue
+        runs.setdefault(r["whip"], OrderedDict()).setdefault(r["algorithm"], defaultdict(list))[r["seed"]].append(
+            (int(r["evaluation"]), float(r["L"]), float(r["best"])))
+    whips = list(runs)
+    fig, axes = plt.subplots(len(whips), 1, figsize=(8, 3.2 * len(whips)), squeeze=False)
+    colours = dict(zip(["esch", "direct-l", "ags", "isres"], ["tab:orange", "tab:blue", "tab:green", "tab:red"]))
+    for ax, whip in zip(axes[:, 0], whips):
+        for i, (alg, seeds) in enumerate(runs[whip].items()):
+            c = colours.get(alg, f"C{i + 4}")
+            n = min(len(v) for v in seeds.values())
+            k = np.array([e[0] for e in next(iter(seeds.values()))[:n]])
+            keep = k >= args.from_eval
+            if args.raw:
+                for j, v in enumerate(seeds.values()):
+                    L = np.array([e[1] for e in v[:n]])
+                    ax.plot(k[keep], L[keep], "-", lw=0.7, color=c, alpha=0.7, label=alg if j == 0 else None)
+                continue
+            best = np.array([[e[2] for e in v[:n]] for v in seeds.values()])
+            mean = best.mean(axis=0)
+            final = best[:, -1]
+            text = f"{alg}: {final.mean():.4f}" + (f" ± {final.std(ddof=1):.4f} ({len(final)} seeds)" if len(final) > 1 else "")
+            ax.plot(k[keep], mean[keep], "-", color=c, lw=1.6, label=text)
+            if len(final) > 1:
+                ax.fill_between(k[keep], best.min(axis=0)[keep], best.max(axis=0)[keep], color=c, alpha=0.18)
+        ax.set_title(f"{whip} whip")
+        ax.set_ylabel("L [m]" if args.raw else "best L so far [m]")
+        if args.log:
+            ax.set_yscale("log")
+        elif args.ymax:
+            ax.set_ylim(0, args.ymax)
+        ax.legend(fontsize=8)
+        ax.grid(alpha=0.3)
+    axes[-1, 0].set_xlabel("evaluation")
+    return fig
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("inputs", nargs="+", help="evaluations.csv / convergence.csv files or directories")
+    p.add_argument("--labels", help="comma-separated panel titles for evaluations.csv inputs")
+    p.add_argument("--out", default="convergence.png", help="PNG to write (default convergence.png)")
+    p.add_argument("--threshold", type=float, default=0.0, help="shade L below this (figure 7-11 uses 0.05)")
+    p.add_argument("--from-eval", type=int, default=1, help="first evaluation plotted (figures C-1..C-3: 400)")
+    p.add_argument("--raw", action="store_true", help="comparison: plot each run's L, not the best so far")
+    p.add_argument("--seed", type=int, help="comparison: only this seed (the deterministic algorithms' runs are seed 0)")
+    p.add_argument("--log", action="store_true", help="logarithmic L axis")
+    p.add_argument("--ymax", type=float, help="upper limit of the L axis")
+    p.add_argument("--dpi", type=int, default=120)
+    args = p.parse_args()
+
+    paths = [resolve(x) for x in args.inputs]
+    headers = [open(x).readline().strip().split(",") for x in paths]
+    if any(h[:2] == ["whip", "algorithm"] for h in headers):
+        if len(paths) != 1:
+            raise SystemExit("give one convergence.csv at a time")
+        fig = plot_comparison(paths[0], args)
+    else:
+        labels = args.labels.split(",") if args.labels else [os.path.basename(os.path.dirname(os.path.abspath(x))) for x in paths]
+        fig, axes = plt.subplots(len(paths), 1, figsize=(8, 3.0 * len(paths)), squeeze=False, sharex=True)
+        for ax, path, label in zip(axes[:, 0], paths, labels):
+            plot_evaluations(ax, path, label, args)
+            ax.grid(alpha=0.3)
+        axes[-1, 0].set_xlabel("evaluation")
+    fig.tight_layout()
+    fig.savefig(args.out, dpi=args.dpi)
+    print(f"wrote {args.out}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,111 @@
+#!/usr/bin/env python3
+"""The L* landscape: thesis figures 7-12 and 7-13, from `whip landscape --out FILE.csv`.
+
+    whip landscape --whip short --ranges thesis --out out/landscape_short.csv
+    python3 apps/plots/plot_landscape.py out/landscape_short.csv --out landscape.png
+
+    whip landscape --whip short --ranges thesis --damping-sweep --out out/landscape_sweep.csv
+    python3 apps/plots/plot_landscape.py out/landscape_sweep.csv --out landscape_sweep.png
+
+The CSV has the columns damping,<param_a>,<param_b>,L,t_star,ok. One row of
+panels per damping value: a 3-D surface of L* over the two parameters and a
+top-down map with the grid's minimum marked (--style surface|map|both, default
+both; with one style the panels go two to a row). --view AZ,EL sets the
+surface camera in matplotlib's convention; --thesis-view uses the camera of
+figure 7-13 (right), given there as MATLAB's (44.3242, 29.3597), i.e.
+matplotlib azimuth 44.3242 - 90. Failed evaluations (ok = 0) are left blank.
+Needs python3-matplotlib (Debian; where pyenv shadows it, run /usr/bin/python3).
+"""
+import argparse
+import csv
+from collections import OrderedDict
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+PRETTY = {"phi_1i": r"$\phi_{1,i}$ [rad]", "phi_2i": r"$\phi_{2,i}$ [rad]", "phi_1f": r"$\phi_{1,f}$ [rad]",
+          "phi_2f": r"$\phi_{2,f}$ [rad]", "D": r"$D$ [s]"}
+
+
+def read(path):
+    with open(path) as f:
+        reader = csv.reader(f)
+        header = next(reader)
+        rows = [r for r in reader if r]
+    name_a, name_b = header[1], header[2]
+    grids = OrderedDict()
+    for r in rows:
+        grids.setdefault(r[0], []).append((float(r[1]), float(r[2]), float(r[3]), r[5] != "0" if len(r) > 5 else True))
+    out = OrderedDict()
+    for b, pts in grids.items():
+        a_vals = sorted(set(p[0] for p in pts))
+        b_vals = sorted(set(p[1] for p in pts))
+        ia = {v: k for k, v in enumerate(a_vals)}
+        ib = {v: k for k, v in enumerate(b_vals)}
+        Z = np.full((len(a_vals), len(b_vals)), np.nan)
+        for a, bb, L, ok in pts:
+            Z[ia[a], ib[bb]] = L if ok else np.nan
+        out[b] = (np.array(a_vals), np.array(b_vals), Z)
+    return name_a, name_b, out
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("csv", help="CSV from whip landscape --out")
+    p.add_argument("--out", default="landscape.png", help="PNG to write (default landscape.png)")
+    p.add_argument("--style", choices=["surface", "map", "both"], default="both")
+    p.add_argument("--view", default="-60,30", help="surface camera azimuth,elevation [deg], matplotlib's convention")
+    p.add_argument("--thesis-view", action="store_true",
+                   help="figure 7-13 (right)'s camera: MATLAB view(44.3242, 29.3597)")
+    p.add_argument("--zmax", type=float, help="upper limit of the L* axis / colour scale")
+    p.add_argument("--dpi", type=int, default=120)
+    args = p.parse_args()
+
+    name_a, name_b, grids = read(args.csv)
+    az, el = (float(v) for v in args.view.split(","))
+    if args.thesis_view:
+        az, el = 44.3242 - 90.0, 29.3597  # MATLAB's azimuth is measured from -y, matplotlib's from +x
+    per = 2 if args.style == "both" else 1  # panels per damping value
+    cols = 2 if args.style == "both" or len(grids) > 1 else 1
+    rows = (len(grids) * per + cols - 1) // cols
+    fig = plt.figure(figsize=(6.2 * cols, 4.8 * rows))
+    zmax = args.zmax or max(np.nanmax(Z) for _, _, Z in grids.values())
+    zmin = min(np.nanmin(Z) for _, _, Z in grids.values())
+    for r, (b, (A, B, Z)) in enumerate(grids.items()):
+        BB, AA = np.meshgrid(B, A)
+        k = np.nanargmin(Z)
+        ka, kb = np.unravel_index(k, Z.shape)
+        label = (f"b = {b} N m s/rad: {Z.shape[0]} x {Z.shape[1]} = {Z.size} points, "
+                 f"min L* {Z[ka, kb]:.4f} m at ({A[ka]:.3f}, {B[kb]:.3f})")
+        c = r * per + 1
+        if args.style in ("surface", "both"):
+            ax = fig.add_subplot(rows, cols, c, projection="3d")
+            ax.plot_surface(AA, BB, np.minimum(Z, zmax), cmap="viridis", vmin=zmin, vmax=zmax, linewidth=0,
+                            antialiased=True, rstride=1, cstride=1)
+            ax.set_xlabel(PRETTY.get(name_a, name_a))
+            ax.set_ylabel(PRETTY.get(name_b, name_b))
+            ax.set_zlabel(r"$L^*$ [m]")
+            ax.set_zlim(zmin, zmax)
+            ax.view_init(elev=el, azim=az)
+            ax.set_title(label, fontsize=8)
+            c += 1
+        if args.style in ("map", "both"):
+            ax = fig.add_subplot(rows, cols, c)
+            im = ax.pcolormesh(B, A, Z, shading="nearest", cmap="viridis", vmin=zmin, vmax=zmax)
+            ax.plot(B[kb], A[ka], "r*", ms=12, label=f"grid minimum {Z[ka, kb]:.4f} m")
+            ax.set_xlabel(PRETTY.get(name_b, name_b))
+            ax.set_ylabel(PRETTY.get(name_a, name_a))
+            ax.legend(fontsize=8, loc="upper right")
+            fig.colorbar(im, ax=ax, label=r"$L^*$ [m]")
+            if args.style == "map":
+                ax.set_title(label, fontsize=8)
+    fig.tight_layout()
+    fig.savefig(args.out, dpi=args.dpi)
+    print(f"wrote {args.out}: {len(grids)} damping value(s), {name_a} x {name_b}")
+
+
+if __name__ == "__main__":
+    main()

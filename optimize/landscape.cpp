@@ -1,0 +1,254 @@
+#include "optimize/landscape.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <istream>
+#include <mutex>
+#include <numeric>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+#include "optimize/parallel.hpp"
+#include "optimize/thesis_data.hpp"
+
+namespace whip {
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto first = s.find_first_not_of(" \t\r");
+  if (first == std::string::npos) return {};
+  const auto last = s.find_last_not_of(" \t\r");
+  return s.substr(first, last - first + 1);
+}
+
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  std::istringstream ss(line);
+  while (std::getline(ss, cell, ',')) cells.push_back(trim(cell));
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+double parse_cell(const std::string& text, const std::string& source, int line, const std::string& column) {
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used == text.size() && !std::isnan(v)) return v;
+  } catch (const std::exception&) {
+  }
+  throw InputError(fmt::format("{} line {} column '{}': '{}' is not a number: expected a number", source, line, column,
+                               text));
+}
+
+}  // namespace
+
+EvaluationLog parse_evaluations_csv(std::istream& in, const std::string& source) {
+  std::string line;
+  if (!std::getline(in, line))
+    throw InputError(fmt::format("{} is empty: expected an evaluations.csv header 'index,<parameters>,L,wall_s,ok'", source));
+  const std::vector<std::string> header = split_csv(line);
+  int col_l = -1, col_ok = -1;
+  std::vector<int> param_cols;
+  EvaluationLog log;
+  for (int c = 0; c < static_cast<int>(header.size()); ++c) {
+    const std::string& h = header[static_cast<std::size_t>(c)];
+    if (h == "L") {
+      col_l = c;
+    } else if (h == "ok") {
+      col_ok = c;
+    } else if (h == "index" || h == "wall_s") {
+      // not needed
+    } else if (col_l < 0) {
+      if (h.empty()) throw InputError(fmt::format("{} header column {} is empty: expected a parameter name", source, c + 1));
+      param_cols.push_back(c);
+      log.names.push_back(h);
+    }
+  }
+  if (col_l < 0 || param_cols.empty())
+    throw InputError(fmt::format("{} header '{}': expected 'index,<parameter names>,L,wall_s,ok' (as written by whip "
+                                 "optimize --out)",
+                                 source, trim(line)));
+  int line_no = 1;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (trim(line).empty()) continue;
+    const std::vector<std::string> cells = split_csv(line);
+    if (cells.size() != header.size())
+      throw InputError(fmt::format("{} line {} has {} columns: expected {} (as in the header)", source, line_no,
+                                   cells.size(), header.size()));
+    Eigen::VectorXd p(static_cast<Eigen::Index>(param_cols.size()));
+    for (std::size_t i = 0; i < param_cols.size(); ++i)
+      p[static_cast<Eigen::Index>(i)] = parse_cell(cells[static_cast<std::size_t>(param_cols[i])], source, line_no,
+                                                    log.names[i]);
+    log.params.push_back(std::move(p));
+    log.values.push_back(parse_cell(cells[static_cast<std::size_t>(col_l)], source, line_no, "L"));
+    log.ok.push_back(col_ok < 0 || parse_cell(cells[static_cast<std::size_t>(col_ok)], source, line_no, "ok") != 0.0);
+  }
+  return log;
+}
+
+EvaluationLog read_evaluations_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(fmt::format("'{}' cannot be read: expected an evaluations.csv from whip optimize --out", path));
+  return parse_evaluations_csv(in, fmt::format("'{}'", path));
+}
+
+SampleStatistics sample_statistics(const EvaluationLog& log, double threshold) {
+  if (!std::isfinite(threshold)) throw InputError(fmt::format("threshold {}: expected a finite number", threshold));
+  std::vector<std::size_t> kept;
+  for (std::size_t i = 0; i < log.size(); ++i)
+    if (log.ok[i] && log.values[i] < threshold) kept.push_back(i);
+  const auto n = static_cast<int>(kept.size());
+  if (n < 2)
+    throw InputError(fmt::format("{} of {} evaluations have L < {}: expected at least 2 for the statistics (raise "
+                                 "--threshold or run a longer optimisation)",
+                                 n, log.size(), threshold));
+  SampleStatistics s;
+  s.names = log.names;
+  s.samples = n;
+  s.threshold = threshold;
+  s.source = fmt::format("{} of {} evaluations with L < {}", n, log.size(), threshold);
+  for (std::size_t j = 0; j < log.names.size(); ++j) {
+    const auto J = static_cast<Eigen::Index>(j);
+    ParameterStatistics p;
+    double sum = 0.0;
+    p.max = -INFINITY;
+    p.min = INFINITY;
+    for (std::size_t i : kept) {
+      const double v = log.params[i][J];
+      sum += v;
+      p.max = std::max(p.max, v);
+      p.min = std::min(p.min, v);
+    }
+    p.mean = sum / n;
+    double ss = 0.0;
+    for (std::size_t i : kept) ss += (log.params[i][J] - p.mean) * (log.params[i][J] - p.mean);
+    p.std = std::sqrt(ss / (n - 1));
+    p.cov = p.mean != 0.0 ? std::abs(p.std / p.mean) : INFINITY;
+    p.se = p.std / std::sqrt(static_cast<double>(n));
+    s.parameters.push_back(p);
+  }
+  return s;
+}
+
+SampleStatistics parse_statistics_json(const std::string& text, const std::string& source) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(fmt::format("{} is not valid JSON: {}", source, e.what()));
+  }
+  if (j.is_object() && j.contains("statistics")) j = nlohmann::json(j.at("statistics"));  // `whip landscape --json`
+  SampleStatistics s;
+  s.source = source;
+  try {
+    s.names = j.at("parameters").get<std::vector<std::string>>();
+    const std::size_t n = s.names.size();
+    if (n < 2) throw InputError(fmt::format("{}: expected at least 2 parameters", source));
+    auto column = [&](const char* key, bool required) {
+      if (!j.contains(key)) {
+        if (required) throw InputError(fmt::format("{} has no \"{}\": expected a list of {} numbers", source, key, n));
+        return std::vector<double>(n, NAN);
+      }
+      auto v = j.at(key).get<std::vector<double>>();
+      if (v.size() != n)
+        throw InputError(fmt::format("{} \"{}\" has {} values: expected {} (one per parameter)", source, key, v.size(), n));
+      return v;
+    };
+    const auto mean = column("mean", true), sd = column("std", true), mx = column("max", true), mn = column("min", true);
+    const auto cov = column("cov", false), se = column("se", false);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!(mn[i] <= mx[i]))
+        throw InputError(fmt::format("{} {}: min {} > max {}: expected min <= max", source, s.names[i], mn[i], mx[i]));
+      s.parameters.push_back({mean[i], sd[i], mx[i], mn[i], cov[i], se[i]});
+    }
+    s.samples = j.value("samples", 0);
+    s.threshold = j.value("threshold", 0.05);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(fmt::format("{}: {}: expected the data/thesis/table_7_4.json format", source, e.what()));
+  }
+  return s;
+}
+
+SampleStatistics thesis_table_7_4() { return parse_statistics_json(thesis_data("table_7_4"), "thesis table 7.4"); }
+
+std::vector<double> grid_axis(double min, double max, double step) {
+  if (!(step > 0.0) || !std::isfinite(step)) throw InputError(fmt::format("grid step {}: expected a number > 0", step));
+  if (!(min <= max) || !std::isfinite(min) || !std::isfinite(max))
+    throw InputError(fmt::format("grid range [{}, {}]: expected finite min <= max", min, max));
+  const double steps = (max - min) / step;
+  if (steps > 1e7) throw InputError(fmt::format("grid range [{}, {}] in steps of {}: expected at most 1e7 points", min, max, step));
+  const auto k_max = static_cast<long>(std::floor(steps * (1.0 + 1e-9) + 1e-9));
+  std::vector<double> v(static_cast<std::size_t>(k_max + 1));
+  for (long k = 0; k <= k_max; ++k) v[static_cast<std::size_t>(k)] = min + step * static_cast<double>(k);
+  return v;
+}
+
+Eigen::VectorXd LandscapeGrid::point(std::size_t i) const {
+  Eigen::VectorXd p = base;
+  p[axis_a] = a[i / b.size()];
+  p[axis_b] = b[i % b.size()];
+  return p;
+}
+
+LandscapeGrid make_landscape_grid(const SampleStatistics& stats, double step) {
+  const auto n = static_cast<int>(stats.parameters.size());
+  if (n < 2) throw InputError("the landscape needs at least 2 parameters");
+  std::vector<int> order(static_cast<std::size_t>(n));
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
+    return stats.parameters[static_cast<std::size_t>(x)].std > stats.parameters[static_cast<std::size_t>(y)].std;
+  });
+  LandscapeGrid g;
+  g.axis_a = std::min(order[0], order[1]);
+  g.axis_b = std::max(order[0], order[1]);
+  g.base.resize(n);
+  for (int i = 0; i < n; ++i) g.base[i] = stats.parameters[static_cast<std::size_t>(i)].mean;
+  const auto& pa = stats.parameters[static_cast<std::size_t>(g.axis_a)];
+  const auto& pb = stats.parameters[static_cast<std::size_t>(g.axis_b)];
+  g.a = grid_axis(pa.min, pa.max, step);
+  g.b = grid_axis(pb.min, pb.max, step);
+  return g;
+}
+
+LandscapeResult evaluate_landscape(const WhipTask& task, const LandscapeGrid& grid, int threads,
+                                   const std::function<void(std::size_t done)>& progress) {
+  if (grid.base.size() != task_parameter_count(task.kind()))
+    throw InputError(fmt::format("the landscape has {} parameters: the {} task expects {}", grid.base.size(),
+                                 to_string(task.kind()), task_parameter_count(task.kind())));
+  const std::size_t n = grid.size();
+  LandscapeResult r;
+  r.L.assign(n, failed_evaluation_penalty);
+  r.t_star.assign(n, 0.0);
+  r.ok.assign(n, 0);
+  std::mutex progress_mutex;
+  std::size_t done = 0;
+  const auto start = std::chrono::steady_clock::now();
+  parallel_for(static_cast<int>(n), threads, [&](int i) {
+    const auto k = static_cast<std::size_t>(i);
+    const TaskEvaluation e = task.evaluate(grid.point(k));
+    r.L[k] = e.L_star;
+    r.t_star[k] = e.t_star;
+    r.ok[k] = e.ok ? 1 : 0;
+    if (progress) {
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      progress(++done);
+    }
+  });
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!r.ok[k]) ++r.failed;
+    if (r.L[k] < r.L[r.argmin]) r.argmin = k;
+  }
+  return r;
+}
+
+}  // namespace whip
