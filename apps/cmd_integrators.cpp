@@ -131,12 +131,22 @@ void run_integrators(const IntegratorsOptions& o) {
   const std::vector<double> rtols = o.rtols.empty() ? std::vector<double>{1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9,
                                                                            1e-10, 1e-11, 1e-12}
                                                     : parse_list(o.rtols, "--rtols");
+  // A fixed step must divide T: the schemes stop on the grid k h nearest T.
+  const auto check_step = [&](double h, const char* what) {
+    const double k = c.duration / h;
+    if (!(h > 0.0) || !std::isfinite(h) || std::abs(k - std::round(k)) > 1e-9 * std::max(1.0, k))
+      throw InputError(fmt::format("{} {}: expected a step > 0 that divides --duration {}", what, h, c.duration));
+  };
+  check_step(o.reference_dt, "--reference-dt");
   std::vector<WorkPrecisionConfig> configs;
   for (const std::string& l : labels) {
     if (is_cvode(l)) {
       for (double r : rtols) configs.push_back(work_precision_config(l, 0.0, r, o.atol_ratio * r));
     } else {
-      for (double h : dts.empty() ? default_steps(l) : dts) configs.push_back(work_precision_config(l, h, 0, 0));
+      for (double h : dts.empty() ? default_steps(l) : dts) {
+        check_step(h, dts.empty() ? "default step" : "--dts item");
+        configs.push_back(work_precision_config(l, h, 0, 0));
+      }
     }
   }
   const Model model = work_precision_model(c);

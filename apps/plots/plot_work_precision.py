@@ -9,8 +9,8 @@ tolerances): the tip-position error at T against the wall time, the same
 against the right-hand-side evaluations, and the maximum energy error
 max|E - E0| / |E0| against the wall time. The dotted line is the tip target
 (--target, default 1e-6 m); the ringed point is semi-implicit Euler at
---baseline-dt (default 1e-4). Failed runs are skipped. Errors at the
-reference's floor are drawn at --floor (default 1e-13 m).
+--baseline-dt (default 1e-4). Failed runs are skipped. Tip errors below the
+reference's accuracy are drawn at --floor (default 1e-13 m).
 Needs python3-matplotlib (Debian; where pyenv shadows it, run /usr/bin/python3).
 """
 import argparse
@@ -62,11 +62,12 @@ def main():
         for label, rs in runs.items():
             color, marker = STYLE.get(label, ("k", "x"))
             xs = [float(r[xk]) for r in rs]
-            ys = [max(float(r[yk]), a.floor) for r in rs]
+            floor = a.floor if yk == "tip_error" else 1e-300
+            ys = [max(float(r[yk]), floor) for r in rs]
             ax.loglog(xs, ys, marker=marker, color=color, lw=1, ms=4, label=label)
             for r in rs:
                 if label == "semi-implicit-euler" and r["dt"] and abs(float(r["dt"]) - a.baseline_dt) <= 1e-9 * a.baseline_dt:
-                    ax.loglog([float(r[xk])], [max(float(r[yk]), a.floor)], "o", ms=11, mfc="none", mec="k",
+                    ax.loglog([float(r[xk])], [max(float(r[yk]), floor)], "o", ms=11, mfc="none", mec="k",
                               label=f"Euler h = {a.baseline_dt:g}")
         if yk == "tip_error":
             ax.axhline(a.target, color="k", ls=":", lw=1, label=f"{a.target * 1e6:g} um")
