@@ -16,6 +16,7 @@ Data::Data(const Model& model) {
   U.assign(n, Vec6::Zero());
   D = Eigen::VectorXd::Zero(model.nv);
   u = Eigen::VectorXd::Zero(model.nv);
+  aba6.resize(n);
   X2.resize(n);
   aba2.resize(n);
   IA2.assign(n, Eigen::Matrix3d::Zero());

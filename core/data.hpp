@@ -25,6 +25,7 @@ struct Data {
   std::vector<Force> pA;
   std::vector<Vec6> U;
   Eigen::VectorXd D, u;
+  std::vector<AxisAbaBody> aba6;  // axis-aligned path
   // Planar scratch.
   std::vector<planar::Transform> X2;
   std::vector<planar::AbaScratch> aba2;

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "core/axis_aligned.hpp"
 #include "core/planar.hpp"
 #include "core/spatial.hpp"
 
@@ -61,6 +62,10 @@ struct Model {
 
   bool planar = false;
   PlanarModel planar_model;
+  // Set when every hinge is about +-e_k and every origin is 0 or on an axis.
+  bool axis_aligned = false;
+  std::vector<AxisJoint> axis_joint;
+  std::vector<SymInertia6> body_sym;
   ModelSummary summary;
 
   // D_i <= singular_pivot_ratio * pivot_scale_i in ABA is a singular state.

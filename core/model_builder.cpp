@@ -1,5 +1,6 @@
 #include "core/model_builder.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -40,6 +41,27 @@ void fill_planar(Model& m) {
     p.body_sym.push_back(planar::Sym3::from(p.body_matrix.back()));
   }
   p.gravity = Eigen::Vector2d(m.gravity.x(), m.gravity.z());
+}
+
+void fill_axis_aligned(Model& m) {
+  m.axis_aligned = true;
+  for (int i = 0; i < m.nv; ++i) {
+    const int k = m.axis_index[i];
+    const bool at_origin = m.joint_origin[i].isZero();
+    const int t = at_origin ? -1 : m.origin_axis[i];
+    if (k < 0 || (!at_origin && t < 0)) m.axis_aligned = false;
+    AxisJoint j;
+    j.kernel = 4 * std::max(k, 0) + (t + 1);
+    j.sign = k >= 0 ? m.axis[i][k] : 1.0;
+    j.offset = t >= 0 ? m.joint_origin[i][t] : 0.0;
+    j.massless = m.body_matrix[i].isZero();
+    m.axis_joint.push_back(j);
+    m.body_sym.push_back(SymInertia6::from(m.body_matrix[i]));
+  }
+  if (!m.axis_aligned) {
+    m.axis_joint.clear();
+    m.body_sym.clear();
+  }
 }
 
 }  // namespace
@@ -96,6 +118,7 @@ Model ModelBuilder::build() const {
     m.tip_offset = m.inertia.back().com;
   }
   fill_planar(m);
+  fill_axis_aligned(m);
   return m;
 }
 

@@ -6,7 +6,9 @@ namespace whip {
 
 Status aba(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,
            const AbaOptions& options) {
-  return model.planar ? aba_planar(model, data, q, qd, tau, options) : aba_general(model, data, q, qd, tau, options);
+  if (model.planar) return aba_planar(model, data, q, qd, tau, options);
+  if (model.axis_aligned) return aba_axis_aligned(model, data, q, qd, tau, options);
+  return aba_general(model, data, q, qd, tau, options);
 }
 
 Status aba_general(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,

@@ -22,9 +22,12 @@ struct AbaOptions {
 Status aba(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,
            const AbaOptions& options = {});
 
-// The two paths behind aba(): general 6-D, and the x-z plane specialisation.
+// The paths behind aba(): general 6-D, the x-z plane specialisation, and the
+// axis-aligned one (every hinge about +-e_k, origins on axes: the spatial arm and whip).
 Status aba_general(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,
                    const AbaOptions& options = {});
+Status aba_axis_aligned(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
+                        const VectorRef& tau, const AbaOptions& options = {});
 Status aba_planar(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,
                   const AbaOptions& options = {});
 
