@@ -236,8 +236,10 @@ Status aba_axis_aligned(const Model& model, Data& data, const VectorRef& q, cons
 
   for (int i = 0; i < n; ++i) {  // velocities, bias accelerations and forces
     AxisAbaBody& b = bodies[i];
-    b.c = std::cos(q[i]);
-    b.s = joints[i].sign * std::sin(q[i]);
+    const double qi = q[i];  // one sincos
+    const double c = std::cos(qi), s = std::sin(qi);
+    b.c = c;
+    b.s = joints[i].sign * s;
     const AxisAbaBody* p = parent[i] >= 0 ? &bodies[parent[i]] : nullptr;
     switch (joints[i].kernel) {
 #define WHIP_CASE(K, T) \

@@ -69,4 +69,14 @@ Vec3 point_position(const Model& model, const VectorRef& q, int body, const Vec3
   return p;
 }
 
+Eigen::VectorXd point_reach(const Model& model, int body, const Vec3& local) {
+  Eigen::VectorXd reach = Eigen::VectorXd::Zero(model.nv);
+  double r = local.norm();
+  for (int j = body; j >= 0; j = model.parent[j]) {  // joint j turns the point about its origin
+    reach[j] = r;
+    r += model.joint_origin[j].norm();
+  }
+  return reach;
+}
+
 }  // namespace whip

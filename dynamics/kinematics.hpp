@@ -20,6 +20,11 @@ void forward_kinematics_prefix(const Model& model, Data& data, const VectorRef& 
 // body up to the root: no Data, one sin/cos per joint on the path.
 Vec3 point_position(const Model& model, const VectorRef& q, int body, const Vec3& local);
 
+// reach_j >= |d point / d q_j| at every q: the sum of the joint offsets from
+// joint j out to the point, plus |local|; 0 for joints that do not move it.
+// So |point(q1) - point(q2)| <= sum_j reach_j |q1_j - q2_j|.
+Eigen::VectorXd point_reach(const Model& model, int body, const Vec3& local);
+
 // World position of `local` (body frame) after forward_kinematics.
 inline Vec3 body_point(const Data& data, int body, const Vec3& local) {
   return data.world_position[body] + data.world_rotation[body] * local;

@@ -62,7 +62,7 @@ Vec3 default_target(const Model& model, TaskKind kind, int target_index) {
 }
 
 WhipTask::WhipTask(const Model& model, TaskKind kind, TaskOptions options)
-    : model_(&model), kind_(kind), options_(std::move(options)) {
+    : model_(&model), kind_(kind), options_(std::move(options)), reach_(point_reach(model, model.tip_body, model.tip_offset)) {
   const int arm = arm_dof_of(kind);
   if (model.summary.arm_dof != arm)
     throw InputError(fmt::format("the {} task needs a {}-DOF arm: the model has {}", to_string(kind), arm,
@@ -130,9 +130,20 @@ TaskEvaluation WhipTask::evaluate(const Eigen::VectorXd& params, const TaskSampl
   const long steps = std::lround(options_.duration / h);
   const Vec3& target = options_.target;
   TaskEvaluation result;
+  // The tip moves at most sum_j reach_j |dq_j| between states, so a step whose
+  // distance provably exceeds L* skips the exact tip (same result, less trig).
+  Eigen::VectorXd q_exact = integrator->q();
+  double distance_exact = 0.0;
   auto consider = [&](long k) {
-    const Vec3 tip = point_position(m, integrator->q(), m.tip_body, m.tip_offset);
+    const VectorRef q = integrator->q();
+    if (k > 0) {
+      const double moved = reach_.dot((q - q_exact).cwiseAbs());
+      if (distance_exact - moved > result.L_star * (1.0 + 1e-12) + 1e-12) return;
+    }
+    const Vec3 tip = point_position(m, q, m.tip_body, m.tip_offset);
     const double d = (tip - target).norm();
+    q_exact = q;
+    distance_exact = d;
     if (k == 0 || d < result.L_star) {
       result.L_star = d;
       result.t_star = static_cast<double>(k) * h;

@@ -79,6 +79,7 @@ class WhipTask {
   const Model* model_;
   TaskKind kind_;
   TaskOptions options_;
+  Eigen::VectorXd reach_;  // tip reach per joint (point_reach)
 };
 
 }  // namespace whip
