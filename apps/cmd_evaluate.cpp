@@ -1,5 +1,6 @@
-// `whip evaluate`: one whip-task simulation for given movement parameters:
-// L*, t* and the tip at the minimum; optionally the trajectory as CSV.
+// `whip evaluate`: one whip-task simulation for given movement parameters
+// (or, spatial, table 8.2's optimum for the target: --params thesis): L*, t*
+// and the tip at the minimum; optionally the trajectory as CSV.
 #include <chrono>
 #include <fstream>
 #include <memory>
@@ -14,6 +15,7 @@
 #include "apps/task_options.hpp"
 #include "core/error.hpp"
 #include "dynamics/kinematics.hpp"
+#include "optimize/thesis_data.hpp"
 
 namespace whip::cli {
 namespace {
@@ -26,7 +28,8 @@ struct EvaluateOptions {
   bool json = false;
 };
 
-// t, theta (arm), phi (zero-torque), tau (arm), node_k_{x,y,z}, tip_{x,y,z}.
+// t, theta (arm), phi (zero-torque), tau (arm), elbow_{x,y,z}, hand_{x,y,z},
+// node_k_{x,y,z}, tip_{x,y,z} (the shoulder is at the origin).
 class TrajectoryCsv {
  public:
   TrajectoryCsv(const std::string& path, const Model& model) : out_(path), model_(&model), data_(model) {
@@ -36,6 +39,7 @@ class TrajectoryCsv {
     for (int j = 0; j < arm; ++j) out_ << ",theta_" << j + 1;
     for (int j = 0; j < arm; ++j) out_ << ",phi_" << j + 1;
     for (int j = 0; j < arm; ++j) out_ << ",tau_" << j + 1;
+    out_ << ",elbow_x,elbow_y,elbow_z,hand_x,hand_y,hand_z";
     for (int k = 0; k < model.summary.whip_nodes; ++k) out_ << fmt::format(",node{0}_x,node{0}_y,node{0}_z", k + 1);
     out_ << ",tip_x,tip_y,tip_z\n";
   }
@@ -47,15 +51,17 @@ class TrajectoryCsv {
     for (int j = 0; j < arm; ++j) out_ << fmt::format(",{:.12g}", s.q[j]);
     for (int j = 0; j < arm; ++j) out_ << fmt::format(",{:.12g}", s.phi[j]);
     for (int j = 0; j < arm; ++j) out_ << fmt::format(",{:.12g}", s.tau[j]);
-    for (int body : m.summary.node_bodies) {
-      const Vec3 p = body_point(data_, body, m.inertia[body].com);
-      out_ << fmt::format(",{:.12g},{:.12g},{:.12g}", p.x(), p.y(), p.z());
-    }
-    const Vec3 tip = tip_position(m, data_);
-    out_ << fmt::format(",{:.12g},{:.12g},{:.12g}\n", tip.x(), tip.y(), tip.z());
+    const int fore = m.summary.arm_bodies[1];
+    point(data_.world_position[fore]);  // the elbow joint
+    point(body_point(data_, fore, m.summary.hand_offset));
+    for (int body : m.summary.node_bodies) point(body_point(data_, body, m.inertia[body].com));
+    point(tip_position(m, data_));
+    out_ << "\n";
   }
 
  private:
+  void point(const Vec3& p) { out_ << fmt::format(",{:.12g},{:.12g},{:.12g}", p.x(), p.y(), p.z()); }
+
   std::ofstream out_;
   const Model* model_;
   Data data_;
@@ -64,8 +70,14 @@ class TrajectoryCsv {
 void run_evaluate(const EvaluateOptions& o) {
   const ResolvedTask r = resolve_task(o.task);
   const WhipTask& task = *r.task;
-  const Eigen::VectorXd params = parse_vector(o.params, "--params", task_parameter_count(task.kind()),
-                                              fmt::format("{} task parameters", to_string(task.kind())));
+  const bool thesis = o.params == "thesis";
+  if (thesis && (task.kind() != TaskKind::spatial || !o.task.target.empty()))
+    throw InputError("--params thesis: expected --task spatial with --target-index 1|2|3 (table 8.2), not --target");
+  const ThesisOptimum table = thesis ? thesis_spatial_optimum(o.task.target_index) : ThesisOptimum{};
+  const Eigen::VectorXd params =
+      thesis ? table.params
+             : parse_vector(o.params, "--params", task_parameter_count(task.kind()),
+                            fmt::format("{} task parameters", to_string(task.kind())));
   std::unique_ptr<TrajectoryCsv> csv;
   TaskSampleFn sample;
   int every = 1;
@@ -92,12 +104,14 @@ void run_evaluate(const EvaluateOptions& o) {
                         {"steps", e.steps},
                         {"wall_s", wall},
                         {"time_convention", "the state after step k has time k*dt"}};
+    if (thesis) j["thesis_L_star"] = table.L_star;
     fmt::print("{}\n", j.dump());
     return;
   }
   fmt::print("task {} ({}), {} at dt = {:g}\n", to_string(task.kind()), r.model_description,
              to_string(task.options().integrator.kind), task.options().integrator.dt);
   fmt::print("L*  = {:.6f} m   (minimum tip-to-target distance)\n", e.L_star);
+  if (thesis) fmt::print("      table 8.2 gives {:.6f} m for target {}\n", table.L_star, o.task.target_index);
   fmt::print("t*  = {:.4f} s   (state after step k has time k*dt)\n", e.t_star);
   fmt::print("tip = ({:.6f}, {:.6f}, {:.6f}) m, target ({:.4f}, {:.4f}, {:.4f}) m\n", e.tip_at_min.x(),
              e.tip_at_min.y(), e.tip_at_min.z(), target.x(), target.y(), target.z());
@@ -111,7 +125,8 @@ void register_evaluate(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("evaluate", "One whip-task simulation: L*, t* and the tip at the minimum");
   add_task_options(*sub, o->task);
   sub->add_option("--params", o->params,
-                  "Movement parameters: planar phi_1i,phi_2i,phi_1f,phi_2f,D; spatial phi_i (4), phi_f (4), D")
+                  "Movement parameters: planar phi_1i,phi_2i,phi_1f,phi_2f,D; spatial phi_i (4), phi_f (4), D; or "
+                  "'thesis': table 8.2's optimum for --target-index (spatial)")
       ->type_name("LIST")
       ->required();
   sub->add_option("--trajectory", o->trajectory, "Write the trajectory CSV here")->type_name("FILE.csv");

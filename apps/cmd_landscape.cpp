@@ -3,7 +3,10 @@
 // table 7.4 for the samples with L < 0.05 m; then L* on the 2-D grid over the
 // two parameters with the highest standard deviation, the others at their
 // mean (figure 7-12), optionally for several whip damping values (figure 7-13).
+// Or (any task, e.g. the spatial one, which has no table 7.4) a slice through a
+// given point: --around LIST|thesis --vary NAME,NAME --half-width W.
 // The grid runs on a thread pool; its values do not depend on the thread count.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -23,6 +26,7 @@
 #include "core/error.hpp"
 #include "optimize/landscape.hpp"
 #include "optimize/parallel.hpp"
+#include "optimize/thesis_data.hpp"
 
 namespace whip::cli {
 namespace {
@@ -34,6 +38,9 @@ struct LandscapeCliOptions {
   TaskCliOptions task;
   std::string from;    // evaluations.csv or its directory
   std::string ranges;  // "thesis" or a JSON file
+  std::string around;  // a slice centre: LIST or "thesis" (table 8.2)
+  std::string vary;    // the slice's two parameter names
+  double half_width = 0.1;
   double threshold = 0.05;
   double step = 0.01;
   int threads = 0;
@@ -47,7 +54,8 @@ struct LandscapeCliOptions {
 
 SampleStatistics load_statistics(const LandscapeCliOptions& o) {
   if (o.from.empty() == o.ranges.empty())
-    throw InputError("expected exactly one of --from FILE (an evaluations.csv) and --ranges thesis|FILE.json");
+    throw InputError(
+        "expected exactly one of --from FILE (an evaluations.csv), --ranges thesis|FILE.json and --around LIST|thesis");
   if (!o.from.empty()) {
     std::filesystem::path path = o.from;
     if (std::filesystem::is_directory(path)) path /= "evaluations.csv";
@@ -113,18 +121,59 @@ double model_damping(const ModelOptions& mo) {
   return c.whip.damping.empty() ? 0.0 : c.whip.damping.back();
 }
 
+int parameter_index(const std::vector<std::string>& names, const std::string& name, TaskKind kind) {
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end())
+    throw InputError(fmt::format("--vary parameter '{}' is unknown: the {} task has {}", name, to_string(kind),
+                                 fmt::join(names, ", ")));
+  return static_cast<int>(it - names.begin());
+}
+
+// --around LIST|thesis --vary A,B --half-width W: the slice through that point.
+LandscapeGrid slice_grid(const LandscapeCliOptions& o, TaskKind kind, const std::vector<std::string>& names) {
+  if (!o.from.empty() || !o.ranges.empty())
+    throw InputError("--around with --from or --ranges: expected exactly one of them");
+  const int n = task_parameter_count(kind);
+  Eigen::VectorXd centre;
+  if (o.around == "thesis") {
+    if (kind != TaskKind::spatial || !o.task.target.empty())
+      throw InputError("--around thesis: expected --task spatial with --target-index 1|2|3 (table 8.2), not --target");
+    centre = thesis_spatial_optimum(o.task.target_index).params;
+  } else {
+    centre = parse_vector(o.around, "--around", n, fmt::format("{} task parameters", to_string(kind)));
+  }
+  std::vector<std::string> pair;
+  std::stringstream ss(o.vary);
+  for (std::string item; std::getline(ss, item, ',');) pair.push_back(item);
+  if (pair.size() != 2 || pair[0] == pair[1])
+    throw InputError(fmt::format("--vary '{}': expected two different parameter names, e.g. phi_1f,D", o.vary));
+  int a = parameter_index(names, pair[0], kind), b = parameter_index(names, pair[1], kind);
+  if (a > b) std::swap(a, b);
+  Eigen::VectorXd lower, upper;
+  task_bounds(kind, lower, upper);
+  return make_slice_grid(centre, a, b, o.half_width, o.step, lower, upper);
+}
+
 void run_landscape(LandscapeCliOptions o) {
-  // Table 7.4 is the short whip's: default to it.
-  if (!o.task.model.preset && !o.task.model.model_file && !o.task.model.nodes) o.task.model.preset = "short";
+  const TaskKind kind = parse_task_kind(o.task.task);
+  const bool slice = !o.around.empty();
+  // Table 7.4 is the short whip's: default to it (the spatial task: the fitted whip).
+  if (kind == TaskKind::planar && !slice && !o.task.model.preset && !o.task.model.model_file && !o.task.model.nodes)
+    o.task.model.preset = "short";
+  if (!o.task.model.preset && !o.task.model.model_file && !o.task.model.nodes) o.task.model.preset = "fitted";
   if (o.threads < 0) throw InputError(fmt::format("--threads {}: expected >= 1 (or 0 for all cores)", o.threads));
   const int threads = o.threads == 0 ? hardware_threads() : o.threads;
-
-  const SampleStatistics stats = load_statistics(o);
-  const TaskKind kind = parse_task_kind(o.task.task);
   const std::vector<std::string> names = task_parameter_names(kind);
-  if (stats.names != names)
-    throw InputError(fmt::format("the statistics' parameters are {}: the {} task has {}", fmt::join(stats.names, ", "),
-                                 to_string(kind), fmt::join(names, ", ")));
+  if (!slice && !o.vary.empty())
+    throw InputError("--vary without --around: expected --around LIST|thesis for a slice");
+
+  SampleStatistics stats;
+  if (!slice) {
+    stats = load_statistics(o);
+    if (stats.names != names)
+      throw InputError(fmt::format("the statistics' parameters are {}: the {} task has {}",
+                                   fmt::join(stats.names, ", "), to_string(kind), fmt::join(names, ", ")));
+  }
 
   std::vector<double> dampings;
   if (!o.damping_values.empty() && o.damping_sweep)
@@ -139,14 +188,17 @@ void run_landscape(LandscapeCliOptions o) {
     throw InputError("--damping with --damping-values or --damping-sweep: expected only one way to set the damping");
 
   nlohmann::json out_json;
-  out_json["statistics"] = statistics_json(stats);
-  if (!o.json) print_statistics(stats);
+  if (!slice) {
+    out_json["statistics"] = statistics_json(stats);
+    if (!o.json) print_statistics(stats);
+  }
   if (o.stats_only) {
+    if (slice) throw InputError("--stats-only with --around: expected --from or --ranges (a slice has no statistics)");
     if (o.json) fmt::print("{}\n", out_json.dump());
     return;
   }
 
-  const LandscapeGrid grid = make_landscape_grid(stats, o.step);
+  const LandscapeGrid grid = slice ? slice_grid(o, kind, names) : make_landscape_grid(stats, o.step);
   const std::string& name_a = names[static_cast<std::size_t>(grid.axis_a)];
   const std::string& name_b = names[static_cast<std::size_t>(grid.axis_b)];
   nlohmann::json fixed = nlohmann::json::object();
@@ -167,7 +219,7 @@ void run_landscape(LandscapeCliOptions o) {
                grid.b.front(), grid.b.back(), o.step);
     std::vector<std::string> f;
     for (const auto& [k, v] : fixed.items()) f.push_back(fmt::format("{} = {:.4f}", k, v.get<double>()));
-    fmt::print("held at the mean: {}\n", fmt::join(f, ", "));
+    fmt::print("held at the {}: {}\n", slice ? "centre" : "mean", fmt::join(f, ", "));
   }
 
   std::ofstream csv;
@@ -243,6 +295,13 @@ void register_landscape(CLI::App& app) {
                   "Take the statistics from 'thesis' (table 7.4, embedded) or a JSON file in its format, instead of "
                   "--from")
       ->type_name("thesis|FILE");
+  sub->add_option("--around", o->around,
+                  "Instead of statistics, a slice through this point (any task): the task's parameters, or 'thesis' "
+                  "(spatial: table 8.2's optimum for --target-index)")
+      ->type_name("LIST|thesis");
+  sub->add_option("--vary", o->vary, "The slice's two parameters, e.g. phi_1f,D (with --around)")->type_name("A,B");
+  sub->add_option("--half-width", o->half_width,
+                  "The slice's half-width about --around [rad or s], clipped to the task's bounds (default 0.1)");
   sub->add_option("--threshold", o->threshold, "Keep the evaluations with L below this [m] (default 0.05)");
   sub->add_option("--step", o->step, "Grid step [rad or s] (default 0.01: 41 x 82 points with table 7.4)");
   sub->add_option("--threads", o->threads, "Worker threads (default 0: all cores)");

@@ -219,6 +219,29 @@ LandscapeGrid make_landscape_grid(const SampleStatistics& stats, double step) {
   return g;
 }
 
+LandscapeGrid make_slice_grid(const Eigen::VectorXd& centre, int axis_a, int axis_b, double half_width, double step,
+                              const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
+  const auto n = static_cast<int>(centre.size());
+  if (axis_a < 0 || axis_b >= n || axis_a >= axis_b)
+    throw InputError(fmt::format("slice axes {}, {}: expected two different parameters of {}", axis_a, axis_b, n));
+  if (!(half_width > 0.0) || !std::isfinite(half_width))
+    throw InputError(fmt::format("slice half-width {}: expected a number > 0", half_width));
+  auto axis = [&](int i) {
+    const double lo = std::max(lower[i], centre[i] - half_width), hi = std::min(upper[i], centre[i] + half_width);
+    if (!(lo <= hi))
+      throw InputError(fmt::format("slice centre {} of parameter {} lies outside its bounds [{}, {}]", centre[i], i,
+                                   lower[i], upper[i]));
+    return grid_axis(lo, hi, step);
+  };
+  LandscapeGrid g;
+  g.axis_a = axis_a;
+  g.axis_b = axis_b;
+  g.base = centre;
+  g.a = axis(axis_a);
+  g.b = axis(axis_b);
+  return g;
+}
+
 LandscapeResult evaluate_landscape(const WhipTask& task, const LandscapeGrid& grid, int threads,
                                    const std::function<void(std::size_t done)>& progress) {
   if (grid.base.size() != task_parameter_count(task.kind()))

@@ -71,6 +71,13 @@ struct LandscapeGrid {
 // `step`s; the others are held at their mean.
 LandscapeGrid make_landscape_grid(const SampleStatistics& stats, double step = 0.01);
 
+// A 2-D slice through `centre` (e.g. an optimum; the spatial task's 9
+// parameters have no table 7.4): parameters axis_a < axis_b each over
+// centre +- half_width, clipped to [lower, upper], in `step`s from the low end;
+// the others at the centre. Throws InputError for bad axes or widths.
+LandscapeGrid make_slice_grid(const Eigen::VectorXd& centre, int axis_a, int axis_b, double half_width, double step,
+                              const Eigen::VectorXd& lower, const Eigen::VectorXd& upper);
+
 struct LandscapeResult {
   std::vector<double> L;       // per grid point (failed_evaluation_penalty when it failed)
   std::vector<double> t_star;  // per grid point

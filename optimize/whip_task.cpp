@@ -83,6 +83,11 @@ void WhipTask::check_parameters(const Eigen::VectorXd& params) const {
 }
 
 void WhipTask::initial_state(const Eigen::VectorXd& phi_i, Eigen::VectorXd& q0) const {
+  std::string why;
+  if (!try_initial_state(phi_i, q0, why)) throw InputError(why);
+}
+
+bool WhipTask::try_initial_state(const Eigen::VectorXd& phi_i, Eigen::VectorXd& q0, std::string& why) const {
   const Model& m = *model_;
   const int arm = arm_dof_of(kind_);
   const int handle = m.summary.first_whip_joint;
@@ -90,7 +95,7 @@ void WhipTask::initial_state(const Eigen::VectorXd& phi_i, Eigen::VectorXd& q0) 
   q0.head(arm) = phi_i;
   if (kind_ == TaskKind::planar) {
     q0[handle] = -(phi_i[0] + phi_i[1]);  // handle link straight down in the world
-    return;
+    return true;
   }
   // Hand rotation R; the node pair's link direction is R Rx(a) R_{-y}(b) (0,0,-1)
   // = R (sin b, cos b sin a, -cos b cos a). Solve it equal to (0, 0, -1).
@@ -98,12 +103,15 @@ void WhipTask::initial_state(const Eigen::VectorXd& phi_i, Eigen::VectorXd& q0) 
   for (int j = m.summary.arm_bodies[1]; j >= 0; j = m.parent[j]) R = axis_rotation(m.axis[j], q0[j]) * R;
   const Vec3 d = R.transpose() * Vec3(0.0, 0.0, -1.0);
   const double cos_b = std::hypot(d.y(), d.z());
-  if (cos_b < 1e-9)
-    throw InputError(fmt::format("phi_i puts the straight-down handle at the two-hinge singularity (beta = {:+.6f}): "
-                                 "expected an initial posture away from it",
-                                 std::asin(std::clamp(d.x(), -1.0, 1.0))));
+  if (cos_b < 1e-9) {
+    why = fmt::format("phi_i puts the straight-down handle at the two-hinge singularity (beta = {:+.6f}): "
+                      "expected an initial posture away from it",
+                      std::asin(std::clamp(d.x(), -1.0, 1.0)));
+    return false;
+  }
   q0[handle] = std::atan2(d.y(), -d.z());
   q0[handle + 1] = std::atan2(d.x(), cos_b);  // beta in (-pi/2, pi/2)
+  return true;
 }
 
 TaskEvaluation WhipTask::evaluate(const Eigen::VectorXd& params, const TaskSampleFn& sample, int sample_every) const {
@@ -122,14 +130,17 @@ TaskEvaluation WhipTask::evaluate(const Eigen::VectorXd& params, const TaskSampl
   inputs.breakpoints = {t0, t0 + D};
   auto integrator = make_integrator(m, std::move(inputs), options_.integrator);
 
+  TaskEvaluation result;
   Eigen::VectorXd q0, qd0 = Eigen::VectorXd::Zero(m.nv);
-  initial_state(phi_i, q0);
+  if (!try_initial_state(phi_i, q0, result.message)) {
+    result.ok = false;
+    return result;
+  }
   integrator->reset(0.0, q0, qd0);
 
   const double h = options_.integrator.dt;
   const long steps = std::lround(options_.duration / h);
   const Vec3& target = options_.target;
-  TaskEvaluation result;
   auto consider = [&](long k) {
     const Vec3 tip = point_position(m, integrator->q(), m.tip_body, m.tip_offset);
     const double d = (tip - target).norm();

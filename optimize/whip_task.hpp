@@ -66,8 +66,12 @@ class WhipTask {
   // Thread-safe: each call has its own integrator and workspace. `sample`, when
   // given, is called every `sample_every` steps (and at step 0).
   TaskEvaluation evaluate(const Eigen::VectorXd& params, const TaskSampleFn& sample = {}, int sample_every = 1) const;
-  // Arm at phi_i, whip straight down in the world, at rest. Throws InputError
-  // when the straight-down handle is at the two-hinge singularity.
+  // Arm at phi_i, whip straight down in the world, at rest. Spatial: the handle
+  // pair (alpha, beta) with beta in (-pi/2, pi/2). Returns false, the reason in
+  // `why`, when the straight-down handle is at the two-hinge singularity
+  // (beta = +-pi/2); evaluate() then returns a failed evaluation naming it.
+  bool try_initial_state(const Eigen::VectorXd& phi_i, Eigen::VectorXd& q0, std::string& why) const;
+  // The same; throws InputError at the singular pose.
   void initial_state(const Eigen::VectorXd& phi_i, Eigen::VectorXd& q0) const;
   void check_parameters(const Eigen::VectorXd& params) const;
 

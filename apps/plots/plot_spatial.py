@@ -1,0 +1,125 @@
+#!/usr/bin/env python3
+"""The spatial whip task's motion: thesis figures 8-4 to 8-6, from a trajectory CSV.
+
+    whip evaluate --task spatial --target-index 1 --params thesis \\
+        --trajectory out/spatial_t1.csv --trajectory-rate 200
+    python3 apps/plots/plot_spatial.py out/spatial_t1.csv --target-index 1 --out motion.png
+    python3 apps/plots/plot_spatial.py out/spatial_t1.csv --target-index 1 --arm-paths --out paths.png
+
+Four panels: a 3-D view (camera at --view AZIMUTH,ELEVATION, default the
+thesis's 44.353,7.4481 deg) and the xz, xy and yz projections. Default: the arm
+and whip at --count snapshots from --start (t0 = 0.1 s) to the tip's closest
+approach t* (red), light to dark, the tip's path dotted and the target a cross.
+--arm-paths draws figures 8-7 to 8-9 instead: the shoulder (origin), the
+elbow's path (orange) and the hand's path (blue) over the whole CSV (or
+--start .. --end), with a few arm postures in grey.
+The target is --target X,Y,Z or --target-index 1|2|3 (the task's default
+targets, computed from the CSV's arm and whip lengths).
+Needs python3-matplotlib (Debian; where pyenv shadows it, run /usr/bin/python3).
+"""
+import argparse
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from whip_trajectory import Trajectory, closest_approach, snapshot_indices, target_point  # noqa: E402
+
+PLANES = [("xz", 0, 2), ("xy", 0, 1), ("yz", 1, 2)]
+
+
+def equal_3d(ax, points):
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    centre, half = (lo + hi) / 2, max(hi - lo) / 2 * 1.05
+    for set_lim, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), centre):
+        set_lim(c - half, c + half)
+    ax.set_box_aspect((1, 1, 1))
+
+
+def panels(view):
+    fig = plt.figure(figsize=(11, 10))
+    ax3 = fig.add_subplot(2, 2, 1, projection="3d")
+    ax3.view_init(elev=view[1], azim=view[0])
+    ax3.set_xlabel("x [m]")
+    ax3.set_ylabel("y [m]")
+    ax3.set_zlabel("z [m]")
+    ax3.set_title(f"3-D view (azimuth {view[0]:g}, elevation {view[1]:g} deg)", fontsize=9)
+    flat = []
+    for n, (name, i, j) in enumerate(PLANES):
+        ax = fig.add_subplot(2, 2, n + 2)
+        ax.set_aspect("equal")
+        ax.set_xlabel(f"{name[0]} [m]")
+        ax.set_ylabel(f"{name[1]} [m]")
+        ax.set_title(f"{name}-plane view", fontsize=9)
+        ax.grid(alpha=0.3)
+        flat.append((ax, i, j))
+    return fig, ax3, flat
+
+
+def plot_each(ax3, flat, pts, *args, **kw):
+    """The same polyline (n x 3) in the 3-D panel and the three projections."""
+    ax3.plot(pts[:, 0], pts[:, 1], pts[:, 2], *args, **kw)
+    for ax, i, j in flat:
+        ax.plot(pts[:, i], pts[:, j], *args, **kw)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("trajectory", help="CSV from whip evaluate --task spatial --trajectory")
+    p.add_argument("--out", default="spatial.png", help="PNG to write (default spatial.png)")
+    p.add_argument("--target", help="target X,Y,Z [m]")
+    p.add_argument("--target-index", type=int, choices=(1, 2, 3), help="spatial target 1, 2 or 3 (default 1)")
+    p.add_argument("--start", type=float, default=0.1, help="first snapshot [s] (default t0 = 0.1)")
+    p.add_argument("--end", type=float, help="last snapshot [s] (default t*; --arm-paths: the last sample)")
+    p.add_argument("--count", type=int, default=12, help="number of snapshots (default 12)")
+    p.add_argument("--view", default="44.353,7.4481", help="3-D camera AZIMUTH,ELEVATION [deg]")
+    p.add_argument("--arm-paths", action="store_true", help="figures 8-7 to 8-9: elbow and hand paths")
+    p.add_argument("--title", default=None)
+    p.add_argument("--dpi", type=int, default=110)
+    args = p.parse_args()
+
+    traj = Trajectory(args.trajectory)
+    if traj.arm != 4:
+        raise SystemExit(f"{args.trajectory}: {traj.arm} arm joints: expected the spatial task's 4")
+    view = [float(v) for v in args.view.split(",")]
+    target = target_point(traj, args.target, args.target_index)
+    k_star, L_sampled = closest_approach(traj, target)
+    t = traj.t
+    fig, ax3, flat = panels(view)
+    extent = [target[None, :], np.zeros((1, 3))]
+    if args.arm_paths:
+        end = args.end if args.end is not None else t[-1]
+        sel = (t >= args.start - 1e-12) & (t <= end + 1e-12)
+        for k in snapshot_indices(t, args.start, end, 5):
+            plot_each(ax3, flat, traj.arm_at(k), "-", color="0.7", lw=1.5)
+        plot_each(ax3, flat, traj.elbow[sel], "-", color="tab:orange", lw=1.8, label="elbow path")
+        plot_each(ax3, flat, traj.hand[sel], "-", color="tab:blue", lw=1.8, label="hand path")
+        plot_each(ax3, flat, np.zeros((1, 3)), "o", color="k", ms=6, label="shoulder")
+        extent += [traj.elbow[sel], traj.hand[sel]]
+        what = f"arm paths {args.start:.2f} to {end:.2f} s"
+    else:
+        end = args.end if args.end is not None else t[k_star]
+        ks = snapshot_indices(t, args.start, end, args.count, {k_star} if args.end is None else ())
+        cmap = plt.get_cmap("Blues")
+        for n, k in enumerate(ks):
+            colour = "tab:red" if k == k_star else cmap(0.3 + 0.7 * (n + 1) / len(ks))
+            plot_each(ax3, flat, traj.arm_at(k), "-o", color=colour, lw=2.0, ms=2.5)
+            plot_each(ax3, flat, traj.chain_at(k), "-", color=colour, lw=1.0)
+            extent.append(traj.chain_at(k))
+        plot_each(ax3, flat, traj.tip[: k_star + 1], ":", color="0.5", lw=0.8, label="tip path")
+        plot_each(ax3, flat, np.empty((0, 3)), "-", color="tab:red", label=f"t* = {t[k_star]:.3f} s")
+        what = f"{len(ks)} snapshots {t[ks[0]]:.2f} to {t[ks[-1]]:.2f} s"
+    plot_each(ax3, flat, target[None, :], "x", color="k", ms=9, mew=2, label="target")
+    equal_3d(ax3, np.vstack(extent))
+    flat[0][0].legend(loc="lower left", fontsize=8)
+    fig.suptitle(args.title or f"{args.trajectory}: {what}; sampled L* = {L_sampled:.4f} m at t* = {t[k_star]:.3f} s",
+                 fontsize=10)
+    fig.tight_layout()
+    fig.savefig(args.out, dpi=args.dpi)
+    print(f"wrote {args.out}: {what}; sampled L* {L_sampled:.4f} m at {t[k_star]:.3f} s")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,93 @@
+"""Reading a `whip evaluate --trajectory` CSV, shared by the plot scripts.
+
+Columns: t, theta_j, phi_j, tau_j, elbow_{x,y,z}, hand_{x,y,z}, node{k}_{x,y,z},
+tip_{x,y,z}. CSVs written before the elbow and hand columns existed are read
+too: the arm is then rebuilt from theta_j with table 3.1's segment lengths.
+"""
+import csv
+import math
+
+import numpy as np
+
+# Joint axes (docs/conventions.md): planar arm, spatial arm.
+AXES = {2: [(0, -1, 0), (0, -1, 0)], 4: [(0, -1, 0), (-1, 0, 0), (0, 0, 1), (0, -1, 0)]}
+UPPER, FORE = 0.294, 0.291  # table 3.1 [m]
+
+
+def rotation(axis, q):
+    u = np.asarray(axis, float)
+    K = np.array([[0, -u[2], u[1]], [u[2], 0, -u[0]], [-u[1], u[0], 0]])
+    return np.eye(3) + np.sin(q) * K + (1 - np.cos(q)) * K @ K
+
+
+def arm_points(theta, upper=UPPER, fore=FORE):
+    """Shoulder, elbow and hand in the world (the upper arm after the last shoulder joint)."""
+    axes = AXES[len(theta)]
+    R = np.eye(3)
+    for a, q in zip(axes[:-1], theta[:-1]):
+        R = R @ rotation(a, q)
+    elbow = R @ np.array([0, 0, -upper])
+    R = R @ rotation(axes[-1], theta[-1])
+    hand = elbow + R @ np.array([0, 0, -fore])
+    return np.array([np.zeros(3), elbow, hand])
+
+
+class Trajectory:
+    """t (n), theta (n x arm), elbow, hand, tip (n x 3), nodes (n x N x 3), whip_length."""
+
+    def __init__(self, path, upper=None, fore=None):
+        with open(path) as f:
+            reader = csv.reader(f)
+            header = next(reader)
+            data = np.array([[float(v) for v in row] for row in reader])
+        if data.size == 0:
+            raise SystemExit(f"{path}: no samples")
+        col = {h: i for i, h in enumerate(header)}
+        xyz = lambda name: data[:, [col[f"{name}_{c}"] for c in "xyz"]]  # noqa: E731
+        self.arm = sum(1 for h in header if h.startswith("theta_"))
+        if self.arm not in AXES:
+            raise SystemExit(f"{path}: {self.arm} theta_ columns: expected 2 (planar) or 4 (spatial)")
+        n_nodes = sum(1 for h in header if h.startswith("node") and h.endswith("_x"))
+        self.t = data[:, col["t"]]
+        self.theta = data[:, [col[f"theta_{j + 1}"] for j in range(self.arm)]]
+        self.nodes = np.stack([xyz(f"node{k + 1}") for k in range(n_nodes)], axis=1)
+        self.tip = xyz("tip")
+        if "hand_x" in col and upper is None and fore is None:
+            self.elbow, self.hand = xyz("elbow"), xyz("hand")
+        else:
+            pts = np.array([arm_points(th, upper or UPPER, fore or FORE) for th in self.theta])
+            self.elbow, self.hand = pts[:, 1], pts[:, 2]
+        chain0 = np.vstack([self.hand[0], self.nodes[0]])
+        self.whip_length = float(np.sum(np.linalg.norm(np.diff(chain0, axis=0), axis=1)))
+        self.reach = float(np.linalg.norm(self.elbow[0]) + np.linalg.norm(self.hand[0] - self.elbow[0]))
+
+    def arm_at(self, k):
+        """Shoulder, elbow, hand at sample k (3 x 3)."""
+        return np.array([np.zeros(3), self.elbow[k], self.hand[k]])
+
+    def chain_at(self, k):
+        """Hand, node 1 .. node N at sample k."""
+        return np.vstack([self.hand[k], self.nodes[k]])
+
+
+def target_point(traj, target=None, target_index=None):
+    """--target X,Y,Z, or the task's default: R = reach + whip length + 0.01 m at
+    (azimuth, elevation) (0, 0), (45, 0), (45, 45) deg for target index 1, 2, 3."""
+    if target:
+        return np.array([float(v) for v in target.split(",")])
+    R = traj.reach + traj.whip_length + 0.01
+    az, el = {None: (0, 0), 1: (0, 0), 2: (45, 0), 3: (45, 45)}[target_index]
+    az, el = math.radians(az), math.radians(el)
+    return R * np.array([math.cos(el) * math.cos(az), math.cos(el) * math.sin(az), math.sin(el)])
+
+
+def closest_approach(traj, target):
+    """(sample index, distance) of the sampled tip's closest approach."""
+    dist = np.linalg.norm(traj.tip - target, axis=1)
+    k = int(np.argmin(dist))
+    return k, float(dist[k])
+
+
+def snapshot_indices(t, start, end, count, always=()):
+    times = np.linspace(start, end, max(1, count))
+    return sorted(set(int(np.argmin(np.abs(t - x))) for x in times) | set(always))
