@@ -82,8 +82,9 @@ TEST_CASE("the spatial task restricted to the sagittal plane reproduces the plan
   // controller and node radius. Planar shoulder = J1, planar elbow = J4, planar
   // node i = spatial node i's y hinge (x hinge 0). Both runs are the same
   // semi-implicit Euler map of the same ODE; they differ only by the round-off
-  // of two ABA implementations (planar fast path vs. spatial), which the
-  // ill-conditioned chain amplifies to ~1e-12 over the 10^4 steps.
+  // of two ABA implementations (planar fast path vs. spatial): 2e-15 measured,
+  // 0 out of the plane. 1e-9 leaves room for another summation order, whose
+  // round-off the ill-conditioned chain (cond(M) ~ 1e6 and up) amplifies.
   const double a1 = -1.367, a2 = 0.015, b1 = 1.571, b2 = 0.054, D = 0.810;
   Eigen::VectorXd planar_params(5), spatial_params(9);
   planar_params << a1, a2, b1, b2, D;
@@ -133,7 +134,7 @@ TEST_CASE("eq. 8.2's K couples J1 to J2 and J3: the same movement leaves the sag
 TEST_CASE("gravity compensation holds the spatial arm and the hanging whip still", "[task][spatial][control]") {
   // phi_i = phi_f at random postures: with the whip straight down, tau_G is the
   // exact static torque (eq. 7.3 with 3 x 4 Jacobians) and the springs are at
-  // rest, so qdd = 0 up to ABA round-off (~1e-13 here) and nothing drifts.
+  // rest, so qdd = 0 up to ABA round-off (measured <= 7e-14; drift 1e-17).
   const Model model = fitted(ArmKind::spatial, 0.012);
   const WhipTask task(model, TaskKind::spatial, options(model, TaskKind::spatial, ImpedanceGains::spatial(), 1.0));
   Data data(model);
@@ -162,7 +163,8 @@ TEST_CASE("gravity compensation holds the spatial arm and the hanging whip still
 
 TEST_CASE("the straight-down handle solve puts every node below the hand", "[task][spatial]") {
   // Random phi_i in table 8.1's box: the tip's (x, y) is the hand's to 1e-12
-  // (a few rounding errors of unit rotations times the 2.385 m reach), the
+  // (a few rounding errors of unit rotations times the 2.385 m reach; 4e-16
+  // measured), the
   // whip hangs its full length, and beta lies in (-pi/2, pi/2).
   const Model model = fitted(ArmKind::spatial, 0.012);
   const WhipTask task(model, TaskKind::spatial, options(model, TaskKind::spatial, ImpedanceGains::spatial(), 3.0));
@@ -215,7 +217,7 @@ TEST_CASE("a posture that puts the straight-down handle at beta = +-pi/2 is repo
 
 TEST_CASE("with r = 0 the target-1 optimum passes the handle singularity accurately or reports it", "[task][spatial][singularity][slow]") {
   // Table 8.2's T1 movement brings node 1's y hinge (beta) to within ~2e-4 rad
-  // of pi/2 at t ~ 1.61 s, where with point masses the x hinge's articulated
+  // of pi/2 at t ~ 1.61 s (1.7e-4 at 1.6095 s measured), where with point masses the x hinge's articulated
   // inertia nearly vanishes. The run must either complete accurately or stop
   // with the singular joint named; never return garbage.
   const Model point = fitted(ArmKind::spatial, 0.0), sphere = fitted(ArmKind::spatial, 0.012);
@@ -228,7 +230,7 @@ TEST_CASE("with r = 0 the target-1 optimum passes the handle singularity accurat
   std::vector<Vec3> tips;
   const TaskEvaluation e = task.evaluate(t1.params, [&](const TaskSample& s) {
     tips.push_back(point_position(point, s.q, point.tip_body, point.tip_offset));
-    const double gap = kPi / 2 - std::abs(s.q[beta]);
+    const double gap = std::abs(std::cos(s.q[beta]));  // ~ the angle to the nearest beta = pi/2 + n pi
     if (gap < closest) {
       closest = gap;
       t_closest = s.t;
@@ -238,7 +240,7 @@ TEST_CASE("with r = 0 the target-1 optimum passes the handle singularity accurat
     }
   }, 1);
   CAPTURE(closest, t_closest, e.ok, e.message, e.L_star);
-  REQUIRE(closest < 1e-3);
+  REQUIRE(closest < 5e-4);
   REQUIRE(std::abs(t_closest - 1.61) < 0.05);
   if (!e.ok) {
     REQUIRE_THAT(e.message, Catch::Contains("singular") && Catch::Contains("node 1 x"));
@@ -246,7 +248,8 @@ TEST_CASE("with r = 0 the target-1 optimum passes the handle singularity accurat
     return;
   }
   // Completed: (1) at the closest state ABA agrees with the CRBA solve to the
-  // backward-stability bound 10 n eps cond(M) (as tests/test_singularity.cpp);
+  // backward-stability bound 10 n eps cond(M) (as tests/test_singularity.cpp;
+  // cond 1.3e12 there, relative error 1.2e-5 against a bound of 0.16);
   Data data(point);
   REQUIRE(aba(point, data, q_c, qd_c, tau_c) == Status::ok);
   const Eigen::VectorXd qdd = data.qdd;
@@ -259,7 +262,8 @@ TEST_CASE("with r = 0 the target-1 optimum passes the handle singularity accurat
   REQUIRE(err <= 10.0 * point.nv * kEps * cond);
   // (2) the tip path stays next to the r = 0.012 run's (the spheres add ~1 %
   // to each node's inertia about its joint, a mm-scale change of the path):
-  // a blow-up at the singularity would throw the tip metres away.
+  // a blow-up at the singularity would throw the tip metres away (10 mm
+  // measured; L* 0.049868 against 0.049918).
   std::size_t k = 0;
   double worst = 0.0;
   const TaskEvaluation er = ref.evaluate(t1.params, [&](const TaskSample& s) {

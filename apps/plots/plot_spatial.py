@@ -12,7 +12,7 @@ and whip at --count snapshots from --start (t0 = 0.1 s) to the tip's closest
 approach t* (red), light to dark, the tip's path dotted and the target a cross.
 --arm-paths draws figures 8-7 to 8-9 instead: the shoulder (origin), the
 elbow's path (orange) and the hand's path (blue) over the whole CSV (or
---start .. --end), with a few arm postures in grey.
+--start .. --end), with a few arm postures in grey (the target is not drawn).
 The target is --target X,Y,Z or --target-index 1|2|3 (the task's default
 targets, computed from the CSV's arm and whip lengths).
 Needs python3-matplotlib (Debian; where pyenv shadows it, run /usr/bin/python3).
@@ -30,12 +30,16 @@ from whip_trajectory import Trajectory, closest_approach, snapshot_indices, targ
 PLANES = [("xz", 0, 2), ("xy", 0, 1), ("yz", 1, 2)]
 
 
-def equal_3d(ax, points):
+def same_limits(ax3, flat, points):
+    """One cube around `points` for the 3-D panel, its squares for the projections."""
     lo, hi = points.min(axis=0), points.max(axis=0)
     centre, half = (lo + hi) / 2, max(hi - lo) / 2 * 1.05
-    for set_lim, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), centre):
+    for set_lim, c in zip((ax3.set_xlim, ax3.set_ylim, ax3.set_zlim), centre):
         set_lim(c - half, c + half)
-    ax.set_box_aspect((1, 1, 1))
+    ax3.set_box_aspect((1, 1, 1))
+    for ax, i, j in flat:
+        ax.set_xlim(centre[i] - half, centre[i] + half)
+        ax.set_ylim(centre[j] - half, centre[j] + half)
 
 
 def panels(view):
@@ -88,7 +92,7 @@ def main():
     k_star, L_sampled = closest_approach(traj, target)
     t = traj.t
     fig, ax3, flat = panels(view)
-    extent = [target[None, :], np.zeros((1, 3))]
+    extent = [np.zeros((1, 3))]
     if args.arm_paths:
         end = args.end if args.end is not None else t[-1]
         sel = (t >= args.start - 1e-12) & (t <= end + 1e-12)
@@ -110,9 +114,10 @@ def main():
             extent.append(traj.chain_at(k))
         plot_each(ax3, flat, traj.tip[: k_star + 1], ":", color="0.5", lw=0.8, label="tip path")
         plot_each(ax3, flat, np.empty((0, 3)), "-", color="tab:red", label=f"t* = {t[k_star]:.3f} s")
+        plot_each(ax3, flat, target[None, :], "x", color="k", ms=9, mew=2, label="target")
+        extent.append(target[None, :])
         what = f"{len(ks)} snapshots {t[ks[0]]:.2f} to {t[ks[-1]]:.2f} s"
-    plot_each(ax3, flat, target[None, :], "x", color="k", ms=9, mew=2, label="target")
-    equal_3d(ax3, np.vstack(extent))
+    same_limits(ax3, flat, np.vstack(extent))
     flat[0][0].legend(loc="lower left", fontsize=8)
     fig.suptitle(args.title or f"{args.trajectory}: {what}; sampled L* = {L_sampled:.4f} m at t* = {t[k_star]:.3f} s",
                  fontsize=10)
