@@ -16,6 +16,7 @@
 #include "dynamics/crba.hpp"
 #include "dynamics/kinematics.hpp"
 #include "dynamics/rnea.hpp"
+#include "optimize/landscape.hpp"
 #include "optimize/thesis_data.hpp"
 #include "optimize/whip_task.hpp"
 
@@ -292,4 +293,32 @@ TEST_CASE("table 8.2's optima evaluated: T1 reproduces, T2 and T3 as MuJoCo 2.2.
   }
   REQUIRE(thesis_spatial_optimum(1).L_star == 0.050384);
   REQUIRE_THROWS_AS(thesis_spatial_optimum(4), InputError);
+}
+
+TEST_CASE("a landscape slice through table 8.2's T1 optimum", "[task][spatial][landscape]") {
+  // phi_1f (index 4) by D (index 8), +-0.1 in steps of 0.05: 5 x 5 points, the
+  // centre on the grid (to the rounding of c - 0.1 + 2 * 0.05), the others held.
+  const Eigen::VectorXd c = thesis_spatial_optimum(1).params;
+  Eigen::VectorXd lo, hi;
+  task_bounds(TaskKind::spatial, lo, hi);
+  const LandscapeGrid g = make_slice_grid(c, 4, 8, 0.1, 0.05, lo, hi);
+  REQUIRE(g.a.size() == 5);
+  REQUIRE(g.b.size() == 5);
+  REQUIRE(g.a.front() == Approx(c[4] - 0.1).epsilon(1e-15));
+  REQUIRE(g.b.back() == Approx(c[8] + 0.1).epsilon(1e-15));
+  REQUIRE((g.point(2 * 5 + 2) - c).cwiseAbs().maxCoeff() < 1e-15);
+  const Eigen::VectorXd corner = g.point(24);
+  for (int i : {0, 1, 2, 3, 5, 6, 7}) REQUIRE(corner[i] == c[i]);
+  // Clipped to table 8.1: phi_2i = 0 +- 2 covers [-pi/2, pi/2] only, D = 0.95 +- 2 [0.4, 1.5].
+  const LandscapeGrid wide = make_slice_grid(c, 1, 8, 2.0, 0.5, lo, hi);
+  REQUIRE(wide.a.front() == -kPi / 2);
+  REQUIRE(wide.a.back() <= kPi / 2);
+  REQUIRE(wide.a.size() == 7);  // -pi/2 + 0.5 k, k = 0 .. 6
+  REQUIRE(wide.b.front() == 0.4);  // D in [0.4, 1.5]: 0.4, 0.9, 1.4
+  REQUIRE(wide.b.size() == 3);
+  REQUIRE_THROWS_AS(make_slice_grid(c, 4, 4, 0.1, 0.05, lo, hi), InputError);
+  REQUIRE_THROWS_AS(make_slice_grid(c, 4, 8, 0.0, 0.05, lo, hi), InputError);
+  Eigen::VectorXd outside = c;
+  outside[8] = 3.0;  // D beyond 1.5 + 0.1
+  REQUIRE_THROWS_AS(make_slice_grid(outside, 4, 8, 0.1, 0.05, lo, hi), InputError);
 }
