@@ -26,8 +26,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-PRETTY = {"phi_1i": r"$\phi_{1,i}$ [rad]", "phi_2i": r"$\phi_{2,i}$ [rad]", "phi_1f": r"$\phi_{1,f}$ [rad]",
-          "phi_2f": r"$\phi_{2,f}$ [rad]", "D": r"$D$ [s]"}
+# Axis labels: phi_<j><i|f> (planar j = 1, 2; spatial j = 1..4) and D.
+PRETTY = {f"phi_{j}{e}": rf"$\phi_{{{j},{e}}}$ [rad]" for j in range(1, 5) for e in "if"} | {"D": r"$D$ [s]"}
 
 
 def read(path):

@@ -11,8 +11,9 @@ thesis's 44.353,7.4481 deg) and the xz, xy and yz projections. Default: the arm
 and whip at --count snapshots from --start (t0 = 0.1 s) to the tip's closest
 approach t* (red), light to dark, the tip's path dotted and the target a cross.
 --arm-paths draws figures 8-7 to 8-9 instead: the shoulder (origin), the
-elbow's path (orange) and the hand's path (blue) over the whole CSV (or
---start .. --end), with a few arm postures in grey (the target is not drawn).
+elbow's path (orange) and the hand's path (blue) from --start to --end
+(default: the later of the movement's end t0 + D and t*), with a few arm
+postures in grey (the target is not drawn).
 The target is --target X,Y,Z or --target-index 1|2|3 (the task's default
 targets, computed from the CSV's arm and whip lengths).
 Needs python3-matplotlib (Debian; where pyenv shadows it, run /usr/bin/python3).
@@ -76,7 +77,7 @@ def main():
     p.add_argument("--target", help="target X,Y,Z [m]")
     p.add_argument("--target-index", type=int, choices=(1, 2, 3), help="spatial target 1, 2 or 3 (default 1)")
     p.add_argument("--start", type=float, default=0.1, help="first snapshot [s] (default t0 = 0.1)")
-    p.add_argument("--end", type=float, help="last snapshot [s] (default t*; --arm-paths: the last sample)")
+    p.add_argument("--end", type=float, help="last snapshot [s] (default t*; --arm-paths: max(t0 + D, t*))")
     p.add_argument("--count", type=int, default=12, help="number of snapshots (default 12)")
     p.add_argument("--view", default="44.353,7.4481", help="3-D camera AZIMUTH,ELEVATION [deg]")
     p.add_argument("--arm-paths", action="store_true", help="figures 8-7 to 8-9: elbow and hand paths")
@@ -94,7 +95,7 @@ def main():
     fig, ax3, flat = panels(view)
     extent = [np.zeros((1, 3))]
     if args.arm_paths:
-        end = args.end if args.end is not None else t[-1]
+        end = args.end if args.end is not None else max(traj.movement_end, t[k_star])
         sel = (t >= args.start - 1e-12) & (t <= end + 1e-12)
         for k in snapshot_indices(t, args.start, end, 5):
             plot_each(ax3, flat, traj.arm_at(k), "-", color="0.7", lw=1.5)

@@ -33,7 +33,8 @@ def arm_points(theta, upper=UPPER, fore=FORE):
 
 
 class Trajectory:
-    """t (n), theta (n x arm), elbow, hand, tip (n x 3), nodes (n x N x 3), whip_length."""
+    """t (n), theta (n x arm), elbow, hand, tip (n x 3), nodes (n x N x 3), whip_length,
+    movement_end (the first sample with phi = phi_f)."""
 
     def __init__(self, path, upper=None, fore=None):
         with open(path) as f:
@@ -50,6 +51,10 @@ class Trajectory:
         n_nodes = sum(1 for h in header if h.startswith("node") and h.endswith("_x"))
         self.t = data[:, col["t"]]
         self.theta = data[:, [col[f"theta_{j + 1}"] for j in range(self.arm)]]
+        phi = data[:, [col[f"phi_{j + 1}"] for j in range(self.arm)]] if "phi_1" in col else self.theta
+        moving = np.nonzero(np.any(phi != phi[-1], axis=1))[0]
+        # t0 + D: the first sample at which the zero-torque trajectory has reached phi_f.
+        self.movement_end = float(self.t[min(moving[-1] + 1, len(self.t) - 1)]) if moving.size else float(self.t[0])
         self.nodes = np.stack([xyz(f"node{k + 1}") for k in range(n_nodes)], axis=1)
         self.tip = xyz("tip")
         if "hand_x" in col and upper is None and fore is None:
