@@ -11,17 +11,12 @@
 #include "core/model_builder.hpp"
 #include "dynamics/aba.hpp"
 #include "dynamics/crba.hpp"
+#include "numeric_helpers.hpp"
 
 using namespace whip;
 
 namespace {
 
-constexpr double kEps = std::numeric_limits<double>::epsilon();
-
-double condition_number(const Eigen::MatrixXd& M) {
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(M, Eigen::EigenvaluesOnly);
-  return es.eigenvalues().maxCoeff() / es.eigenvalues().minCoeff();
-}
 
 WhipSpec tapered_spatial() {
   WhipSpec w;

@@ -10,19 +10,14 @@
 #include "core/builders.hpp"
 #include "dynamics/aba.hpp"
 #include "dynamics/crba.hpp"
+#include "numeric_helpers.hpp"
 
 using namespace whip;
 
 namespace {
 
-constexpr double kEps = std::numeric_limits<double>::epsilon();
 constexpr double kG = 9.81;
 constexpr double kPi = 3.14159265358979323846;
-
-double condition_number(const Eigen::MatrixXd& M) {
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(M, Eigen::EigenvaluesOnly);
-  return es.eigenvalues().maxCoeff() / es.eigenvalues().minCoeff();
-}
 
 // Both forward-dynamics paths of the engine, so each is checked on its own.
 Eigen::VectorXd engine_qdd(const Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,

@@ -13,12 +13,12 @@
 #include "dynamics/aba.hpp"
 #include "dynamics/crba.hpp"
 #include "dynamics/energy.hpp"
+#include "numeric_helpers.hpp"
 
 using namespace whip;
 
 namespace {
 
-constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 // Smooth, time-varying applied torque: a different sinusoid on every joint.
 Eigen::VectorXd applied_torque(int n, double t) {

@@ -8,12 +8,12 @@
 #include "core/builders.hpp"
 #include "dynamics/crba.hpp"
 #include "dynamics/rnea.hpp"
+#include "numeric_helpers.hpp"
 
 using namespace whip;
 
 namespace {
 
-constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 // theta = R q, R lower-triangular ones (eq. A.18).
 Eigen::MatrixXd relative_to_absolute(int n) {

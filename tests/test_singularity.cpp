@@ -13,12 +13,12 @@
 #include "dynamics/aba.hpp"
 #include "dynamics/crba.hpp"
 #include "dynamics/rnea.hpp"
+#include "numeric_helpers.hpp"
 
 using namespace whip;
 
 namespace {
 
-constexpr double kEps = std::numeric_limits<double>::epsilon();
 constexpr double kHalfPi = 1.57079632679489661923;
 
 Model fitted_spatial(double radius) {

@@ -19,13 +19,13 @@
 #include "optimize/landscape.hpp"
 #include "optimize/thesis_data.hpp"
 #include "optimize/whip_task.hpp"
+#include "numeric_helpers.hpp"
 
 using namespace whip;
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 Model fitted(ArmKind arm, double radius) {
   WhipSpec w = preset("fitted").whip;

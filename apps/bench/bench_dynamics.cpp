@@ -66,9 +66,11 @@ void BM_crba(benchmark::State& state) {
   report(state, f.model.nv);
 }
 
-// A general-path reference on the planar model: what the specialisation saves.
-void BM_aba_general_on_planar(benchmark::State& state) {
-  Fixture f(static_cast<int>(state.range(0)), false);
+// General-path references on the same models: what the planar and the
+// axis-aligned specialisations save.
+template <bool Spatial>
+void BM_aba_general(benchmark::State& state) {
+  Fixture f(static_cast<int>(state.range(0)), Spatial);
   for (auto _ : state) benchmark::DoNotOptimize(aba_general(f.model, f.data, f.q, f.qd, f.tau));
   report(state, f.model.nv);
 }
@@ -78,7 +80,8 @@ void BM_aba_general_on_planar(benchmark::State& state) {
 
 BENCHMARK_TEMPLATE(BM_aba, false) WHIP_PLANAR_SIZES;
 BENCHMARK_TEMPLATE(BM_aba, true) WHIP_SPATIAL_SIZES;
-BENCHMARK(BM_aba_general_on_planar)->Arg(25);
+BENCHMARK_TEMPLATE(BM_aba_general, false)->Arg(25);
+BENCHMARK_TEMPLATE(BM_aba_general, true) WHIP_SPATIAL_SIZES;
 BENCHMARK_TEMPLATE(BM_rnea, false) WHIP_PLANAR_SIZES;
 BENCHMARK_TEMPLATE(BM_rnea, true) WHIP_SPATIAL_SIZES;
 BENCHMARK_TEMPLATE(BM_crba, false) WHIP_PLANAR_SIZES;
