@@ -1,8 +1,10 @@
 // `whip modes`: the linear modes about the hanging rest state (thesis ch. 5,
 // appendix A): frequency, decay time, damping ratio and shape of each
-// underdamped mode, and the real (overdamped) eigenvalues.
+// underdamped mode, and the real (overdamped) eigenvalues. --dampings repeats
+// it for several b; --plot draws the pole map (figure 5-1) and the mode shapes.
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,7 +13,9 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.hpp"
+#include "apps/damping_runs.hpp"
 #include "apps/model_options.hpp"
+#include "apps/plot_script.hpp"
 #include "core/error.hpp"
 #include "dynamics/linearization.hpp"
 
@@ -21,48 +25,43 @@ namespace {
 struct ModesOptions {
   ModelOptions model;
   std::string source = "auto";
+  std::string dampings;
+  std::optional<std::string> plot;
   bool json = false;
   bool shapes = false;
 };
 
-void run_modes(const ModesOptions& o) {
-  const ModelConfig config = resolve_model(o.model);
+ModalAnalysis analyse(const ModelConfig& config, const std::string& source) {
   const Model model = config.build();
-  const bool chain = config.arm == ArmKind::none && !config.whip.spatial;
-  std::string source = o.source;
-  if (source == "auto") source = chain ? "analytic" : "engine";
-  if (source == "analytic" && !chain)
-    throw InputError("--source analytic needs a planar whip on a fixed pivot (--arm none, no --spatial): "
-                     "use --source engine");
-  ModalAnalysis modal;
   try {
     const Linearization lin = source == "analytic" ? linearize_analytic(config.whip, -model.gravity.z())
                                                    : linearize_engine(model);
-    modal = modal_analysis(lin);
+    return modal_analysis(lin);
   } catch (const LinearizationError& e) {
     throw NumericalError(e.what());
   }
+}
 
-  if (o.json) {
-    nlohmann::json modes = nlohmann::json::array();
-    for (const Mode& m : modal.modes) {
-      nlohmann::json jm = {{"frequency_hz", m.frequency_hz},
-                           {"decay_time_s", nullptr},
-                           {"damping_ratio", m.damping_ratio},
-                           {"eigenvalue", {m.eigenvalue.real(), m.eigenvalue.imag()}},
-                           {"shape", std::vector<double>(m.shape.data(), m.shape.data() + m.shape.size())}};
-      if (std::isfinite(m.decay_time_s)) jm["decay_time_s"] = m.decay_time_s;
-      modes.push_back(std::move(jm));
-    }
-    const nlohmann::json j = {{"source", source},
-                              {"dof", model.nv},
-                              {"undamped", modal.undamped},
-                              {"modes", modes},
-                              {"real_eigenvalues", modal.real_eigenvalues}};
-    fmt::print("{}\n", j.dump());
-    return;
+nlohmann::json modes_json(const std::string& source, int dof, const ModalAnalysis& modal) {
+  nlohmann::json modes = nlohmann::json::array();
+  for (const Mode& m : modal.modes) {
+    nlohmann::json jm = {{"frequency_hz", m.frequency_hz},
+                         {"decay_time_s", nullptr},
+                         {"damping_ratio", m.damping_ratio},
+                         {"eigenvalue", {m.eigenvalue.real(), m.eigenvalue.imag()}},
+                         {"shape", std::vector<double>(m.shape.data(), m.shape.data() + m.shape.size())}};
+    if (std::isfinite(m.decay_time_s)) jm["decay_time_s"] = m.decay_time_s;
+    modes.push_back(std::move(jm));
   }
-  fmt::print("{} linearisation about rest, {} DOF: {} underdamped modes, {} real eigenvalues\n", source, model.nv,
+  return {{"source", source},
+          {"dof", dof},
+          {"undamped", modal.undamped},
+          {"modes", modes},
+          {"real_eigenvalues", modal.real_eigenvalues}};
+}
+
+void print_modes(const std::string& source, int dof, const ModalAnalysis& modal, bool shapes) {
+  fmt::print("{} linearisation about rest, {} DOF: {} underdamped modes, {} real eigenvalues\n", source, dof,
              modal.modes.size(), modal.real_eigenvalues.size());
   fmt::print("{:>4}  {:>14}  {:>14}  {:>13}  {:>26}\n", "mode", "frequency [Hz]", "decay time [s]", "damping ratio",
              "eigenvalue [1/s]");
@@ -71,7 +70,7 @@ void run_modes(const ModesOptions& o) {
     const std::string tau = std::isfinite(m.decay_time_s) ? fmt::format("{:.8g}", m.decay_time_s) : "undamped";
     fmt::print("{:>4}  {:>14.8g}  {:>14}  {:>13.6g}  {:>12.6g} {:+.6g}i\n", i + 1, m.frequency_hz, tau,
                m.damping_ratio, m.eigenvalue.real(), m.eigenvalue.imag());
-    if (o.shapes) {
+    if (shapes) {
       std::string s;
       for (Eigen::Index k = 0; k < m.shape.size(); ++k) s += fmt::format(" {:.4g}", m.shape[k]);
       fmt::print("      shape:{}\n", s);
@@ -82,6 +81,60 @@ void run_modes(const ModesOptions& o) {
     for (double r : modal.real_eigenvalues) s += fmt::format(" {:.6g}", r);
     fmt::print("real eigenvalues [1/s]:{}\n", s);
   }
+}
+
+// The pole map and shapes: DATA.json ({"description", "lengths", "runs": [{"damping", ...modes}]}) and the image.
+std::string plot_modes(const std::string& arg, const ModelConfig& config, const std::vector<DampingRun>& runs,
+                       const std::vector<nlohmann::json>& results) {
+  const PlotTarget target = plot_target(arg, "out/modes", "modes");
+  nlohmann::json data = {{"description", config.description}, {"lengths", config.whip.length}};
+  data["runs"] = nlohmann::json::array();
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    nlohmann::json r = results[i];
+    r["damping"] = runs[i].damping;
+    data["runs"].push_back(std::move(r));
+  }
+  return draw_plot(target, "plot_modes.py", data);
+}
+
+void run_modes(const ModesOptions& o) {
+  const ModelConfig config = resolve_model(o.model);
+  const bool chain = config.arm == ArmKind::none && !config.whip.spatial;
+  std::string source = o.source;
+  if (source == "auto") source = chain ? "analytic" : "engine";
+  if (source == "analytic" && !chain)
+    throw InputError("--source analytic needs a planar whip on a fixed pivot (--arm none, no --spatial): "
+                     "use --source engine");
+  const int dof = config.build().nv;
+  const std::vector<DampingRun> runs = damping_runs(config, o.dampings, o.plot.has_value());
+  std::vector<ModalAnalysis> modal;
+  std::vector<nlohmann::json> results;
+  for (const DampingRun& r : runs) {
+    modal.push_back(analyse(r.config, source));
+    results.push_back(modes_json(source, dof, modal.back()));
+  }
+  // Without --dampings only the model's own b is printed (--plot alone adds runs to the figure only).
+  const bool listed = !o.dampings.empty();
+  const std::size_t own = listed ? 0 : runs.size() - 1;  // the unscaled run is the last
+  if (o.json) {
+    nlohmann::json j = results[own];
+    if (listed) {
+      j = {{"runs", nlohmann::json::array()}};
+      for (std::size_t i = 0; i < runs.size(); ++i) {
+        nlohmann::json r = results[i];
+        r["damping"] = runs[i].damping;
+        j["runs"].push_back(std::move(r));
+      }
+    }
+    if (o.plot) j["plot"] = plot_modes(*o.plot, config, runs, results);
+    fmt::print("{}\n", j.dump());
+    return;
+  }
+  for (std::size_t i = listed ? 0 : own; i < runs.size(); ++i) {
+    if (listed) fmt::print("{}b = {:g} N m s/rad\n", i ? "\n" : "", runs[i].damping);
+    print_modes(source, dof, modal[i], o.shapes);
+  }
+  if (o.plot) fmt::print("plot: {}\n", plot_modes(*o.plot, config, runs, results));
 }
 
 }  // namespace
@@ -96,9 +149,16 @@ void register_modes(CLI::App& app) {
                   "(any model); auto (default): analytic when it applies")
       ->check(CLI::IsMember({"auto", "analytic", "engine"}));
   sub->add_flag("--shapes", o->shapes, "Also print each mode shape (relative joint angles, largest entry 1)");
+  add_dampings_option(*sub, o->dampings);
+  sub->add_option_function<std::string>(
+         "--plot", [o](const std::string& v) { o->plot = v; },
+         "Draw the pole map (figure 5-1, one marker per b) and the mode shapes: DIR/modes.png (default out/modes) or "
+         "FILE.png, with the data beside it (python3 apps/plots/plot_modes.py)")
+      ->expected(0, 1)
+      ->type_name("[DIR|FILE]");
   sub->add_flag("--json", o->json,
                 "Print one JSON object {\"modes\":[{frequency_hz, decay_time_s (null when undamped), damping_ratio, "
-                "eigenvalue [re, im], shape}], \"real_eigenvalues\"}");
+                "eigenvalue [re, im], shape}], \"real_eigenvalues\"} ({\"runs\": [...]} with --dampings)");
   sub->callback([o] { run_modes(*o); });
 }
 

@@ -43,5 +43,7 @@ void register_landscape(CLI::App& app);
 void register_compare_optimizers(CLI::App& app);
 void register_modes(CLI::App& app);
 void register_fit(CLI::App& app);
+void register_spectrum(CLI::App& app);
+void register_decay_fit(CLI::App& app);
 
 }  // namespace whip::cli

@@ -1,0 +1,32 @@
+// The record the spectrum and decay experiments analyse: a planar whip on a
+// fixed pivot, simulated from rest or a released angle and sampled uniformly.
+#pragma once
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "core/presets.hpp"
+#include "integrators/simulation.hpp"
+
+namespace whip {
+
+// A diverged run, no spectral peak, a failed fit: the command exits 3.
+class AnalysisError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Throws InputError unless `config` is a planar whip on a fixed pivot (--arm none).
+void require_fixed_pivot_chain(const ModelConfig& config, const std::string& experiment);
+
+// A fixed-step integrator must land on every sample: 1 / (rate h) an integer
+// (to 1e-9), else the samples would be unevenly spaced. Throws InputError.
+void check_uniform_sampling(const IntegratorOptions& integrator, double sample_rate);
+
+// Samples at j / rate for j = 0 .. duration * rate. Throws AnalysisError with
+// the simulator's message (which names the time) when the run fails.
+SimulationResult simulate_record(const Model& model, Inputs inputs, const IntegratorOptions& integrator,
+                                 const Eigen::VectorXd& q0, double duration, double sample_rate);
+
+}  // namespace whip

@@ -1,0 +1,96 @@
+#!/usr/bin/env python3
+"""Pole map (thesis figure 5-1) and mode shapes from `whip modes --plot`.
+
+    whip modes --nodes 3 --length 0.1 --mass 0.02 --stiffness 0.05 --dampings 0,0.0005,0.001 --plot out/modes
+    python3 apps/plots/plot_modes.py out/modes/modes_data.json --out out/modes/modes.png
+
+Left: the eigenvalues of the state matrix A (eq. 5.1) in the complex plane, one
+marker per damping b, with circles |lambda| = omega of the first run's modes
+(figure 5-1's radial grid). Real (overdamped) eigenvalues far left of the
+complex ones are counted in the legend, not drawn. Right: each underdamped
+mode's shape (first run) as the chain's small displacement from hanging.
+Needs python3-matplotlib (Debian; where pyenv shadows it, run /usr/bin/python3).
+"""
+import argparse
+import json
+import math
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def chain_profile(lengths, shape, scale):
+    """Node positions (x, z) of the chain bent by `scale` x the relative-angle shape."""
+    x, z, theta = [0.0], [0.0], 0.0
+    for l, q in zip(lengths, shape):
+        theta += scale * q
+        x.append(x[-1] + l * math.sin(theta))
+        z.append(z[-1] - l * math.cos(theta))
+    return x, z
+
+
+def pole_map(ax, runs):
+    markers = "oxs^vD+*"
+    complex_re = [m["eigenvalue"][0] for r in runs for m in r["modes"]]
+    left = min(complex_re + [0.0])
+    width = max(abs(left), 1e-9)
+    for i, r in enumerate(runs):
+        re = [m["eigenvalue"][0] for m in r["modes"]]
+        im = [m["eigenvalue"][1] for m in r["modes"]]
+        shown = [x for x in r["real_eigenvalues"] if x >= left - 0.5 * width]
+        hidden = len(r["real_eigenvalues"]) - len(shown)
+        label = f"b = {r['damping']:g}" + (f" (+{hidden} real below {left - 0.5 * width:.3g})" if hidden else "")
+        mk = markers[i % len(markers)]
+        line = ax.plot(re + re, im + [-y for y in im], mk, ms=7, mfc="none", label=label)[0]
+        ax.plot(shown, [0.0] * len(shown), mk, ms=7, mfc="none", color=line.get_color())
+    for k, m in enumerate(runs[0]["modes"], start=1):
+        w = math.hypot(*m["eigenvalue"])
+        ax.add_patch(plt.Circle((0, 0), w, fill=False, ls=":", lw=0.7, color="0.5"))
+        ax.annotate(str(k), (-w * math.sin(0.35), w * math.cos(0.35)), color="0.4", fontsize=8)
+    ax.axhline(0, color="0.7", lw=0.6)
+    ax.axvline(0, color="0.7", lw=0.6)
+    ax.set_xlabel("Re(lambda) [1/s]")
+    ax.set_ylabel("Im(lambda) [rad/s]")
+    ax.set_title("eigenvalues of A (figure 5-1)")
+    ax.legend(fontsize=8, loc="lower left")
+    ax.grid(alpha=0.3)
+
+
+def mode_shapes(ax, lengths, run):
+    total = sum(lengths)
+    x0, z0 = chain_profile(lengths, [0.0] * len(lengths), 0.0)
+    ax.plot(x0, z0, color="0.7", lw=1, label="rest")
+    for k, m in enumerate(run["modes"], start=1):
+        shape = m["shape"]
+        probe, _ = chain_profile(lengths, shape, 1e-6)
+        amp = max(abs(v) for v in probe) / 1e-6 or 1.0
+        x, z = chain_profile(lengths, shape, 0.25 * total / amp)  # largest sideways displacement L/4
+        ax.plot(x, z, "o-", ms=3, lw=1.2, label=f"mode {k}: {m['frequency_hz']:.4g} Hz")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("z [m]")
+    ax.set_title(f"mode shapes (b = {run['damping']:g})")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("data", help="JSON written by whip modes --plot")
+    p.add_argument("--out", default="modes.png", help="image file (default modes.png)")
+    a = p.parse_args()
+    with open(a.data) as f:
+        d = json.load(f)
+    fig, (left, right) = plt.subplots(1, 2, figsize=(12, 5.5))
+    pole_map(left, d["runs"])
+    mode_shapes(right, d["lengths"], d["runs"][0])
+    fig.suptitle(d.get("description", ""), fontsize=9)
+    fig.tight_layout()
+    fig.savefig(a.out, dpi=120)
+    print(a.out)
+
+
+if __name__ == "__main__":
+    main()
