@@ -17,6 +17,10 @@ class AnalysisError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The longest record the experiments accept (every sample stores the whole
+// state: 1e7 samples of the 3-node chain are 1.1 GB).
+constexpr double max_record_samples = 1e7;
+
 // Throws InputError unless `config` is a planar whip on a fixed pivot (--arm none).
 void require_fixed_pivot_chain(const ModelConfig& config, const std::string& experiment);
 

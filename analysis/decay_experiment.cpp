@@ -20,8 +20,9 @@ void DecayExperimentOptions::validate() const {
   if (!(sample_rate > 0.0) || !std::isfinite(sample_rate))
     throw InputError(fmt::format("sample rate {} Hz: expected a finite number > 0", sample_rate));
   const double samples = std::floor(duration * sample_rate + 1e-9) + 1.0;
-  if (samples < 16)
-    throw InputError(fmt::format("{} s at {} Hz is {} samples: expected at least 16", duration, sample_rate, samples));
+  if (samples < 16 || samples > max_record_samples)
+    throw InputError(fmt::format("{} s at {} Hz is {} samples: expected 16 to {:g}", duration, sample_rate, samples,
+                                 max_record_samples));
   if (padded_length < samples || padded_length > (1 << 26))
     throw InputError(fmt::format("padded length {}: expected at least the record's {} samples and at most 2^26",
                                  padded_length, samples));
@@ -29,7 +30,7 @@ void DecayExperimentOptions::validate() const {
 
 double release_angle_for_tip_offset(double offset, double whip_length) {
   if (!std::isfinite(offset) || offset == 0.0 || !(std::abs(offset) < whip_length))
-    throw InputError(fmt::format("tip offset {} m: expected nonzero and shorter than the whip's {} m", offset,
+    throw InputError(fmt::format("tip offset {} m: expected nonzero and shorter than the whip's {:.6g} m", offset,
                                  whip_length));
   return std::asin(offset / whip_length);
 }

@@ -31,6 +31,9 @@ void SpectrumExperimentOptions::validate() const {
     throw InputError(fmt::format("duration {} s: expected a finite number > 0", duration));
   if (!(sample_rate > 0.0) || !std::isfinite(sample_rate))
     throw InputError(fmt::format("sample rate {} Hz: expected a finite number > 0", sample_rate));
+  if (duration * sample_rate > max_record_samples)
+    throw InputError(fmt::format("{} s at {} Hz is {:g} samples: expected at most {:g}", duration, sample_rate,
+                                 duration * sample_rate, max_record_samples));
   require_finite(segment_start, "segment start");
   require_finite(segment_end, "segment end");
   if (segment_start < 0.0) throw InputError(fmt::format("segment start {} s: expected >= 0", segment_start));

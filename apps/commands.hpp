@@ -21,13 +21,20 @@ namespace whip::cli {
 // Exit codes of the `whip` command (also in `whip --help` and README.md).
 enum ExitCode : int {
   exit_ok = 0,
-  exit_internal = 1,   // unexpected internal error (a bug: please report it)
+  exit_internal = 1,   // unexpected internal error (a bug: please report it), or a failed plot script
   exit_bad_input = 2,  // bad command line, option value, list or model file
   exit_numerical = 3,  // numerical failure: singular state, divergence
 };
 
 // A singular state or a diverged computation: exit code 3.
 class NumericalError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A helper program failed (the matplotlib script of --plot): exit code 1,
+// reported without the "internal error" prefix of a bug.
+class PlotError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };

@@ -78,6 +78,8 @@ int main(int argc, char** argv) {
     return fail(exit_bad_input, e.what());
   } catch (const NumericalError& e) {
     return fail(exit_numerical, e.what());
+  } catch (const PlotError& e) {
+    return fail(exit_internal, e.what());
   } catch (const std::exception& e) {
     return fail(exit_internal, fmt::format("internal error: {}", e.what()));
   } catch (...) {

@@ -1,17 +1,18 @@
 #include "apps/plot_script.hpp"
 
+#include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <fstream>
-#include <stdexcept>
 #include <system_error>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "apps/commands.hpp"
 #include "core/error.hpp"
 
 #ifndef WHIP_PLOTS_DIR
@@ -78,17 +79,19 @@ void run_plot_script(const std::string& script, const std::vector<std::string>& 
 
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, STDERR_FILENO, STDOUT_FILENO);
+  // The script's stdout (the image's name) is dropped: the command reports the image itself and its
+  // --json output stays one object. Its stderr (a traceback) stays ours.
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
   pid_t pid = 0;
   const int err = posix_spawnp(&pid, python.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (err != 0)
-    throw std::runtime_error(fmt::format("cannot run the plot script: '{}' did not start ({}); set WHIP_PYTHON to a "
+    throw PlotError(fmt::format("cannot run the plot script: '{}' did not start ({}); set WHIP_PYTHON to a "
                                          "python3 with matplotlib",
                                          python, std::generic_category().message(err)));
   int status = 0;
   if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw std::runtime_error(fmt::format("plot script {} failed (status {}): expected python3 with matplotlib "
+    throw PlotError(fmt::format("plot script {} failed (status {}): expected python3 with matplotlib "
                                          "(Debian python3-matplotlib; WHIP_PYTHON picks the interpreter)",
                                          path, WIFEXITED(status) ? WEXITSTATUS(status) : -1));
 }

@@ -27,12 +27,12 @@ PlotTarget plot_target(const std::string& arg, const std::string& default_dir, c
 void write_columns(const std::filesystem::path& path, const std::vector<std::string>& names,
                    const std::vector<const Eigen::VectorXd*>& columns);
 
-// Runs `python apps/plots/<script> args...` and waits; its stdout goes to our
-// stderr, so that --json output stays one object. The interpreter is
+// Runs `python apps/plots/<script> args...` and waits; its stdout is dropped,
+// so that --json output stays one object, its stderr kept. The interpreter is
 // $WHIP_PYTHON, else /usr/bin/python3 when present (Debian's, with
 // python3-matplotlib), else python3 on PATH; the scripts' folder is
-// $WHIP_PLOTS_DIR, else this source tree's apps/plots. Throws
-// std::runtime_error (exit 1) when the script cannot run or fails.
+// $WHIP_PLOTS_DIR, else this source tree's apps/plots. Throws PlotError
+// (exit 1) when the script cannot run or fails.
 void run_plot_script(const std::string& script, const std::vector<std::string>& args);
 
 // Writes `data` to the target's <stem>_data.json and runs `script` on it

@@ -7,8 +7,9 @@
 Left: the eigenvalues of the state matrix A (eq. 5.1) in the complex plane, one
 marker per damping b, with circles |lambda| = omega of the first run's modes
 (figure 5-1's radial grid). Real (overdamped) eigenvalues far left of the
-complex ones are counted in the legend, not drawn. Right: each underdamped
-mode's shape (first run) as the chain's small displacement from hanging.
+complex ones are counted in the legend, not drawn. Right: the lowest
+underdamped modes' shapes (last run: the model's own b by default) as the
+chain's small sideways displacement from hanging.
 Needs python3-matplotlib (Debian; where pyenv shadows it, run /usr/bin/python3).
 """
 import argparse
@@ -21,13 +22,14 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
-def chain_profile(lengths, shape, scale):
-    """Node positions (x, z) of the chain bent by `scale` x the relative-angle shape."""
+def lateral_profile(lengths, shape):
+    """Node depths z and the linearised sideways displacements x = sum l_i theta_i
+    (theta = R q, the absolute angles) of a mode shape in relative angles q."""
     x, z, theta = [0.0], [0.0], 0.0
     for l, q in zip(lengths, shape):
-        theta += scale * q
-        x.append(x[-1] + l * math.sin(theta))
-        z.append(z[-1] - l * math.cos(theta))
+        theta += q
+        x.append(x[-1] + l * theta)
+        z.append(z[-1] - l)
     return x, z
 
 
@@ -48,7 +50,10 @@ def pole_map(ax, runs):
     for k, m in enumerate(runs[0]["modes"], start=1):
         w = math.hypot(*m["eigenvalue"])
         ax.add_patch(plt.Circle((0, 0), w, fill=False, ls=":", lw=0.7, color="0.5"))
-        ax.annotate(str(k), (-w * math.sin(0.35), w * math.cos(0.35)), color="0.4", fontsize=8)
+        if len(runs[0]["modes"]) <= 10:
+            ax.annotate(str(k), (-w * math.sin(0.35), w * math.cos(0.35)), color="0.4", fontsize=8)
+    radius = max([math.hypot(*m["eigenvalue"]) for r in runs for m in r["modes"]] + [1e-9])
+    ax.set_xlim(min(-1.1 * radius, 1.1 * (left - 0.5 * width)), 0.2 * radius)  # stable: the left half plane
     ax.axhline(0, color="0.7", lw=0.6)
     ax.axvline(0, color="0.7", lw=0.6)
     ax.set_xlabel("Re(lambda) [1/s]")
@@ -58,20 +63,17 @@ def pole_map(ax, runs):
     ax.grid(alpha=0.3)
 
 
-def mode_shapes(ax, lengths, run):
+def mode_shapes(ax, lengths, run, count):
     total = sum(lengths)
-    x0, z0 = chain_profile(lengths, [0.0] * len(lengths), 0.0)
-    ax.plot(x0, z0, color="0.7", lw=1, label="rest")
-    for k, m in enumerate(run["modes"], start=1):
-        shape = m["shape"]
-        probe, _ = chain_profile(lengths, shape, 1e-6)
-        amp = max(abs(v) for v in probe) / 1e-6 or 1.0
-        x, z = chain_profile(lengths, shape, 0.25 * total / amp)  # largest sideways displacement L/4
-        ax.plot(x, z, "o-", ms=3, lw=1.2, label=f"mode {k}: {m['frequency_hz']:.4g} Hz")
+    ax.plot([0, 0], [0, -total], color="0.7", lw=1, label="rest")
+    for k, m in enumerate(run["modes"][:count], start=1):
+        x, z = lateral_profile(lengths, m["shape"])
+        scale = 0.25 * total / (max(abs(v) for v in x) or 1.0)  # largest sideways displacement L/4
+        ax.plot([scale * v for v in x], z, "o-", ms=3, lw=1.2, label=f"mode {k}: {m['frequency_hz']:.4g} Hz")
     ax.set_aspect("equal", adjustable="datalim")
-    ax.set_xlabel("x [m]")
+    ax.set_xlabel("x [m] (linearised, scaled)")
     ax.set_ylabel("z [m]")
-    ax.set_title(f"mode shapes (b = {run['damping']:g})")
+    ax.set_title(f"lowest mode shapes (b = {run['damping']:g})")
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
 
@@ -80,12 +82,13 @@ def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("data", help="JSON written by whip modes --plot")
     p.add_argument("--out", default="modes.png", help="image file (default modes.png)")
+    p.add_argument("--shapes", type=int, default=4, help="how many of the lowest mode shapes to draw (default 4)")
     a = p.parse_args()
     with open(a.data) as f:
         d = json.load(f)
     fig, (left, right) = plt.subplots(1, 2, figsize=(12, 5.5))
     pole_map(left, d["runs"])
-    mode_shapes(right, d["lengths"], d["runs"][0])
+    mode_shapes(right, d["lengths"], d["runs"][-1], a.shapes)
     fig.suptitle(d.get("description", ""), fontsize=9)
     fig.tight_layout()
     fig.savefig(a.out, dpi=120)
