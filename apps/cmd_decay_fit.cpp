@@ -25,6 +25,8 @@
 namespace whip::cli {
 namespace {
 
+constexpr PlotKind kDecayPlot{"out/decay-fit", "decay_fit", "plot_decay_fit.py"};
+
 struct DecayFitCliOptions {
   ModelOptions model;
   IntegratorCliOptions integrator;
@@ -42,14 +44,14 @@ ModelConfig decay_model(ModelOptions m) {
 
 // Figure 6-5: the record with the fit as CSV, the summary as JSON, then the script.
 std::string plot_decay(const std::string& arg, const nlohmann::json& summary, const DecayExperimentResult& r) {
-  const PlotTarget target = plot_target(arg, "out/decay-fit", "decay_fit");
+  const PlotTarget target = plot_target(arg, kDecayPlot);
   Eigen::VectorXd fit(r.time.size());
   for (Eigen::Index j = 0; j < r.time.size(); ++j) fit[j] = r.fit.fit(r.time[j]);
   const std::string series = target.data("_series.csv").string();
   write_columns(series, {"t", "tip_x", "fit"}, {&r.time, &r.tip_x, &fit});
   nlohmann::json data = summary;
   data["files"] = {{"series", series}};
-  return draw_plot(target, "plot_decay_fit.py", data);
+  return draw_plot(target, kDecayPlot, data);
 }
 
 void run_decay_fit(const DecayFitCliOptions& o) {
@@ -128,12 +130,7 @@ void register_decay_fit(CLI::App& app) {
          "FFT length of the starting frequency's spectrum (default 1048576 = 2^20)")
       ->type_name("N")
       ->group("Experiment");
-  sub->add_option_function<std::string>(
-         "--plot", [o](const std::string& v) { o->plot = v; },
-         "Draw figure 6-5 (tip x, fit, envelope): DIR/decay_fit.png (default out/decay-fit) or FILE.png, with the "
-         "data beside it (python3 apps/plots/plot_decay_fit.py)")
-      ->expected(0, 1)
-      ->type_name("[DIR|FILE]");
+  add_plot_option(*sub, o->plot, "figure 6-5 (tip x, fit, envelope)", kDecayPlot);
   sub->add_flag("--json", o->json,
                 "Print one JSON object {frequency_hz, decay_time_s, amplitude, phase, linear: {frequency_hz, "
                 "decay_time_s}, damped_sine_fit, ...}");

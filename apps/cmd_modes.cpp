@@ -22,6 +22,8 @@
 namespace whip::cli {
 namespace {
 
+constexpr PlotKind kModesPlot{"out/modes", "modes", "plot_modes.py"};
+
 struct ModesOptions {
   ModelOptions model;
   std::string source = "auto";
@@ -84,17 +86,10 @@ void print_modes(const std::string& source, int dof, const ModalAnalysis& modal,
 }
 
 // The pole map and shapes: DATA.json ({"description", "lengths", "runs": [{"damping", ...modes}]}) and the image.
-std::string plot_modes(const std::string& arg, const ModelConfig& config, const std::vector<DampingRun>& runs,
-                       const std::vector<nlohmann::json>& results) {
-  const PlotTarget target = plot_target(arg, "out/modes", "modes");
-  nlohmann::json data = {{"description", config.description}, {"lengths", config.whip.length}};
-  data["runs"] = nlohmann::json::array();
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    nlohmann::json r = results[i];
-    r["damping"] = runs[i].damping;
-    data["runs"].push_back(std::move(r));
-  }
-  return draw_plot(target, "plot_modes.py", data);
+std::string plot_modes(const std::string& arg, const ModelConfig& config, const nlohmann::json& runs) {
+  const PlotTarget target = plot_target(arg, kModesPlot);
+  const nlohmann::json data = {{"description", config.description}, {"lengths", config.whip.length}, {"runs", runs}};
+  return draw_plot(target, kModesPlot, data);
 }
 
 void run_modes(const ModesOptions& o) {
@@ -108,25 +103,20 @@ void run_modes(const ModesOptions& o) {
   const int dof = config.build().nv;
   const std::vector<DampingRun> runs = damping_runs(config, o.dampings, o.plot.has_value());
   std::vector<ModalAnalysis> modal;
-  std::vector<nlohmann::json> results;
+  nlohmann::json results = nlohmann::json::array();  // [{"damping", ...modes_json}]
   for (const DampingRun& r : runs) {
     modal.push_back(analyse(r.config, source));
-    results.push_back(modes_json(source, dof, modal.back()));
+    nlohmann::json j = modes_json(source, dof, modal.back());
+    j["damping"] = r.damping;
+    results.push_back(std::move(j));
   }
   // Without --dampings only the model's own b is printed (--plot alone adds runs to the figure only).
   const bool listed = !o.dampings.empty();
   const std::size_t own = listed ? 0 : runs.size() - 1;  // the unscaled run is the last
   if (o.json) {
-    nlohmann::json j = results[own];
-    if (listed) {
-      j = {{"runs", nlohmann::json::array()}};
-      for (std::size_t i = 0; i < runs.size(); ++i) {
-        nlohmann::json r = results[i];
-        r["damping"] = runs[i].damping;
-        j["runs"].push_back(std::move(r));
-      }
-    }
-    if (o.plot) j["plot"] = plot_modes(*o.plot, config, runs, results);
+    nlohmann::json j = listed ? nlohmann::json{{"runs", results}} : results[own];
+    if (!listed) j.erase("damping");
+    if (o.plot) j["plot"] = plot_modes(*o.plot, config, results);
     fmt::print("{}\n", j.dump());
     return;
   }
@@ -134,7 +124,7 @@ void run_modes(const ModesOptions& o) {
     if (listed) fmt::print("{}b = {:g} N m s/rad\n", i ? "\n" : "", runs[i].damping);
     print_modes(source, dof, modal[i], o.shapes);
   }
-  if (o.plot) fmt::print("plot: {}\n", plot_modes(*o.plot, config, runs, results));
+  if (o.plot) fmt::print("plot: {}\n", plot_modes(*o.plot, config, results));
 }
 
 }  // namespace
@@ -150,12 +140,7 @@ void register_modes(CLI::App& app) {
       ->check(CLI::IsMember({"auto", "analytic", "engine"}));
   sub->add_flag("--shapes", o->shapes, "Also print each mode shape (relative joint angles, largest entry 1)");
   add_dampings_option(*sub, o->dampings);
-  sub->add_option_function<std::string>(
-         "--plot", [o](const std::string& v) { o->plot = v; },
-         "Draw the pole map (figure 5-1, one marker per b) and the mode shapes: DIR/modes.png (default out/modes) or "
-         "FILE.png, with the data beside it (python3 apps/plots/plot_modes.py)")
-      ->expected(0, 1)
-      ->type_name("[DIR|FILE]");
+  add_plot_option(*sub, o->plot, "the pole map (figure 5-1, one marker per b) and the mode shapes", kModesPlot);
   sub->add_flag("--json", o->json,
                 "Print one JSON object {\"modes\":[{frequency_hz, decay_time_s (null when undamped), damping_ratio, "
                 "eigenvalue [re, im], shape}], \"real_eigenvalues\"} ({\"runs\": [...]} with --dampings)");

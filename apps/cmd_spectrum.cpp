@@ -27,6 +27,8 @@
 namespace whip::cli {
 namespace {
 
+constexpr PlotKind kSpectrumPlot{"out/spectrum", "spectrum", "plot_spectrum.py"};
+
 struct SpectrumCliOptions {
   ModelOptions model;
   IntegratorCliOptions integrator;
@@ -107,7 +109,7 @@ void print_run(const Run& run) {
 
 // Figure 5-2: per run the record and the spectrum as CSV, the summary as JSON, then the script.
 std::string plot_spectrum(const std::string& arg, const nlohmann::json& summary, const std::vector<Run>& runs) {
-  const PlotTarget target = plot_target(arg, "out/spectrum", "spectrum");
+  const PlotTarget target = plot_target(arg, kSpectrumPlot);
   nlohmann::json data = summary;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const SpectrumExperimentResult& r = runs[i].result;
@@ -126,7 +128,7 @@ std::string plot_spectrum(const std::string& arg, const nlohmann::json& summary,
     data["runs"][i]["theory_hz"] = r.theory_hz;
     data["runs"][i]["files"] = {{"series", series}, {"spectrum", spectrum}, {"raw", raw}};
   }
-  return draw_plot(target, "plot_spectrum.py", data);
+  return draw_plot(target, kSpectrumPlot, data);
 }
 
 void run_spectrum(const SpectrumCliOptions& o) {
@@ -206,12 +208,7 @@ void register_spectrum(CLI::App& app) {
   sub->add_flag("--fit", e.fit_damped_sine, "Also fit eq. 6.1 (a damped sinusoid) to the segment by Nelder-Mead")
       ->group("Experiment");
   add_dampings_option(*sub, o->dampings);
-  sub->add_option_function<std::string>(
-         "--plot", [o](const std::string& v) { o->plot = v; },
-         "Draw figure 5-2 (record and spectrum per b): DIR/spectrum.png (default out/spectrum) or FILE.png, with "
-         "the data beside it (python3 apps/plots/plot_spectrum.py)")
-      ->expected(0, 1)
-      ->type_name("[DIR|FILE]");
+  add_plot_option(*sub, o->plot, "figure 5-2 (record and spectrum per b)", kSpectrumPlot);
   sub->add_flag("--json", o->json,
                 "Print one JSON object {segment, raw_bin_width_hz, ..., \"runs\": [{damping, dominant_hz, "
                 "lowest_theory_hz, raw_bin_hz, modes, ...}]}");

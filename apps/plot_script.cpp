@@ -9,6 +9,7 @@
 #include <fstream>
 #include <system_error>
 
+#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -36,16 +37,25 @@ std::string python_interpreter() {
 
 }  // namespace
 
+void add_plot_option(CLI::App& app, std::optional<std::string>& plot, const std::string& what, const PlotKind& kind) {
+  app.add_option_function<std::string>(
+         "--plot", [&plot](const std::string& v) { plot = v; },
+         fmt::format("Draw {}: DIR/{}.png (default {}) or FILE.png, with the data beside it (python3 apps/plots/{})",
+                     what, kind.name, kind.default_dir, kind.script))
+      ->expected(0, 1)
+      ->type_name("[DIR|FILE]");
+}
+
 std::filesystem::path PlotTarget::data(const std::string& suffix) const {
   return image.parent_path() / (image.stem().string() + suffix);
 }
 
-PlotTarget plot_target(const std::string& arg, const std::string& default_dir, const std::string& name) {
-  const std::filesystem::path p = arg.empty() ? std::filesystem::path(default_dir) : std::filesystem::path(arg);
+PlotTarget plot_target(const std::string& arg, const PlotKind& kind) {
+  const std::filesystem::path p = arg.empty() ? std::filesystem::path(kind.default_dir) : std::filesystem::path(arg);
   const std::string ext = p.extension().string();
   const bool file = ext == ".png" || ext == ".pdf" || ext == ".svg";
   PlotTarget t;
-  t.image = file ? p : p / (name + ".png");
+  t.image = file ? p : p / (std::string(kind.name) + ".png");
   const std::filesystem::path dir = t.image.parent_path();
   std::error_code ec;
   if (!dir.empty()) std::filesystem::create_directories(dir, ec);
@@ -96,13 +106,13 @@ void run_plot_script(const std::string& script, const std::vector<std::string>& 
                                          path, WIFEXITED(status) ? WEXITSTATUS(status) : -1));
 }
 
-std::string draw_plot(const PlotTarget& target, const std::string& script, const nlohmann::json& data) {
+std::string draw_plot(const PlotTarget& target, const PlotKind& kind, const nlohmann::json& data) {
   const std::string path = target.data("_data.json").string();
   std::ofstream f(path);
   if (!(f << data.dump() << '\n'))
     throw InputError(fmt::format("--plot: cannot write '{}': expected a writable path", path));
   f.close();
-  run_plot_script(script, {path, "--out", target.image.string()});
+  run_plot_script(kind.script, {path, "--out", target.image.string()});
   return target.image.string();
 }
 

@@ -3,13 +3,29 @@
 // matplotlib script of apps/plots/ on them.
 #pragma once
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 #include <nlohmann/json_fwd.hpp>
 
+namespace CLI {
+class App;
+}
+
 namespace whip::cli {
+
+// One command's figure: where a bare --plot writes, the image's name, the script.
+struct PlotKind {
+  const char* default_dir;  // "out/modes"
+  const char* name;         // "modes": DIR/modes.png
+  const char* script;       // "plot_modes.py" in apps/plots
+};
+
+// Registers `--plot [DIR|FILE]` on `app`: a bare --plot stores "" (the
+// kind's default folder). `what` says what is drawn; the help adds where.
+void add_plot_option(CLI::App& app, std::optional<std::string>& plot, const std::string& what, const PlotKind& kind);
 
 struct PlotTarget {
   std::filesystem::path image;  // FILE, or DIR/<name>.png
@@ -17,10 +33,10 @@ struct PlotTarget {
   std::filesystem::path data(const std::string& suffix) const;
 };
 
-// `arg` as given to --plot: empty (a bare --plot) means `default_dir`; a name
-// ending in .png, .pdf or .svg is the image itself; anything else is a
-// directory, holding <name>.png. The folder is created; InputError if it cannot be.
-PlotTarget plot_target(const std::string& arg, const std::string& default_dir, const std::string& name);
+// `arg` as given to --plot: empty (a bare --plot) means the kind's default
+// folder; a name ending in .png, .pdf or .svg is the image itself; anything
+// else is a directory, holding <name>.png. The folder is created; InputError if it cannot be.
+PlotTarget plot_target(const std::string& arg, const PlotKind& kind);
 
 // A CSV with a header line `names` and one column per vector (equal lengths),
 // %.17g; InputError when it cannot be written.
@@ -35,8 +51,8 @@ void write_columns(const std::filesystem::path& path, const std::vector<std::str
 // (exit 1) when the script cannot run or fails.
 void run_plot_script(const std::string& script, const std::vector<std::string>& args);
 
-// Writes `data` to the target's <stem>_data.json and runs `script` on it
-// (script DATA.json --out IMAGE); returns the image's path.
-std::string draw_plot(const PlotTarget& target, const std::string& script, const nlohmann::json& data);
+// Writes `data` to the target's <stem>_data.json and runs the kind's script on
+// it (script DATA.json --out IMAGE); returns the image's path.
+std::string draw_plot(const PlotTarget& target, const PlotKind& kind, const nlohmann::json& data);
 
 }  // namespace whip::cli
