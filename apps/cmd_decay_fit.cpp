@@ -97,8 +97,12 @@ void run_decay_fit(const DecayFitCliOptions& o) {
                io.dt);
     fmt::print("eq. 6.1 fit of the tip's x(t) (Nelder-Mead from the FFT peak {:.6f} Hz, {} evaluations{}):\n",
                r.fft_peak_hz, r.fit.evaluations, r.fit.converged ? "" : ", NOT converged: " + r.fit.message);
-    fmt::print("  C    {:.6g} m\n  tau  {:.6g} s   (linear prediction {:.6g} s, {:+.3f} %)\n", c.amplitude,
-               c.decay_time(), r.linear_decay_time_s, 100.0 * (c.decay_time() / r.linear_decay_time_s - 1.0));
+    const bool both_decay = std::isfinite(c.decay_time()) && std::isfinite(r.linear_decay_time_s);
+    const std::string tau_error =
+        both_decay ? fmt::format(", {:+.3f} %", 100.0 * (c.decay_time() / r.linear_decay_time_s - 1.0)) : "";
+    const auto seconds = [](double t) { return std::isfinite(t) ? fmt::format("{:.6g} s", t) : "undamped"; };
+    fmt::print("  C    {:.6g} m\n  tau  {}   (linear prediction {}{})\n", c.amplitude, seconds(c.decay_time()),
+               seconds(r.linear_decay_time_s), tau_error);
     fmt::print("  f    {:.6f} Hz (linear prediction {:.6f} Hz, {:+.2e} Hz)\n  phi  {:.6f} rad\n", c.frequency_hz,
                r.linear_frequency_hz, c.frequency_hz - r.linear_frequency_hz, c.phase);
     fmt::print("  rms residual {:.4g} m\n", r.fit.rms_residual);
