@@ -101,8 +101,9 @@ void print_run(const Run& run) {
   }
   if (a.fit) {
     const DampedSine& c = a.fit->fit;
-    fmt::print("  eq. 6.1 fit     f {:.6f} Hz, tau {:.5g} s, C {:.4g} rad, phi {:.4f} rad (rms {:.3g}{})\n",
-               c.frequency_hz, c.decay_time(), c.amplitude, c.phase, a.fit->rms_residual,
+    const std::string tau = std::isfinite(c.decay_time()) ? fmt::format("{:.5g} s", c.decay_time()) : "undamped";
+    fmt::print("  eq. 6.1 fit     f {:.6f} Hz, tau {}, C {:.4g} rad, phi {:.4f} rad (rms {:.3g}{})\n",
+               c.frequency_hz, tau, c.amplitude, c.phase, a.fit->rms_residual,
                a.fit->converged ? "" : ", not converged: " + a.fit->message);
   }
 }
