@@ -37,14 +37,13 @@ file(GLOB WHIP_DYNAMICS_SOURCES CONFIGURE_DEPENDS dynamics/*.cpp)
 file(GLOB WHIP_INTEGRATOR_SOURCES CONFIGURE_DEPENDS integrators/*.cpp)
 file(GLOB WHIP_CONTROL_SOURCES CONFIGURE_DEPENDS control/*.cpp)
 file(GLOB WHIP_OPTIMIZE_SOURCES CONFIGURE_DEPENDS optimize/*.cpp)
-file(GLOB WHIP_ANALYSIS_SOURCES CONFIGURE_DEPENDS analysis/*.cpp)
 
 whip_embed_presets(${CMAKE_CURRENT_SOURCE_DIR}/data/presets ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_presets.cpp)
 whip_embed_thesis_data(${CMAKE_CURRENT_SOURCE_DIR}/data/thesis ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_thesis_data.cpp)
 
 add_library(whip_lib
   ${WHIP_CORE_SOURCES} ${WHIP_DYNAMICS_SOURCES} ${WHIP_INTEGRATOR_SOURCES}
-  ${WHIP_CONTROL_SOURCES} ${WHIP_OPTIMIZE_SOURCES} ${WHIP_ANALYSIS_SOURCES}
+  ${WHIP_CONTROL_SOURCES} ${WHIP_OPTIMIZE_SOURCES}
   ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_presets.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_thesis_data.cpp)
 add_library(whip::whip ALIAS whip_lib)

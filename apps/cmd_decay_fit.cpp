@@ -12,8 +12,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "analysis/chain_record.hpp"
-#include "analysis/decay_experiment.hpp"
+#include "optimize/chain_record.hpp"
+#include "optimize/decay_experiment.hpp"
 #include "apps/commands.hpp"
 #include "apps/damped_sine_json.hpp"
 #include "apps/integrator_options.hpp"

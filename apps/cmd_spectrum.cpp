@@ -13,8 +13,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "analysis/chain_record.hpp"
-#include "analysis/spectrum_experiment.hpp"
+#include "optimize/chain_record.hpp"
+#include "optimize/spectrum_experiment.hpp"
 #include "apps/commands.hpp"
 #include "apps/damped_sine_json.hpp"
 #include "apps/damping_runs.hpp"

@@ -6,9 +6,9 @@
 #include <catch2/catch.hpp>
 #include <Eigen/Core>
 
-#include "analysis/damped_sine_fit.hpp"
-#include "analysis/decay_experiment.hpp"
-#include "analysis/spectrum.hpp"
+#include "optimize/damped_sine_fit.hpp"
+#include "optimize/decay_experiment.hpp"
+#include "optimize/spectrum.hpp"
 #include "core/error.hpp"
 
 using namespace whip;

@@ -6,8 +6,8 @@
 #include <catch2/catch.hpp>
 #include <Eigen/Core>
 
-#include "analysis/spectrum.hpp"
-#include "analysis/spectrum_experiment.hpp"
+#include "optimize/spectrum.hpp"
+#include "optimize/spectrum_experiment.hpp"
 #include "core/error.hpp"
 
 using namespace whip;

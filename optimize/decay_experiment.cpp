@@ -1,11 +1,11 @@
-#include "analysis/decay_experiment.hpp"
+#include "optimize/decay_experiment.hpp"
 
 #include <cmath>
 
 #include <fmt/format.h>
 
-#include "analysis/chain_record.hpp"
-#include "analysis/spectrum.hpp"
+#include "optimize/chain_record.hpp"
+#include "optimize/spectrum.hpp"
 #include "core/error.hpp"
 #include "dynamics/linearization.hpp"
 #include "dynamics/modal_fit.hpp"

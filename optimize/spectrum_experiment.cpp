@@ -1,11 +1,11 @@
-#include "analysis/spectrum_experiment.hpp"
+#include "optimize/spectrum_experiment.hpp"
 
 #include <cmath>
 #include <memory>
 
 #include <fmt/format.h>
 
-#include "analysis/chain_record.hpp"
+#include "optimize/chain_record.hpp"
 #include "core/error.hpp"
 #include "dynamics/linearization.hpp"
 

@@ -8,8 +8,8 @@
 
 #include <Eigen/Core>
 
-#include "analysis/damped_sine_fit.hpp"
-#include "analysis/spectrum.hpp"
+#include "optimize/damped_sine_fit.hpp"
+#include "optimize/spectrum.hpp"
 #include "core/presets.hpp"
 #include "integrators/simulation.hpp"
 

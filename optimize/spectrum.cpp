@@ -1,4 +1,4 @@
-#include "analysis/spectrum.hpp"
+#include "optimize/spectrum.hpp"
 
 #include <cmath>
 #include <complex>

@@ -1,4 +1,4 @@
-#include "analysis/chain_record.hpp"
+#include "optimize/chain_record.hpp"
 
 #include <cmath>
 

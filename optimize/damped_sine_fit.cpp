@@ -1,4 +1,4 @@
-#include "analysis/damped_sine_fit.hpp"
+#include "optimize/damped_sine_fit.hpp"
 
 #include <cmath>
 #include <limits>
