@@ -64,7 +64,8 @@ file(GLOB WHIP_APP_SOURCES CONFIGURE_DEPENDS apps/*.cpp)
 add_executable(whip ${WHIP_APP_SOURCES})
 target_link_libraries(whip PRIVATE whip::whip CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 whip_set_warnings(whip)
-target_compile_definitions(whip PRIVATE WHIP_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(whip PRIVATE WHIP_VERSION="${PROJECT_VERSION}"
+  WHIP_PLOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/apps/plots")  # --plot runs these scripts
 
 # ---- benchmarks and tests ---------------------------------------------------
 if(WHIP_BUILD_BENCH)

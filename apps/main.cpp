@@ -51,6 +51,8 @@ int main(int argc, char** argv) {
     register_compare_optimizers(app);
     register_modes(app);
     register_fit(app);
+    register_spectrum(app);
+    register_decay_fit(app);
 
     // Name an unknown or missing command (CLI11 would only say "A subcommand is required").
     std::vector<std::string> commands;
@@ -76,6 +78,8 @@ int main(int argc, char** argv) {
     return fail(exit_bad_input, e.what());
   } catch (const NumericalError& e) {
     return fail(exit_numerical, e.what());
+  } catch (const PlotError& e) {
+    return fail(exit_internal, e.what());
   } catch (const std::exception& e) {
     return fail(exit_internal, fmt::format("internal error: {}", e.what()));
   } catch (...) {
