@@ -28,6 +28,7 @@ if(NOT TARGET NLopt::nlopt_cxx)
 endif()
 
 include(cmake/WhipWarnings.cmake)
+include(cmake/WhipMujoco.cmake)
 include(cmake/EmbedPresets.cmake)
 include(cmake/EmbedData.cmake)
 
@@ -65,6 +66,16 @@ add_executable(whip ${WHIP_APP_SOURCES})
 target_link_libraries(whip PRIVATE whip::whip CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 whip_set_warnings(whip)
 target_compile_definitions(whip PRIVATE WHIP_VERSION="${PROJECT_VERSION}")
+
+# ---- the optional MuJoCo 2.2 bridge (crosscheck, MuJoCo columns of bench) ----
+if(WHIP_HAVE_MUJOCO)
+  file(GLOB WHIP_MUJOCO_SOURCES CONFIGURE_DEPENDS apps/mujoco/*.cpp)
+  add_library(whip_mujoco STATIC ${WHIP_MUJOCO_SOURCES})
+  target_link_libraries(whip_mujoco PUBLIC whip::whip mujoco::mujoco PRIVATE fmt::fmt)
+  target_compile_definitions(whip_mujoco PUBLIC WHIP_WITH_MUJOCO=1)
+  whip_set_warnings(whip_mujoco)
+  target_link_libraries(whip PRIVATE whip_mujoco)
+endif()
 
 # ---- benchmarks and tests ---------------------------------------------------
 if(WHIP_BUILD_BENCH)

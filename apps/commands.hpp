@@ -43,5 +43,8 @@ void register_landscape(CLI::App& app);
 void register_compare_optimizers(CLI::App& app);
 void register_modes(CLI::App& app);
 void register_fit(CLI::App& app);
+void register_export_mjcf(CLI::App& app);
+void register_crosscheck(CLI::App& app);
+void register_bench(CLI::App& app);
 
 }  // namespace whip::cli

@@ -51,6 +51,9 @@ int main(int argc, char** argv) {
     register_compare_optimizers(app);
     register_modes(app);
     register_fit(app);
+    register_export_mjcf(app);
+    register_crosscheck(app);
+    register_bench(app);
 
     // Name an unknown or missing command (CLI11 would only say "A subcommand is required").
     std::vector<std::string> commands;

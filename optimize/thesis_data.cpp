@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
 
@@ -18,6 +19,33 @@ std::string thesis_data(const std::string& name) {
     if (name == f.name) return f.json;
   throw InputError(fmt::format("thesis table '{}' is unknown: expected one of {}", name,
                                fmt::join(thesis_data_names(), ", ")));
+}
+
+std::vector<ThesisOptimum> thesis_optima() {
+  std::vector<ThesisOptimum> out;
+  const nlohmann::json doc = nlohmann::json::parse(thesis_data("optima"));
+  for (const auto& j : doc.at("optima")) {
+    ThesisOptimum o;
+    o.task = j.at("task").get<std::string>();
+    o.whip = j.at("whip").get<std::string>();
+    o.target = j.at("target").get<int>();
+    o.table = j.at("table").get<std::string>();
+    o.params = j.at("params").get<std::vector<double>>();
+    o.L_star = j.at("L_star").get<double>();
+    out.push_back(o);
+  }
+  return out;
+}
+
+ThesisOptimum thesis_optimum(const std::string& task, const std::string& whip, int target) {
+  std::vector<std::string> known;
+  for (const ThesisOptimum& o : thesis_optima()) {
+    if (o.task == task && o.whip == whip && o.target == target) return o;
+    known.push_back(fmt::format("{} {} target {}", o.task, o.whip, o.target));
+  }
+  throw InputError(fmt::format("the thesis has no optimum for the {} task with the {} whip at target {}: expected one "
+                               "of {}",
+                               task, whip, target, fmt::join(known, ", ")));
 }
 
 }  // namespace whip

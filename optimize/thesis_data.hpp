@@ -1,5 +1,6 @@
 // Tables read from the thesis and kept in data/thesis/*.json (table 7.4: the
-// landscape ranges; table C.1: the optimiser comparison), embedded in the
+// landscape ranges; table C.1: the optimiser comparison; optima: tables 7.3,
+// 7.5 and 8.2), embedded in the
 // library at build time by cmake/EmbedData.cmake: nothing reads the source
 // tree at run time.
 #pragma once
@@ -19,5 +20,17 @@ const std::vector<EmbeddedThesisFile>& embedded_thesis_files();
 std::vector<std::string> thesis_data_names();
 // The JSON text of data/thesis/<name>.json; throws InputError for an unknown name.
 std::string thesis_data(const std::string& name);
+
+// An optimum of the thesis (data/thesis/optima.json).
+struct ThesisOptimum {
+  std::string task, whip;  // "planar" | "spatial", a preset name
+  int target = 1;          // spatial target index (1 for planar)
+  std::string table;       // "7.3", "7.5", "8.2"
+  std::vector<double> params;
+  double L_star = 0.0;
+};
+std::vector<ThesisOptimum> thesis_optima();
+// Throws InputError when the thesis has no optimum for (task, whip, target).
+ThesisOptimum thesis_optimum(const std::string& task, const std::string& whip, int target = 1);
 
 }  // namespace whip

@@ -106,15 +106,23 @@ void WhipTask::initial_state(const Eigen::VectorXd& phi_i, Eigen::VectorXd& q0) 
   q0[handle + 1] = std::atan2(d.x(), cos_b);  // beta in (-pi/2, pi/2)
 }
 
-TaskEvaluation WhipTask::evaluate(const Eigen::VectorXd& params, const TaskSampleFn& sample, int sample_every) const {
+ImpedanceController WhipTask::controller(const Eigen::VectorXd& params) const {
   check_parameters(params);
+  const int arm = arm_dof_of(kind_);
+  const double t0 = options_.activation_time;
+  return ImpedanceController(*model_, options_.gains,
+                             ZeroTorqueTrajectory::discrete(params.head(arm), params.segment(arm, arm), t0,
+                                                            params[2 * arm]),
+                             t0);
+}
+
+TaskEvaluation WhipTask::evaluate(const Eigen::VectorXd& params, const TaskSampleFn& sample, int sample_every) const {
+  ImpedanceController controller = this->controller(params);  // checks params
   const Model& m = *model_;
   const int arm = arm_dof_of(kind_);
   const double t0 = options_.activation_time;
-  const Eigen::VectorXd phi_i = params.head(arm), phi_f = params.segment(arm, arm);
+  const Eigen::VectorXd phi_i = params.head(arm);
   const double D = params[2 * arm];
-
-  ImpedanceController controller(m, options_.gains, ZeroTorqueTrajectory::discrete(phi_i, phi_f, t0, D), t0);
   Inputs inputs;
   inputs.torque = [&controller](double t, const VectorRef& q, const VectorRef& qd, Eigen::Ref<Eigen::VectorXd> tau) {
     controller(t, q, qd, tau);

@@ -70,6 +70,8 @@ class WhipTask {
   // when the straight-down handle is at the two-hinge singularity.
   void initial_state(const Eigen::VectorXd& phi_i, Eigen::VectorXd& q0) const;
   void check_parameters(const Eigen::VectorXd& params) const;
+  // The arm's controller for `params` (eq. 7.1 / 8.1): what evaluate() applies.
+  ImpedanceController controller(const Eigen::VectorXd& params) const;
 
   const Model& model() const { return *model_; }
   TaskKind kind() const { return kind_; }

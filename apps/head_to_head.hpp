@@ -1,0 +1,28 @@
+// Per-step cost of our engine and, when built in, MuJoCo's, timed alternately
+// in one process (optimize/timing.hpp): the whole controlled step of the whip
+// task, or the free (unforced) step of any model.
+#pragma once
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "optimize/whip_task.hpp"
+
+namespace whip::cli {
+
+struct HeadToHead {
+  double us_ours = 0.0;
+  std::optional<double> us_mujoco;   // controller + mj_step (the same controller as ours)
+  std::optional<double> us_mj_step;  // mj_step alone, no controller
+  std::optional<double> speedup() const {
+    if (!us_mujoco) return std::nullopt;
+    return *us_mujoco / us_ours;
+  }
+};
+
+// The task at `params` from t = 0 for `steps` steps, `repeats` rounds.
+HeadToHead time_task(const WhipTask& task, const Eigen::VectorXd& params, int repeats, long steps);
+// A free run of `model` from (q0, 0) under semi-implicit Euler at h.
+HeadToHead time_free(const Model& model, const Eigen::VectorXd& q0, double h, int repeats, long steps);
+
+}  // namespace whip::cli

@@ -1,0 +1,116 @@
+#include "apps/mujoco/mj_whip.hpp"
+
+#include <cstring>
+#include <memory>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+
+namespace whip::mujoco {
+namespace {
+
+// MuJoCo's default error handler exits the process; ours throws instead.
+void throw_error(const char* message) { throw std::runtime_error(fmt::format("MuJoCo: {}", message)); }
+void ignore_warning(const char*) {}  // counted in mjData.warning, reported by warnings()
+
+mjModel* load(const std::string& xml) {
+  mju_user_error = throw_error;
+  mju_user_warning = ignore_warning;
+  auto vfs = std::make_unique<mjVFS>();  // about 1 MB: not on the stack
+  mj_defaultVFS(vfs.get());
+  const char* name = "whip.xml";
+  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0)
+    throw std::runtime_error("MuJoCo: cannot create the in-memory MJCF file");
+  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), name)], xml.data(), xml.size());
+  char error[1000] = "";
+  mjModel* m = mj_loadXML(name, vfs.get(), error, sizeof error);
+  mj_deleteVFS(vfs.get());
+  if (!m) throw InputError(fmt::format("MuJoCo {} rejected the exported model: {}", mj_versionString(), error));
+  return m;
+}
+
+int id_of(const mjModel* m, int type, const std::string& name) {
+  const int id = mj_name2id(m, type, name.c_str());
+  if (id < 0) throw std::runtime_error(fmt::format("MuJoCo model has no '{}'", name));
+  return id;
+}
+
+}  // namespace
+
+std::string version() { return mj_versionString(); }
+
+MjWhip::MjWhip(const Model& model, const MjcfOptions& options, bool exact_inertia)
+    : m_(load(write_mjcf(model, options))), nv_(model.nv) {
+  d_.reset(mj_makeData(m_.get()));
+  mjModel* m = m_.get();
+  if (m->nv != model.nv || m->njnt != model.nv)
+    throw std::runtime_error(fmt::format("MuJoCo model has {} DOF: expected {}", m->nv, model.nv));
+  for (int i = 0; i < model.nv; ++i) {
+    const int j = id_of(m, mjOBJ_JOINT, mjcf_joint_name(model, i));
+    if (m->jnt_type[j] != mjJNT_HINGE) throw std::runtime_error("MuJoCo joint is not a hinge");
+    dof_.push_back(m->jnt_dofadr[j]);
+    qpos_.push_back(m->jnt_qposadr[j]);
+  }
+  tip_site_ = id_of(m, mjOBJ_SITE, "tip");
+  if (exact_inertia) {
+    for (const MjcfBody& mb : mjcf_bodies(model)) {
+      const int b = id_of(m, mjOBJ_BODY, mb.name);
+      for (int k = 0; k < 3; ++k)
+        if (mjcf_inertia_is_placeholder(model, mb.body(), k))
+          m->body_inertia[3 * b + k] = model.inertia[mb.body()].inertia_com(k, k);
+    }
+    mj_setConst(m, d_.get());
+  }
+}
+
+void MjWhip::set_state(const VectorRef& q, const VectorRef& qd) {
+  for (int i = 0; i < nv_; ++i) {
+    d_->qpos[qpos_[static_cast<std::size_t>(i)]] = q[i];
+    d_->qvel[dof_[static_cast<std::size_t>(i)]] = qd[i];
+  }
+}
+
+void MjWhip::set_applied(const VectorRef& tau) {
+  for (int i = 0; i < nv_; ++i) d_->qfrc_applied[dof_[static_cast<std::size_t>(i)]] = tau[i];
+}
+
+void MjWhip::get_state(Eigen::VectorXd& q, Eigen::VectorXd& qd) const {
+  q.resize(nv_);
+  qd.resize(nv_);
+  for (int i = 0; i < nv_; ++i) {
+    q[i] = d_->qpos[qpos_[static_cast<std::size_t>(i)]];
+    qd[i] = d_->qvel[dof_[static_cast<std::size_t>(i)]];
+  }
+}
+
+void MjWhip::full_mass_matrix(Eigen::MatrixXd& M) const {
+  std::vector<mjtNum> dense(static_cast<std::size_t>(nv_ * nv_));
+  mj_fullM(m_.get(), dense.data(), d_->qM);
+  M.resize(nv_, nv_);
+  for (int i = 0; i < nv_; ++i)
+    for (int j = 0; j < nv_; ++j) M(i, j) = dense[static_cast<std::size_t>(dof(i) * nv_ + dof(j))];
+}
+
+Eigen::Vector3d MjWhip::tip() const { return Eigen::Vector3d::Map(d_->site_xpos + 3 * tip_site_); }
+
+void MjWhip::set_energy_flag(bool on) {
+  if (on)
+    m_->opt.enableflags |= mjENBL_ENERGY;
+  else
+    m_->opt.enableflags &= ~mjENBL_ENERGY;
+}
+
+std::string MjWhip::warnings() const {
+  std::string out;
+  const char* names[] = {"bad qpos", "bad qvel", "bad qacc"};
+  const int kinds[] = {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC};
+  for (int k = 0; k < 3; ++k)
+    if (d_->warning[kinds[k]].number > 0)
+      out += fmt::format("{}{} ({} times, at t = {})", out.empty() ? "" : ", ", names[k], d_->warning[kinds[k]].number,
+                         d_->time);
+  return out;
+}
+
+}  // namespace whip::mujoco

@@ -1,0 +1,106 @@
+#include "optimize/timing.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "dynamics/aba.hpp"
+
+namespace whip {
+namespace {
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+TaskSetup make_task_setup(const WhipTask& task, const Eigen::VectorXd& params) {
+  TaskSetup s;
+  s.controller = std::make_unique<ImpedanceController>(task.controller(params));
+  ImpedanceController* c = s.controller.get();
+  s.inputs.torque = [c](double t, const VectorRef& q, const VectorRef& qd, Eigen::Ref<Eigen::VectorXd> tau) {
+    (*c)(t, q, qd, tau);
+  };
+  const int arm = task.model().summary.arm_dof;
+  const double t0 = task.options().activation_time;
+  s.inputs.breakpoints = {t0, t0 + params[2 * arm]};
+  task.initial_state(params.head(arm), s.q0);
+  return s;
+}
+
+IntegratorRun::IntegratorRun(const Model& model, Inputs inputs, const IntegratorOptions& options, Eigen::VectorXd q0)
+    : integrator_(make_integrator(model, std::move(inputs), options)), q0_(std::move(q0)), h_(options.dt) {
+  if (!integrator_->fixed_step()) throw InputError("timing needs a fixed-step integrator: expected not cvode");
+  restart();
+}
+
+void IntegratorRun::restart() {
+  integrator_->reset(0.0, q0_, Eigen::VectorXd::Zero(q0_.size()));
+  k_ = 0;
+}
+
+void IntegratorRun::run(long steps) {
+  for (long i = 0; i < steps; ++i) {
+    const StepStatus s = integrator_->advance_to(static_cast<double>(++k_) * h_);
+    if (!s.ok()) throw std::runtime_error(s.message);
+  }
+}
+
+std::vector<double> time_alternately(const std::vector<Stepper*>& steppers, int repeats, long steps) {
+  if (repeats < 1) throw InputError(fmt::format("repeats = {}: expected >= 1", repeats));
+  if (steps < 1) throw InputError(fmt::format("timing steps = {}: expected >= 1", steps));
+  for (Stepper* s : steppers) {  // warm-up: caches, branch predictors, lazy allocations
+    s->restart();
+    s->run(std::min(steps, 1000L));
+  }
+  std::vector<std::vector<double>> us(steppers.size());
+  for (int r = 0; r < repeats; ++r)
+    for (std::size_t i = 0; i < steppers.size(); ++i) {
+      steppers[i]->restart();
+      const auto start = std::chrono::steady_clock::now();
+      steppers[i]->run(steps);
+      us[i].push_back(1e6 * seconds_since(start) / static_cast<double>(steps));
+    }
+  std::vector<double> out;
+  for (auto& v : us) out.push_back(median(v));
+  return out;
+}
+
+double aba_ns_per_dof(const Model& model, int repeats, long calls) {
+  if (repeats < 1 || calls < 1) throw InputError(fmt::format("repeats {} and calls {}: expected >= 1", repeats, calls));
+  Data data(model);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  Eigen::VectorXd q(model.nv), qd(model.nv), tau(model.nv);
+  for (int i = 0; i < model.nv; ++i) {
+    q[i] = u(rng);
+    qd[i] = u(rng);
+    tau[i] = 0.1 * u(rng);
+  }
+  std::vector<double> ns;
+  double sink = 0.0;
+  for (int r = 0; r <= repeats; ++r) {  // round 0 warms up
+    const auto start = std::chrono::steady_clock::now();
+    for (long c = 0; c < calls; ++c) {
+      aba(model, data, q, qd, tau);
+      sink += data.qdd[0];
+    }
+    if (r > 0) ns.push_back(1e9 * seconds_since(start) / static_cast<double>(calls * model.nv));
+  }
+  if (!std::isfinite(sink)) throw std::runtime_error("ABA produced a non-finite result while timing");
+  return median(ns);
+}
+
+}  // namespace whip

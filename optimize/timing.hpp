@@ -1,0 +1,58 @@
+// Timing harness for engines run head to head: a restartable controlled run
+// (Stepper), ours through the integrator, and alternating median timing.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "control/impedance.hpp"
+#include "integrators/integrator.hpp"
+#include "optimize/whip_task.hpp"
+
+namespace whip {
+
+// A simulation that can restart from its initial state and take steps.
+class Stepper {
+ public:
+  virtual ~Stepper() = default;
+  virtual std::string name() const = 0;
+  virtual void restart() = 0;         // t = 0, the initial state
+  virtual void run(long steps) = 0;   // that many whole steps (inputs, dynamics, update)
+};
+
+// The whip task's inputs at `params` (what WhipTask::evaluate applies) and its initial state.
+struct TaskSetup {
+  std::unique_ptr<ImpedanceController> controller;  // inputs.torque calls it
+  Inputs inputs;
+  Eigen::VectorXd q0;
+};
+TaskSetup make_task_setup(const WhipTask& task, const Eigen::VectorXd& params);
+
+// Our engine: make_integrator(model, inputs, options) from (q0, 0).
+class IntegratorRun final : public Stepper {
+ public:
+  IntegratorRun(const Model& model, Inputs inputs, const IntegratorOptions& options, Eigen::VectorXd q0);
+  std::string name() const override { return "whip"; }
+  void restart() override;
+  void run(long steps) override;  // a failed step throws std::runtime_error with its message
+  Integrator& integrator() { return *integrator_; }
+
+ private:
+  std::unique_ptr<Integrator> integrator_;
+  Eigen::VectorXd q0_;
+  double h_;
+  long k_ = 0;
+};
+
+// Per-step cost [us] of each stepper: `repeats` rounds, each restarting every
+// stepper in turn and running `steps` steps; the median over the rounds. One
+// untimed warm-up round first.
+std::vector<double> time_alternately(const std::vector<Stepper*>& steppers, int repeats, long steps);
+
+// ABA (forward dynamics) cost in ns per DOF at a fixed random state: the median
+// of `repeats` rounds of `calls` calls.
+double aba_ns_per_dof(const Model& model, int repeats, long calls);
+
+}  // namespace whip
