@@ -57,6 +57,7 @@ void add_dynamics(nlohmann::json& j, const mujoco::DynamicsCheck& c) {
   j["state_draws"] = c.draws;
   j["max_cond_M"] = c.max_cond;
   j["qacc_max_rel_err"] = c.qacc_max_rel_err;
+  j["qacc_worst_cond_M"] = c.qacc_worst_cond;
   j["mass_matrix_max_rel_err"] = c.mass_matrix_max_rel_err;
   j["energy_max_rel_err"] = c.energy_max_rel_err;
 }

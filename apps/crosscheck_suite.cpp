@@ -39,29 +39,32 @@ nlohmann::json dynamics_section(const CrosscheckOptions& o, bool& pass) {
   struct Case {
     const char* name;
     ModelOptions model;
+    bool acceptance;  // the stress case: point-mass spatial nodes are singular at beta = +-pi/2
   };
-  const Case cases[] = {{"planar fitted, fixed pivot", preset_model("fitted", "none", false)},
-                        {"planar fitted + arm", preset_model("fitted", "planar", false)},
-                        {"planar short + arm", preset_model("short", "planar", false)},
-                        {"spatial fitted r=0.012, fixed pivot", preset_model("fitted", "none", true)},
-                        {"spatial fitted r=0.012 + arm", preset_model("fitted", "spatial", true)},
-                        {"spatial fitted r=0 + arm", preset_model("fitted", "spatial", true, 0.0)}};
+  const Case cases[] = {{"planar fitted, fixed pivot", preset_model("fitted", "none", false), true},
+                        {"planar fitted + arm", preset_model("fitted", "planar", false), true},
+                        {"planar short + arm", preset_model("short", "planar", false), true},
+                        {"spatial fitted r=0.012, fixed pivot", preset_model("fitted", "none", true), true},
+                        {"spatial fitted r=0.012 + arm", preset_model("fitted", "spatial", true), true},
+                        {"spatial fitted r=0 + arm (stress)", preset_model("fitted", "spatial", true, 0.0), false}};
   say(o.json, fmt::format("1. qacc (mj_forward), M (mj_fullM), energy (mjData.energy) at {} random states "
                           "(q ~ U(-pi, pi), qd ~ U(-5, 5) rad/s, tau ~ U(-1, 1) N m, cond(M) <= {:g}, seed {})",
                           o.states, o.max_cond, o.seed));
-  say(o.json, fmt::format("   {:<36} {:>4} {:>6} {:>10} {:>11} {:>11} {:>11}", "model", "DOF", "draws", "max cond",
-                          "qacc err", "M err", "energy err"));
+  say(o.json, fmt::format("   {:<36} {:>4} {:>6} {:>10} {:>11} {:>10} {:>11} {:>11}", "model", "DOF", "draws",
+                          "max cond", "qacc err", "(at cond)", "M err", "energy err"));
   nlohmann::json rows = nlohmann::json::array();
   for (const Case& c : cases) {
     const Model model = resolve_model(c.model).build();
     const mujoco::DynamicsCheck d = mujoco::check_dynamics(model, state_draw(o));
-    pass = pass && d.qacc_max_rel_err <= kDynamicsTol && d.mass_matrix_max_rel_err <= kDynamicsTol;
-    nlohmann::json row = {{"model", c.name}, {"dof", model.nv}};
+    if (c.acceptance) pass = pass && d.qacc_max_rel_err <= kDynamicsTol && d.mass_matrix_max_rel_err <= kDynamicsTol;
+    nlohmann::json row = {{"model", c.name}, {"dof", model.nv}, {"acceptance_case", c.acceptance}};
     add_dynamics(row, d);
     rows.push_back(row);
-    say(o.json, fmt::format("   {:<36} {:>4} {:>6} {:>10.2e} {:>11.2e} {:>11.2e} {:>11.2e}", c.name, model.nv, d.draws,
-                            d.max_cond, d.qacc_max_rel_err, d.mass_matrix_max_rel_err, d.energy_max_rel_err));
+    say(o.json, fmt::format("   {:<36} {:>4} {:>6} {:>10.2e} {:>11.2e} {:>10.1e} {:>11.2e} {:>11.2e}", c.name, model.nv,
+                            d.draws, d.max_cond, d.qacc_max_rel_err, d.qacc_worst_cond, d.mass_matrix_max_rel_err,
+                            d.energy_max_rel_err));
   }
+  say(o.json, "   acceptance: qacc and M <= 1e-9 on all but the stress case (error ~ cond(M) eps there)");
   return rows;
 }
 

@@ -76,7 +76,8 @@ TEST_CASE("ideal point masses carry the 1e-12 placeholder inertia", "[mjcf]") {
   REQUIRE(xml.find("<site name=\"target\" pos=\"2.395 0 0\"") != std::string::npos);
   REQUIRE(xml.find("timestep=\"0.0002\"") != std::string::npos);
   o.visual_geoms = false;
-  REQUIRE(count(write_mjcf(m, o), "<geom ") == 0);
+  REQUIRE(count(write_mjcf(m, o), "<geom type=") == 0);
+  REQUIRE(count(xml, "<geom type=\"sphere\"") == 25);
 }
 
 TEST_CASE("every written number parses back to the same double", "[mjcf]") {

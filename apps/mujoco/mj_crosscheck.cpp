@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include <Eigen/Eigenvalues>
@@ -83,7 +84,11 @@ DynamicsCheck check_dynamics(const Model& model, const StateDraw& draw) {
     mj_forward(mj.m(), mj.d());
     for (int i = 0; i < n; ++i) qacc[i] = mj.d()->qacc[mj.dof(i)];
     mj.full_mass_matrix(M_mj);
-    c.qacc_max_rel_err = std::max(c.qacc_max_rel_err, rel_err(data.qdd, qacc));
+    const double qacc_err = rel_err(data.qdd, qacc);
+    if (qacc_err > c.qacc_max_rel_err) {
+      c.qacc_max_rel_err = qacc_err;
+      c.qacc_worst_cond = cond;
+    }
     c.mass_matrix_max_rel_err = std::max(c.mass_matrix_max_rel_err, rel_err(M_ours, M_mj));
     const Energy e = energy(model, data, q, qd);
     const Eigen::Vector2d ours(e.kinetic, e.gravity + e.spring), ref(mj.d()->energy[1], mj.d()->energy[0]);

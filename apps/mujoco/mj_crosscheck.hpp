@@ -30,6 +30,7 @@ struct DynamicsCheck {
   int states = 0, draws = 0;  // accepted states, all draws (the rest had cond(M) > max_cond)
   double max_cond = 0.0;      // the largest cond(M) among the accepted
   double qacc_max_rel_err = 0.0, mass_matrix_max_rel_err = 0.0;
+  double qacc_worst_cond = 0.0;     // cond(M) at the state of the largest qacc error
   double energy_max_rel_err = 0.0;  // over (kinetic, potential) against mjData.energy
 };
 DynamicsCheck check_dynamics(const Model& model, const StateDraw& draw);

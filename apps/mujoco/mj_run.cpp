@@ -13,8 +13,9 @@ MjcfOptions run_options(double h, const std::optional<Vec3>& target) {
 
 }  // namespace
 
-MujocoRun::MujocoRun(const Model& model, double h, Eigen::VectorXd q0, TorqueFn torque, std::optional<Vec3> target)
-    : mj_(model, run_options(h, target)), h_(h), q0_(std::move(q0)), q_(model.nv), qd_(model.nv),
+MujocoRun::MujocoRun(const Model& model, double h, Eigen::VectorXd q0, TorqueFn torque, std::optional<Vec3> target,
+                     bool exact_inertia)
+    : mj_(model, run_options(h, target), exact_inertia), h_(h), q0_(std::move(q0)), q_(model.nv), qd_(model.nv),
       tau_(Eigen::VectorXd::Zero(model.nv)), torque_(std::move(torque)) {
   mj_.set_energy_flag(false);
   restart();

@@ -12,8 +12,9 @@ namespace whip::mujoco {
 class MujocoRun final : public Stepper {
  public:
   // `torque` may be empty (no applied torque). The energy flag starts off.
+  // exact_inertia = false keeps the 1e-12 placeholders (see MjWhip).
   MujocoRun(const Model& model, double h, Eigen::VectorXd q0, TorqueFn torque = {},
-            std::optional<Vec3> target = std::nullopt);
+            std::optional<Vec3> target = std::nullopt, bool exact_inertia = true);
   std::string name() const override { return "mujoco"; }
   void restart() override;
   // Each step: tau(t_k + 1e-9 h, q_k, qd_k) into qfrc_applied (the time at which
