@@ -22,9 +22,9 @@ namespace whip::cli {
 namespace {
 
 struct BenchOptions {
-  int repeats = 7;
-  long steps = 10000;
-  long aba_calls = 20000;
+  int repeats = 31;
+  long steps = 1000;
+  long aba_calls = 5000;
   std::string nodes = "5,10,25,50,100";
   bool json = false;
 };
@@ -88,8 +88,8 @@ void run_bench(const BenchOptions& o) {
     return;
   }
   fmt::print("machine: {}\nbuild:   {}\n\n", cpu_model(), build_summary());
-  fmt::print("per controlled step (controller + dynamics + Euler update at h = 1e-4), median of {} alternating rounds "
-             "of {} steps\n",
+  fmt::print("per controlled step (controller + dynamics + Euler update at h = 1e-4): median of {} rounds of {} "
+             "steps along the 3 s task, engines alternating\n",
              o.repeats, o.steps);
   fmt::print("| case | DOF | whip [us] | MuJoCo [us] | mj_step alone [us] | speed-up |\n|---|---|---|---|---|---|\n");
   for (const auto& r : steps)
@@ -108,9 +108,9 @@ void run_bench(const BenchOptions& o) {
 void register_bench(CLI::App& app) {
   auto o = std::make_shared<BenchOptions>();
   CLI::App* sub = app.add_subcommand("bench", "Performance report: per-step cost against MuJoCo (when built in), ABA ns/DOF");
-  sub->add_option("--repeats", o->repeats, "Timing rounds, median reported (default 7)");
-  sub->add_option("--steps", o->steps, "Controlled steps per round (default 10000 = 1 s)");
-  sub->add_option("--aba-calls", o->aba_calls, "ABA calls per round at N = 25, scaled by 25/N (default 20000)");
+  sub->add_option("--repeats", o->repeats, "Timing rounds, engines alternating; the median is reported (default 31)");
+  sub->add_option("--steps", o->steps, "Controlled steps per round; rounds go on along the 3 s task (default 1000)");
+  sub->add_option("--aba-calls", o->aba_calls, "ABA calls per round at N = 25, scaled by 25/N (default 5000)");
   sub->add_option("--nodes-list", o->nodes, "Whip node counts for the ABA table (default 5,10,25,50,100)")->type_name("LIST");
   sub->add_flag("--json", o->json, "Print one JSON object");
   sub->callback([o] { run_bench(*o); });

@@ -25,8 +25,8 @@ void register_crosscheck(CLI::App& app) {
   sub->add_option("--seed", o->seed, "Seed of the random states (default 2022)")->group(g);
   sub->add_option("--max-cond", o->max_cond, "Redraw states with cond(M) above this (default 1e8)")->group(g);
   sub->add_option("--angle", o->angle, "Without --task: release angle of the first joint [rad] (default 0.3)")->group(g);
-  sub->add_option("--repeats", o->repeats, "Timing rounds, median reported (default 7)")->group(g);
-  sub->add_option("--timing-steps", o->timing_steps, "Steps per timing round (default 10000)")->group(g);
+  sub->add_option("--repeats", o->repeats, "Timing rounds, engines alternating; the median is reported (default 31)")->group(g);
+  sub->add_option("--timing-steps", o->timing_steps, "Steps per timing round; rounds go on along the run (default 1000)")->group(g);
   sub->add_flag("--no-timing{false}", o->timing, "Skip the per-step timing")->group(g);
   sub->add_flag("--suite", o->suite, "Every acceptance case (models, release study, thesis optima, timing)")->group(g);
   sub->add_flag("--json", o->json, "Print one JSON object")->group(g);

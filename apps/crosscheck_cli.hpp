@@ -16,8 +16,8 @@ struct CrosscheckOptions {
   std::uint64_t seed = 2022;
   double max_cond = 1e8;
   double angle = 0.3;   // model mode: the release angle of the first joint
-  int repeats = 7;
-  long timing_steps = 10000;
+  int repeats = 31;           // timing rounds
+  long timing_steps = 1000;   // steps per round
   bool timing = true;
   bool suite = false;
   bool json = false;

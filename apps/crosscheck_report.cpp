@@ -41,7 +41,7 @@ void run_model(const CrosscheckOptions& o) {
   add_release(j, mujoco::check_release(model, q0, duration, h, release_sample_every(h)), duration);
   j["L_star_ours"] = nullptr;
   j["L_star_mujoco"] = nullptr;
-  add_timing(j, o.timing ? std::optional(time_free(model, q0, h, o.repeats, o.timing_steps)) : std::nullopt);
+  add_timing(j, o.timing ? std::optional(time_free(model, q0, h, o.repeats, o.timing_steps, std::lround(duration / h))) : std::nullopt);
   print(j, o.json);
 }
 

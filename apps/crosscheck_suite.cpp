@@ -116,8 +116,8 @@ nlohmann::json task_section(const CrosscheckOptions& o, bool& pass) {
 }
 
 nlohmann::json timing_section(const CrosscheckOptions& o, bool& pass, double& worst) {
-  say(o.json, fmt::format("4. per controlled step (impedance controller + dynamics + Euler update), median of {} "
-                          "alternating rounds of {} steps from t = 0",
+  say(o.json, fmt::format("4. per controlled step (impedance controller + dynamics + Euler update): median of {} "
+                          "rounds of {} steps along the 3 s task, engines alternating",
                           o.repeats, o.timing_steps));
   say(o.json, fmt::format("   {:<28} {:>4} {:>10} {:>12} {:>14} {:>9}", "case", "DOF", "ours [us]", "MuJoCo [us]",
                           "mj_step [us]", "speed-up"));

@@ -1,5 +1,7 @@
 #include "apps/head_to_head.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -14,14 +16,14 @@ namespace {
 
 // Times `ours` against MuJoCo runs (when built in) made by `mujoco(bool controlled)`.
 template <class MakeMujoco>
-HeadToHead time_all(Stepper& ours, [[maybe_unused]] MakeMujoco mujoco, int repeats, long steps) {
+HeadToHead time_all(Stepper& ours, [[maybe_unused]] MakeMujoco mujoco, int rounds, long steps, long horizon) {
   std::vector<Stepper*> steppers{&ours};
 #if WHIP_WITH_MUJOCO
   std::unique_ptr<Stepper> controlled = mujoco(true), bare = mujoco(false);
   steppers.push_back(controlled.get());
   if (bare) steppers.push_back(bare.get());
 #endif
-  const std::vector<double> us = time_alternately(steppers, repeats, steps);
+  const std::vector<double> us = time_alternately(steppers, rounds, steps, horizon);
   HeadToHead r;
   r.us_ours = us[0];
   if (us.size() > 1) {
@@ -33,7 +35,7 @@ HeadToHead time_all(Stepper& ours, [[maybe_unused]] MakeMujoco mujoco, int repea
 
 }  // namespace
 
-HeadToHead time_task(const WhipTask& task, const Eigen::VectorXd& params, int repeats, long steps) {
+HeadToHead time_task(const WhipTask& task, const Eigen::VectorXd& params, int rounds, long steps) {
   TaskSetup setup = make_task_setup(task, params);
   IntegratorRun ours(task.model(), setup.inputs, task.options().integrator, setup.q0);
   const auto mujoco = [&](bool controlled) -> std::unique_ptr<Stepper> {
@@ -45,10 +47,11 @@ HeadToHead time_task(const WhipTask& task, const Eigen::VectorXd& params, int re
     return nullptr;
 #endif
   };
-  return time_all(ours, mujoco, repeats, steps);
+  const long horizon = std::lround(task.options().duration / task.options().integrator.dt);
+  return time_all(ours, mujoco, rounds, steps, std::max(horizon, steps));
 }
 
-HeadToHead time_free(const Model& model, const Eigen::VectorXd& q0, double h, int repeats, long steps) {
+HeadToHead time_free(const Model& model, const Eigen::VectorXd& q0, double h, int rounds, long steps, long horizon) {
   IntegratorOptions io;
   io.dt = h;
   IntegratorRun ours(model, Inputs{}, io, q0);
@@ -61,7 +64,7 @@ HeadToHead time_free(const Model& model, const Eigen::VectorXd& q0, double h, in
     return nullptr;
 #endif
   };
-  return time_all(ours, mujoco, repeats, steps);
+  return time_all(ours, mujoco, rounds, steps, horizon);
 }
 
 }  // namespace whip::cli

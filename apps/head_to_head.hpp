@@ -20,9 +20,10 @@ struct HeadToHead {
   }
 };
 
-// The task at `params` from t = 0 for `steps` steps, `repeats` rounds.
-HeadToHead time_task(const WhipTask& task, const Eigen::VectorXd& params, int repeats, long steps);
-// A free run of `model` from (q0, 0) under semi-implicit Euler at h.
-HeadToHead time_free(const Model& model, const Eigen::VectorXd& q0, double h, int repeats, long steps);
+// The task at `params` from t = 0 over its duration T, in `rounds` rounds of
+// `steps` steps (time_alternately with horizon T / h).
+HeadToHead time_task(const WhipTask& task, const Eigen::VectorXd& params, int rounds, long steps);
+// A free run of `model` from (q0, 0) under semi-implicit Euler at h, horizon `horizon` steps.
+HeadToHead time_free(const Model& model, const Eigen::VectorXd& q0, double h, int rounds, long steps, long horizon);
 
 }  // namespace whip::cli

@@ -58,20 +58,27 @@ void IntegratorRun::run(long steps) {
   }
 }
 
-std::vector<double> time_alternately(const std::vector<Stepper*>& steppers, int repeats, long steps) {
-  if (repeats < 1) throw InputError(fmt::format("repeats = {}: expected >= 1", repeats));
+std::vector<double> time_alternately(const std::vector<Stepper*>& steppers, int rounds, long steps, long horizon) {
+  if (rounds < 1) throw InputError(fmt::format("timing rounds = {}: expected >= 1", rounds));
   if (steps < 1) throw InputError(fmt::format("timing steps = {}: expected >= 1", steps));
+  if (horizon < steps) throw InputError(fmt::format("timing horizon {} steps: expected >= the {} steps of a round", horizon, steps));
+  std::vector<long> done(steppers.size(), 0);
   for (Stepper* s : steppers) {  // warm-up: caches, branch predictors, lazy allocations
     s->restart();
-    s->run(std::min(steps, 1000L));
+    s->run(steps);
+    s->restart();
   }
   std::vector<std::vector<double>> us(steppers.size());
-  for (int r = 0; r < repeats; ++r)
+  for (int r = 0; r < rounds; ++r)
     for (std::size_t i = 0; i < steppers.size(); ++i) {
-      steppers[i]->restart();
+      if (done[i] + steps > horizon) {
+        steppers[i]->restart();
+        done[i] = 0;
+      }
       const auto start = std::chrono::steady_clock::now();
       steppers[i]->run(steps);
       us[i].push_back(1e6 * seconds_since(start) / static_cast<double>(steps));
+      done[i] += steps;
     }
   std::vector<double> out;
   for (auto& v : us) out.push_back(median(v));

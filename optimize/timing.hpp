@@ -46,10 +46,13 @@ class IntegratorRun final : public Stepper {
   long k_ = 0;
 };
 
-// Per-step cost [us] of each stepper: `repeats` rounds, each restarting every
-// stepper in turn and running `steps` steps; the median over the rounds. One
-// untimed warm-up round first.
-std::vector<double> time_alternately(const std::vector<Stepper*>& steppers, int repeats, long steps);
+// Per-step cost [us] of each stepper, the median over `rounds` rounds. In each
+// round every stepper in turn runs its next `steps` steps: a run goes on from
+// round to round and restarts (untimed) where the next round would pass
+// `horizon` steps. Short alternating rounds keep both engines under the same
+// machine load; the median drops rounds that another process interrupted.
+// One untimed warm-up round first.
+std::vector<double> time_alternately(const std::vector<Stepper*>& steppers, int rounds, long steps, long horizon);
 
 // ABA (forward dynamics) cost in ns per DOF at a fixed random state: the median
 // of `repeats` rounds of `calls` calls.
