@@ -34,13 +34,9 @@ nlohmann::json number_or_null(const std::optional<double>& x) { return x ? nlohm
 nlohmann::json step_rows(const BenchOptions& o) {
   nlohmann::json rows = nlohmann::json::array();
   for (const char* kind : {"planar", "spatial"}) {
-    TaskCliOptions t;
-    t.task = kind;
-    t.model.preset = "fitted";
-    const ResolvedTask r = resolve_task(t);
+    const ResolvedTask r = resolve_preset_task(TaskCliOptions{}, kind, "fitted", 1);
     const ThesisOptimum opt = thesis_optimum(kind, "fitted", 1);
-    const Eigen::VectorXd p = Eigen::Map<const Eigen::VectorXd>(opt.params.data(), static_cast<Eigen::Index>(opt.params.size()));
-    const HeadToHead h = time_task(*r.task, p, o.repeats, o.steps);
+    const HeadToHead h = time_task(*r.task, opt.params_vector(), o.repeats, o.steps);
     rows.push_back({{"case", fmt::format("{} fitted N=25 + arm (table {} optimum)", kind, opt.table)},
                     {"dof", r.model->nv},
                     {"step_us_ours", h.us_ours},

@@ -48,8 +48,7 @@ Eigen::VectorXd crosscheck_params(const CrosscheckOptions& o, const WhipTask& ta
   if (!mo.preset && (mo.model_file || mo.nodes))
     throw InputError("no --params for a model that is not a preset: expected --params (the thesis's optima are per preset)");
   const int target = task.kind() == TaskKind::spatial ? o.task.target_index : 1;
-  const ThesisOptimum opt = thesis_optimum(to_string(task.kind()), mo.preset.value_or("fitted"), target);
-  return Eigen::Map<const Eigen::VectorXd>(opt.params.data(), static_cast<Eigen::Index>(opt.params.size()));
+  return thesis_optimum(to_string(task.kind()), mo.preset.value_or("fitted"), target).params_vector();
 }
 
 void add_dynamics(nlohmann::json& j, const mujoco::DynamicsCheck& c) {

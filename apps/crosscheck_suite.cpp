@@ -90,15 +90,8 @@ nlohmann::json task_section(const CrosscheckOptions& o, bool& pass) {
                           "L* ours", "L* MuJoCo", "|dL*|", "t* ours", "t* MuJ", "tip 1 s", "tip 3 s", "thesis"));
   nlohmann::json rows = nlohmann::json::array();
   for (const ThesisOptimum& opt : thesis_optima()) {
-    TaskCliOptions t = o.task;
-    t.task = opt.task;
-    t.model = ModelOptions{};
-    t.model.preset = opt.whip;
-    t.target_index = opt.target;
-    t.target.clear();
-    const ResolvedTask r = resolve_task(t);
-    const Eigen::VectorXd p = Eigen::Map<const Eigen::VectorXd>(opt.params.data(), static_cast<Eigen::Index>(opt.params.size()));
-    const mujoco::TaskCheck c = mujoco::check_task(*r.task, p);
+    const ResolvedTask r = resolve_preset_task(o.task, opt.task, opt.whip, opt.target);
+    const mujoco::TaskCheck c = mujoco::check_task(*r.task, opt.params_vector());
     const bool accepted_case = (opt.task == "planar" && (opt.whip == "fitted" || opt.whip == "short")) ||
                                (opt.task == "spatial" && opt.target == 1);
     const double dL = std::abs(c.L_star_ours - c.L_star_mujoco);
@@ -129,16 +122,9 @@ nlohmann::json timing_section(const CrosscheckOptions& o, bool& pass, double& wo
   nlohmann::json rows = nlohmann::json::array();
   worst = std::numeric_limits<double>::infinity();
   for (const Case& c : {Case{"planar fitted N=25 + arm", "planar", 1}, Case{"spatial fitted N=25 + arm", "spatial", 1}}) {
-    TaskCliOptions t = o.task;
-    t.task = c.task;
-    t.model = ModelOptions{};
-    t.model.preset = "fitted";
-    t.target_index = c.target;
-    t.target.clear();
-    const ResolvedTask r = resolve_task(t);
-    const ThesisOptimum opt = thesis_optimum(c.task, "fitted", c.target);
-    const Eigen::VectorXd p = Eigen::Map<const Eigen::VectorXd>(opt.params.data(), static_cast<Eigen::Index>(opt.params.size()));
-    const HeadToHead h = time_task(*r.task, p, o.repeats, o.timing_steps);
+    const ResolvedTask r = resolve_preset_task(o.task, c.task, "fitted", c.target);
+    const HeadToHead h = time_task(*r.task, thesis_optimum(c.task, "fitted", c.target).params_vector(), o.repeats,
+                                   o.timing_steps);
     const double s = h.speedup().value_or(0.0);
     worst = std::min(worst, s);
     pass = pass && s >= kSpeedupAccept;

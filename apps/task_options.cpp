@@ -52,4 +52,13 @@ ResolvedTask resolve_task(const TaskCliOptions& o) {
   return r;
 }
 
+ResolvedTask resolve_preset_task(TaskCliOptions base, const std::string& task, const std::string& preset, int target) {
+  base.task = task;
+  base.model = ModelOptions{};
+  base.model.preset = preset;
+  base.target_index = target;
+  base.target.clear();
+  return resolve_task(base);
+}
+
 }  // namespace whip::cli

@@ -36,5 +36,8 @@ struct ResolvedTask {
   std::string model_description;
 };
 ResolvedTask resolve_task(const TaskCliOptions& options);
+// `base` (its integrator and timing options) with the task, preset and target
+// replaced: the set-up of a thesis optimum (optimize/thesis_data.hpp).
+ResolvedTask resolve_preset_task(TaskCliOptions base, const std::string& task, const std::string& preset, int target);
 
 }  // namespace whip::cli

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 namespace whip {
 
 namespace detail {
@@ -28,6 +30,9 @@ struct ThesisOptimum {
   std::string table;       // "7.3", "7.5", "8.2"
   std::vector<double> params;
   double L_star = 0.0;
+  Eigen::VectorXd params_vector() const {
+    return Eigen::Map<const Eigen::VectorXd>(params.data(), static_cast<Eigen::Index>(params.size()));
+  }
 };
 std::vector<ThesisOptimum> thesis_optima();
 // Throws InputError when the thesis has no optimum for (task, whip, target).

@@ -11,8 +11,10 @@
 #include "core/mjcf.hpp"
 #include "core/model_builder.hpp"
 #include "core/presets.hpp"
+#include "tests/fitted_model.hpp"
 
 using namespace whip;
+using whip::test::fitted_model;
 
 namespace {
 
@@ -22,17 +24,10 @@ int count(const std::string& text, const std::string& what) {
   return n;
 }
 
-Model fitted(ArmKind arm, bool spatial, double radius) {
-  WhipSpec w = preset("fitted").whip;
-  w.spatial = spatial;
-  w.node_radius = radius;
-  return build_model(w, arm);
-}
-
 }  // namespace
 
 TEST_CASE("a spatial whip on the spatial arm merges massless hinges into multi-joint bodies", "[mjcf]") {
-  const Model m = fitted(ArmKind::spatial, true, 0.012);
+  const Model m = fitted_model(ArmKind::spatial, true, 0.012);
   const std::vector<MjcfBody> bodies = mjcf_bodies(m);
   // Upper arm (J1, J2, J3), forearm (elbow), then one body per node (x, y): 2 + 25.
   REQUIRE(bodies.size() == 27);
@@ -62,7 +57,7 @@ TEST_CASE("a spatial whip on the spatial arm merges massless hinges into multi-j
 }
 
 TEST_CASE("ideal point masses carry the 1e-12 placeholder inertia", "[mjcf]") {
-  const Model m = fitted(ArmKind::planar, false, 0.0);
+  const Model m = fitted_model(ArmKind::planar, false, 0.0);
   REQUIRE(mjcf_bodies(m).size() == 27);
   REQUIRE(mjcf_inertia_is_placeholder(m, m.summary.node_bodies[0], 0));
   REQUIRE_FALSE(mjcf_inertia_is_placeholder(m, m.summary.arm_bodies[0], 0));
@@ -103,5 +98,5 @@ TEST_CASE("a massless body that cannot be merged is refused", "[mjcf]") {
   REQUIRE_THROWS_AS(write_mjcf(m), InputError);
   MjcfOptions bad;
   bad.timestep = -1.0;
-  REQUIRE_THROWS_AS(write_mjcf(fitted(ArmKind::none, false, 0.0), bad), InputError);
+  REQUIRE_THROWS_AS(write_mjcf(fitted_model(ArmKind::none, false, 0.0), bad), InputError);
 }

@@ -11,24 +11,10 @@
 #include "core/presets.hpp"
 #include "integrators/semi_implicit_euler.hpp"
 #include "optimize/thesis_data.hpp"
+#include "tests/fitted_model.hpp"
 
 using namespace whip;
-
-namespace {
-
-Model fitted(ArmKind arm, bool spatial, double radius) {
-  WhipSpec w = preset("fitted").whip;
-  w.spatial = spatial;
-  w.node_radius = radius;
-  return build_model(w, arm);
-}
-
-Eigen::VectorXd optimum(const char* task, const char* whip, int target) {
-  const ThesisOptimum o = thesis_optimum(task, whip, target);
-  return Eigen::Map<const Eigen::VectorXd>(o.params.data(), static_cast<Eigen::Index>(o.params.size()));
-}
-
-}  // namespace
+using whip::test::fitted_model;
 
 TEST_CASE("qacc, M and the energies agree with mj_forward, mj_fullM and mjData.energy", "[mujoco]") {
   struct Case {
@@ -36,11 +22,11 @@ TEST_CASE("qacc, M and the energies agree with mj_forward, mj_fullM and mjData.e
     Model model;
     bool stress;  // point-mass spatial nodes: M is singular at beta = +-pi/2, cond(M) reaches the 1e8 bound
   };
-  const Case cases[] = {{"planar, fixed pivot", fitted(ArmKind::none, false, 0.0), false},
-                        {"planar + arm", fitted(ArmKind::planar, false, 0.0), false},
-                        {"spatial, fixed pivot", fitted(ArmKind::none, true, 0.012), false},
-                        {"spatial + arm", fitted(ArmKind::spatial, true, 0.012), false},
-                        {"spatial point masses + arm", fitted(ArmKind::spatial, true, 0.0), true}};
+  const Case cases[] = {{"planar, fixed pivot", fitted_model(ArmKind::none, false, 0.0), false},
+                        {"planar + arm", fitted_model(ArmKind::planar, false, 0.0), false},
+                        {"spatial, fixed pivot", fitted_model(ArmKind::none, true, 0.012), false},
+                        {"spatial + arm", fitted_model(ArmKind::spatial, true, 0.012), false},
+                        {"spatial point masses + arm", fitted_model(ArmKind::spatial, true, 0.0), true}};
   for (const Case& c : cases) {
     mujoco::StateDraw draw;  // q ~ U(-pi, pi), qd ~ U(-5, 5), tau ~ U(-1, 1), cond(M) <= 1e8
     const mujoco::DynamicsCheck d = mujoco::check_dynamics(c.model, draw);
@@ -113,7 +99,7 @@ TEST_CASE("the whip task at the thesis's optima: the same tip and L* under both 
     o.gains = spatial ? ImpedanceGains::spatial() : ImpedanceGains::planar();
     o.target = default_target(model, kind, c.target);
     const WhipTask task(model, kind, o);
-    const mujoco::TaskCheck r = mujoco::check_task(task, optimum(c.task, c.whip, c.target));
+    const mujoco::TaskCheck r = mujoco::check_task(task, thesis_optimum(c.task, c.whip, c.target).params_vector());
     CAPTURE(c.task, c.whip, r.tip_diff_1s_m, r.tip_diff_end_m, r.L_star_ours, r.L_star_mujoco, r.t_star_ours,
             r.t_star_mujoco);
     REQUIRE(r.tip_diff_1s_m <= 1e-6);
@@ -124,14 +110,14 @@ TEST_CASE("the whip task at the thesis's optima: the same tip and L* under both 
 TEST_CASE("the 1e-12 placeholder inertia alone moves MuJoCo's tip, slightly", "[mujoco][slow]") {
   // Why the cross-check sets the placeholders to 0: the planar fitted whip at
   // its optimum, MuJoCo with and without the placeholder, tip at 1 s.
-  const Model model = fitted(ArmKind::planar, false, 0.0);
+  const Model model = fitted_model(ArmKind::planar, false, 0.0);
   TaskOptions o;
   o.gains = ImpedanceGains::planar();
   o.target = default_target(model, TaskKind::planar);
   const WhipTask task(model, TaskKind::planar, o);
   Vec3 tip[2];
   for (bool exact : {false, true}) {
-    TaskSetup s = make_task_setup(task, optimum("planar", "fitted", 1));
+    TaskSetup s = make_task_setup(task, thesis_optimum("planar", "fitted", 1).params_vector());
     mujoco::MujocoRun run(model, 1e-4, s.q0, s.inputs.torque, o.target, exact);
     run.run(10001);  // site_xpos is then the state after 10000 steps (t = 1 s)
     tip[exact ? 1 : 0] = run.mj().tip();

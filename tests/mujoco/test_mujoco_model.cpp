@@ -7,24 +7,15 @@
 #include "apps/mujoco/mj_whip.hpp"
 #include "core/builders.hpp"
 #include "core/presets.hpp"
+#include "tests/fitted_model.hpp"
 
 using namespace whip;
+using whip::test::fitted_model;
 using whip::mujoco::MjWhip;
-
-namespace {
-
-Model fitted(ArmKind arm, bool spatial, double radius) {
-  WhipSpec w = preset("fitted").whip;
-  w.spatial = spatial;
-  w.node_radius = radius;
-  return build_model(w, arm);
-}
-
-}  // namespace
 
 TEST_CASE("MuJoCo is 2.2 and compiles the spatial whip on the spatial arm", "[mujoco]") {
   REQUIRE(mujoco::version().rfind("2.2", 0) == 0);
-  const Model model = fitted(ArmKind::spatial, true, 0.012);
+  const Model model = fitted_model(ArmKind::spatial, true, 0.012);
   MjcfOptions o;
   o.timestep = 1e-4;
   o.target = Vec3(2.395, 0.0, 0.0);
@@ -57,7 +48,7 @@ TEST_CASE("MuJoCo is 2.2 and compiles the spatial whip on the spatial arm", "[mu
 }
 
 TEST_CASE("point masses load with the placeholder, which the exact mode sets to 0", "[mujoco]") {
-  const Model model = fitted(ArmKind::planar, false, 0.0);
+  const Model model = fitted_model(ArmKind::planar, false, 0.0);
   MjcfOptions o;
   MjWhip placeholder(model, o, false), exact(model, o, true);
   const int b = mj_name2id(exact.m(), mjOBJ_BODY, "node_7");
@@ -68,7 +59,7 @@ TEST_CASE("point masses load with the placeholder, which the exact mode sets to 
 }
 
 TEST_CASE("MuJoCo's tip site matches our kinematics at random configurations", "[mujoco]") {
-  for (const Model& model : {fitted(ArmKind::planar, false, 0.0), fitted(ArmKind::spatial, true, 0.012)}) {
+  for (const Model& model : {fitted_model(ArmKind::planar, false, 0.0), fitted_model(ArmKind::spatial, true, 0.012)}) {
     MjWhip mj(model, MjcfOptions{});
     std::mt19937_64 rng(5);
     std::uniform_real_distribution<double> u(-3.0, 3.0);
