@@ -2,7 +2,6 @@
 // (Stepper), ours through the integrator, and alternating median timing.
 #pragma once
 #include <memory>
-#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -17,7 +16,6 @@ namespace whip {
 class Stepper {
  public:
   virtual ~Stepper() = default;
-  virtual std::string name() const = 0;
   virtual void restart() = 0;         // t = 0, the initial state
   virtual void run(long steps) = 0;   // that many whole steps (inputs, dynamics, update)
 };
@@ -34,7 +32,6 @@ TaskSetup make_task_setup(const WhipTask& task, const Eigen::VectorXd& params);
 class IntegratorRun final : public Stepper {
  public:
   IntegratorRun(const Model& model, Inputs inputs, const IntegratorOptions& options, Eigen::VectorXd q0);
-  std::string name() const override { return "whip"; }
   void restart() override;
   void run(long steps) override;  // a failed step throws std::runtime_error with its message
   Integrator& integrator() { return *integrator_; }

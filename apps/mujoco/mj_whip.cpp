@@ -54,15 +54,15 @@ MjWhip::MjWhip(const Model& model, const MjcfOptions& options, bool exact_inerti
     qpos_.push_back(m->jnt_qposadr[j]);
   }
   tip_site_ = id_of(m, mjOBJ_SITE, "tip");
-  if (exact_inertia) {
-    for (const MjcfBody& mb : mjcf_bodies(model)) {
-      const int b = id_of(m, mjOBJ_BODY, mb.name);
-      for (int k = 0; k < 3; ++k)
-        if (mjcf_inertia_is_placeholder(model, mb.body(), k))
-          m->body_inertia[3 * b + k] = model.inertia[mb.body()].inertia_com(k, k);
-    }
-    mj_setConst(m, d_.get());
+  for (const MjcfBody& mb : mjcf_bodies(model)) {
+    const int b = id_of(m, mjOBJ_BODY, mb.name);
+    const Inertia& I = model.inertia[mb.body()];
+    if (m->body_mass[b] != I.mass || Vec3::Map(m->body_ipos + 3 * b) != I.com)
+      throw std::runtime_error(fmt::format("MuJoCo body '{}' has another mass or COM than ours", mb.name));
+    for (int k = 0; exact_inertia && k < 3; ++k)
+      if (mjcf_inertia_is_placeholder(model, mb.body(), k)) m->body_inertia[3 * b + k] = I.inertia_com(k, k);
   }
+  if (exact_inertia) mj_setConst(m, d_.get());
 }
 
 void MjWhip::set_state(const VectorRef& q, const VectorRef& qd) {
