@@ -8,10 +8,7 @@
 #include "apps/crosscheck_cli.hpp"
 #include "apps/crosscheck_common.hpp"
 #include "apps/head_to_head.hpp"
-#include "apps/list_parse.hpp"
 #include "apps/mujoco/mj_crosscheck.hpp"
-#include "core/error.hpp"
-#include "optimize/thesis_data.hpp"
 
 namespace whip::cli {
 namespace {
