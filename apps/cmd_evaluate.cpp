@@ -75,7 +75,7 @@ void run_evaluate(const EvaluateOptions& o) {
     throw InputError("--params thesis: expected --task spatial with --target-index 1|2|3 (table 8.2), not --target");
   const ThesisOptimum table = thesis ? thesis_spatial_optimum(o.task.target_index) : ThesisOptimum{};
   const Eigen::VectorXd params =
-      thesis ? table.params
+      thesis ? table.params_vector()
              : parse_vector(o.params, "--params", task_parameter_count(task.kind()),
                             fmt::format("{} task parameters", to_string(task.kind())));
   std::unique_ptr<TrajectoryCsv> csv;

@@ -138,7 +138,7 @@ LandscapeGrid slice_grid(const LandscapeCliOptions& o, TaskKind kind, const std:
   if (o.around == "thesis") {
     if (kind != TaskKind::spatial || !o.task.target.empty())
       throw InputError("--around thesis: expected --task spatial with --target-index 1|2|3 (table 8.2), not --target");
-    centre = thesis_spatial_optimum(o.task.target_index).params;
+    centre = thesis_spatial_optimum(o.task.target_index).params_vector();
   } else {
     centre = parse_vector(o.around, "--around", n, fmt::format("{} task parameters", to_string(kind)));
   }

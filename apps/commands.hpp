@@ -52,5 +52,8 @@ void register_modes(CLI::App& app);
 void register_fit(CLI::App& app);
 void register_spectrum(CLI::App& app);
 void register_decay_fit(CLI::App& app);
+void register_export_mjcf(CLI::App& app);
+void register_crosscheck(CLI::App& app);
+void register_bench(CLI::App& app);
 
 }  // namespace whip::cli

@@ -21,15 +21,37 @@ std::string thesis_data(const std::string& name) {
                                fmt::join(thesis_data_names(), ", ")));
 }
 
+std::vector<ThesisOptimum> thesis_optima() {
+  std::vector<ThesisOptimum> out;
+  const nlohmann::json doc = nlohmann::json::parse(thesis_data("optima"));
+  for (const auto& j : doc.at("optima")) {
+    ThesisOptimum o;
+    o.task = j.at("task").get<std::string>();
+    o.whip = j.at("whip").get<std::string>();
+    o.target = j.at("target").get<int>();
+    o.table = j.at("table").get<std::string>();
+    o.params = j.at("params").get<std::vector<double>>();
+    o.L_star = j.at("L_star").get<double>();
+    out.push_back(o);
+  }
+  return out;
+}
+
+ThesisOptimum thesis_optimum(const std::string& task, const std::string& whip, int target) {
+  std::vector<std::string> known;
+  for (const ThesisOptimum& o : thesis_optima()) {
+    if (o.task == task && o.whip == whip && o.target == target) return o;
+    known.push_back(fmt::format("{} {} target {}", o.task, o.whip, o.target));
+  }
+  throw InputError(fmt::format("the thesis has no optimum for the {} task with the {} whip at target {}: expected one "
+                               "of {}",
+                               task, whip, target, fmt::join(known, ", ")));
+}
+
 ThesisOptimum thesis_spatial_optimum(int target_index) {
   if (target_index < 1 || target_index > 3)
     throw InputError(fmt::format("target index {} has no table 8.2 optimum: expected 1, 2 or 3", target_index));
-  const auto row = nlohmann::json::parse(thesis_data("table_8_2")).at("targets").at(std::to_string(target_index));
-  const auto p = row.at("params").get<std::vector<double>>();
-  ThesisOptimum o;
-  o.params = Eigen::Map<const Eigen::VectorXd>(p.data(), static_cast<Eigen::Index>(p.size()));
-  o.L_star = row.at("L_star").get<double>();
-  return o;
+  return thesis_optimum("spatial", "fitted", target_index);
 }
 
 }  // namespace whip

@@ -74,6 +74,8 @@ class WhipTask {
   // The same; throws InputError at the singular pose.
   void initial_state(const Eigen::VectorXd& phi_i, Eigen::VectorXd& q0) const;
   void check_parameters(const Eigen::VectorXd& params) const;
+  // The arm's controller for `params` (eq. 7.1 / 8.1): what evaluate() applies.
+  ImpedanceController controller(const Eigen::VectorXd& params) const;
 
   const Model& model() const { return *model_; }
   TaskKind kind() const { return kind_; }

@@ -229,7 +229,7 @@ TEST_CASE("with r = 0 the target-1 optimum passes the handle singularity accurat
   double closest = 1.0, t_closest = 0.0;
   Eigen::VectorXd q_c, qd_c, tau_c;
   std::vector<Vec3> tips;
-  const TaskEvaluation e = task.evaluate(t1.params, [&](const TaskSample& s) {
+  const TaskEvaluation e = task.evaluate(t1.params_vector(), [&](const TaskSample& s) {
     tips.push_back(point_position(point, s.q, point.tip_body, point.tip_offset));
     const double gap = std::abs(std::cos(s.q[beta]));  // ~ the angle to the nearest beta = pi/2 + n pi
     if (gap < closest) {
@@ -267,7 +267,7 @@ TEST_CASE("with r = 0 the target-1 optimum passes the handle singularity accurat
   // measured; L* 0.049868 against 0.049918).
   std::size_t k = 0;
   double worst = 0.0;
-  const TaskEvaluation er = ref.evaluate(t1.params, [&](const TaskSample& s) {
+  const TaskEvaluation er = ref.evaluate(t1.params_vector(), [&](const TaskSample& s) {
     worst = std::max(worst, (point_position(sphere, s.q, sphere.tip_body, sphere.tip_offset) - tips.at(k++)).norm());
   });
   CAPTURE(worst, er.L_star);
@@ -286,7 +286,7 @@ TEST_CASE("table 8.2's optima evaluated: T1 reproduces, T2 and T3 as MuJoCo 2.2.
   for (int target : {1, 2, 3}) {
     const WhipTask task(model, TaskKind::spatial, options(model, TaskKind::spatial, ImpedanceGains::spatial(), 3.0, target));
     const ThesisOptimum o = thesis_spatial_optimum(target);
-    const TaskEvaluation e = task.evaluate(o.params);
+    const TaskEvaluation e = task.evaluate(o.params_vector());
     CAPTURE(target, e.L_star, e.t_star, o.L_star);
     REQUIRE(e.ok);
     REQUIRE(std::abs(e.L_star - expected[target]) <= 0.002);
@@ -298,7 +298,7 @@ TEST_CASE("table 8.2's optima evaluated: T1 reproduces, T2 and T3 as MuJoCo 2.2.
 TEST_CASE("a landscape slice through table 8.2's T1 optimum", "[task][spatial][landscape]") {
   // phi_1f (index 4) by D (index 8), +-0.1 in steps of 0.05: 5 x 5 points, the
   // centre on the grid (to the rounding of c - 0.1 + 2 * 0.05), the others held.
-  const Eigen::VectorXd c = thesis_spatial_optimum(1).params;
+  const Eigen::VectorXd c = thesis_spatial_optimum(1).params_vector();
   Eigen::VectorXd lo, hi;
   task_bounds(TaskKind::spatial, lo, hi);
   const LandscapeGrid g = make_slice_grid(c, 4, 8, 0.1, 0.05, lo, hi);
