@@ -29,8 +29,7 @@ endif()
 
 include(cmake/WhipWarnings.cmake)
 include(cmake/WhipMujoco.cmake)
-include(cmake/EmbedPresets.cmake)
-include(cmake/EmbedData.cmake)
+include(cmake/EmbedJson.cmake)
 
 # ---- the library: whip::whip ------------------------------------------------
 file(GLOB WHIP_CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
@@ -39,8 +38,10 @@ file(GLOB WHIP_INTEGRATOR_SOURCES CONFIGURE_DEPENDS integrators/*.cpp)
 file(GLOB WHIP_CONTROL_SOURCES CONFIGURE_DEPENDS control/*.cpp)
 file(GLOB WHIP_OPTIMIZE_SOURCES CONFIGURE_DEPENDS optimize/*.cpp)
 
-whip_embed_presets(${CMAKE_CURRENT_SOURCE_DIR}/data/presets ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_presets.cpp)
-whip_embed_thesis_data(${CMAKE_CURRENT_SOURCE_DIR}/data/thesis ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_thesis_data.cpp)
+whip_embed_json(${CMAKE_CURRENT_SOURCE_DIR}/data/presets ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_presets.cpp
+                core/presets.hpp EmbeddedPreset embedded_presets)
+whip_embed_json(${CMAKE_CURRENT_SOURCE_DIR}/data/thesis ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_thesis_data.cpp
+                optimize/thesis_data.hpp EmbeddedThesisFile embedded_thesis_files)
 
 add_library(whip_lib
   ${WHIP_CORE_SOURCES} ${WHIP_DYNAMICS_SOURCES} ${WHIP_INTEGRATOR_SOURCES}

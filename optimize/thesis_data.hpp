@@ -1,7 +1,7 @@
 // Tables read from the thesis and kept in data/thesis/*.json (table 7.4: the
 // landscape ranges; table C.1: the optimiser comparison; optima: tables 7.3,
 // 7.5 and 8.2), embedded in the
-// library at build time by cmake/EmbedData.cmake: nothing reads the source
+// library at build time by cmake/EmbedJson.cmake: nothing reads the source
 // tree at run time.
 #pragma once
 #include <string>
