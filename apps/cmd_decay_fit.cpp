@@ -20,6 +20,7 @@
 #include "apps/list_parse.hpp"
 #include "apps/model_options.hpp"
 #include "apps/plot_script.hpp"
+#include "apps/number_option.hpp"
 #include "core/error.hpp"
 
 namespace whip::cli {
@@ -120,10 +121,7 @@ void register_decay_fit(CLI::App& app) {
   add_model_options(*sub, o->model);
   add_integrator_options(*sub, o->integrator);
   const auto number = [&](const char* name, auto& out, const char* help) {
-    sub->add_option_function<std::string>(
-           name, [&out, name](const std::string& v) { out = parse_number(v, name); }, help)
-        ->type_name("X")
-        ->group("Experiment");
+    add_number_option(*sub, name, out, help)->group("Experiment");
   };
   number("--tip-offset", o->tip_offset, "Release the straight whip with its tip this far out in x [m] (default 0.2)");
   number("--angle", o->angle, "Release angle of the straight whip [rad] (instead of --tip-offset)");

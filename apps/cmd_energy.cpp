@@ -18,6 +18,7 @@
 #include "apps/integrator_options.hpp"
 #include "apps/list_parse.hpp"
 #include "apps/model_options.hpp"
+#include "apps/number_option.hpp"
 #include "core/builders.hpp"
 #include "core/error.hpp"
 #include "dynamics/energy.hpp"
@@ -170,9 +171,7 @@ void register_energy(CLI::App& app) {
   sub->add_option("--method", o->method, "release (method 1) or excite (method 2, eq. 4.1)")->required();
   sub->add_option("--node-counts", o->node_counts, "Node counts N, LIST of integers")->type_name("LIST")->required();
   const auto number = [&](const char* name, auto& out, const char* help) {
-    sub->add_option_function<std::string>(
-           name, [&out, name](const std::string& v) { out = parse_number(v, name); }, help)
-        ->type_name("X");
+    add_number_option(*sub, name, out, help);
   };
   number("--length", o->length, "Link length l [m] (default 0.1)");
   number("--mass", o->mass, "Node mass m [kg] (default 0.1 release, 0.02 excite)");

@@ -21,6 +21,7 @@
 #include "apps/commands.hpp"
 #include "apps/list_parse.hpp"
 #include "apps/model_options.hpp"
+#include "apps/number_option.hpp"
 #include "core/error.hpp"
 #include "integrators/work_precision.hpp"
 
@@ -265,14 +266,10 @@ void register_integrators(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "integrators", "Work-precision study: every integrator on the release case (N = 10, T = 3 s by default)");
   const auto number = [&](const char* name, double& out, const char* help) {
-    sub->add_option_function<std::string>(
-           name, [&out, name](const std::string& v) { out = parse_number(v, name); }, help)
-        ->type_name("X");
+    add_number_option(*sub, name, out, help);
   };
   const auto integer = [&](const char* name, int& out, const char* help) {
-    sub->add_option_function<std::string>(
-           name, [&out, name](const std::string& v) { out = parse_integer(v, name); }, help)
-        ->type_name("N");
+    add_integer_option(*sub, name, out, help);
   };
   integer("--nodes", o->c.nodes, "Chain nodes N (default 10)");
   number("--length", o->c.length, "Link length l [m] (default 0.1)");

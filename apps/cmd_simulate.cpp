@@ -13,6 +13,7 @@
 #include "apps/integrator_options.hpp"
 #include "apps/list_parse.hpp"
 #include "apps/model_options.hpp"
+#include "apps/number_option.hpp"
 #include "core/error.hpp"
 #include "integrators/simulation.hpp"
 
@@ -112,9 +113,7 @@ void register_simulate(CLI::App& app) {
   add_model_options(*sub, o->model);
   add_integrator_options(*sub, o->integrator);
   const auto number = [&](const char* name, auto& out, const char* help) {
-    sub->add_option_function<std::string>(
-           name, [&out, name](const std::string& v) { out = parse_number(v, name); }, help)
-        ->type_name("X");
+    add_number_option(*sub, name, out, help);
   };
   number("--angle", o->angle, "Initial state: the straight chain rotated by A [rad] about the pivot (x-z plane)");
   sub->add_option("--q", o->q, "Initial joint angles, LIST of DOF numbers [rad] (not with --angle)")->type_name("LIST");

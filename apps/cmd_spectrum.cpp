@@ -22,6 +22,7 @@
 #include "apps/list_parse.hpp"
 #include "apps/model_options.hpp"
 #include "apps/plot_script.hpp"
+#include "apps/number_option.hpp"
 #include "core/error.hpp"
 
 namespace whip::cli {
@@ -189,10 +190,7 @@ void register_spectrum(CLI::App& app) {
   add_integrator_options(*sub, o->integrator);
   SpectrumExperimentOptions& e = o->experiment;
   const auto number = [&](const char* name, double& out, const char* help) {
-    sub->add_option_function<std::string>(
-           name, [&out, name](const std::string& v) { out = parse_number(v, name); }, help)
-        ->type_name("X")
-        ->group("Experiment");
+    add_number_option(*sub, name, out, help)->group("Experiment");
   };
   number("--amplitude", e.amplitude, "Eq. 4.1 pivot displacement A [m] along x (default 0.02)");
   number("--start", e.start, "Eq. 4.1 start t0 [s] (default 1.5)");

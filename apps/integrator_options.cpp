@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/list_parse.hpp"
+#include "apps/number_option.hpp"
 
 namespace whip::cli {
 
@@ -11,10 +12,7 @@ void add_integrator_options(CLI::App& app, IntegratorCliOptions& o) {
   app.add_option("--integrator", o.integrator, "semi-implicit-euler (default, MuJoCo's Euler), symplectic, rk4, cvode")
       ->group(group);
   const auto number = [&](const char* name, std::optional<double>& out, const char* help) {
-    app.add_option_function<std::string>(
-           name, [&out, name](const std::string& v) { out = parse_number(v, name); }, help)
-        ->type_name("X")
-        ->group(group);
+    add_number_option(app, name, out, help)->group(group);
   };
   number("--dt", o.dt, "Step h [s] (default 1e-4); CVODE: its maximum step");
   number("--rtol", o.rtol, "CVODE relative tolerance (default 1e-8)");

@@ -8,6 +8,7 @@
 #include <fmt/ranges.h>
 
 #include "apps/list_parse.hpp"
+#include "apps/number_option.hpp"
 #include "core/error.hpp"
 
 namespace whip::cli {
@@ -40,10 +41,7 @@ void add_model_options(CLI::App& app, ModelOptions& o) {
   };
   // Values are parsed here, not by CLI11, for one-line errors that say what was expected.
   const auto number = [&](const char* name, std::optional<double>& out, const char* help) {
-    app.add_option_function<std::string>(
-           name, [&out, name](const std::string& v) { out = parse_number(v, name); }, help)
-        ->type_name("X")
-        ->group(group);
+    add_number_option(app, name, out, help)->group(group);
   };
   text("--whip", o.preset, "NAME", "Whip preset: short, medium, long (table 7.1) or fitted (table 6.1)");
   text("--model", o.model_file, "FILE", "Model file (JSON, see README.md); not with --whip");
