@@ -42,12 +42,15 @@ whip_embed_json(${CMAKE_CURRENT_SOURCE_DIR}/data/presets ${CMAKE_CURRENT_BINARY_
                 core/presets.hpp EmbeddedPreset embedded_presets)
 whip_embed_json(${CMAKE_CURRENT_SOURCE_DIR}/data/thesis ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_thesis_data.cpp
                 optimize/thesis_data.hpp EmbeddedThesisFile embedded_thesis_files)
+whip_embed_json(${CMAKE_CURRENT_SOURCE_DIR}/data/movements ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_movement_data.cpp
+                optimize/movement.hpp EmbeddedMovementFile embedded_movement_files)
 
 add_library(whip_lib
   ${WHIP_CORE_SOURCES} ${WHIP_DYNAMICS_SOURCES} ${WHIP_INTEGRATOR_SOURCES}
   ${WHIP_CONTROL_SOURCES} ${WHIP_OPTIMIZE_SOURCES}
   ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_presets.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_thesis_data.cpp)
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_thesis_data.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_movement_data.cpp)
 add_library(whip::whip ALIAS whip_lib)
 set_target_properties(whip_lib PROPERTIES OUTPUT_NAME whip)
 target_include_directories(whip_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -79,8 +79,8 @@ void run_compare(CompareCliOptions o) {
   std::vector<ComparisonJob> jobs;
   for (std::size_t w = 0; w < o.whips.size(); ++w) {
     const WhipTask* task = tasks[w].task.get();
-    Eigen::VectorXd lower, upper;
-    task_bounds(task->kind(), lower, upper);
+    const Eigen::VectorXd& lower = task->space().lower;
+    const Eigen::VectorXd& upper = task->space().upper;
     for (const auto& a : o.algorithms) {
       const int n_seeds = algorithm_is_stochastic(a) ? o.seeds : 1;
       for (int s = 0; s < n_seeds; ++s) {
@@ -142,7 +142,7 @@ void run_compare(CompareCliOptions o) {
         conv << fmt::format("{},{},{},{},{:.10g},{:.10g}\n", r.problem, r.algorithm, r.stochastic ? r.seed : 0, k + 1,
                             r.values[k], best[k]);
     }
-    const auto names = task_parameter_names(tasks.front().task->kind());
+    const auto& names = tasks.front().task->parameter_names();
     rs << fmt::format("whip,algorithm,seed,L_star,{},evaluations,failed,wall_s\n", fmt::join(names, ","));
     for (const auto& r : runs) {
       std::vector<std::string> p;

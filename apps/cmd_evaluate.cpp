@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <fmt/ostream.h>
 #include <nlohmann/json.hpp>
 
@@ -71,13 +72,16 @@ void run_evaluate(const EvaluateOptions& o) {
   const ResolvedTask r = resolve_task(o.task);
   const WhipTask& task = *r.task;
   const bool thesis = o.params == "thesis";
+  if (thesis && task.space().family != MovementFamily::single)
+    throw InputError("--params thesis: expected --movement single (table 8.2 holds single movements)");
   if (thesis && (task.kind() != TaskKind::spatial || !o.task.target.empty()))
     throw InputError("--params thesis: expected --task spatial with --target-index 1|2|3 (table 8.2), not --target");
   const ThesisOptimum table = thesis ? thesis_spatial_optimum(o.task.target_index) : ThesisOptimum{};
   const Eigen::VectorXd params =
       thesis ? table.params_vector()
-             : parse_vector(o.params, "--params", task_parameter_count(task.kind()),
-                            fmt::format("{} task parameters", to_string(task.kind())));
+             : parse_vector(o.params, "--params", task.parameter_count(),
+                            fmt::format("{} {} movement parameters ({})", to_string(task.kind()),
+                                        to_string(task.space().family), fmt::join(task.parameter_names(), ",")));
   std::unique_ptr<TrajectoryCsv> csv;
   TaskSampleFn sample;
   int every = 1;
@@ -95,6 +99,10 @@ void run_evaluate(const EvaluateOptions& o) {
   if (o.json) {
     nlohmann::json j = {{"L_star", e.L_star},
                         {"t_star", e.t_star},
+                        {"L_star_continuous", e.L_star_continuous},
+                        {"t_star_continuous", e.t_star_continuous},
+                        {"movement", to_string(task.space().family)},
+                        {"names", task.parameter_names()},
                         {"tip_at_min", {e.tip_at_min.x(), e.tip_at_min.y(), e.tip_at_min.z()}},
                         {"target", {target.x(), target.y(), target.z()}},
                         {"params", std::vector<double>(params.data(), params.data() + params.size())},
@@ -113,6 +121,8 @@ void run_evaluate(const EvaluateOptions& o) {
   fmt::print("L*  = {:.6f} m   (minimum tip-to-target distance)\n", e.L_star);
   if (thesis) fmt::print("      table 8.2 gives {:.6f} m for target {}\n", table.L_star, o.task.target_index);
   fmt::print("t*  = {:.4f} s   (state after step k has time k*dt)\n", e.t_star);
+  fmt::print("L*c = {:.6f} m at t = {:.6f} s   (closest approach between steps, interpolated)\n", e.L_star_continuous,
+             e.t_star_continuous);
   fmt::print("tip = ({:.6f}, {:.6f}, {:.6f}) m, target ({:.4f}, {:.4f}, {:.4f}) m\n", e.tip_at_min.x(),
              e.tip_at_min.y(), e.tip_at_min.z(), target.x(), target.y(), target.z());
   fmt::print("{} steps in {:.3f} s ({:.3f} us/step)\n", e.steps, wall, 1e6 * wall / static_cast<double>(e.steps));
@@ -125,7 +135,8 @@ void register_evaluate(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("evaluate", "One whip-task simulation: L*, t* and the tip at the minimum");
   add_task_options(*sub, o->task);
   sub->add_option("--params", o->params,
-                  "Movement parameters: planar phi_1i,phi_2i,phi_1f,phi_2f,D; spatial phi_i (4), phi_f (4), D; or "
+                  "Movement parameters (--movement single): planar phi_1i,phi_2i,phi_1f,phi_2f,D; spatial phi_i (4), phi_f (4), "
+                  "D; the other families' in docs/results.md; or "
                   "'thesis': table 8.2's optimum for --target-index (spatial)")
       ->type_name("LIST")
       ->required();

@@ -133,14 +133,18 @@ int parameter_index(const std::vector<std::string>& names, const std::string& na
 LandscapeGrid slice_grid(const LandscapeCliOptions& o, TaskKind kind, const std::vector<std::string>& names) {
   if (!o.from.empty() || !o.ranges.empty())
     throw InputError("--around with --from or --ranges: expected exactly one of them");
-  const int n = task_parameter_count(kind);
+  const MovementSpace space = movement_space(kind, parse_movement_family(o.task.movement));
+  const int n = space.size();
   Eigen::VectorXd centre;
   if (o.around == "thesis") {
+    if (space.family != MovementFamily::single)
+      throw InputError("--around thesis: expected --movement single (table 8.2 holds single movements)");
     if (kind != TaskKind::spatial || !o.task.target.empty())
       throw InputError("--around thesis: expected --task spatial with --target-index 1|2|3 (table 8.2), not --target");
     centre = thesis_spatial_optimum(o.task.target_index).params_vector();
   } else {
-    centre = parse_vector(o.around, "--around", n, fmt::format("{} task parameters", to_string(kind)));
+    centre = parse_vector(o.around, "--around", n,
+                          fmt::format("{} {} movement parameters", to_string(kind), to_string(space.family)));
   }
   std::vector<std::string> pair;
   std::stringstream ss(o.vary);
@@ -149,9 +153,7 @@ LandscapeGrid slice_grid(const LandscapeCliOptions& o, TaskKind kind, const std:
     throw InputError(fmt::format("--vary '{}': expected two different parameter names, e.g. phi_1f,D", o.vary));
   int a = parameter_index(names, pair[0], kind), b = parameter_index(names, pair[1], kind);
   if (a > b) std::swap(a, b);
-  Eigen::VectorXd lower, upper;
-  task_bounds(kind, lower, upper);
-  return make_slice_grid(centre, a, b, o.half_width, o.step, lower, upper);
+  return make_slice_grid(centre, a, b, o.half_width, o.step, space.lower, space.upper);
 }
 
 void run_landscape(LandscapeCliOptions o) {
@@ -163,7 +165,7 @@ void run_landscape(LandscapeCliOptions o) {
   if (!o.task.model.preset && !o.task.model.model_file && !o.task.model.nodes) o.task.model.preset = "fitted";
   if (o.threads < 0) throw InputError(fmt::format("--threads {}: expected >= 1 (or 0 for all cores)", o.threads));
   const int threads = o.threads == 0 ? hardware_threads() : o.threads;
-  const std::vector<std::string> names = task_parameter_names(kind);
+  const std::vector<std::string> names = movement_space(kind, parse_movement_family(o.task.movement)).names;
   if (!slice && !o.vary.empty())
     throw InputError("--vary without --around: expected --around LIST|thesis for a slice");
 

@@ -42,7 +42,7 @@ long release_sample_every(double h) {
 }
 
 Eigen::VectorXd crosscheck_params(const CrosscheckOptions& o, const WhipTask& task) {
-  const int n = task_parameter_count(task.kind());
+  const int n = task.parameter_count();
   if (!o.params.empty()) return parse_vector(o.params, "--params", n, fmt::format("{} task parameters", n));
   const ModelOptions& mo = o.task.model;
   if (!mo.preset && (mo.model_file || mo.nodes))

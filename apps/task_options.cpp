@@ -17,6 +17,11 @@ void add_task_options(CLI::App& app, TaskCliOptions& o) {
   app.add_option("--duration", o.duration, "Simulated time T [s] (default 3)")->group("Task");
   app.add_option("--t0", o.activation_time, "Movement start t0 [s]; before it only gravity compensation acts (default 0.1)")
       ->group("Task");
+  app.add_option("--movement", o.movement,
+                 "Movement family: single (default; phi_i, phi_f, D), two (eq. 2.2, m = 2: phi_i, phi_m, phi_f, D1, "
+                 "b2_frac, D2_extra) or oscillation (single + windowed sinusoid: ..., A per joint, f, psi); bounds in "
+                 "data/movements/bounds.json")
+      ->group("Task");
   add_model_options(app, o.model);
   add_integrator_options(app, o.integrator);
 }
@@ -41,6 +46,7 @@ ResolvedTask resolve_task(const TaskCliOptions& o) {
   to.duration = o.duration;
   to.activation_time = o.activation_time;
   to.integrator = resolve_integrator(o.integrator);
+  to.movement = parse_movement_family(o.movement);
   to.gains = kind == TaskKind::planar ? ImpedanceGains::planar() : ImpedanceGains::spatial();
   if (o.target.empty()) {
     to.target = default_target(*r.model, kind, o.target_index);

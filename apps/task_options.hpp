@@ -1,6 +1,7 @@
 // Options shared by the whip-task subcommands (evaluate, optimize):
 //   --task planar|spatial [model options] [integrator options]
 //   [--target X,Y,Z | --target-index 1|2|3] [--duration T] [--t0 S]
+//   [--movement single|two|oscillation]
 // The model defaults to the fitted whip held by the task's arm.
 #pragma once
 #include <memory>
@@ -25,6 +26,7 @@ struct TaskCliOptions {
   int target_index = 1;
   double duration = 3.0;
   double activation_time = 0.1;
+  std::string movement = "single";  // single | two | oscillation (optimize/movement.hpp)
 };
 
 void add_task_options(CLI::App& app, TaskCliOptions& options);

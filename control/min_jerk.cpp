@@ -20,14 +20,23 @@ double min_jerk_velocity(double u) {
   return 30.0 * w * w;
 }
 
-ZeroTorqueTrajectory::ZeroTorqueTrajectory(Eigen::VectorXd initial, std::vector<Submovement> submovements)
-    : initial_(std::move(initial)), submovements_(std::move(submovements)) {
+ZeroTorqueTrajectory::ZeroTorqueTrajectory(Eigen::VectorXd initial, std::vector<Submovement> submovements,
+                                           std::vector<WindowedOscillation> oscillations)
+    : initial_(std::move(initial)), submovements_(std::move(submovements)), oscillations_(std::move(oscillations)) {
   for (const Submovement& s : submovements_) {
     if (s.displacement.size() != initial_.size())
       throw InputError(fmt::format("submovement has {} coordinates: expected {}", s.displacement.size(), initial_.size()));
     if (!(s.duration > 0.0) || !std::isfinite(s.duration))
       throw InputError(fmt::format("submovement duration D = {}: expected a finite number > 0", s.duration));
     if (!std::isfinite(s.start)) throw InputError(fmt::format("submovement start = {}: expected a finite time", s.start));
+  }
+  for (const WindowedOscillation& o : oscillations_) {
+    if (o.amplitude.size() != initial_.size())
+      throw InputError(fmt::format("oscillation has {} amplitudes: expected {}", o.amplitude.size(), initial_.size()));
+    if (!(o.duration > 0.0) || !std::isfinite(o.duration))
+      throw InputError(fmt::format("oscillation window = {} s: expected a finite number > 0", o.duration));
+    if (!std::isfinite(o.start) || !std::isfinite(o.frequency) || !std::isfinite(o.phase) || !o.amplitude.allFinite())
+      throw InputError("an oscillation parameter is not finite: expected finite numbers");
   }
 }
 
@@ -45,6 +54,7 @@ void ZeroTorqueTrajectory::evaluate(double t, Eigen::Ref<Eigen::VectorXd> phi,
     phi += min_jerk_position(u) * s.displacement;
     phid += (min_jerk_velocity(u) / s.duration) * s.displacement;
   }
+  for (const WindowedOscillation& o : oscillations_) o.accumulate(t, phi, phid);
 }
 
 std::vector<double> ZeroTorqueTrajectory::breakpoints() const {
@@ -52,6 +62,10 @@ std::vector<double> ZeroTorqueTrajectory::breakpoints() const {
   for (const Submovement& s : submovements_) {
     times.push_back(s.start);
     times.push_back(s.start + s.duration);
+  }
+  for (const WindowedOscillation& o : oscillations_) {
+    times.push_back(o.start);
+    times.push_back(o.start + o.duration);
   }
   return times;
 }

@@ -1,9 +1,12 @@
 // Zero-torque trajectories: sums of rest-to-rest minimum-jerk submovements
-// (eq. 2.2 with the minimum-jerk profile of eq. 7.5 / B.18).
+// (eq. 2.2 with the minimum-jerk profile of eq. 7.5 / B.18), optionally with
+// windowed oscillations superimposed (control/windowed_oscillation.hpp, §9.2).
 #pragma once
 #include <vector>
 
 #include <Eigen/Core>
+
+#include "control/windowed_oscillation.hpp"
 
 namespace whip {
 
@@ -20,7 +23,8 @@ struct Submovement {
 class ZeroTorqueTrajectory {
  public:
   ZeroTorqueTrajectory() = default;
-  ZeroTorqueTrajectory(Eigen::VectorXd initial, std::vector<Submovement> submovements);
+  ZeroTorqueTrajectory(Eigen::VectorXd initial, std::vector<Submovement> submovements,
+                       std::vector<WindowedOscillation> oscillations = {});
   // One discrete movement from phi_i to phi_f, starting at t0 and lasting D (eq. 7.5).
   static ZeroTorqueTrajectory discrete(const Eigen::VectorXd& initial, const Eigen::VectorXd& final, double t0,
                                        double duration);
@@ -30,12 +34,14 @@ class ZeroTorqueTrajectory {
   int dim() const { return static_cast<int>(initial_.size()); }
   const Eigen::VectorXd& initial() const { return initial_; }
   const std::vector<Submovement>& submovements() const { return submovements_; }
-  // Start and end times of every submovement: the kinks an adaptive solver must not step over.
+  const std::vector<WindowedOscillation>& oscillations() const { return oscillations_; }
+  // Start and end times of every submovement and window: the kinks an adaptive solver must not step over.
   std::vector<double> breakpoints() const;
 
  private:
   Eigen::VectorXd initial_;
   std::vector<Submovement> submovements_;
+  std::vector<WindowedOscillation> oscillations_;
 };
 
 }  // namespace whip

@@ -244,9 +244,10 @@ LandscapeGrid make_slice_grid(const Eigen::VectorXd& centre, int axis_a, int axi
 
 LandscapeResult evaluate_landscape(const WhipTask& task, const LandscapeGrid& grid, int threads,
                                    const std::function<void(std::size_t done)>& progress) {
-  if (grid.base.size() != task_parameter_count(task.kind()))
-    throw InputError(fmt::format("the landscape has {} parameters: the {} task expects {}", grid.base.size(),
-                                 to_string(task.kind()), task_parameter_count(task.kind())));
+  if (grid.base.size() != task.parameter_count())
+    throw InputError(fmt::format("the landscape has {} parameters: the {} task's {} movement expects {}",
+                                 grid.base.size(), to_string(task.kind()), to_string(task.space().family),
+                                 task.parameter_count()));
   const std::size_t n = grid.size();
   LandscapeResult r;
   r.L.assign(n, failed_evaluation_penalty);

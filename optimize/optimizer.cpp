@@ -1,5 +1,6 @@
 #include "optimize/optimizer.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 #include <map>
@@ -101,6 +102,82 @@ OptimizerResult minimize(const Objective& objective, const Eigen::VectorXd& lowe
   result.evaluations = ctx.count;
   result.algorithm = options.algorithm;
   return result;
+}
+
+void PolishOptions::validate() const {
+  if (algorithm.empty()) return;
+  if (algorithm != "bobyqa" && algorithm != "sbplx" && algorithm != "nelder-mead")
+    throw InputError(fmt::format("polish algorithm '{}' is unknown: expected bobyqa, sbplx or nelder-mead", algorithm));
+  if (starts < 1) throw InputError(fmt::format("polish starts = {}: expected >= 1", starts));
+  if (evaluations < starts)
+    throw InputError(fmt::format("polish evaluations = {}: expected >= the number of starts ({})", evaluations, starts));
+  if (!(min_separation >= 0.0)) throw InputError(fmt::format("min separation = {}: expected >= 0", min_separation));
+}
+
+int PolishedResult::local_evaluations() const {
+  int n = 0;
+  for (const OptimizerResult& r : local) n += r.evaluations;
+  return n;
+}
+int PolishedResult::evaluations() const { return global.evaluations + local_evaluations(); }
+double PolishedResult::wall_s() const {
+  double w = global.wall_s;
+  for (const OptimizerResult& r : local) w += r.wall_s;
+  return w;
+}
+
+std::vector<Eigen::VectorXd> best_distinct_points(std::vector<EvaluationRecord> records, const Eigen::VectorXd& lower,
+                                                  const Eigen::VectorXd& upper, int count, double min_separation) {
+  std::stable_sort(records.begin(), records.end(),
+                   [](const EvaluationRecord& a, const EvaluationRecord& b) { return a.value < b.value; });
+  const Eigen::ArrayXd width = (upper - lower).array().max(1e-300);
+  std::vector<Eigen::VectorXd> picked;
+  for (const EvaluationRecord& r : records) {
+    if (static_cast<int>(picked.size()) >= count) break;
+    if (!r.ok) continue;
+    bool distinct = true;
+    for (const Eigen::VectorXd& p : picked)
+      if (((r.params - p).array().abs() / width).maxCoeff() <= min_separation) distinct = false;
+    if (distinct) picked.push_back(r.params);
+  }
+  return picked;
+}
+
+PolishedResult minimize_and_polish(const Objective& objective, const Eigen::VectorXd& lower,
+                                   const Eigen::VectorXd& upper, Eigen::VectorXd x0, const OptimizerOptions& options,
+                                   const PolishOptions& polish, const EvaluationCallback& on_evaluation) {
+  polish.validate();
+  PolishedResult out;
+  std::vector<EvaluationRecord> global_records;
+  int offset = 0;
+  std::string phase = "global";
+  const EvaluationCallback forward = [&](const EvaluationRecord& rec) {
+    EvaluationRecord r = rec;
+    r.index += offset;
+    r.phase = phase;
+    if (phase == "global") global_records.push_back(r);
+    if (on_evaluation) on_evaluation(r);
+  };
+  out.global = minimize(objective, lower, upper, std::move(x0), options, forward);
+  out.best_value = out.global.best_value;
+  out.best_params = out.global.best_params;
+  if (polish.algorithm.empty()) return out;
+  out.starts = best_distinct_points(global_records, lower, upper, polish.starts, polish.min_separation);
+  const int n_starts = static_cast<int>(out.starts.size());
+  for (int k = 0; k < n_starts; ++k) {
+    OptimizerOptions local;
+    local.algorithm = polish.algorithm;
+    local.max_evaluations = polish.evaluations / n_starts + (k < polish.evaluations % n_starts ? 1 : 0);
+    offset = out.global.evaluations + out.local_evaluations();
+    phase = fmt::format("polish-{}", k + 1);
+    out.local.push_back(minimize(objective, lower, upper, out.starts[static_cast<std::size_t>(k)], local, forward));
+    if (out.local.back().best_value < out.best_value) {
+      out.best_value = out.local.back().best_value;
+      out.best_params = out.local.back().best_params;
+      out.best_phase = phase;
+    }
+  }
+  return out;
 }
 
 }  // namespace whip

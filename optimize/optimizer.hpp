@@ -27,6 +27,7 @@ struct EvaluationRecord {
   double value = 0.0;
   double wall_s = 0.0;
   bool ok = true;
+  std::string phase = "global";  // "global", or "polish-K" for the K-th local start (1-based)
 };
 
 struct OptimizerResult {
@@ -45,5 +46,38 @@ using EvaluationCallback = std::function<void(const EvaluationRecord&)>;
 // Minimises within [lower, upper] from x0 (the midpoint when empty).
 OptimizerResult minimize(const Objective& objective, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
                          Eigen::VectorXd x0, const OptimizerOptions& options, const EvaluationCallback& on_evaluation = {});
+
+// Global then local: after the global run, a local derivative-free method
+// (bobyqa, sbplx or nelder-mead) from each of the `starts` best distinct global
+// points, `evaluations` in all, split evenly. Two points are distinct when some
+// coordinate differs by more than `min_separation` of its bound's width.
+struct PolishOptions {
+  std::string algorithm;  // empty: no polish
+  int evaluations = 0;
+  int starts = 1;
+  double min_separation = 0.05;
+  void validate() const;  // throws InputError
+};
+
+struct PolishedResult {
+  OptimizerResult global;
+  std::vector<OptimizerResult> local;  // one per start
+  std::vector<Eigen::VectorXd> starts;
+  double best_value = 0.0;
+  Eigen::VectorXd best_params;
+  std::string best_phase = "global";
+  int evaluations() const;
+  int local_evaluations() const;
+  double wall_s() const;
+};
+
+// Records carry their phase and one running index over both phases.
+PolishedResult minimize_and_polish(const Objective& objective, const Eigen::VectorXd& lower,
+                                   const Eigen::VectorXd& upper, Eigen::VectorXd x0, const OptimizerOptions& options,
+                                   const PolishOptions& polish, const EvaluationCallback& on_evaluation = {});
+
+// The best `count` points of `records` that are pairwise distinct (see PolishOptions).
+std::vector<Eigen::VectorXd> best_distinct_points(std::vector<EvaluationRecord> records, const Eigen::VectorXd& lower,
+                                                  const Eigen::VectorXd& upper, int count, double min_separation);
 
 }  // namespace whip

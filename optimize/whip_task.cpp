@@ -1,6 +1,7 @@
 #include "optimize/whip_task.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -47,11 +48,14 @@ void task_bounds(TaskKind kind, Eigen::VectorXd& lower, Eigen::VectorXd& upper) 
   }
 }
 
-Vec3 default_target(const Model& model, TaskKind kind, int target_index) {
+double full_reach(const Model& model) {
   const ModelSummary& s = model.summary;
   if (s.arm_bodies.size() != 2) throw InputError("the whip task needs an arm: expected --arm planar or spatial");
-  const double upper = model.joint_origin[s.arm_bodies[1]].norm();
-  const double reach = upper + s.hand_offset.norm() + s.whip_length + 0.01;
+  return model.joint_origin[s.arm_bodies[1]].norm() + s.hand_offset.norm() + s.whip_length;
+}
+
+Vec3 default_target(const Model& model, TaskKind kind, int target_index) {
+  const double reach = full_reach(model) + 0.01;
   if (kind == TaskKind::planar) return Vec3(reach, 0.0, 0.0);
   if (target_index < 1 || target_index > 3)
     throw InputError(fmt::format("target index {} is unknown: expected 1, 2 or 3", target_index));
@@ -62,7 +66,11 @@ Vec3 default_target(const Model& model, TaskKind kind, int target_index) {
 }
 
 WhipTask::WhipTask(const Model& model, TaskKind kind, TaskOptions options)
-    : model_(&model), kind_(kind), options_(std::move(options)), reach_(point_reach(model, model.tip_body, model.tip_offset)) {
+    : model_(&model),
+      kind_(kind),
+      options_(std::move(options)),
+      space_(movement_space(kind, options_.movement)),
+      reach_(point_reach(model, model.tip_body, model.tip_offset)) {
   const int arm = arm_dof_of(kind);
   if (model.summary.arm_dof != arm)
     throw InputError(fmt::format("the {} task needs a {}-DOF arm: the model has {}", to_string(kind), arm,
@@ -74,12 +82,12 @@ WhipTask::WhipTask(const Model& model, TaskKind kind, TaskOptions options)
 }
 
 void WhipTask::check_parameters(const Eigen::VectorXd& params) const {
-  const int n = task_parameter_count(kind_);
-  if (params.size() != n)
-    throw InputError(fmt::format("{} parameters given: the {} task expects {} ({})", params.size(), to_string(kind_), n,
-                                 fmt::join(task_parameter_names(kind_), ", ")));
-  if (!params.allFinite()) throw InputError("a movement parameter is not finite: expected finite numbers");
-  if (!(params[n - 1] > 0.0)) throw InputError(fmt::format("D = {}: expected a duration > 0", params[n - 1]));
+  space_.check(params);
+  const double end = space_.end_time(params, options_.activation_time);
+  if (end > options_.duration * (1.0 + 1e-12))
+    throw InputError(fmt::format("the {} movement ends at t = {} s, after the simulated time T = {} s: expected a "
+                                 "movement that ends by T",
+                                 to_string(space_.family), end, options_.duration));
 }
 
 void WhipTask::initial_state(const Eigen::VectorXd& phi_i, Eigen::VectorXd& q0) const {
@@ -116,29 +124,63 @@ bool WhipTask::try_initial_state(const Eigen::VectorXd& phi_i, Eigen::VectorXd& 
 
 ImpedanceController WhipTask::controller(const Eigen::VectorXd& params) const {
   check_parameters(params);
-  const int arm = arm_dof_of(kind_);
   const double t0 = options_.activation_time;
-  return ImpedanceController(*model_, options_.gains,
-                             ZeroTorqueTrajectory::discrete(params.head(arm), params.segment(arm, arm), t0,
-                                                            params[2 * arm]),
-                             t0);
+  return ImpedanceController(*model_, options_.gains, space_.trajectory(params, t0), t0);
+}
+
+void WhipTask::continuous_minimum(TaskEvaluation& result, const std::array<Eigen::VectorXd, 5>& around, long k_min,
+                                  long captured_after) const {
+  // around[j] is the state of step k_min - 2 + j: valid for a step >= 0 and,
+  // after the minimum, once captured. Between two steps the tip follows the
+  // Lagrange cubic through the four steps around the interval.
+  const Model& m = *model_;
+  const double h = options_.integrator.dt;
+  auto valid = [&](int j) { return k_min - 2 + j >= 0 && (j <= 2 || j - 2 <= captured_after); };
+  std::array<Vec3, 5> tip;
+  for (int j = 0; j < 5; ++j)
+    if (valid(j)) tip[static_cast<std::size_t>(j)] = point_position(m, around[static_cast<std::size_t>(j)], m.tip_body, m.tip_offset);
+  result.L_star_continuous = result.L_star;
+  result.t_star_continuous = result.t_star;
+  constexpr int samples = 256;
+  for (int a : {0, 1}) {  // points a..a+3; the interval [k_min - 1 + a, k_min + a]
+    if (!valid(a) || !valid(a + 3)) continue;
+    const Vec3 &p0 = tip[static_cast<std::size_t>(a)], &p1 = tip[static_cast<std::size_t>(a + 1)],
+               &p2 = tip[static_cast<std::size_t>(a + 2)], &p3 = tip[static_cast<std::size_t>(a + 3)];
+    for (int i = 1; i < samples; ++i) {
+      const double x = static_cast<double>(i) / samples;  // nodes at -1, 0, 1, 2
+      const double l0 = -x * (x - 1) * (x - 2) / 6, l1 = (x + 1) * (x - 1) * (x - 2) / 2,
+                   l2 = -(x + 1) * x * (x - 2) / 2, l3 = (x + 1) * x * (x - 1) / 6;
+      const double d = (l0 * p0 + l1 * p1 + l2 * p2 + l3 * p3 - options_.target).norm();
+      if (d < result.L_star_continuous) {
+        result.L_star_continuous = d;
+        result.t_star_continuous = (static_cast<double>(k_min - 1 + a) + x) * h;
+      }
+    }
+  }
 }
 
 TaskEvaluation WhipTask::evaluate(const Eigen::VectorXd& params, const TaskSampleFn& sample, int sample_every) const {
   ImpedanceController controller = this->controller(params);  // checks params
   const Model& m = *model_;
   const int arm = arm_dof_of(kind_);
-  const double t0 = options_.activation_time;
   const Eigen::VectorXd phi_i = params.head(arm);
-  const double D = params[2 * arm];
+  TaskEvaluation result;
+  if (space_.family == MovementFamily::oscillation) {  // bounds alone do not keep the posture in range
+    const double over = joint_range_violation(controller.trajectory(), space_.joint_lower, space_.joint_upper, 0.0,
+                                              options_.duration, 1e-3);
+    if (over > 0.0) {
+      result.ok = false;
+      result.message = fmt::format("the movement's posture leaves the joint range by {:.6f} rad", over);
+      return result;
+    }
+  }
   Inputs inputs;
   inputs.torque = [&controller](double t, const VectorRef& q, const VectorRef& qd, Eigen::Ref<Eigen::VectorXd> tau) {
     controller(t, q, qd, tau);
   };
-  inputs.breakpoints = {t0, t0 + D};
+  inputs.breakpoints = controller.trajectory().breakpoints();  // single: {t0, t0 + D}
   auto integrator = make_integrator(m, std::move(inputs), options_.integrator);
 
-  TaskEvaluation result;
   Eigen::VectorXd q0, qd0 = Eigen::VectorXd::Zero(m.nv);
   if (!try_initial_state(phi_i, q0, result.message)) {
     result.ok = false;
@@ -153,6 +195,22 @@ TaskEvaluation WhipTask::evaluate(const Eigen::VectorXd& params, const TaskSampl
   // distance provably exceeds L* skips the exact tip (same result, less trig).
   Eigen::VectorXd q_exact = integrator->q();
   double distance_exact = 0.0;
+  // States k-2..k+2 around the step minimum, for L_star_continuous.
+  std::array<Eigen::VectorXd, 3> ring;  // the last three states, ring[k % 3]
+  for (auto& v : ring) v = integrator->q();
+  std::array<Eigen::VectorXd, 5> around;
+  for (auto& v : around) v = integrator->q();
+  long k_min = 0, captured_after = 0;  // states after k_min captured so far (0..2)
+  auto remember = [&](long k) {
+    ring[static_cast<std::size_t>(k % 3)] = integrator->q();
+    if (k == k_min) {
+      for (long j = 0; j < 3; ++j) around[static_cast<std::size_t>(j)] = ring[static_cast<std::size_t>(std::max(0L, k - 2 + j) % 3)];
+      captured_after = 0;
+    } else if (k > k_min && captured_after < 2) {
+      around[static_cast<std::size_t>(3 + captured_after)] = integrator->q();
+      ++captured_after;
+    }
+  };
   auto consider = [&](long k) {
     const VectorRef q = integrator->q();
     if (k > 0) {
@@ -167,6 +225,7 @@ TaskEvaluation WhipTask::evaluate(const Eigen::VectorXd& params, const TaskSampl
       result.L_star = d;
       result.t_star = static_cast<double>(k) * h;
       result.tip_at_min = tip;
+      k_min = k;
     }
   };
   Eigen::VectorXd tau = Eigen::VectorXd::Zero(m.nv);
@@ -177,6 +236,7 @@ TaskEvaluation WhipTask::evaluate(const Eigen::VectorXd& params, const TaskSampl
     sample(TaskSample{t, integrator->q(), integrator->qd(), controller.phi(), tau});
   };
   consider(0);
+  remember(0);
   record(0);
   for (long k = 1; k <= steps; ++k) {
     const StepStatus st = integrator->advance_to(static_cast<double>(k) * h);
@@ -188,9 +248,11 @@ TaskEvaluation WhipTask::evaluate(const Eigen::VectorXd& params, const TaskSampl
       return result;
     }
     consider(k);
+    remember(k);
     record(k);
   }
   result.steps = steps;
+  continuous_minimum(result, around, k_min, captured_after);
   return result;
 }
 

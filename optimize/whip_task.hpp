@@ -1,8 +1,10 @@
 // The whip-targeting task (thesis ch. 7, 8), as the authors' implementation runs
 // it: arm at phi_i at rest, the whip hanging straight down in the world, tau_G
-// only before t0, then one minimum-jerk movement over D; L* is the minimum over
-// all steps of the tip-to-target distance (state after step k has time k h).
+// only before t0, then one minimum-jerk movement over D (or another movement
+// family, optimize/movement.hpp); L* is the minimum over all steps of the
+// tip-to-target distance (state after step k has time k h).
 #pragma once
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -12,14 +14,15 @@
 #include "control/impedance.hpp"
 #include "core/model.hpp"
 #include "integrators/integrator.hpp"
+#include "optimize/movement.hpp"
 
 namespace whip {
 
-enum class TaskKind { planar, spatial };
 TaskKind parse_task_kind(const std::string& name);
 const char* to_string(TaskKind kind);
 
-// Parameters: planar (phi_1i, phi_2i, phi_1f, phi_2f, D); spatial phi_i (4), phi_f (4), D.
+// The single movement's parameters: planar (phi_1i, phi_2i, phi_1f, phi_2f, D);
+// spatial phi_i (4), phi_f (4), D. WhipTask::space() has those of any family.
 int task_parameter_count(TaskKind kind);
 // Table 7.2 (planar) and table 8.1 (spatial).
 void task_bounds(TaskKind kind, Eigen::VectorXd& lower, Eigen::VectorXd& upper);
@@ -28,6 +31,10 @@ std::vector<std::string> task_parameter_names(TaskKind kind);
 // Target: (L1 + L2 + whip length + 0.01, 0, 0) planar; spatial index 1, 2, 3 is
 // (R, azimuth, elevation) = (R, 0, 0), (R, 45 deg, 0), (R, 45 deg, 45 deg).
 Vec3 default_target(const Model& model, TaskKind kind, int target_index = 1);
+// Upper arm + forearm (to the hand) + whip length: the farthest the tip can be
+// from the shoulder, the links being rigid. A default target sits 0.01 m
+// beyond it, so L* >= |target| - full_reach = 0.010 m (the physical floor).
+double full_reach(const Model& model);
 
 // Finite objective value given to an evaluation that diverged (see docs).
 constexpr double failed_evaluation_penalty = 10.0;
@@ -38,6 +45,7 @@ struct TaskOptions {
   IntegratorOptions integrator;  // semi-implicit Euler at 1e-4 by default
   Vec3 target = Vec3::Zero();
   ImpedanceGains gains;
+  MovementFamily movement = MovementFamily::single;
 };
 
 struct TaskSample {
@@ -54,6 +62,11 @@ struct TaskEvaluation {
   std::string message;  // why it failed
   double L_star = failed_evaluation_penalty;
   double t_star = 0.0;
+  // The closest approach between steps: the cubic through the tip positions of
+  // the four steps around each interval next to the step minimum, minimised
+  // over the interval (<= L_star). Reported only; optimisers use L_star.
+  double L_star_continuous = failed_evaluation_penalty;
+  double t_star_continuous = 0.0;
   Vec3 tip_at_min = Vec3::Zero();
   long steps = 0;
 };
@@ -80,11 +93,18 @@ class WhipTask {
   const Model& model() const { return *model_; }
   TaskKind kind() const { return kind_; }
   const TaskOptions& options() const { return options_; }
+  // The movement family's parameters, names and bounds.
+  const MovementSpace& space() const { return space_; }
+  int parameter_count() const { return space_.size(); }
+  const std::vector<std::string>& parameter_names() const { return space_.names; }
 
  private:
   const Model* model_;
   TaskKind kind_;
   TaskOptions options_;
+  MovementSpace space_;
+  void continuous_minimum(TaskEvaluation& result, const std::array<Eigen::VectorXd, 5>& around, long k_min,
+                          long captured_after) const;
   Eigen::VectorXd reach_;  // tip reach per joint (point_reach)
 };
 
