@@ -6,6 +6,7 @@ lower L* of the stored and the new one, and record its L* at h/2
 import glob
 import json
 import os
+import re
 import subprocess
 import sys
 
@@ -50,7 +51,8 @@ def main():
         if not os.path.exists(path):
             continue
         run = json.load(open(path))
-        name = os.path.basename(os.path.normpath(d)).rsplit("_", 1)[0]
+        # NAME_FAMILY, NAME a task (short, medium, long, fitted, t1..t3), maybe with a run number
+        name = re.match(r"(short|medium|long|fitted|t[123])", os.path.basename(os.path.normpath(d))).group(1)
         e = dict(task_of(name), movement=run["movement"])
         k = (e["task"], e["whip"], e["target"], e["movement"])
         if k in best and best[k]["L_star"] <= run["L_star"]:
@@ -61,6 +63,11 @@ def main():
         polish = run.get("polish") or {}
         e["method"] = f"{run['algorithm']} {run['global_evaluations']}" + (
             f" + {polish['algorithm']} {run['polish_evaluations']} ({len(polish['starts'])} start(s))" if polish else "")
+        note = os.path.join(d, "note.json")  # a polish from another run's point: its evaluations and how
+        if os.path.exists(note):
+            n = json.load(open(note))
+            e["evaluations"] += n.get("extra_evaluations", 0)
+            e["method"] = n.get("method", e["method"])
         full = evaluate(e)
         if abs(full["L_star"] - e["L_star"]) > 1e-12:
             sys.exit(f"{d}: rerun L* {full['L_star']} differs from the run's {e['L_star']}")
