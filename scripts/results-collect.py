@@ -51,6 +51,8 @@ def main():
         if not os.path.exists(path):
             continue
         run = json.load(open(path))
+        if "movement" not in run:
+            continue
         # NAME_FAMILY, NAME a task (short, medium, long, fitted, t1..t3), maybe with a run number
         name = re.match(r"(short|medium|long|fitted|t[123])", os.path.basename(os.path.normpath(d))).group(1)
         e = dict(task_of(name), movement=run["movement"])
