@@ -75,6 +75,12 @@ void run_optimize(const OptimizeCliOptions& o) {
   Eigen::VectorXd lower, upper;
   lower = task.space().lower;
   upper = task.space().upper;
+  // The upper corner is the longest movement the bounds allow (every family's end grows with its durations).
+  const double longest = task.space().end_time(upper, task.options().activation_time);
+  if (longest > task.options().duration)
+    throw InputError(fmt::format("--duration {} s: the {} movement's bounds allow movements that end at {} s: expected "
+                                 "--duration >= {}",
+                                 task.options().duration, to_string(task.space().family), longest, longest));
   Eigen::VectorXd x0;
   if (!o.x0.empty()) {
     x0 = parse_vector(o.x0, "--x0", task.parameter_count(), fmt::format("{}", fmt::join(names, ",")));
