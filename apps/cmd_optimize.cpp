@@ -77,7 +77,7 @@ void run_optimize(const OptimizeCliOptions& o) {
   upper = task.space().upper;
   // The upper corner is the longest movement the bounds allow (every family's end grows with its durations).
   const double longest = task.space().end_time(upper, task.options().activation_time);
-  if (longest > task.options().duration)
+  if (task.space().family != MovementFamily::single && longest > task.options().duration)
     throw InputError(fmt::format("--duration {} s: the {} movement's bounds allow movements that end at {} s: expected "
                                  "--duration >= {}",
                                  task.options().duration, to_string(task.space().family), longest, longest));

@@ -82,12 +82,7 @@ WhipTask::WhipTask(const Model& model, TaskKind kind, TaskOptions options)
 }
 
 void WhipTask::check_parameters(const Eigen::VectorXd& params) const {
-  space_.check(params);
-  const double end = space_.end_time(params, options_.activation_time);
-  if (end > options_.duration * (1.0 + 1e-12))
-    throw InputError(fmt::format("the {} movement ends at t = {} s, after the simulated time T = {} s: expected a "
-                                 "movement that ends by T",
-                                 to_string(space_.family), end, options_.duration));
+  space_.check(params);  // a movement may outlast T: the simulation then stops during it
 }
 
 void WhipTask::initial_state(const Eigen::VectorXd& phi_i, Eigen::VectorXd& q0) const {

@@ -152,13 +152,8 @@ TEST_CASE("two with Delta2 = 0 and oscillation with amplitude 0 equal single", "
   }
 }
 
-TEST_CASE("a movement that outlasts T, or an oscillation that leaves the joint range, is refused", "[movement]") {
+TEST_CASE("an oscillation that leaves the joint range is a failed evaluation", "[movement]") {
   const Model model = build_model(preset("short").whip, ArmKind::planar);
-  const WhipTask two = short_task(model, MovementFamily::two, IntegratorKind::semi_implicit_euler, 1.0);
-  Eigen::VectorXd p = as_two(single_params);
-  p[7] = 0.0;  // b2 = 0
-  p[8] = 1.2;  // the second ends at t0 + D1 + 1.2 = 1.91 s > T = 1 s
-  REQUIRE_THROWS_AS(two.evaluate(p), InputError);
   const WhipTask osc = short_task(model, MovementFamily::oscillation, IntegratorKind::semi_implicit_euler, 1.0);
   Eigen::VectorXd q = as_oscillation(single_params);
   q[1] = 0.05;  // phi_2i near its lower limit 0
