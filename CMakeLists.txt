@@ -12,6 +12,11 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(WHIP_BUILD_TESTS "Build the Catch2 tests" ON)
 option(WHIP_BUILD_BENCH "Build the Google Benchmark binary" ON)
 option(WHIP_NATIVE "Compile for the build machine's CPU (-march=native)" OFF)
+option(WHIP_SANITIZE "Build everything with -fsanitize=address,undefined (scripts/test-sanitizers.sh)" OFF)
+if(WHIP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
@@ -43,15 +48,25 @@ whip_embed_json(${CMAKE_CURRENT_SOURCE_DIR}/data/presets ${CMAKE_CURRENT_BINARY_
 whip_embed_json(${CMAKE_CURRENT_SOURCE_DIR}/data/thesis ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_thesis_data.cpp
                 optimize/thesis_data.hpp EmbeddedThesisFile embedded_thesis_files)
 
+# The version and `git describe` (core/provenance.hpp), refreshed at every build.
+set(WHIP_BUILD_INFO ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.cpp)
+set(WHIP_DESCRIBE_ARGS -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DOUTPUT=${WHIP_BUILD_INFO} -DVERSION=${PROJECT_VERSION}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/WhipDescribe.cmake)
+execute_process(COMMAND ${CMAKE_COMMAND} ${WHIP_DESCRIBE_ARGS})
+add_custom_target(whip_build_info COMMAND ${CMAKE_COMMAND} ${WHIP_DESCRIBE_ARGS} BYPRODUCTS ${WHIP_BUILD_INFO}
+                  COMMENT "whip version and git describe" VERBATIM)
+
 add_library(whip_lib
   ${WHIP_CORE_SOURCES} ${WHIP_DYNAMICS_SOURCES} ${WHIP_INTEGRATOR_SOURCES}
   ${WHIP_CONTROL_SOURCES} ${WHIP_OPTIMIZE_SOURCES}
   ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_presets.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_thesis_data.cpp)
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_thesis_data.cpp
+  ${WHIP_BUILD_INFO})
+add_dependencies(whip_lib whip_build_info)
 add_library(whip::whip ALIAS whip_lib)
 set_target_properties(whip_lib PROPERTIES OUTPUT_NAME whip)
 target_include_directories(whip_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(whip_lib PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(whip_lib PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE fmt::fmt)  # json: core/provenance.hpp
 target_link_libraries(whip_lib PRIVATE NLopt::nlopt_cxx)
 find_package(Threads REQUIRED)
 target_link_libraries(whip_lib PUBLIC Threads::Threads)  # the landscape grid and compare-optimizers thread pools
@@ -66,7 +81,7 @@ file(GLOB WHIP_APP_SOURCES CONFIGURE_DEPENDS apps/*.cpp)
 add_executable(whip ${WHIP_APP_SOURCES})
 target_link_libraries(whip PRIVATE whip::whip CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 whip_set_warnings(whip)
-target_compile_definitions(whip PRIVATE WHIP_VERSION="${PROJECT_VERSION}"
+target_compile_definitions(whip PRIVATE
   WHIP_PLOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/apps/plots")  # --plot runs these scripts
 
 # ---- the optional MuJoCo 2.2 bridge (crosscheck, MuJoCo columns of bench) ----
@@ -93,4 +108,20 @@ endif()
 if(WHIP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# ---- the libFuzzer target (clang only; scripts/fuzz.sh) ----------------------
+# The model-file parser with the core sources it needs, all instrumented.
+option(WHIP_BUILD_FUZZER "Build the libFuzzer target whip_fuzz_model_json (needs clang)" OFF)
+if(WHIP_BUILD_FUZZER)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "WHIP_BUILD_FUZZER needs clang (CXX=clang++), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_executable(whip_fuzz_model_json tests/fuzz/fuzz_model_json.cpp ${WHIP_CORE_SOURCES}
+                 ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_presets.cpp ${WHIP_BUILD_INFO})
+  add_dependencies(whip_fuzz_model_json whip_build_info)
+  target_include_directories(whip_fuzz_model_json PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(whip_fuzz_model_json PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt)
+  target_compile_options(whip_fuzz_model_json PRIVATE -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
+  target_link_options(whip_fuzz_model_json PRIVATE -fsanitize=fuzzer,address,undefined)
 endif()

@@ -5,7 +5,6 @@
 // result depends only on its (whip, algorithm, seed).
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 
@@ -18,6 +17,8 @@
 #include "apps/progress.hpp"
 #include "apps/task_options.hpp"
 #include "core/error.hpp"
+#include "core/output_file.hpp"
+#include "core/provenance.hpp"
 #include "optimize/compare.hpp"
 #include "optimize/parallel.hpp"
 #include "optimize/thesis_data.hpp"
@@ -130,11 +131,11 @@ void run_compare(CompareCliOptions o) {
   for (const auto& r : runs) evaluations += r.result.evaluations;
   if (!o.out_dir.empty()) {
     const std::filesystem::path dir = o.out_dir;
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    std::ofstream conv(dir / "convergence.csv"), rs(dir / "runs.csv"), md(dir / "table.md");
-    if (ec || !conv || !rs || !md)
-      throw InputError(fmt::format("--out '{}' cannot be written: expected a writable directory", o.out_dir));
+    create_output_folder(dir);
+    OutputFile conv(dir / "convergence.csv"), rs(dir / "runs.csv"), md(dir / "table.md");
+    const std::string provenance = csv_provenance_line(make_provenance(command_line()));
+    conv << provenance;
+    rs << provenance;
     conv << "whip,algorithm,seed,evaluation,L,best\n";
     for (const auto& r : runs) {
       const std::vector<double> best = best_so_far(r.values);
@@ -165,6 +166,9 @@ void run_compare(CompareCliOptions o) {
       }
       md << "\n";
     }
+    conv.commit();
+    rs.commit();
+    md.commit();
   }
 
   if (o.json) {

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 
 #include "apps/commands.hpp"
 #include "apps/crosscheck_cli.hpp"
@@ -28,11 +29,17 @@ void register_crosscheck(CLI::App& app) {
   sub->add_option("--repeats", o->repeats, "Timing rounds, engines alternating; the median is reported (default 31)")->group(g);
   sub->add_option("--timing-steps", o->timing_steps, "Steps per timing round; rounds go on along the run (default 1000)")->group(g);
   sub->add_flag("--no-timing{false}", o->timing, "Skip the per-step timing")->group(g);
+  sub->add_option("--tolerance", o->tolerance, "Verdict: largest relative error of qacc and M (default 1e-9)")->group(g);
+  sub->add_option("--tip-tolerance", o->tip_tolerance, "Verdict: largest tip difference at 1 s [m] (default 1e-6)")
+      ->group(g);
   sub->add_flag("--suite", o->suite, "Every acceptance case (models, release study, thesis optima, timing)")->group(g);
   sub->add_flag("--json", o->json, "Print one JSON object")->group(g);
   sub->callback([o, task, duration] {
     o->task_given = task->count() > 0;
     o->duration_given = duration->count() > 0;
+    if (!(o->tolerance > 0.0) || !(o->tip_tolerance > 0.0))
+      throw InputError(fmt::format("--tolerance {} / --tip-tolerance {}: expected numbers > 0", o->tolerance,
+                                   o->tip_tolerance));
 #if WHIP_WITH_MUJOCO
     if (o->suite)
       run_crosscheck_suite(*o);

@@ -21,6 +21,8 @@
 #include "apps/number_option.hpp"
 #include "core/builders.hpp"
 #include "core/error.hpp"
+#include "core/output_file.hpp"
+#include "core/provenance.hpp"
 #include "dynamics/energy.hpp"
 #include "integrators/simulation.hpp"
 
@@ -76,12 +78,13 @@ void summarise(const Trajectory& tr, int first, Summary& s) {
 
 void write_series(const std::string& dir, const std::string& method, const Trajectory& tr, int nodes, double rest) {
   const std::string path = (std::filesystem::path(dir) / fmt::format("energy_{}_N{}.csv", method, nodes)).string();
-  std::ofstream f(path);
-  if (!f) throw InputError(fmt::format("--out '{}': cannot write {}", dir, path));
+  OutputFile f(path);
+  f << csv_provenance_line(make_provenance(command_line()));
   f << "t,kinetic,gravity,spring,total,rest\n";  // rest: E of the chain hanging at rest
   for (int r = 0; r < tr.rows; ++r)
     f << fmt::format("{:.6f},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", tr.t(r), tr.samples(r, tr.col_kinetic()),
                      tr.samples(r, tr.col_gravity()), tr.samples(r, tr.col_spring()), tr.total_energy(r), rest);
+  f.commit();
 }
 
 void run_energy(const EnergyOptions& o) {
@@ -106,7 +109,7 @@ void run_energy(const EnergyOptions& o) {
   if (!(T > 0.0) || !std::isfinite(T)) throw InputError(fmt::format("--duration {}: expected a finite number > 0", T));
   if (excite && !(t0 + w < T)) throw InputError(fmt::format("--start {} + --width {}: expected to end before --duration {}", t0, w, T));
   const IntegratorOptions io = resolve_integrator(o.integrator);
-  if (!o.out.empty()) std::filesystem::create_directories(o.out);
+  if (!o.out.empty()) create_output_folder(o.out);
 
   std::vector<Summary> runs;
   bool failed = false;

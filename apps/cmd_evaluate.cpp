@@ -2,7 +2,6 @@
 // (or, spatial, table 8.2's optimum for the target: --params thesis): L*, t*
 // and the tip at the minimum; optionally the trajectory as CSV.
 #include <chrono>
-#include <fstream>
 #include <memory>
 
 #include <CLI/CLI.hpp>
@@ -14,6 +13,9 @@
 #include "apps/list_parse.hpp"
 #include "apps/task_options.hpp"
 #include "core/error.hpp"
+#include "core/output_file.hpp"
+#include "core/provenance.hpp"
+#include "optimize/task_settings.hpp"
 #include "dynamics/kinematics.hpp"
 #include "optimize/thesis_data.hpp"
 
@@ -32,8 +34,10 @@ struct EvaluateOptions {
 // node_k_{x,y,z}, tip_{x,y,z} (the shoulder is at the origin).
 class TrajectoryCsv {
  public:
-  TrajectoryCsv(const std::string& path, const Model& model) : out_(path), model_(&model), data_(model) {
-    if (!out_) throw InputError(fmt::format("--trajectory '{}' cannot be written: expected a writable path", path));
+  TrajectoryCsv(const std::string& path, const WhipTask& task)
+      : out_(path), model_(&task.model()), data_(task.model()) {
+    const Model& model = task.model();
+    out_ << csv_provenance_line(make_provenance(task_settings_text(task)));
     const int arm = model.summary.arm_dof;
     out_ << "t";
     for (int j = 0; j < arm; ++j) out_ << ",theta_" << j + 1;
@@ -58,11 +62,12 @@ class TrajectoryCsv {
     point(tip_position(m, data_));
     out_ << "\n";
   }
+  void commit() { out_.commit(); }
 
  private:
   void point(const Vec3& p) { out_ << fmt::format(",{:.12g},{:.12g},{:.12g}", p.x(), p.y(), p.z()); }
 
-  std::ofstream out_;
+  OutputFile out_;
   const Model* model_;
   Data data_;
 };
@@ -83,7 +88,7 @@ void run_evaluate(const EvaluateOptions& o) {
   int every = 1;
   if (!o.trajectory.empty()) {
     if (!(o.trajectory_rate > 0.0)) throw InputError(fmt::format("--trajectory-rate {}: expected > 0", o.trajectory_rate));
-    csv = std::make_unique<TrajectoryCsv>(o.trajectory, task.model());
+    csv = std::make_unique<TrajectoryCsv>(o.trajectory, task);
     every = std::max(1, static_cast<int>(std::lround(1.0 / (o.trajectory_rate * task.options().integrator.dt))));
     sample = [&csv](const TaskSample& s) { csv->write(s); };
   }
@@ -91,6 +96,7 @@ void run_evaluate(const EvaluateOptions& o) {
   const TaskEvaluation e = task.evaluate(params, sample, every);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!e.ok) throw NumericalError(fmt::format("evaluation failed: {}", e.message));
+  if (csv) csv->commit();
   const Vec3& target = task.options().target;
   if (o.json) {
     nlohmann::json j = {{"L_star", e.L_star},

@@ -1,5 +1,4 @@
 // `whip export-mjcf`: writes the model as MJCF, for MuJoCo (core/mjcf.hpp).
-#include <fstream>
 #include <memory>
 
 #include <CLI/CLI.hpp>
@@ -9,6 +8,7 @@
 #include "apps/list_parse.hpp"
 #include "apps/model_options.hpp"
 #include "core/error.hpp"
+#include "core/output_file.hpp"
 #include "core/mjcf.hpp"
 #include "optimize/whip_task.hpp"
 
@@ -45,9 +45,7 @@ void run_export(const ExportOptions& o) {
     fmt::print("{}", xml);
     return;
   }
-  std::ofstream f(o.out);
-  if (!f || !(f << xml) || !(f.flush()))
-    throw InputError(fmt::format("--out '{}' cannot be written: expected a writable path", o.out));
+  write_file(o.out, xml);
 }
 
 }  // namespace

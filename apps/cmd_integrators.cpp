@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -23,6 +22,8 @@
 #include "apps/model_options.hpp"
 #include "apps/number_option.hpp"
 #include "core/error.hpp"
+#include "core/output_file.hpp"
+#include "core/provenance.hpp"
 #include "integrators/work_precision.hpp"
 
 namespace whip::cli {
@@ -97,8 +98,8 @@ nlohmann::json run_json(const WorkPrecisionRun& r) {
 }
 
 void write_csv(const std::string& path, const std::vector<WorkPrecisionRun>& runs) {
-  std::ofstream f(path);
-  if (!f) throw InputError(fmt::format("--out '{}' cannot be written: expected a writable path", path));
+  OutputFile f(path);
+  f << csv_provenance_line(make_provenance(command_line()));
   f << "integrator,dt,rtol,atol,status,steps,evaluations,newton_iterations,factorizations,wall_s,max_energy_error,"
        "max_energy_error_rel,max_energy_error_dynamic,tip_x,tip_y,tip_z,tip_error\n";
   for (const WorkPrecisionRun& r : runs) {
@@ -112,6 +113,7 @@ void write_csv(const std::string& path, const std::vector<WorkPrecisionRun>& run
                      num(r.max_energy_error), num(r.max_energy_error_rel), num(r.max_energy_error_dynamic),
                      num(r.tip.x()), num(r.tip.y()), num(r.tip.z()), num(r.tip_error));
   }
+  f.commit();
 }
 
 void run_integrators(const IntegratorsOptions& o) {

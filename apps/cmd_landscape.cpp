@@ -9,8 +9,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <memory>
+#include <optional>
 #include <mutex>
 #include <sstream>
 
@@ -24,6 +24,8 @@
 #include "apps/progress.hpp"
 #include "apps/task_options.hpp"
 #include "core/error.hpp"
+#include "core/output_file.hpp"
+#include "core/provenance.hpp"
 #include "optimize/landscape.hpp"
 #include "optimize/parallel.hpp"
 #include "optimize/thesis_data.hpp"
@@ -222,16 +224,13 @@ void run_landscape(LandscapeCliOptions o) {
     fmt::print("held at the {}: {}\n", slice ? "centre" : "mean", fmt::join(f, ", "));
   }
 
-  std::ofstream csv;
+  std::optional<OutputFile> csv;
   if (!o.out.empty()) {
     const std::filesystem::path p = o.out;
-    if (p.has_parent_path()) {
-      std::error_code ec;
-      std::filesystem::create_directories(p.parent_path(), ec);
-    }
-    csv.open(p);
-    if (!csv) throw InputError(fmt::format("--out '{}' cannot be written: expected a writable file path", o.out));
-    csv << fmt::format("damping,{},{},L,t_star,ok\n", name_a, name_b);
+    if (p.has_parent_path()) create_output_folder(p.parent_path());
+    csv.emplace(p, OutputFile::Mode::log);
+    csv->record(csv_provenance_line(make_provenance(command_line())) +
+                fmt::format("damping,{},{},L,t_star,ok\n", name_a, name_b));
   }
 
   const bool sweep = !dampings.empty();
@@ -253,11 +252,11 @@ void run_landscape(LandscapeCliOptions o) {
     }
     const auto ok_count = static_cast<double>(res.L.size()) - res.failed;
     const Eigen::VectorXd best = grid.point(res.argmin);
-    if (csv.is_open()) {
+    if (csv) {
       for (std::size_t k = 0; k < res.L.size(); ++k)
-        csv << fmt::format("{:g},{:.17g},{:.17g},{:.17g},{:.6f},{}\n", b, grid.a[k / grid.b.size()],
+        *csv << fmt::format("{:g},{:.17g},{:.17g},{:.17g},{:.6f},{}\n", b, grid.a[k / grid.b.size()],
                            grid.b[k % grid.b.size()], res.L[k], res.t_star[k], res.ok[k] ? 1 : 0);
-      csv << std::flush;
+      csv->flush();
     }
     const double per_eval = res.wall_s * threads / static_cast<double>(std::max<std::size_t>(1, res.L.size()));
     out_json["runs"].push_back({{"damping", b},
@@ -276,6 +275,7 @@ void run_landscape(LandscapeCliOptions o) {
                  b, res.L[res.argmin], name_a, best[grid.axis_a], name_b, best[grid.axis_b], worst,
                  ok_count > 0 ? sum / ok_count : 0.0, res.failed, res.wall_s, threads, per_eval);
   }
+  if (csv) csv->commit();
   out_json["threads"] = threads;
   out_json["csv"] = o.out.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.out);
   if (o.json) fmt::print("{}\n", out_json.dump());

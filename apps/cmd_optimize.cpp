@@ -6,8 +6,8 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -17,7 +17,10 @@
 #include "apps/commands.hpp"
 #include "apps/task_options.hpp"
 #include "core/error.hpp"
+#include "core/output_file.hpp"
+#include "core/provenance.hpp"
 #include "optimize/optimizer.hpp"
+#include "optimize/task_settings.hpp"
 
 namespace whip::cli {
 namespace {
@@ -66,13 +69,12 @@ void run_optimize(const OptimizeCliOptions& o) {
   const TaskKind kind = task.kind();
   const std::vector<std::string> names = task_parameter_names(kind);
 
-  std::ofstream log;
+  const Provenance provenance = make_provenance(optimization_settings_text(task, o.optimizer));
+  std::optional<OutputFile> log;
   if (!o.out_dir.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(o.out_dir, ec);
-    log.open(std::filesystem::path(o.out_dir) / "evaluations.csv");
-    if (ec || !log) throw InputError(fmt::format("--out '{}' cannot be written: expected a writable directory", o.out_dir));
-    log << "index," << fmt::format("{}", fmt::join(names, ",")) << ",L,wall_s,ok\n" << std::flush;
+    create_output_folder(o.out_dir);
+    log.emplace(std::filesystem::path(o.out_dir) / "evaluations.csv", OutputFile::Mode::log);
+    log->record(csv_provenance_line(provenance) + fmt::format("index,{},L,wall_s,ok\n", fmt::join(names, ",")));
   }
 
   Eigen::VectorXd lower, upper;
@@ -88,10 +90,10 @@ void run_optimize(const OptimizeCliOptions& o) {
   const EvaluationCallback on_evaluation = [&](const EvaluationRecord& rec) {
     if (!rec.ok) ++failed;
     best = std::min(best, rec.value);
-    if (log.is_open()) {
-      log << rec.index;
-      for (Eigen::Index i = 0; i < rec.params.size(); ++i) log << fmt::format(",{:.17g}", rec.params[i]);
-      log << fmt::format(",{:.17g},{:.6f},{}\n", rec.value, rec.wall_s, rec.ok ? 1 : 0) << std::flush;
+    if (log) {
+      std::string line = std::to_string(rec.index);
+      for (Eigen::Index i = 0; i < rec.params.size(); ++i) line += fmt::format(",{:.17g}", rec.params[i]);
+      log->record(line + fmt::format(",{:.17g},{:.6f},{}\n", rec.value, rec.wall_s, rec.ok ? 1 : 0));
     }
     progress.update(rec.index, best);
   };
@@ -100,9 +102,11 @@ void run_optimize(const OptimizeCliOptions& o) {
   const TaskEvaluation best_eval = task.evaluate(res.best_params);
 
   const std::vector<double> params(res.best_params.data(), res.best_params.data() + res.best_params.size());
-  if (!o.out_dir.empty()) {
-    std::ofstream best_file(std::filesystem::path(o.out_dir) / "best.json");
-    best_file << nlohmann::json{{"L_star", res.best_value}, {"params", params}, {"names", names}}.dump(2) << "\n";
+  if (log) {
+    log->commit();
+    const nlohmann::json best = {{"L_star", res.best_value}, {"params", params}, {"names", names},
+                                 {"evaluations", res.evaluations}, {"provenance", to_json(provenance)}};
+    write_file(std::filesystem::path(o.out_dir) / "best.json", best.dump(2) + "\n");
   }
   if (o.json) {
     nlohmann::json j = {{"L_star", res.best_value},

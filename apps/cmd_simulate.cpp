@@ -1,7 +1,7 @@
 // `whip simulate`: one run of any model from an initial state, recorded as CSV
 // (t, q, qd, kinetic, gravity, spring, total energy, tip x, y, z).
 #include <cmath>
-#include <fstream>
+#include <sstream>
 #include <memory>
 #include <optional>
 
@@ -15,7 +15,10 @@
 #include "apps/model_options.hpp"
 #include "apps/number_option.hpp"
 #include "core/error.hpp"
+#include "core/output_file.hpp"
+#include "core/provenance.hpp"
 #include "integrators/simulation.hpp"
+#include "optimize/task_settings.hpp"
 
 namespace whip::cli {
 namespace {
@@ -61,15 +64,17 @@ void run_simulate(const SimulateOptions& o) {
   so.validate();
   Inputs inputs;
   if (o.amplitude) inputs.base = std::make_shared<PivotExcitation>(*o.amplitude, o.start, o.width);
-  std::ofstream csv;
-  if (!o.out.empty()) {
-    csv.open(o.out);
-    if (!csv) throw InputError(fmt::format("--out '{}' cannot be written: expected a writable path", o.out));
-  }
+  std::optional<OutputFile> csv;
+  if (!o.out.empty()) csv.emplace(o.out);  // created now: a bad path is bad input (exit 2)
 
   Simulator sim(model, inputs, io);
   const SimulationResult r = sim.run(q0, qd0, so);
-  if (csv.is_open()) write_csv(csv, r.trajectory);  // only the samples before a divergence
+  if (csv) {  // only the samples before a divergence
+    std::ostringstream text;
+    write_csv(text, r.trajectory);
+    *csv << csv_provenance_line(make_provenance(model_settings_text(model) + command_line())) << text.str();
+    csv->commit();
+  }
 
   const Trajectory& tr = r.trajectory;
   const bool any = tr.rows > 0;

@@ -7,10 +7,14 @@
 //      options, add your own, and set its callback (see cmd_forward.cpp);
 //   2. declare it below;
 //   3. add one `register_simulate(app);` line in main.cpp.
-// Report bad input by throwing whip::InputError (exit 2) and numerical failure
-// by throwing NumericalError (exit 3); main.cpp maps them to exit codes.
+// Report bad input by throwing whip::InputError (exit 2), numerical failure by
+// throwing NumericalError (exit 3), a failed write by IoError (exit 4);
+// main.cpp maps them to the exit codes of apps/exit_codes.hpp.
 #pragma once
-#include <stdexcept>
+#include <string>
+
+#include "apps/exit_codes.hpp"
+#include "core/error.hpp"
 
 namespace CLI {
 class App;
@@ -18,25 +22,15 @@ class App;
 
 namespace whip::cli {
 
-// Exit codes of the `whip` command (also in `whip --help` and README.md).
-enum ExitCode : int {
-  exit_ok = 0,
-  exit_internal = 1,   // unexpected internal error (a bug: please report it), or a failed plot script
-  exit_bad_input = 2,  // bad command line, option value, list or model file
-  exit_numerical = 3,  // numerical failure: singular state, divergence
-};
+// Library errors (whip::InputError, whip::NumericalError, whip::IoError) are
+// used as they are; a failed plot script is an I/O failure (exit code 4).
+using whip::InputError;
+using whip::IoError;
+using whip::NumericalError;
 
-// A singular state or a diverged computation: exit code 3.
-class NumericalError : public std::runtime_error {
+class PlotError : public IoError {
  public:
-  using std::runtime_error::runtime_error;
-};
-
-// A helper program failed (the matplotlib script of --plot): exit code 1,
-// reported without the "internal error" prefix of a bug.
-class PlotError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
+  explicit PlotError(const std::string& message) : IoError(message, "", "run a plot script", "") {}
 };
 
 void register_info(CLI::App& app);

@@ -19,6 +19,8 @@ struct CrosscheckOptions {
   int repeats = 31;           // timing rounds
   long timing_steps = 1000;   // steps per round
   bool timing = true;
+  double tolerance = 1e-9;      // relative error bound on qacc and M (the verdict of --task and model mode)
+  double tip_tolerance = 1e-6;  // tip difference bound at 1 s [m]
   bool suite = false;
   bool json = false;
 };

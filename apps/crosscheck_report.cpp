@@ -1,5 +1,6 @@
 // `whip crosscheck` on one model or one task (MuJoCo builds only).
 #if WHIP_WITH_MUJOCO
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -9,6 +10,7 @@
 #include "apps/crosscheck_common.hpp"
 #include "apps/head_to_head.hpp"
 #include "apps/mujoco/mj_crosscheck.hpp"
+#include "core/error.hpp"
 
 namespace whip::cli {
 namespace {
@@ -26,6 +28,22 @@ void print(const nlohmann::json& j, bool json) {
   }
 }
 
+// The verdict of one model or task: adds "acceptance" to `j`, prints, and throws
+// CheckNotMet (exit code 5) when a bound is not met.
+void conclude(nlohmann::json& j, const CrosscheckOptions& o) {
+  const double dyn = std::max(j["qacc_max_rel_err"].get<double>(), j["mass_matrix_max_rel_err"].get<double>());
+  const double tip = j["tip_diff_1s_m"].get<double>();
+  const bool dyn_ok = dyn <= o.tolerance, tip_ok = tip <= o.tip_tolerance;
+  j["acceptance"] = {{"qacc_and_M", dyn_ok}, {"tip_1s", tip_ok}, {"tolerance", o.tolerance},
+                     {"tip_tolerance", o.tip_tolerance}};
+  print(j, o.json);
+  if (!dyn_ok || !tip_ok)
+    throw CheckNotMet(fmt::format("cross-check NOT met: qacc/M relative error {:.3g} (bound {:g}) {}, tip at 1 s {:.3g} m "
+                                  "(bound {:g} m) {}",
+                                  dyn, o.tolerance, dyn_ok ? "met" : "NOT met", tip, o.tip_tolerance,
+                                  tip_ok ? "met" : "NOT met"));
+}
+
 void run_model(const CrosscheckOptions& o) {
   const ModelConfig config = resolve_model(o.task.model);
   const Model model = config.build();
@@ -39,7 +57,7 @@ void run_model(const CrosscheckOptions& o) {
   j["L_star_ours"] = nullptr;
   j["L_star_mujoco"] = nullptr;
   add_timing(j, o.timing ? std::optional(time_free(model, q0, h, o.repeats, o.timing_steps, std::lround(duration / h))) : std::nullopt);
-  print(j, o.json);
+  conclude(j, o);
 }
 
 void run_task(const CrosscheckOptions& o) {
@@ -55,7 +73,7 @@ void run_task(const CrosscheckOptions& o) {
   add_dynamics(j, mujoco::check_dynamics(task.model(), state_draw(o)));
   add_task(j, mujoco::check_task(task, params));
   add_timing(j, o.timing ? std::optional(time_task(task, params, o.repeats, o.timing_steps)) : std::nullopt);
-  print(j, o.json);
+  conclude(j, o);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/crosscheck_common.hpp"
+#include "core/error.hpp"
 #include "apps/machine.hpp"
 #include "apps/mujoco/mj_whip.hpp"
 #include "core/builders.hpp"
@@ -154,15 +155,15 @@ void run_crosscheck_suite(const CrosscheckOptions& o) {
                      {"task_tip_1e-6_L_star_1e-5", task},
                      {"speedup_at_least_5", o.timing ? nlohmann::json(speed) : nlohmann::json(nullptr)},
                      {"speedup_goal_8", o.timing ? nlohmann::json(worst >= 8.0) : nlohmann::json(nullptr)}};
-  if (o.json) {
-    fmt::print("{}\n", j.dump());
-    return;
-  }
   const auto verdict = [](bool ok) { return ok ? "met" : "NOT met"; };
-  fmt::print("acceptance: qacc and M <= 1e-9 {}; release energy <= 1e-8 {}; tip <= 1e-6 m and L* <= 1e-5 m {}", verdict(dyn),
-             verdict(rel), verdict(task));
-  if (o.timing) fmt::print("; speed-up >= 5x {} (smallest {:.2f}x, goal 8x)", verdict(speed), worst);
-  fmt::print("\n");
+  std::string line = fmt::format("acceptance: qacc and M <= 1e-9 {}; release energy <= 1e-8 {}; tip <= 1e-6 m and L* <= 1e-5 m {}",
+                                 verdict(dyn), verdict(rel), verdict(task));
+  if (o.timing) line += fmt::format("; speed-up >= 5x {} (smallest {:.2f}x, goal 8x)", verdict(speed), worst);
+  if (o.json)
+    fmt::print("{}\n", j.dump());
+  else
+    fmt::print("{}\n", line);
+  if (!dyn || !rel || !task || (o.timing && !speed)) throw CheckNotMet(line);  // exit code 5
 }
 
 }  // namespace whip::cli

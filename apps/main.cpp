@@ -1,5 +1,8 @@
 // The `whip` command line: creates the App, registers the subcommands and maps
-// errors to exit codes (see ExitCode in apps/commands.hpp).
+// the library's errors (core/error.hpp) to the exit codes of
+// apps/exit_codes.hpp, here and nowhere else.
+#include <csignal>
+
 #include <algorithm>
 #include <cstdio>
 #include <exception>
@@ -11,11 +14,9 @@
 #include <fmt/ranges.h>
 
 #include "apps/commands.hpp"
+#include "apps/exit_codes.hpp"
 #include "core/error.hpp"
-
-#ifndef WHIP_VERSION
-#define WHIP_VERSION "unknown"
-#endif
+#include "core/provenance.hpp"
 
 namespace {
 
@@ -27,17 +28,29 @@ int fail(int code, std::string message) {
   return code;
 }
 
+// The optional parts this binary was built with.
+std::string version_text() {
+#if WHIP_WITH_MUJOCO
+  const char* mujoco = "MuJoCo 2.2 cross-check: built";
+#else
+  const char* mujoco = "MuJoCo 2.2 cross-check: not built";
+#endif
+  return fmt::format("whip {} ({})\n{}", whip::whip_version(), whip::git_describe(), mujoco);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace whip::cli;
+  whip::set_command_line(argc, argv);
+  // A file-size limit (ulimit -f) makes a write fail with EFBIG, reported as an
+  // I/O error, instead of killing the process.
+  std::signal(SIGXFSZ, SIG_IGN);
   try {
     CLI::App app{"whip: a human arm holding a whip, modelled as a chain of point-mass pendula"};
-    app.set_version_flag("--version", "whip " WHIP_VERSION);
+    app.set_version_flag("--version", version_text());
     app.require_subcommand(1);
-    app.footer(
-        "Exit codes: 0 ok, 2 bad input (bad option, value, list or model file), 3 numerical failure (singular "
-        "state / divergence), 1 internal error.\nRun 'whip <command> --help' for a command's options.");
+    app.footer(std::string(exit_code_table) + "\nRun 'whip <command> --help' for a command's options.");
 
     // ---- subcommands: one register line each (declared in apps/commands.hpp) ----
     register_info(app);
@@ -79,10 +92,12 @@ int main(int argc, char** argv) {
     return exit_ok;
   } catch (const whip::InputError& e) {
     return fail(exit_bad_input, e.what());
-  } catch (const NumericalError& e) {
+  } catch (const whip::NumericalError& e) {
     return fail(exit_numerical, e.what());
-  } catch (const PlotError& e) {
-    return fail(exit_internal, e.what());
+  } catch (const whip::IoError& e) {
+    return fail(exit_io, e.what());
+  } catch (const whip::CheckNotMet& e) {
+    return fail(exit_not_met, e.what());
   } catch (const std::exception& e) {
     return fail(exit_internal, fmt::format("internal error: {}", e.what()));
   } catch (...) {

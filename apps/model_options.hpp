@@ -28,7 +28,7 @@ struct ModelOptions {
 };
 
 // Largest --nodes accepted (protects against runaway allocations).
-constexpr int max_nodes = 100000;
+constexpr int max_nodes = max_whip_nodes;  // core/builders.hpp
 
 // Registers the model options on `app` (in a "Model" group); they write into
 // `options`, which must outlive the parse.

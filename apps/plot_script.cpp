@@ -6,7 +6,6 @@
 #include <unistd.h>
 
 #include <cstdlib>
-#include <fstream>
 #include <system_error>
 
 #include <CLI/CLI.hpp>
@@ -15,6 +14,8 @@
 
 #include "apps/commands.hpp"
 #include "core/error.hpp"
+#include "core/output_file.hpp"
+#include "core/provenance.hpp"
 
 #ifndef WHIP_PLOTS_DIR
 #define WHIP_PLOTS_DIR "apps/plots"
@@ -57,17 +58,18 @@ PlotTarget plot_target(const std::string& arg, const PlotKind& kind) {
   PlotTarget t;
   t.image = file ? p : p / (std::string(kind.name) + ".png");
   const std::filesystem::path dir = t.image.parent_path();
-  std::error_code ec;
-  if (!dir.empty()) std::filesystem::create_directories(dir, ec);
-  if (ec || (!dir.empty() && !std::filesystem::is_directory(dir)))
-    throw InputError(fmt::format("--plot '{}': cannot create the folder '{}': expected a writable DIR or FILE.png",
-                                 arg, dir.string()));
+  try {
+    create_output_folder(dir);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("--plot '{}': {}", arg, e.what()));
+  }
   return t;
 }
 
 void write_columns(const std::filesystem::path& path, const std::vector<std::string>& names,
                    const std::vector<const Eigen::VectorXd*>& columns) {
-  std::ofstream f(path);
+  OutputFile f(path);
+  f << csv_provenance_line(make_provenance(command_line()));
   for (std::size_t c = 0; c < names.size(); ++c) f << (c ? "," : "") << names[c];
   f << '\n';
   const Eigen::Index rows = columns.empty() ? 0 : columns.front()->size();
@@ -75,7 +77,7 @@ void write_columns(const std::filesystem::path& path, const std::vector<std::str
     for (std::size_t c = 0; c < columns.size(); ++c) f << (c ? "," : "") << fmt::format("{:.17g}", (*columns[c])[r]);
     f << '\n';
   }
-  if (!f) throw InputError(fmt::format("--plot: cannot write '{}': expected a writable path", path.string()));
+  f.commit();
 }
 
 void run_plot_script(const std::string& script, const std::vector<std::string>& args) {
@@ -108,10 +110,7 @@ void run_plot_script(const std::string& script, const std::vector<std::string>& 
 
 std::string draw_plot(const PlotTarget& target, const PlotKind& kind, const nlohmann::json& data) {
   const std::string path = target.data("_data.json").string();
-  std::ofstream f(path);
-  if (!(f << data.dump() << '\n'))
-    throw InputError(fmt::format("--plot: cannot write '{}': expected a writable path", path));
-  f.close();
+  write_file(path, data.dump() + '\n');
   run_plot_script(kind.script, {path, "--out", target.image.string()});
   return target.image.string();
 }

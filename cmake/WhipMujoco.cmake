@@ -27,5 +27,7 @@ if(mujoco_FOUND AND TARGET mujoco::mujoco)
   set(WHIP_HAVE_MUJOCO ON)
   message(STATUS "MuJoCo ${mujoco_VERSION} found: building the cross-check bridge (apps/mujoco)")
 else()
-  message(STATUS "MuJoCo 2.2 not used (WHIP_WITH_MUJOCO=${WHIP_WITH_MUJOCO}): whip crosscheck reports that it is not built")
+  message(STATUS "MuJoCo 2.2 NOT FOUND (WHIP_WITH_MUJOCO=${WHIP_WITH_MUJOCO}): building without the MuJoCo cross-check "
+                 "(whip crosscheck and the 'mujoco' tests are left out; install libmujoco-dev libqhull-dev libgl-dev "
+                 "libopengl-dev, or pass -DWHIP_WITH_MUJOCO=ON to make it required)")
 endif()

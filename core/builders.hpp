@@ -7,6 +7,10 @@
 
 namespace whip {
 
+// The largest whip the model builders, the model-file parser and the CLI
+// accept: one limit for all of them (protects against runaway allocations).
+constexpr int max_whip_nodes = 100000;
+
 // An N-node whip. Node i: massless link of length l_i, point mass m_i at its
 // end (optionally a solid sphere of radius r), spring k_i and damper b_i.
 struct WhipSpec {

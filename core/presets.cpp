@@ -1,6 +1,8 @@
 #include "core/presets.hpp"
 
+#include <cstdint>
 #include <fstream>
+#include <type_traits>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -28,6 +30,17 @@ std::vector<double> per_node(const json& w, const char* key, int nodes, const st
     return out;
   }
   throw InputError(fmt::format("{}: whip.{} = {}: expected a number or a list of {} numbers", source, key, v.dump(), nodes));
+}
+
+// j[key] as T, or `fallback` when absent; a value of another type is named.
+template <class T>
+T typed_value(const json& j, const char* prefix, const char* key, const T& fallback, const char* expected,
+              const std::string& source) {
+  if (!j.contains(key)) return fallback;
+  const json& v = j.at(key);
+  const bool ok = std::is_same_v<T, bool> ? v.is_boolean() : std::is_same_v<T, std::string> ? v.is_string() : v.is_number();
+  if (!ok) throw InputError(fmt::format("{}: {}{} = {}: expected {}", source, prefix, key, v.dump(), expected));
+  return v.get<T>();
 }
 
 }  // namespace
@@ -73,16 +86,22 @@ ModelConfig parse_model_json(const std::string& text, const std::string& source)
   try {
     if (!w.contains("nodes") || !w.at("nodes").is_number_integer())
       throw InputError(fmt::format("{}: whip.nodes is missing or not an integer", source));
-    const int n = w.at("nodes").get<int>();
-    if (n < 1) throw InputError(fmt::format("{}: whip.nodes = {}: expected N >= 1", source, n));
+    const json& nodes = w.at("nodes");
+    const bool in_range = nodes.is_number_unsigned() ? nodes.get<std::uint64_t>() <= std::uint64_t{max_whip_nodes}
+                                                     : nodes.get<std::int64_t>() <= max_whip_nodes;
+    if (!in_range || nodes.get<std::int64_t>() < 1)
+      throw InputError(fmt::format("{}: whip.nodes = {}: expected an integer 1 <= N <= {}", source, nodes.dump(),
+                                   max_whip_nodes));
+    const int n = nodes.get<int>();
     c.whip.length = per_node(w, "length", n, source, true, 0.0);
     c.whip.mass = per_node(w, "mass", n, source, true, 0.0);
     c.whip.stiffness = per_node(w, "stiffness", n, source, false, 0.0);
     c.whip.damping = per_node(w, "damping", n, source, false, 0.0);
-    c.whip.spatial = w.value("spatial", false);
-    c.whip.node_radius = w.value("node_radius", c.whip.spatial ? default_spatial_node_radius : 0.0);
-    c.arm = parse_arm_kind(j.value("arm", std::string("none")));
-    c.description = j.value("description", std::string());
+    c.whip.spatial = typed_value(w, "whip.", "spatial", false, "true or false", source);
+    c.whip.node_radius = typed_value(w, "whip.", "node_radius", c.whip.spatial ? default_spatial_node_radius : 0.0,
+                                     "a number", source);
+    c.arm = parse_arm_kind(typed_value(j, "", "arm", std::string("none"), "\"none\", \"planar\" or \"spatial\"", source));
+    c.description = typed_value(j, "", "description", std::string(), "a string", source);
   } catch (const json::exception& e) {
     throw InputError(fmt::format("{}: {}", source, e.what()));
   }

@@ -15,14 +15,15 @@
 #include <Eigen/Core>
 
 #include "core/builders.hpp"
+#include "core/error.hpp"
 #include "core/model.hpp"
 
 namespace whip {
 
 // A singular state at the linearisation point, or a failed eigen-decomposition.
-class LinearizationError : public std::runtime_error {
+class LinearizationError : public NumericalError {
  public:
-  using std::runtime_error::runtime_error;
+  using NumericalError::NumericalError;
 };
 
 // Second-order matrices of one linearisation (same coordinates for all four).

@@ -5,6 +5,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <cstdlib>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -12,7 +13,19 @@
 
 #include <fmt/format.h>
 
+#include "core/error.hpp"
+
 namespace whip {
+
+namespace {
+// CVodeGetReturnFlagName returns a malloc'd string that the caller must free.
+std::string flag_name(int flag) {
+  char* name = CVodeGetReturnFlagName(flag);
+  std::string s = name ? name : "unknown CVODE flag";
+  std::free(name);
+  return s;
+}
+}  // namespace
 
 struct Cvode::Impl {
   Cvode* self = nullptr;
@@ -65,7 +78,7 @@ struct Cvode::Impl {
   }
 
   void check(int flag, const char* what) const {
-    if (flag < 0) throw std::runtime_error(fmt::format("CVODE {} failed: {}", what, CVodeGetReturnFlagName(flag)));
+    if (flag < 0) throw NumericalError(fmt::format("CVODE {} failed: {}", what, flag_name(flag)), -1.0, {}, "solver failure");
   }
 
   double next_breakpoint() const {
@@ -157,7 +170,7 @@ StepStatus Cvode::advance_to(double t_out) {
         return failure(StepCode::singular, t_ret,
                        "singular configuration at joint '" +
                            model().joint_names[static_cast<std::size_t>(m.singular_joint)] + "'");
-      return failure(StepCode::solver_failure, t_ret, fmt::format("{} ({})", CVodeGetReturnFlagName(flag), m.error));
+      return failure(StepCode::solver_failure, t_ret, fmt::format("{} ({})", flag_name(flag), m.error));
     }
     t_ = target;  // the stop time, or the dense output at t_out
     if (target == bp) {

@@ -6,15 +6,16 @@
 
 #include <Eigen/Core>
 
+#include "core/error.hpp"
 #include "core/presets.hpp"
 #include "integrators/simulation.hpp"
 
 namespace whip {
 
-// A diverged run, no spectral peak, a failed fit: the command exits 3.
-class AnalysisError : public std::runtime_error {
+// A diverged run, no spectral peak, a failed fit: a numerical failure (exit 3).
+class AnalysisError : public NumericalError {
  public:
-  using std::runtime_error::runtime_error;
+  using NumericalError::NumericalError;
 };
 
 // The longest record the experiments accept (every sample stores the whole

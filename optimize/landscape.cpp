@@ -52,7 +52,10 @@ double parse_cell(const std::string& text, const std::string& source, int line, 
 
 EvaluationLog parse_evaluations_csv(std::istream& in, const std::string& source) {
   std::string line;
-  if (!std::getline(in, line))
+  bool got = false;
+  while ((got = static_cast<bool>(std::getline(in, line))) && !line.empty() && line[0] == '#') {
+  }  // provenance lines (core/provenance.hpp)
+  if (!got)
     throw InputError(fmt::format("{} is empty: expected an evaluations.csv header 'index,<parameters>,L,wall_s,ok'", source));
   const std::vector<std::string> header = split_csv(line);
   int col_l = -1, col_ok = -1;
@@ -79,7 +82,7 @@ EvaluationLog parse_evaluations_csv(std::istream& in, const std::string& source)
   int line_no = 1;
   while (std::getline(in, line)) {
     ++line_no;
-    if (trim(line).empty()) continue;
+    if (trim(line).empty() || line[0] == '#') continue;
     const std::vector<std::string> cells = split_csv(line);
     if (cells.size() != header.size())
       throw InputError(fmt::format("{} line {} has {} columns: expected {} (as in the header)", source, line_no,

@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 ./scripts/install-deps.sh
-./scripts/build.sh
+./scripts/build.sh whip  # only what the main job needs; test.sh builds the rest
 whip="${WHIP_BUILD_DIR:-build}/whip"
 out="${WHIP_OUT:-out/fitted}"
 python=/usr/bin/python3

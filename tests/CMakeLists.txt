@@ -5,11 +5,26 @@ file(GLOB WHIP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*
 add_executable(whip_tests main.cpp ${WHIP_TEST_SOURCES})
 target_link_libraries(whip_tests PRIVATE whip::whip Catch2::Catch2)
 whip_set_warnings(whip_tests)
-catch_discover_tests(whip_tests)
+# Under the sanitizers, Catch2 v2's registry teardown trips ASan's
+# alloc-dealloc-mismatch check after every test has passed (scripts/test-sanitizers.sh).
+if(WHIP_SANITIZE)
+  set(WHIP_CATCH_ENV ENVIRONMENT "ASAN_OPTIONS=alloc_dealloc_mismatch=0:detect_leaks=1:halt_on_error=1")
+endif()
+catch_discover_tests(whip_tests PROPERTIES ${WHIP_CATCH_ENV})
 
 # Command-line behaviour of the spatial task (exit codes, one-line errors).
 if(TARGET whip)
   add_test(NAME cli_spatial_task COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_spatial_task.sh $<TARGET_FILE:whip>)
+endif()
+
+# The exit-code table and result provenance (with the cross-check's verdicts in MuJoCo builds).
+if(TARGET whip)
+  if(WHIP_HAVE_MUJOCO)
+    add_test(NAME cli_exit_codes COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.sh $<TARGET_FILE:whip> mujoco)
+    set_tests_properties(cli_exit_codes PROPERTIES LABELS mujoco)
+  else()
+    add_test(NAME cli_exit_codes COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.sh $<TARGET_FILE:whip>)
+  endif()
 endif()
 
 # The MuJoCo cross-check (label `mujoco`), when the bridge is built.
@@ -18,14 +33,21 @@ if(WHIP_HAVE_MUJOCO)
   add_executable(whip_mujoco_tests main.cpp ${WHIP_MUJOCO_TEST_SOURCES})
   target_link_libraries(whip_mujoco_tests PRIVATE whip_mujoco Catch2::Catch2)
   whip_set_warnings(whip_mujoco_tests)
-  catch_discover_tests(whip_mujoco_tests PROPERTIES LABELS mujoco)
+  catch_discover_tests(whip_mujoco_tests PROPERTIES LABELS mujoco ${WHIP_CATCH_ENV})
+  # Its exit code is the verdict (qacc and M <= 1e-9, tip at 1 s <= 1e-6 m): 0 met, 5 NOT met.
   add_test(NAME cli_crosscheck_task
            COMMAND whip crosscheck --task planar --whip short --duration 1 --states 10 --repeats 1 --timing-steps 200 --json)
-  set_tests_properties(cli_crosscheck_task PROPERTIES LABELS mujoco
-                       PASS_REGULAR_EXPRESSION "\"qacc_max_rel_err\":[0-9.e-]+.*\"speedup\":[0-9.e+-]+")
+  set_tests_properties(cli_crosscheck_task PROPERTIES LABELS mujoco)
 else()
   # Without the bridge `whip crosscheck` says so on one line and exits 2.
   add_test(NAME cli_crosscheck_not_built
            COMMAND sh -c "\"$0\" crosscheck --task planar 2>&1 | grep -q 'MuJoCo support is not built' && { \"$0\" crosscheck --task planar 2>/dev/null; test $? -eq 2; }"
                    $<TARGET_FILE:whip>)
 endif()
+
+# The fuzz target's seed corpus, replayed in every build (tests/fuzz). The
+# libFuzzer build itself is scripts/fuzz.sh (clang, -DWHIP_BUILD_FUZZER=ON).
+add_executable(whip_fuzz_replay fuzz/fuzz_replay.cpp fuzz/fuzz_model_json.cpp)
+target_link_libraries(whip_fuzz_replay PRIVATE whip::whip)
+whip_set_warnings(whip_fuzz_replay)
+add_test(NAME fuzz_corpus_replay COMMAND whip_fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)

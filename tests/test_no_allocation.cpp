@@ -1,6 +1,7 @@
 // The step path allocates nothing: count global operator new calls around the
 // dynamics, the controller and the fixed-step integrators after warm-up.
 #include <atomic>
+#include <cerrno>
 #include <cstdlib>
 #include <memory>
 #include <new>
@@ -13,23 +14,83 @@
 #include "dynamics/crba.hpp"
 #include "dynamics/energy.hpp"
 #include "dynamics/rnea.hpp"
+#include "core/presets.hpp"
 #include "integrators/integrator.hpp"
+#include "optimize/whip_task.hpp"
+
+// Every heap allocation of the process is counted, whether it comes through
+// operator new or straight from malloc (Eigen's aligned_malloc, std::vector's
+// allocator and C libraries all end in malloc, calloc, realloc or
+// posix_memalign): the test binary replaces them with counting wrappers around
+// glibc's own. Under AddressSanitizer, which owns the allocator, the counter
+// is not installed and the counting tests are skipped with a message.
+#if defined(__SANITIZE_ADDRESS__)
+#define WHIP_COUNT_ALLOCATIONS 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define WHIP_COUNT_ALLOCATIONS 0
+#endif
+#endif
+#ifndef WHIP_COUNT_ALLOCATIONS
+#define WHIP_COUNT_ALLOCATIONS 1
+#endif
 
 namespace {
 std::atomic<long> g_allocations{0};
 }
 
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
+#if WHIP_COUNT_ALLOCATIONS
+extern "C" {
+void* __libc_malloc(std::size_t size);
+void* __libc_calloc(std::size_t count, std::size_t size);
+void* __libc_realloc(void* p, std::size_t size);
+void* __libc_memalign(std::size_t alignment, std::size_t size);
+void __libc_free(void* p);
+
+void* malloc(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(size);
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void* calloc(std::size_t count, std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_calloc(count, size);
+}
+void* realloc(void* p, std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_realloc(p, size);
+}
+int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  void* p = __libc_memalign(alignment, size);
+  if (p == nullptr) return ENOMEM;
+  *out = p;
+  return 0;
+}
+void* aligned_alloc(std::size_t alignment, std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_memalign(alignment, size);
+}
+void free(void* p) { __libc_free(p); }
+}
+#endif
+
+namespace {
+// Allocations made by f().
+template <class F>
+long allocations_of(F&& f) {
+  const long before = g_allocations.load();
+  f();
+  return g_allocations.load() - before;
+}
+}  // namespace
 
 using namespace whip;
 
 TEST_CASE("dynamics and control allocate nothing per step", "[alloc]") {
+  if (!WHIP_COUNT_ALLOCATIONS) {
+    WARN("allocation counting is off under AddressSanitizer: run the plain build's whip_tests");
+    return;
+  }
   for (bool spatial : {false, true}) {
     WhipSpec w = WhipSpec::uniform(25, 0.072, 0.012, 0.242, 0.092);
     w.spatial = spatial;
@@ -66,6 +127,10 @@ TEST_CASE("dynamics and control allocate nothing per step", "[alloc]") {
 // impedance controller through the Inputs torque callback, through step() and
 // advance_to(), after the first steps.
 TEST_CASE("fixed-step integrators allocate nothing per step", "[alloc][integrators]") {
+  if (!WHIP_COUNT_ALLOCATIONS) {
+    WARN("allocation counting is off under AddressSanitizer: run the plain build's whip_tests");
+    return;
+  }
   const Model model = build_model(WhipSpec::uniform(25, 0.072, 0.012, 0.242, 0.092), ArmKind::planar);
   const int arm = model.summary.arm_dof;
   const Eigen::VectorXd phi_i = Eigen::VectorXd::Constant(arm, 0.1), phi_f = Eigen::VectorXd::Constant(arm, 0.5);
@@ -102,4 +167,49 @@ TEST_CASE("fixed-step integrators allocate nothing per step", "[alloc][integrato
     REQUIRE(by_step == 0);
     REQUIRE(by_advance == 0);
   }
+}
+
+// The counter can fail: an Eigen temporary, allocated through malloc and never
+// through operator new, is seen (the old operator-new hook counted it as 0).
+TEST_CASE("the allocation counter sees an Eigen temporary", "[alloc]") {
+  if (!WHIP_COUNT_ALLOCATIONS) {
+    WARN("allocation counting is off under AddressSanitizer: run the plain build's whip_tests");
+    return;
+  }
+  Eigen::VectorXd a = Eigen::VectorXd::Constant(64, 1.0);
+  double sink = 0.0;
+  const long n = allocations_of([&] {
+    const Eigen::VectorXd temporary = a * 2.0;  // the planted allocation
+    sink += temporary.sum();
+  });
+  CAPTURE(sink);
+  REQUIRE(n >= 1);
+}
+
+// The whip task's step loop: an evaluation over 1 s and one over 0.5 s make the
+// same allocations (the set-up's), so the 5,000 extra steps make none.
+TEST_CASE("the whip-task evaluation loop allocates nothing per step", "[alloc][task]") {
+  if (!WHIP_COUNT_ALLOCATIONS) {
+    WARN("allocation counting is off under AddressSanitizer: run the plain build's whip_tests");
+    return;
+  }
+  const Model arm_model = build_model(preset("fitted").whip, ArmKind::planar);
+  TaskOptions options;
+  options.gains = ImpedanceGains::planar();
+  options.target = default_target(arm_model, TaskKind::planar);
+  options.duration = 0.5;
+  const WhipTask half(arm_model, TaskKind::planar, options);
+  options.duration = 1.0;
+  const WhipTask full(arm_model, TaskKind::planar, options);
+  Eigen::VectorXd lower, upper;
+  task_bounds(TaskKind::planar, lower, upper);
+  const Eigen::VectorXd x = 0.5 * (lower + upper);
+  TaskEvaluation a, b;
+  const long by_half = allocations_of([&] { a = half.evaluate(x); });
+  const long by_full = allocations_of([&] { b = full.evaluate(x); });
+  CAPTURE(by_half, by_full, a.message, b.message, a.steps, b.steps);
+  REQUIRE(a.ok);
+  REQUIRE(b.ok);
+  REQUIRE(b.steps > a.steps);
+  REQUIRE(by_full == by_half);
 }

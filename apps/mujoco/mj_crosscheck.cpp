@@ -8,7 +8,6 @@
 #include <Eigen/Eigenvalues>
 #include <fmt/format.h>
 
-#include "apps/commands.hpp"
 #include "apps/mujoco/mj_run.hpp"
 #include "core/error.hpp"
 #include "dynamics/aba.hpp"
@@ -19,7 +18,6 @@
 namespace whip::mujoco {
 namespace {
 
-using cli::NumericalError;
 
 // max_i |a_i - b_i| / max_i |b_i|
 template <class A, class B>

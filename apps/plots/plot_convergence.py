@@ -40,7 +40,7 @@ def resolve(path):
 
 def read_rows(path):
     with open(path) as f:
-        return list(csv.DictReader(f))
+        return list(csv.DictReader(line for line in f if not line.startswith("#")))
 
 
 def plot_evaluations(ax, path, label, args):
@@ -120,7 +120,7 @@ def main():
     args = p.parse_args()
 
     paths = [resolve(x) for x in args.inputs]
-    headers = [open(x).readline().strip().split(",") for x in paths]
+    headers = [next(line for line in open(x) if not line.startswith("#")).strip().split(",") for x in paths]
     if any(h[:2] == ["whip", "algorithm"] for h in headers):
         if len(paths) != 1:
             raise SystemExit("give one convergence.csv at a time")

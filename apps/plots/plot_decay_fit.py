@@ -27,7 +27,7 @@ def main():
     with open(a.data) as f:
         d = json.load(f)
     with open(d["files"]["series"]) as f:
-        rows = list(csv.DictReader(f))
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
     t = [float(r["t"]) for r in rows]
     x = [1e3 * float(r["tip_x"]) for r in rows]  # mm, as the thesis
     fit = [1e3 * float(r["fit"]) for r in rows]

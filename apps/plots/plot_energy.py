@@ -23,7 +23,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 def read(path):
     with open(path) as f:
-        rows = list(csv.DictReader(f))
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
     return [float(r["t"]) for r in rows], [float(r["total"]) for r in rows], float(rows[0].get("rest", "nan"))
 
 

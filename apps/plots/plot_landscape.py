@@ -32,7 +32,7 @@ PRETTY = {f"phi_{j}{e}": rf"$\phi_{{{j},{e}}}$ [rad]" for j in range(1, 5) for e
 
 def read(path):
     with open(path) as f:
-        reader = csv.reader(f)
+        reader = csv.reader(line for line in f if not line.startswith("#"))
         header = next(reader)
         rows = [r for r in reader if r]
     name_a, name_b = header[1], header[2]

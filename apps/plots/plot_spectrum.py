@@ -22,7 +22,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 def columns(path):
     with open(path) as f:
-        rows = list(csv.reader(f))
+        rows = list(csv.reader(line for line in f if not line.startswith("#")))
     return [[float(v) for v in col] for col in zip(*rows[1:])]
 
 

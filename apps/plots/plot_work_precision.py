@@ -33,7 +33,7 @@ STYLE = {
 
 def read(path):
     with open(path) as f:
-        rows = [r for r in csv.DictReader(f) if r["status"] == "ok"]
+        rows = [r for r in csv.DictReader(line for line in f if not line.startswith("#")) if r["status"] == "ok"]
     runs = OrderedDict()
     for r in rows:
         runs.setdefault(r["integrator"], []).append(r)

@@ -38,7 +38,7 @@ class Trajectory:
 
     def __init__(self, path, upper=None, fore=None):
         with open(path) as f:
-            reader = csv.reader(f)
+            reader = csv.reader(line for line in f if not line.startswith("#"))
             header = next(reader)
             data = np.array([[float(v) for v in row] for row in reader])
         if data.size == 0:
