@@ -7,8 +7,8 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -19,7 +19,10 @@
 #include "apps/list_parse.hpp"
 #include "apps/task_options.hpp"
 #include "core/error.hpp"
+#include "core/output_file.hpp"
+#include "core/provenance.hpp"
 #include "optimize/optimizer.hpp"
+#include "optimize/task_settings.hpp"
 
 namespace whip::cli {
 namespace {
@@ -90,13 +93,12 @@ void run_optimize(const OptimizeCliOptions& o) {
                                      x0[i], lower[i], upper[i]));
   }
 
-  std::ofstream log;
+  const Provenance provenance = make_provenance(optimization_settings_text(task, o.optimizer));
+  std::optional<OutputFile> log;
   if (!o.out_dir.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(o.out_dir, ec);
-    log.open(std::filesystem::path(o.out_dir) / "evaluations.csv");
-    if (ec || !log) throw InputError(fmt::format("--out '{}' cannot be written: expected a writable directory", o.out_dir));
-    log << "index," << fmt::format("{}", fmt::join(names, ",")) << ",L,wall_s,ok,phase\n" << std::flush;
+    create_output_folder(o.out_dir);
+    log.emplace(std::filesystem::path(o.out_dir) / "evaluations.csv", OutputFile::Mode::log);
+    log->record(csv_provenance_line(provenance) + fmt::format("index,{},L,wall_s,ok,phase\n", fmt::join(names, ",")));
   }
 
   int failed = 0;
@@ -111,10 +113,10 @@ void run_optimize(const OptimizeCliOptions& o) {
   const EvaluationCallback on_evaluation = [&](const EvaluationRecord& rec) {
     if (!rec.ok) ++failed;
     best = std::min(best, rec.value);
-    if (log.is_open()) {
-      log << rec.index;
-      for (Eigen::Index i = 0; i < rec.params.size(); ++i) log << fmt::format(",{:.17g}", rec.params[i]);
-      log << fmt::format(",{:.17g},{:.6f},{},{}\n", rec.value, rec.wall_s, rec.ok ? 1 : 0, rec.phase) << std::flush;
+    if (log) {
+      std::string line = std::to_string(rec.index);
+      for (Eigen::Index i = 0; i < rec.params.size(); ++i) line += fmt::format(",{:.17g}", rec.params[i]);
+      log->record(line + fmt::format(",{:.17g},{:.6f},{},{}\n", rec.value, rec.wall_s, rec.ok ? 1 : 0, rec.phase));
     }
     progress.update(rec.index, best);
   };
@@ -127,16 +129,16 @@ void run_optimize(const OptimizeCliOptions& o) {
 
   const std::vector<double> params(pr.best_params.data(), pr.best_params.data() + pr.best_params.size());
   const char* movement = to_string(task.space().family);
-  if (!o.out_dir.empty()) {
-    std::ofstream best_file(std::filesystem::path(o.out_dir) / "best.json");
-    best_file << nlohmann::json{{"L_star", pr.best_value},
-                                {"L_star_continuous", best_eval.L_star_continuous},
-                                {"params", params},
-                                {"names", names},
-                                {"movement", movement},
-                                {"evaluations", evaluations}}
-                     .dump(2)
-              << "\n";
+  if (log) {
+    log->commit();
+    const nlohmann::json best = {{"L_star", pr.best_value},
+                                 {"L_star_continuous", best_eval.L_star_continuous},
+                                 {"params", params},
+                                 {"names", names},
+                                 {"movement", movement},
+                                 {"evaluations", evaluations},
+                                 {"provenance", to_json(provenance)}};
+    write_file(std::filesystem::path(o.out_dir) / "best.json", best.dump(2) + "\n");
   }
   nlohmann::json polish = nullptr;
   if (!o.polish.algorithm.empty()) {

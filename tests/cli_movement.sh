@@ -15,7 +15,7 @@ g=$(field global_evaluations) p=$(field polish_evaluations) n=$(field evaluation
 [ "$g" -ge 1 ] && [ "$p" -ge 2 ] && [ $((g + p)) -eq "$n" ] || fail "split global $g + polish $p != $n"
 [ "$(field movement)" = '"two"' ] || fail "movement $(field movement), expected \"two\""
 csv="$dir/run/evaluations.csv"
-head -1 "$csv" | grep -q ',L,wall_s,ok,phase$' || fail "evaluations.csv header: $(head -1 "$csv")"
+grep -q '^index,.*,L,wall_s,ok,phase$' "$csv" || fail "evaluations.csv header: $(head -2 "$csv")"
 [ "$(grep -c ',global$' "$csv")" -eq "$g" ] || fail "evaluations.csv: $(grep -c ',global$' "$csv") global rows, expected $g"
 [ "$(grep -c ',polish-[12]$' "$csv")" -eq "$p" ] || fail "evaluations.csv: polish rows != $p"
 grep -q ',polish-2$' "$csv" || fail "evaluations.csv: no polish-2 row (two starts)"
