@@ -2,7 +2,7 @@
 // (data/movements/best_known.json), print the results table (thesis, each
 // family, the physical floor, the evaluations used) and, with --markdown FILE,
 // write it between the <!-- results:begin --> / <!-- results:end --> markers of
-// FILE (docs/results.md). --check fails (exit 1) when a rerun L* differs from
+// FILE (docs/results.md). --check fails (CheckNotMet: exit 5, "NOT met") when a rerun L* differs from
 // the stored one by more than --tolerance (default 1e-9 m): the table is a
 // regression test. --half-step also reruns each at h / 2.
 #include <cmath>
@@ -18,6 +18,7 @@
 #include "apps/commands.hpp"
 #include "apps/task_options.hpp"
 #include "core/error.hpp"
+#include "core/output_file.hpp"
 #include "optimize/best_known.hpp"
 #include "optimize/thesis_data.hpp"
 
@@ -103,9 +104,7 @@ void write_markdown(const std::string& path, const std::string& tables) {
     text = text.substr(0, a) + block + text.substr(b + end.size());
   else
     text += (text.empty() ? "" : "\n") + block + "\n";
-  std::ofstream out(path);
-  out << text;
-  if (!out) throw InputError(fmt::format("--markdown '{}' cannot be written: expected a writable file", path));
+  write_file(path, text);
 }
 
 void run_results(const ResultsOptions& o) {
@@ -159,8 +158,8 @@ void run_results(const ResultsOptions& o) {
   }
   if (!o.markdown.empty()) write_markdown(o.markdown, tables);
   if (o.check && mismatches > 0)
-    throw std::runtime_error(fmt::format("{} of {} best known results do not reproduce to {} m", mismatches, rows.size(),
-                                         o.tolerance));
+    throw CheckNotMet(fmt::format("{} of {} best known results do not reproduce to {} m", mismatches, rows.size(),
+                                  o.tolerance));
 }
 
 }  // namespace
@@ -171,7 +170,7 @@ void register_results(CLI::App& app) {
       app.add_subcommand("results", "Rerun the best known movement of every task x movement family: the results table");
   sub->add_option("--markdown", o->markdown, "Write the tables into FILE between its results markers (docs/results.md)")
       ->type_name("FILE");
-  sub->add_flag("--check", o->check, "Exit 1 when a rerun L* differs from data/movements/best_known.json");
+  sub->add_flag("--check", o->check, "Exit 5 (NOT met) when a rerun L* differs from data/movements/best_known.json");
   sub->add_option("--tolerance", o->tolerance, "Tolerance of --check [m] (default 1e-9)");
   sub->add_flag("--half-step", o->half_step, "Also rerun each movement at h / 2 (the step sensitivity of L*)");
   sub->add_flag("--json", o->json, "Print one JSON object {results: [...], mismatches}");
