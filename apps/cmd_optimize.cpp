@@ -131,14 +131,14 @@ void run_optimize(const OptimizeCliOptions& o) {
   const char* movement = to_string(task.space().family);
   if (log) {
     log->commit();
-    const nlohmann::json best = {{"L_star", pr.best_value},
+    const nlohmann::json best_json = {{"L_star", pr.best_value},
                                  {"L_star_continuous", best_eval.L_star_continuous},
                                  {"params", params},
                                  {"names", names},
                                  {"movement", movement},
                                  {"evaluations", evaluations},
                                  {"provenance", to_json(provenance)}};
-    write_file(std::filesystem::path(o.out_dir) / "best.json", best.dump(2) + "\n");
+    write_file(std::filesystem::path(o.out_dir) / "best.json", best_json.dump(2) + "\n");
   }
   nlohmann::json polish = nullptr;
   if (!o.polish.algorithm.empty()) {
