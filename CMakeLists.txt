@@ -17,6 +17,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(tinyxml2 REQUIRED)  # MJCF import (Debian libtinyxml2-dev)
 find_package(SUNDIALS REQUIRED COMPONENTS cvode nvecserial sunlinsoldense sunmatrixdense)
 
 # NLopt's C++ build (libnlopt_cxx): only it has AGS and StoGO. Debian ships
@@ -52,7 +53,7 @@ add_library(whip::whip ALIAS whip_lib)
 set_target_properties(whip_lib PROPERTIES OUTPUT_NAME whip)
 target_include_directories(whip_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(whip_lib PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
-target_link_libraries(whip_lib PRIVATE NLopt::nlopt_cxx)
+target_link_libraries(whip_lib PRIVATE NLopt::nlopt_cxx tinyxml2::tinyxml2)
 find_package(Threads REQUIRED)
 target_link_libraries(whip_lib PUBLIC Threads::Threads)  # the landscape grid and compare-optimizers thread pools
 target_link_libraries(whip_lib PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense)

@@ -29,10 +29,12 @@ struct EvaluateOptions {
 };
 
 // t, theta (arm), phi (zero-torque), tau (arm), elbow_{x,y,z}, hand_{x,y,z},
-// node_k_{x,y,z}, tip_{x,y,z} (the shoulder is at the origin).
+// node_k_{x,y,z}, tip_{x,y,z} (the shoulder is at the origin), target_{x,y,z},
+// then every joint angle q_1..q_nv at full precision (the whole state replays).
 class TrajectoryCsv {
  public:
-  TrajectoryCsv(const std::string& path, const Model& model) : out_(path), model_(&model), data_(model) {
+  TrajectoryCsv(const std::string& path, const Model& model, const Vec3& target)
+      : out_(path), model_(&model), data_(model), target_(target) {
     if (!out_) throw InputError(fmt::format("--trajectory '{}' cannot be written: expected a writable path", path));
     const int arm = model.summary.arm_dof;
     out_ << "t";
@@ -41,7 +43,9 @@ class TrajectoryCsv {
     for (int j = 0; j < arm; ++j) out_ << ",tau_" << j + 1;
     out_ << ",elbow_x,elbow_y,elbow_z,hand_x,hand_y,hand_z";
     for (int k = 0; k < model.summary.whip_nodes; ++k) out_ << fmt::format(",node{0}_x,node{0}_y,node{0}_z", k + 1);
-    out_ << ",tip_x,tip_y,tip_z\n";
+    out_ << ",tip_x,tip_y,tip_z,target_x,target_y,target_z";
+    for (int i = 0; i < model.nv; ++i) out_ << ",q_" << i + 1;
+    out_ << "\n";
   }
   void write(const TaskSample& s) {
     const Model& m = *model_;
@@ -56,6 +60,8 @@ class TrajectoryCsv {
     point(body_point(data_, fore, m.summary.hand_offset));
     for (int body : m.summary.node_bodies) point(body_point(data_, body, m.inertia[body].com));
     point(tip_position(m, data_));
+    point(target_);
+    for (int i = 0; i < m.nv; ++i) out_ << fmt::format(",{:.17g}", s.q[i]);
     out_ << "\n";
   }
 
@@ -65,6 +71,7 @@ class TrajectoryCsv {
   std::ofstream out_;
   const Model* model_;
   Data data_;
+  Vec3 target_;
 };
 
 void run_evaluate(const EvaluateOptions& o) {
@@ -83,7 +90,7 @@ void run_evaluate(const EvaluateOptions& o) {
   int every = 1;
   if (!o.trajectory.empty()) {
     if (!(o.trajectory_rate > 0.0)) throw InputError(fmt::format("--trajectory-rate {}: expected > 0", o.trajectory_rate));
-    csv = std::make_unique<TrajectoryCsv>(o.trajectory, task.model());
+    csv = std::make_unique<TrajectoryCsv>(o.trajectory, task.model(), task.options().target);
     every = std::max(1, static_cast<int>(std::lround(1.0 / (o.trajectory_rate * task.options().integrator.dt))));
     sample = [&csv](const TaskSample& s) { csv->write(s); };
   }

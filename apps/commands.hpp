@@ -55,5 +55,6 @@ void register_decay_fit(CLI::App& app);
 void register_export_mjcf(CLI::App& app);
 void register_crosscheck(CLI::App& app);
 void register_bench(CLI::App& app);
+void register_animate(CLI::App& app);
 
 }  // namespace whip::cli

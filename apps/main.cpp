@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
     register_export_mjcf(app);
     register_crosscheck(app);
     register_bench(app);
+    register_animate(app);
 
     // Name an unknown or missing command (CLI11 would only say "A subcommand is required").
     std::vector<std::string> commands;

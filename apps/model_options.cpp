@@ -10,6 +10,7 @@
 #include "apps/list_parse.hpp"
 #include "apps/number_option.hpp"
 #include "core/error.hpp"
+#include "core/mjcf_import.hpp"
 
 namespace whip::cli {
 namespace {
@@ -44,7 +45,13 @@ void add_model_options(CLI::App& app, ModelOptions& o) {
     add_number_option(app, name, out, help)->group(group);
   };
   text("--whip", o.preset, "NAME", "Whip preset: short, medium, long (table 7.1) or fitted (table 6.1)");
-  text("--model", o.model_file, "FILE", "Model file (JSON, see README.md); not with --whip");
+  text("--model", o.model_file, "FILE", "Model file: JSON (see README.md) or MJCF (.xml, docs/mjcf-import.md); not with --whip");
+  app.add_option_function<std::string>(
+         "--arm-joints", [&o](const std::string& v) { o.arm_joints = parse_integer(v, "--arm-joints"); },
+         "MJCF: the hinges before the whip (0, 2 or 4; default: those of bodies named like an arm)")
+      ->type_name("K")
+      ->group(group);
+  app.add_flag("--strict", o.strict, "MJCF: contacts in the file are an error, not a warning")->group(group);
   app.add_option_function<std::string>(
          "--nodes", [&o](const std::string& v) { o.nodes = parse_integer(v, "--nodes"); }, "Number of whip nodes N")
       ->type_name("N")
@@ -69,12 +76,19 @@ ModelConfig resolve_model(const ModelOptions& o) {
   check_value(o.damping, "--damping", true);
   check_value(o.node_radius, "--node-radius", true);
   const ArmKind arm_given = o.arm ? parse_arm_kind(*o.arm) : ArmKind::none;
+  if ((o.arm_joints || o.strict) && !(o.model_file && is_mjcf_path(*o.model_file)))
+    throw InputError(fmt::format("{}: expected an MJCF model file (--model FILE.xml)", o.arm_joints ? "--arm-joints" : "--strict"));
 
   ModelConfig c;
   const bool has_base = o.preset || o.model_file;
   if (o.preset) {
     c = preset(*o.preset);
     c.description = fmt::format("preset '{}': {}", *o.preset, c.description);
+  } else if (o.model_file && is_mjcf_path(*o.model_file)) {
+    const MjcfImport imported = load_mjcf_file(*o.model_file, MjcfImportOptions{o.arm_joints, o.strict});
+    if (!imported.warning.empty()) fmt::print(stderr, "{}\n", imported.warning);
+    c = imported.config;
+    c.description = fmt::format("model file '{}': {}", *o.model_file, c.description);
   } else if (o.model_file) {
     c = load_model_file(*o.model_file);
     c.description = c.description.empty() ? fmt::format("model file '{}'", *o.model_file)

@@ -1,6 +1,7 @@
 // The model options shared by every `whip` subcommand that needs a model:
 //   --whip short|medium|long|fitted  |  --model FILE  |  --nodes N --length L --mass M
 //   [--stiffness K] [--damping B] [--spatial] [--node-radius R] [--arm none|planar|spatial]
+//   [--arm-joints K] [--strict] (MJCF model files, docs/mjcf-import.md)
 // Use in a subcommand:
 //   add_model_options(*sub, opts->model);          // when registering
 //   const whip::Model model = resolve_model(opts->model).build();   // in the callback
@@ -25,6 +26,8 @@ struct ModelOptions {
   std::optional<double> node_radius;                       // --node-radius R
   bool spatial = false;                                    // --spatial
   std::optional<std::string> arm;                          // --arm none|planar|spatial
+  std::optional<int> arm_joints;                           // --arm-joints K (MJCF files)
+  bool strict = false;                                     // --strict: MJCF contacts are an error
 };
 
 // Largest --nodes accepted (protects against runaway allocations).

@@ -42,8 +42,8 @@ ResolvedTask resolve_task(const TaskCliOptions& o) {
   to.activation_time = o.activation_time;
   to.integrator = resolve_integrator(o.integrator);
   to.gains = kind == TaskKind::planar ? ImpedanceGains::planar() : ImpedanceGains::spatial();
-  if (o.target.empty()) {
-    to.target = default_target(*r.model, kind, o.target_index);
+  if (o.target.empty()) {  // a model file's target (MJCF), else the task's
+    to.target = config.target ? *config.target : default_target(*r.model, kind, o.target_index);
   } else {
     const Eigen::VectorXd t = parse_vector(o.target, "--target", 3, "X,Y,Z");
     to.target = t;

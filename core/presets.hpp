@@ -1,6 +1,7 @@
 // Named presets (data/presets/*.json, embedded at build time) and the JSON
 // model file format.
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,7 @@ struct ModelConfig {
   ArmKind arm = ArmKind::none;
   ArmSpec arm_spec;
   std::string description;
+  std::optional<Vec3> target;  // a model file's target (MJCF), for tasks given no --target
   Model build() const { return build_model(whip, arm, arm_spec); }
 };
 

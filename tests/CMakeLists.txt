@@ -5,11 +5,15 @@ file(GLOB WHIP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*
 add_executable(whip_tests main.cpp ${WHIP_TEST_SOURCES})
 target_link_libraries(whip_tests PRIVATE whip::whip Catch2::Catch2)
 whip_set_warnings(whip_tests)
+target_compile_definitions(whip_tests PRIVATE WHIP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 catch_discover_tests(whip_tests)
 
 # Command-line behaviour of the spatial task (exit codes, one-line errors).
 if(TARGET whip)
   add_test(NAME cli_spatial_task COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_spatial_task.sh $<TARGET_FILE:whip>)
+  # MJCF import and `whip animate` (python3-matplotlib, python3-pil; ffmpeg optional).
+  add_test(NAME cli_mjcf_animate
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_mjcf_animate.sh $<TARGET_FILE:whip> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 endif()
 
 # The MuJoCo cross-check (label `mujoco`), when the bridge is built.
@@ -18,6 +22,7 @@ if(WHIP_HAVE_MUJOCO)
   add_executable(whip_mujoco_tests main.cpp ${WHIP_MUJOCO_TEST_SOURCES})
   target_link_libraries(whip_mujoco_tests PRIVATE whip_mujoco Catch2::Catch2)
   whip_set_warnings(whip_mujoco_tests)
+  target_compile_definitions(whip_mujoco_tests PRIVATE WHIP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   catch_discover_tests(whip_mujoco_tests PROPERTIES LABELS mujoco)
   add_test(NAME cli_crosscheck_task
            COMMAND whip crosscheck --task planar --whip short --duration 1 --states 10 --repeats 1 --timing-steps 200 --json)

@@ -161,7 +161,7 @@ ReleaseCheck check_release(const Model& model, const Eigen::VectorXd& q0, double
   return c;
 }
 
-TaskCheck check_task(const WhipTask& task, const Eigen::VectorXd& params) {
+TaskCheck check_task(const WhipTask& task, const Eigen::VectorXd& params, const MjcfFile* file) {
   const IntegratorOptions& io = task.options().integrator;
   if (io.kind != IntegratorKind::semi_implicit_euler || io.explicit_damping)
     throw InputError(fmt::format("integrator {}: the cross-check runs semi-implicit-euler (MuJoCo's Euler, implicit "
@@ -185,7 +185,8 @@ TaskCheck check_task(const WhipTask& task, const Eigen::VectorXd& params) {
 
   // MuJoCo: the same controller and initial state; L* over the states k = 0..steps.
   TaskSetup setup = make_task_setup(task, params);
-  MujocoRun run(m, h, setup.q0, setup.inputs.torque, target);
+  MujocoRun run = file ? MujocoRun(MjWhip(*file), h, setup.q0, setup.inputs.torque)
+                      : MujocoRun(m, h, setup.q0, setup.inputs.torque, target);
   TaskCheck c;
   c.steps = steps;
   c.L_star_ours = e.L_star;

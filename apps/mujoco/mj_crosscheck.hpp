@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "apps/mujoco/mj_whip.hpp"
 #include "core/model.hpp"
 #include "optimize/whip_task.hpp"
 
@@ -55,6 +56,7 @@ struct TaskCheck {
   double tip_diff_1s_m = 0.0, tip_diff_end_m = 0.0;
   long steps = 0;
 };
-TaskCheck check_task(const WhipTask& task, const Eigen::VectorXd& params);
+// With `file`, MuJoCo runs that model file (contacts off) instead of our export.
+TaskCheck check_task(const WhipTask& task, const Eigen::VectorXd& params, const MjcfFile* file = nullptr);
 
 }  // namespace whip::mujoco

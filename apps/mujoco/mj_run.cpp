@@ -21,6 +21,15 @@ MujocoRun::MujocoRun(const Model& model, double h, Eigen::VectorXd q0, TorqueFn 
   restart();
 }
 
+MujocoRun::MujocoRun(MjWhip mj, double h, Eigen::VectorXd q0, TorqueFn torque)
+    : mj_(std::move(mj)), h_(h), q0_(std::move(q0)), q_(mj_.nv()), qd_(mj_.nv()), tau_(Eigen::VectorXd::Zero(mj_.nv())),
+      torque_(std::move(torque)) {
+  mj_.m()->opt.timestep = h;
+  mj_.m()->opt.integrator = mjINT_EULER;
+  mj_.set_energy_flag(false);
+  restart();
+}
+
 void MujocoRun::restart() {
   mj_resetData(mj_.m(), mj_.d());
   mj_.set_state(q0_, Eigen::VectorXd::Zero(q0_.size()));

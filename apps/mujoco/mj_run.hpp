@@ -15,6 +15,8 @@ class MujocoRun final : public Stepper {
   // exact_inertia = false keeps the 1e-12 placeholders (see MjWhip).
   MujocoRun(const Model& model, double h, Eigen::VectorXd q0, TorqueFn torque = {},
             std::optional<Vec3> target = std::nullopt, bool exact_inertia = true);
+  // A loaded model (MjWhip(MjcfFile) for a model file), run at step h with MuJoCo's Euler.
+  MujocoRun(MjWhip mj, double h, Eigen::VectorXd q0, TorqueFn torque = {});
   void restart() override;
   // Each step: tau(t_k + 1e-9 h, q_k, qd_k) into qfrc_applied (the time at which
   // our integrator evaluates a step's inputs, System::input_time), then mj_step.

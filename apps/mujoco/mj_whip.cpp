@@ -31,6 +31,15 @@ mjModel* load(const std::string& xml) {
   return m;
 }
 
+mjModel* load_file(const std::string& path) {
+  mju_user_error = throw_error;
+  mju_user_warning = ignore_warning;
+  char error[1000] = "";
+  mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
+  if (!m) throw InputError(fmt::format("MuJoCo {} rejected '{}': {}", mj_versionString(), path, error));
+  return m;
+}
+
 int id_of(const mjModel* m, int type, const std::string& name) {
   const int id = mj_name2id(m, type, name.c_str());
   if (id < 0) throw std::runtime_error(fmt::format("MuJoCo model has no '{}'", name));
@@ -65,6 +74,22 @@ MjWhip::MjWhip(const Model& model, const MjcfOptions& options, bool exact_inerti
   if (exact_inertia) mj_setConst(m, d_.get());
 }
 
+MjWhip::MjWhip(const MjcfFile& file) : m_(load_file(file.path)), nv_(static_cast<int>(file.joints.size())) {
+  mjModel* m = m_.get();
+  m->opt.disableflags |= mjDSBL_CONTACT;
+  d_.reset(mj_makeData(m));
+  if (m->nv != nv_ || m->njnt != nv_)
+    throw std::runtime_error(fmt::format("MuJoCo model '{}' has {} DOF: expected {}", file.path, m->nv, nv_));
+  for (const std::string& name : file.joints) {
+    const int j = id_of(m, mjOBJ_JOINT, name);
+    if (m->jnt_type[j] != mjJNT_HINGE) throw std::runtime_error("MuJoCo joint is not a hinge");
+    dof_.push_back(m->jnt_dofadr[j]);
+    qpos_.push_back(m->jnt_qposadr[j]);
+  }
+  tip_is_geom_ = !file.tip_is_site;
+  tip_site_ = id_of(m, file.tip_is_site ? mjOBJ_SITE : mjOBJ_GEOM, file.tip);
+}
+
 void MjWhip::set_state(const VectorRef& q, const VectorRef& qd) {
   for (int i = 0; i < nv_; ++i) {
     d_->qpos[qpos_[static_cast<std::size_t>(i)]] = q[i];
@@ -93,7 +118,9 @@ void MjWhip::full_mass_matrix(Eigen::MatrixXd& M) const {
     for (int j = 0; j < nv_; ++j) M(i, j) = dense[static_cast<std::size_t>(dof(i) * nv_ + dof(j))];
 }
 
-Eigen::Vector3d MjWhip::tip() const { return Eigen::Vector3d::Map(d_->site_xpos + 3 * tip_site_); }
+Eigen::Vector3d MjWhip::tip() const {
+  return Eigen::Vector3d::Map((tip_is_geom_ ? d_->geom_xpos : d_->site_xpos) + 3 * tip_site_);
+}
 
 void MjWhip::set_energy_flag(bool on) {
   if (on)

@@ -16,6 +16,15 @@ namespace whip::mujoco {
 // "2.2.2": the library's version (mj_versionString).
 std::string version();
 
+// A model file as MuJoCo compiles it (the authors' MJCF, say): our joint i is
+// its joint joints[i] (MjcfImport::joint_names), the tip a site or a geom.
+struct MjcfFile {
+  std::string path;
+  std::vector<std::string> joints;
+  std::string tip;
+  bool tip_is_site = true;
+};
+
 class MjWhip {
  public:
   // Loads write_mjcf(model, options). With exact_inertia every placeholder
@@ -23,6 +32,8 @@ class MjWhip {
   // mj_setConst recomputes the derived constants. Throws InputError when
   // MuJoCo's compiler rejects the document.
   MjWhip(const Model& model, const MjcfOptions& options, bool exact_inertia = true);
+  // The file itself, with contacts disabled (mjDSBL_CONTACT): the engine models none.
+  explicit MjWhip(const MjcfFile& file);
 
   mjModel* m() { return m_.get(); }
   mjData* d() { return d_.get(); }
@@ -52,6 +63,7 @@ class MjWhip {
   std::unique_ptr<mjData, Free> d_;
   int nv_ = 0;
   int tip_site_ = -1;
+  bool tip_is_geom_ = false;
   std::vector<int> dof_, qpos_;
 };
 

@@ -1,7 +1,7 @@
 """Reading a `whip evaluate --trajectory` CSV, shared by the plot scripts.
 
 Columns: t, theta_j, phi_j, tau_j, elbow_{x,y,z}, hand_{x,y,z}, node{k}_{x,y,z},
-tip_{x,y,z}. CSVs written before the elbow and hand columns existed are read
+tip_{x,y,z}, target_{x,y,z}, q_1..q_n (every joint angle). Lines starting with '#' are skipped. CSVs written before the elbow and hand columns existed are read
 too: the arm is then rebuilt from theta_j with table 3.1's segment lengths.
 """
 import csv
@@ -38,7 +38,7 @@ class Trajectory:
 
     def __init__(self, path, upper=None, fore=None):
         with open(path) as f:
-            reader = csv.reader(f)
+            reader = csv.reader(line for line in f if not line.startswith("#"))  # provenance lines
             header = next(reader)
             data = np.array([[float(v) for v in row] for row in reader])
         if data.size == 0:
@@ -57,6 +57,10 @@ class Trajectory:
         self.movement_end = float(self.t[min(moving[-1] + 1, len(self.t) - 1)]) if moving.size else float(self.t[0])
         self.nodes = np.stack([xyz(f"node{k + 1}") for k in range(n_nodes)], axis=1)
         self.tip = xyz("tip")
+        # The task's target and every joint angle q_i, where the CSV has them (whip evaluate writes both).
+        self.target = xyz("target")[0] if "target_x" in col else None
+        n_q = sum(1 for h in header if h.startswith("q_"))
+        self.q = data[:, [col[f"q_{i + 1}"] for i in range(n_q)]] if n_q else None
         if "hand_x" in col and upper is None and fore is None:
             self.elbow, self.hand = xyz("elbow"), xyz("hand")
         else:
@@ -80,6 +84,8 @@ def target_point(traj, target=None, target_index=None):
     (azimuth, elevation) (0, 0), (45, 0), (45, 45) deg for target index 1, 2, 3."""
     if target:
         return np.array([float(v) for v in target.split(",")])
+    if getattr(traj, "target", None) is not None and target_index is None:
+        return traj.target
     R = traj.reach + traj.whip_length + 0.01
     az, el = {None: (0, 0), 1: (0, 0), 2: (45, 0), 3: (45, 45)}[target_index]
     az, el = math.radians(az), math.radians(el)

@@ -1,0 +1,90 @@
+// `whip animate TRAJECTORY.csv --out FILE.gif|.mp4 [--slow X] [--fps N] [--frame FILE.png]`:
+// a movie of the arm and the whip from a `whip evaluate --trajectory` CSV,
+// drawn by apps/plots/animate.py (matplotlib; Pillow for GIF, ffmpeg for MP4).
+#include <unistd.h>
+
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "apps/commands.hpp"
+#include "apps/plot_script.hpp"
+#include "core/error.hpp"
+
+namespace whip::cli {
+namespace {
+
+struct AnimateOptions {
+  std::string trajectory, out, frame;
+  double slow = 1.0;
+  int fps = 25;
+};
+
+bool on_path(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path ? path : "");
+  for (std::string dir; std::getline(dirs, dir, ':');)
+    if (!dir.empty() && access((std::filesystem::path(dir) / program).c_str(), X_OK) == 0) return true;
+  return false;
+}
+
+std::string extension(const std::string& path) {
+  std::string e = std::filesystem::path(path).extension().string();
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+void run_animate(const AnimateOptions& o) {
+  std::ifstream in(o.trajectory);
+  std::string header;
+  while (in && std::getline(in, header) && !header.empty() && header[0] == '#') {
+  }
+  if (!in || header.rfind("t,", 0) != 0 || header.find(",tip_x,") == std::string::npos)
+    throw InputError(fmt::format("'{}': expected a trajectory CSV of `whip evaluate --trajectory`", o.trajectory));
+  const std::string ext = extension(o.out);
+  if (ext != ".gif" && ext != ".mp4") throw InputError(fmt::format("--out {}: expected FILE.gif or FILE.mp4", o.out));
+  if (ext == ".mp4" && !on_path("ffmpeg"))
+    throw InputError(fmt::format("--out {}: MP4 needs ffmpeg on PATH (Debian ffmpeg): expected a .gif", o.out));
+  if (!(o.slow > 0.0) || !std::isfinite(o.slow) || o.slow > 1000.0)
+    throw InputError(fmt::format("--slow {}: expected a factor 0 < X <= 1000", o.slow));
+  if (o.fps < 1 || o.fps > 120) throw InputError(fmt::format("--fps {}: expected an integer 1 <= N <= 120", o.fps));
+  if (!o.frame.empty() && extension(o.frame) != ".png")
+    throw InputError(fmt::format("--frame {}: expected FILE.png", o.frame));
+  for (const std::string& file : {o.out, o.frame}) {
+    const std::filesystem::path dir = std::filesystem::path(file).parent_path();
+    std::error_code ec;
+    if (!file.empty() && !dir.empty()) std::filesystem::create_directories(dir, ec);
+    if (ec) throw InputError(fmt::format("'{}': cannot create its folder ({}): expected a writable path", file, ec.message()));
+  }
+  std::vector<std::string> args = {o.trajectory, "--out", o.out, "--slow", fmt::format("{}", o.slow), "--fps",
+                                   std::to_string(o.fps)};
+  if (!o.frame.empty()) {
+    args.emplace_back("--frame");
+    args.push_back(o.frame);
+  }
+  run_plot_script("animate.py", args);
+  fmt::print("{}{}\n", o.out, o.frame.empty() ? "" : fmt::format(" and {}", o.frame));
+}
+
+}  // namespace
+
+void register_animate(CLI::App& app) {
+  auto o = std::make_shared<AnimateOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "animate", "Movie of the arm and the whip from a trajectory CSV (python3 apps/plots/animate.py)");
+  sub->add_option("trajectory", o->trajectory, "CSV from `whip evaluate --trajectory`")->required()->type_name("FILE.csv");
+  sub->add_option("--out", o->out, "FILE.gif (Pillow) or FILE.mp4 (ffmpeg)")->required()->type_name("FILE");
+  sub->add_option("--slow", o->slow, "Slow-motion factor X: the movie lasts X times the simulated time (default 1)");
+  sub->add_option("--fps", o->fps, "Frames per second (default 25): the movie has round(X T fps) frames");
+  sub->add_option("--frame", o->frame, "Also write the frame at the tip's closest approach here")->type_name("FILE.png");
+  sub->callback([o] { run_animate(*o); });
+}
+
+}  // namespace whip::cli

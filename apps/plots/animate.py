@@ -1,0 +1,132 @@
+#!/usr/bin/env python3
+"""Animation of the arm and the whip from a trajectory CSV (`whip animate`).
+
+    whip evaluate --task planar --whip fitted --params=-1.367,0.015,1.571,0.054,0.810 \\
+        --trajectory out/anim/trajectory.csv --trajectory-rate 200
+    python3 apps/plots/animate.py out/anim/trajectory.csv --out out/anim/movie.gif
+
+Draws the arm (shoulder, elbow, hand), the whip's nodes, the target (a red cross)
+and the tip's recent path, fading, at real time or slowed by --slow X. The movie
+lasts X T for a trajectory of T seconds and has round(X T fps) frames; each
+frame shows the sample nearest its time. Planar runs (2 arm joints) are drawn in
+the x-z plane, spatial runs (4) in a 3-D view. GIF through Pillow (python3-pil),
+MP4 through ffmpeg. --frame FILE.png also writes the frame at --frame-time
+(default t*, the tip's closest approach). Needs python3-matplotlib.
+"""
+import argparse
+import shutil
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib import animation  # noqa: E402
+from whip_trajectory import Trajectory, closest_approach, target_point  # noqa: E402
+
+TRACE_S = 0.25  # the tip trace covers this much simulated time
+
+
+def frame_samples(t, slow, fps):
+    """Sample index of each frame: frame f shows simulated time t0 + f / (fps slow)."""
+    duration = float(t[-1] - t[0])
+    count = max(1, int(round(duration * slow * fps)))
+    times = t[0] + np.arange(count) / (fps * slow)
+    return np.clip(np.searchsorted(t, times - 1e-12), 0, len(t) - 1)
+
+
+class Scene:
+    def __init__(self, traj, target, spatial):
+        self.traj, self.target, self.spatial = traj, target, spatial
+        self.fig = plt.figure(figsize=(6.4, 4.8), dpi=80)
+        pts = np.concatenate([traj.elbow, traj.hand, traj.nodes.reshape(-1, 3), traj.tip, target[None, :],
+                              np.zeros((1, 3))])
+        lo, hi = pts.min(axis=0), pts.max(axis=0)
+        centre, half = (lo + hi) / 2, max(float(np.max(hi - lo)) / 2, 0.1) * 1.05
+        if spatial:
+            self.ax = self.fig.add_subplot(projection="3d")
+            for set_lim, c in zip((self.ax.set_xlim, self.ax.set_ylim, self.ax.set_zlim), centre):
+                set_lim(c - half, c + half)
+            self.ax.set_box_aspect((1, 1, 1))
+            self.ax.set_zlabel("z [m]")
+            self.ax.set_ylabel("y [m]")
+            self.ax.scatter(*target, marker="x", color="red", s=60)
+            self.arm, = self.ax.plot([], [], [], "-o", color="0.35", lw=4, ms=5)
+            self.whip, = self.ax.plot([], [], [], "-", color="saddlebrown", lw=1.5)
+            self.trace = self.ax.scatter([], [], [], s=4)
+        else:
+            self.ax = self.fig.add_subplot()
+            self.ax.set_xlim(centre[0] - half, centre[0] + half)
+            self.ax.set_ylim(centre[2] - half, centre[2] + half)
+            self.ax.set_aspect("equal")
+            self.ax.set_ylabel("z [m]")
+            self.ax.plot(target[0], target[2], "x", color="red", ms=10, mew=2)
+            self.arm, = self.ax.plot([], [], "-o", color="0.35", lw=4, ms=5)
+            self.whip, = self.ax.plot([], [], "-", color="saddlebrown", lw=1.5)
+            self.trace = self.ax.scatter([], [], s=4)
+        self.ax.set_xlabel("x [m]")
+        self.title = self.ax.set_title("")
+        self.trace_samples = max(1, int(round(TRACE_S / max(float(np.median(np.diff(traj.t))), 1e-9)))) \
+            if len(traj.t) > 1 else 1
+
+    def draw(self, k):
+        tr = self.traj
+        arm, chain = tr.arm_at(k), tr.chain_at(k)
+        recent = tr.tip[max(0, k - self.trace_samples):k + 1]
+        alpha = np.linspace(0.05, 1.0, len(recent))
+        colours = np.zeros((len(recent), 4))
+        colours[:, 2] = 1.0
+        colours[:, 3] = alpha
+        if self.spatial:
+            self.arm.set_data(arm[:, 0], arm[:, 1])
+            self.arm.set_3d_properties(arm[:, 2])
+            self.whip.set_data(chain[:, 0], chain[:, 1])
+            self.whip.set_3d_properties(chain[:, 2])
+            self.trace._offsets3d = (recent[:, 0], recent[:, 1], recent[:, 2])
+        else:
+            self.arm.set_data(arm[:, 0], arm[:, 2])
+            self.whip.set_data(chain[:, 0], chain[:, 2])
+            self.trace.set_offsets(recent[:, [0, 2]])
+        self.trace.set_color(colours)
+        d = float(np.linalg.norm(tr.tip[k] - self.target))
+        self.title.set_text(f"t = {tr.t[k]:.3f} s   tip to target {d:.3f} m")
+        return self.arm, self.whip, self.trace, self.title
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("trajectory", help="CSV from whip evaluate --trajectory")
+    p.add_argument("--out", required=True, help="FILE.gif (Pillow) or FILE.mp4 (ffmpeg)")
+    p.add_argument("--slow", type=float, default=1.0, help="slow-motion factor X (default 1: real time)")
+    p.add_argument("--fps", type=int, default=25, help="frames per second of the movie (default 25)")
+    p.add_argument("--target", help="target X,Y,Z [m] (default: the CSV's target columns)")
+    p.add_argument("--frame", help="also write one frame here (PNG)")
+    p.add_argument("--frame-time", type=float, help="time of that frame [s] (default t*, the closest approach)")
+    a = p.parse_args()
+    if not (a.slow > 0) or a.fps < 1:
+        sys.exit(f"--slow {a.slow} --fps {a.fps}: expected X > 0 and an integer fps >= 1")
+    traj = Trajectory(a.trajectory)
+    target = target_point(traj, a.target)
+    spatial = traj.arm == 4
+    scene = Scene(traj, target, spatial)
+    samples = frame_samples(traj.t, a.slow, a.fps)
+    if a.frame:
+        k = closest_approach(traj, target)[0] if a.frame_time is None else int(np.argmin(np.abs(traj.t - a.frame_time)))
+        scene.draw(k)
+        scene.fig.savefig(a.frame)
+    movie = animation.FuncAnimation(scene.fig, lambda f: scene.draw(int(samples[f])), frames=len(samples), blit=False)
+    if a.out.lower().endswith(".gif"):
+        writer = animation.PillowWriter(fps=a.fps)
+    elif a.out.lower().endswith(".mp4"):
+        if shutil.which("ffmpeg") is None:
+            sys.exit("MP4 needs ffmpeg on PATH (Debian ffmpeg); write a .gif instead")
+        writer = animation.FFMpegWriter(fps=a.fps, codec="libx264", extra_args=["-pix_fmt", "yuv420p"])
+    else:
+        sys.exit(f"--out {a.out}: expected FILE.gif or FILE.mp4")
+    movie.save(a.out, writer=writer)
+    print(f"{a.out}: {len(samples)} frames at {a.fps} fps ({len(samples) / a.fps:.2f} s, slowed {a.slow:g}x)")
+
+
+if __name__ == "__main__":
+    main()

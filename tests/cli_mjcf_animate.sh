@@ -1,0 +1,60 @@
+#!/bin/sh
+# MJCF import and `whip animate` at the command line (run by ctest with the whip
+# binary and tests/data): the authors' file loads with one warning line about
+# its contacts (--strict: exit 2), bad MJCF exits 2 naming the element, the
+# trajectory carries every joint angle, and the GIF (and MP4 when ffmpeg is
+# present) has duration x slow x fps frames (Pillow, ffprobe).
+whip="$1"
+data="$2"
+python=/usr/bin/python3
+[ -x "$python" ] || python=python3
+fail() { echo "FAIL: $*" >&2; exit 1; }
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+
+"$whip" info --model "$data/1_2D_model_w_N10.xml" >"$dir/info" 2>"$dir/err" || fail "info on N10: exit $?"
+[ "$(wc -l <"$dir/err")" -eq 1 ] && grep -q "contacts dropped" "$dir/err" || fail "N10 warning: '$(cat "$dir/err")'"
+"$whip" info --model "$data/1_2D_model_w_N10.xml" --strict >/dev/null 2>"$dir/err"
+rc=$?
+[ $rc -eq 2 ] && grep -q "contacts dropped" "$dir/err" || fail "--strict: exit $rc, '$(cat "$dir/err")'"
+
+printf '<mujoco><worldbody><body name="b"><joint name="s" type="slide"/></body></worldbody></mujoco>\n' >"$dir/slide.xml"
+"$whip" info --model "$dir/slide.xml" >/dev/null 2>"$dir/err"
+rc=$?
+[ $rc -eq 2 ] && [ "$(wc -l <"$dir/err")" -eq 1 ] && grep -q '<joint name="s">: joint type "slide"' "$dir/err" ||
+  fail "slide joint: exit $rc, '$(cat "$dir/err")'"
+printf '<mujoco><worldbody>\n<body name="b">\n</mujoco>\n' >"$dir/broken.xml"
+"$whip" info --model "$dir/broken.xml" >/dev/null 2>"$dir/err"
+rc=$?
+[ $rc -eq 2 ] && grep -q "malformed XML" "$dir/err" || fail "malformed XML: exit $rc, '$(cat "$dir/err")'"
+
+# Round trip at the command line: export, import, the same L*.
+"$whip" export-mjcf --whip short --arm planar --out "$dir/short.xml" >/dev/null || fail "export-mjcf"
+p=-1.312,1.670,1.565,0.000,0.667
+a=$("$whip" evaluate --task planar --whip short --params=$p --duration 1.5 --json 2>&1) || fail "evaluate preset: $a"
+b=$("$whip" evaluate --task planar --model "$dir/short.xml" --params=$p --duration 1.5 --json 2>&1) || fail "evaluate xml: $b"
+La=$(printf '%s' "$a" | sed -n 's/.*"L_star":\([0-9.eE+-]*\).*/\1/p')
+Lb=$(printf '%s' "$b" | sed -n 's/.*"L_star":\([0-9.eE+-]*\).*/\1/p')
+[ -n "$La" ] && [ "$La" = "$Lb" ] || fail "round trip L*: preset '$La', imported '$Lb'"
+
+# The authors' N10 at the table 7.3 optimum, 1.5 s, and its movie.
+"$whip" evaluate --task planar --model "$data/1_2D_model_w_N10.xml" --params=$p --duration 1.5 \
+  --trajectory "$dir/traj.csv" --trajectory-rate 100 >/dev/null 2>&1 || fail "evaluate N10 trajectory"
+head -1 "$dir/traj.csv" | grep -q ",target_x,target_y,target_z,q_1,q_2,.*,q_12$" || fail "trajectory header: $(head -1 "$dir/traj.csv")"
+"$whip" animate "$dir/traj.csv" --out "$dir/movie.gif" --fps 10 --slow 2 --frame "$dir/frame.png" >/dev/null ||
+  fail "animate gif"
+[ -s "$dir/frame.png" ] || fail "no frame PNG"
+frames=$("$python" -c 'import sys; from PIL import Image; print(Image.open(sys.argv[1]).n_frames)' "$dir/movie.gif")
+[ "$frames" = 30 ] || fail "GIF frames $frames, expected 1.5 s x 2 x 10 fps = 30"
+if command -v ffmpeg >/dev/null && command -v ffprobe >/dev/null; then
+  "$whip" animate "$dir/traj.csv" --out "$dir/movie.mp4" --fps 10 >/dev/null || fail "animate mp4"
+  n=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$dir/movie.mp4")
+  [ "$n" = 15 ] || fail "MP4 frames $n, expected 1.5 s x 10 fps = 15"
+else
+  echo "ffmpeg not found: the MP4 check is skipped (GIF checked)"
+fi
+"$whip" animate "$dir/traj.csv" --out "$dir/movie.avi" >/dev/null 2>"$dir/err"
+[ $? -eq 2 ] && grep -q "expected FILE.gif or FILE.mp4" "$dir/err" || fail "--out .avi: '$(cat "$dir/err")'"
+"$whip" animate "$dir/traj.csv" --out "$dir/m.gif" --slow 0 >/dev/null 2>"$dir/err"
+[ $? -eq 2 ] || fail "--slow 0 accepted"
+echo "cli_mjcf_animate: ok"
