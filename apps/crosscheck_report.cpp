@@ -9,6 +9,7 @@
 #include "apps/crosscheck_common.hpp"
 #include "apps/head_to_head.hpp"
 #include "apps/mujoco/mj_crosscheck.hpp"
+#include "core/mjcf_import.hpp"
 
 namespace whip::cli {
 namespace {
@@ -54,6 +55,16 @@ void run_task(const CrosscheckOptions& o) {
                       {"params", std::vector<double>(params.data(), params.data() + params.size())}};
   add_dynamics(j, mujoco::check_dynamics(task.model(), state_draw(o)));
   add_task(j, mujoco::check_task(task, params));
+  const ModelOptions& m = o.task.model;
+  const bool as_in_file = !(m.nodes || m.length || m.mass || m.stiffness || m.damping || m.node_radius || m.spatial);
+  if (m.model_file && is_mjcf_path(*m.model_file) && as_in_file) {  // MuJoCo on the MJCF file itself, contacts off
+    const MjcfImport in = load_mjcf_file(*m.model_file, MjcfImportOptions{m.arm_joints, false});
+    const mujoco::MjcfFile file{*m.model_file, in.joint_names, in.tree.tip_name, in.tree.tip_is_site};
+    const mujoco::TaskCheck c = mujoco::check_task(task, params, &file);
+    j["file_L_star_mujoco"] = c.L_star_mujoco;
+    j["file_t_star_mujoco"] = c.t_star_mujoco;
+    j["file_tip_diff_1s_m"] = c.tip_diff_1s_m;
+  }
   add_timing(j, o.timing ? std::optional(time_task(task, params, o.repeats, o.timing_steps)) : std::nullopt);
   print(j, o.json);
 }

@@ -2,7 +2,7 @@
 # Fresh Debian 12 machine to the flagship result: installs what is missing,
 # builds, and runs the main job: the planar whip-targeting optimisation of the
 # fitted whip (thesis ch. 7), 600 DIRECT-L evaluations, with its live progress
-# line, result, convergence plot and a time-lapse of the best movement.
+# line, result, convergence plot, a time-lapse and a movie (movie.gif) of the best movement.
 # WHIP_OUT overrides the output folder (default out/fitted).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -19,4 +19,5 @@ params=$("$python" -c 'import json,sys; print(",".join(repr(x) for x in json.loa
 "$whip" evaluate --task planar --whip fitted --params="$params" --trajectory "$out/trajectory.csv" --trajectory-rate 200
 "$python" apps/plots/plot_convergence.py "$out" --out "$out/convergence.png"
 "$python" apps/plots/plot_timelapse.py "$out/trajectory.csv" --out "$out/timelapse.png"
-echo "results in $out: evaluations.csv, best.json, trajectory.csv, convergence.png, timelapse.png"
+"$whip" animate "$out/trajectory.csv" --out "$out/movie.gif"
+echo "results in $out: evaluations.csv, best.json, trajectory.csv, convergence.png, timelapse.png, movie.gif"

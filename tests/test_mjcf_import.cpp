@@ -153,6 +153,7 @@ TEST_CASE("the imported N10 file gives the preset's L* at the thesis optimum", "
   const Model reference = build_model(w, ArmKind::planar);
   TaskOptions o;
   o.target = *r.config.target;
+  o.gains = ImpedanceGains::planar();
   const ThesisOptimum opt = thesis_optimum("planar", "short");
   const TaskEvaluation a = WhipTask(imported, TaskKind::planar, o).evaluate(opt.params_vector());
   const TaskEvaluation b = WhipTask(reference, TaskKind::planar, o).evaluate(opt.params_vector());
