@@ -163,7 +163,7 @@ TEST_CASE("the imported N10 file gives the preset's L* at the thesis optimum", "
   REQUIRE(std::abs(a.L_star - b.L_star) <= 1e-12);
 }
 
-TEST_CASE("--arm-joints states the arm where the names do not", "[mjcf][import]") {
+TEST_CASE("an arm the names do not tell is stated with arm_joints (--arm-joints)", "[mjcf][import]") {
   const Model original = build_model(preset("short").whip, ArmKind::planar);
   std::string xml = write_mjcf(original);
   for (const std::string from : {"upper_arm", "forearm"})
