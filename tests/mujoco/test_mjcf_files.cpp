@@ -4,8 +4,13 @@
 // files' radius, exported, give MuJoCo the same L* too.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
+
+#include <Eigen/Eigenvalues>
+#include <mujoco/mujoco.h>
 
 #include "apps/mujoco/mj_crosscheck.hpp"
 #include "core/builders.hpp"
@@ -59,5 +64,42 @@ TEST_CASE("the authors' N10, N25 and T1 files give MuJoCo's L* at the thesis opt
     const Model point_model = build_model(points, c.arm);
     const TaskEvaluation p = WhipTask(point_model, c.kind, o).evaluate(opt.params_vector());
     REQUIRE(std::abs(p.L_star - on_file.L_star_ours) > 1e-6);
+  }
+}
+
+TEST_CASE("geom masses and inertias are MuJoCo's: sphere, capsule, cylinder, box, ellipsoid, density", "[mujoco][mjcf]") {
+  const char* geoms[] = {
+      R"(<geom type="sphere" pos="0 0 -0.1" size="0.02" mass="0.1"/>)",
+      R"(<geom type="capsule" fromto="0 0 0 0.03 0 -0.2" size="0.01" mass="0.05"/>)",
+      R"(<geom type="cylinder" fromto="0 0 0 0 0 -0.2" size="0.015" mass="0.07"/><geom type="sphere" pos="0.01 0 -0.2" size="0.02" mass="0.1"/>)",
+      R"(<geom type="capsule" pos="0 0 -0.1" size="0.01 0.1"/>)",  // density 1000
+      R"(<geom type="box" pos="0 0.01 -0.1" size="0.01 0.02 0.03" mass="0.2"/><geom type="ellipsoid" pos="0 0 -0.2" size="0.01 0.02 0.03" density="500"/>)"};
+  for (const char* g : geoms) {
+    const std::string xml = std::string("<mujoco><option><flag contact=\"disable\"/></option><worldbody><body name=\"b\">"
+                                        "<joint name=\"j\" axis=\"0 -1 0\"/>") + g + "</body></worldbody></mujoco>";
+    CAPTURE(g);
+    const MjcfTree t = parse_mjcf_tree(xml, "geoms.xml");
+    REQUIRE(t.hinges.size() == 1);
+    const Inertia& I = t.hinges[0].inertia;
+    char error[500] = "";
+    mjVFS* vfs = new mjVFS;
+    mj_defaultVFS(vfs);
+    mj_makeEmptyFileVFS(vfs, "g.xml", static_cast<int>(xml.size()));
+    std::memcpy(vfs->filedata[mj_findFileVFS(vfs, "g.xml")], xml.data(), xml.size());
+    mjModel* m = mj_loadXML("g.xml", vfs, error, sizeof error);
+    mj_deleteVFS(vfs);
+    delete vfs;
+    REQUIRE(m != nullptr);
+    CAPTURE(I.mass, m->body_mass[1]);
+    REQUIRE(std::abs(I.mass - m->body_mass[1]) <= 1e-14 * m->body_mass[1]);
+    REQUIRE((I.com - Vec3(m->body_ipos[3], m->body_ipos[4], m->body_ipos[5])).norm() <= 1e-15);
+    // MuJoCo keeps the principal moments (body_inertia) and axes (body_iquat): compare the moments.
+    Eigen::SelfAdjointEigenSolver<Mat3> eig(I.inertia_com);
+    Vec3 ours = eig.eigenvalues(), theirs(m->body_inertia[3], m->body_inertia[4], m->body_inertia[5]);
+    std::sort(ours.data(), ours.data() + 3);
+    std::sort(theirs.data(), theirs.data() + 3);
+    CAPTURE(ours.transpose(), theirs.transpose());
+    REQUIRE((ours - theirs).cwiseAbs().maxCoeff() <= 1e-12 * theirs.maxCoeff());
+    mj_deleteModel(m);
   }
 }
