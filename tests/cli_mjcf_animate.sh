@@ -53,6 +53,13 @@ if command -v ffmpeg >/dev/null && command -v ffprobe >/dev/null; then
 else
   echo "ffmpeg not found: the MP4 check is skipped (GIF checked)"
 fi
+# Spatial: the authors' T1 file, its target from the file, a 3-D movie.
+"$whip" evaluate --task spatial --model "$data/1_3D_model_w_N25_T1.xml" --params thesis --duration 0.4 \
+  --trajectory "$dir/spatial.csv" --trajectory-rate 100 >/dev/null 2>&1 || fail "evaluate T1 trajectory"
+head -1 "$dir/spatial.csv" | grep -q ",theta_4,.*,q_54$" || fail "spatial header: $(head -1 "$dir/spatial.csv")"
+"$whip" animate "$dir/spatial.csv" --out "$dir/spatial.gif" --fps 10 >/dev/null || fail "animate spatial"
+frames=$("$python" -c 'import sys; from PIL import Image; print(Image.open(sys.argv[1]).n_frames)' "$dir/spatial.gif")
+[ "$frames" = 4 ] || fail "spatial GIF frames $frames, expected 0.4 s x 10 fps = 4"
 "$whip" animate "$dir/traj.csv" --out "$dir/movie.avi" >/dev/null 2>"$dir/err"
 [ $? -eq 2 ] && grep -q "expected FILE.gif or FILE.mp4" "$dir/err" || fail "--out .avi: '$(cat "$dir/err")'"
 "$whip" animate "$dir/traj.csv" --out "$dir/m.gif" --slow 0 >/dev/null 2>"$dir/err"
