@@ -61,7 +61,7 @@ void run_animate(const AnimateOptions& o) {
     const std::filesystem::path dir = std::filesystem::path(file).parent_path();
     std::error_code ec;
     if (!file.empty() && !dir.empty()) std::filesystem::create_directories(dir, ec);
-    if (ec) throw InputError(fmt::format("'{}': cannot create its folder ({}): expected a writable path", file, ec.message()));
+    if (ec) throw IoError(dir.string(), "create the folder", ec.message());
   }
   std::vector<std::string> args = {o.trajectory, "--out", o.out, "--slow", fmt::format("{}", o.slow), "--fps",
                                    std::to_string(o.fps)};

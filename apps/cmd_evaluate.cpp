@@ -2,7 +2,6 @@
 // (or, spatial, table 8.2's optimum for the target: --params thesis): L*, t*
 // and the tip at the minimum; optionally the trajectory as CSV.
 #include <chrono>
-#include <fstream>
 #include <memory>
 
 #include <CLI/CLI.hpp>
@@ -14,6 +13,9 @@
 #include "apps/list_parse.hpp"
 #include "apps/task_options.hpp"
 #include "core/error.hpp"
+#include "core/output_file.hpp"
+#include "core/provenance.hpp"
+#include "optimize/task_settings.hpp"
 #include "dynamics/kinematics.hpp"
 #include "optimize/thesis_data.hpp"
 
@@ -33,9 +35,10 @@ struct EvaluateOptions {
 // then every joint angle q_1..q_nv at full precision (the whole state replays).
 class TrajectoryCsv {
  public:
-  TrajectoryCsv(const std::string& path, const Model& model, const Vec3& target)
-      : out_(path), model_(&model), data_(model), target_(target) {
-    if (!out_) throw InputError(fmt::format("--trajectory '{}' cannot be written: expected a writable path", path));
+  TrajectoryCsv(const std::string& path, const WhipTask& task)
+      : out_(path), model_(&task.model()), data_(task.model()), target_(task.options().target) {
+    const Model& model = task.model();
+    out_ << csv_provenance_line(make_provenance(task_settings_text(task)));
     const int arm = model.summary.arm_dof;
     out_ << "t";
     for (int j = 0; j < arm; ++j) out_ << ",theta_" << j + 1;
@@ -64,11 +67,12 @@ class TrajectoryCsv {
     for (int i = 0; i < m.nv; ++i) out_ << fmt::format(",{:.17g}", s.q[i]);
     out_ << "\n";
   }
+  void commit() { out_.commit(); }
 
  private:
   void point(const Vec3& p) { out_ << fmt::format(",{:.12g},{:.12g},{:.12g}", p.x(), p.y(), p.z()); }
 
-  std::ofstream out_;
+  OutputFile out_;
   const Model* model_;
   Data data_;
   Vec3 target_;
@@ -90,7 +94,7 @@ void run_evaluate(const EvaluateOptions& o) {
   int every = 1;
   if (!o.trajectory.empty()) {
     if (!(o.trajectory_rate > 0.0)) throw InputError(fmt::format("--trajectory-rate {}: expected > 0", o.trajectory_rate));
-    csv = std::make_unique<TrajectoryCsv>(o.trajectory, task.model(), task.options().target);
+    csv = std::make_unique<TrajectoryCsv>(o.trajectory, task);
     every = std::max(1, static_cast<int>(std::lround(1.0 / (o.trajectory_rate * task.options().integrator.dt))));
     sample = [&csv](const TaskSample& s) { csv->write(s); };
   }
@@ -98,6 +102,7 @@ void run_evaluate(const EvaluateOptions& o) {
   const TaskEvaluation e = task.evaluate(params, sample, every);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!e.ok) throw NumericalError(fmt::format("evaluation failed: {}", e.message));
+  if (csv) csv->commit();
   const Vec3& target = task.options().target;
   if (o.json) {
     nlohmann::json j = {{"L_star", e.L_star},
