@@ -32,11 +32,12 @@ struct EvaluateOptions {
 };
 
 // t, theta (arm), phi (zero-torque), tau (arm), elbow_{x,y,z}, hand_{x,y,z},
-// node_k_{x,y,z}, tip_{x,y,z} (the shoulder is at the origin).
+// node_k_{x,y,z}, tip_{x,y,z} (the shoulder is at the origin), target_{x,y,z},
+// then every joint angle q_1..q_nv at full precision (the whole state replays).
 class TrajectoryCsv {
  public:
   TrajectoryCsv(const std::string& path, const WhipTask& task)
-      : out_(path), model_(&task.model()), data_(task.model()) {
+      : out_(path), model_(&task.model()), data_(task.model()), target_(task.options().target) {
     const Model& model = task.model();
     out_ << csv_provenance_line(make_provenance(task_settings_text(task)));
     const int arm = model.summary.arm_dof;
@@ -46,7 +47,9 @@ class TrajectoryCsv {
     for (int j = 0; j < arm; ++j) out_ << ",tau_" << j + 1;
     out_ << ",elbow_x,elbow_y,elbow_z,hand_x,hand_y,hand_z";
     for (int k = 0; k < model.summary.whip_nodes; ++k) out_ << fmt::format(",node{0}_x,node{0}_y,node{0}_z", k + 1);
-    out_ << ",tip_x,tip_y,tip_z\n";
+    out_ << ",tip_x,tip_y,tip_z,target_x,target_y,target_z";
+    for (int i = 0; i < model.nv; ++i) out_ << ",q_" << i + 1;
+    out_ << "\n";
   }
   void write(const TaskSample& s) {
     const Model& m = *model_;
@@ -61,6 +64,8 @@ class TrajectoryCsv {
     point(body_point(data_, fore, m.summary.hand_offset));
     for (int body : m.summary.node_bodies) point(body_point(data_, body, m.inertia[body].com));
     point(tip_position(m, data_));
+    point(target_);
+    for (int i = 0; i < m.nv; ++i) out_ << fmt::format(",{:.17g}", s.q[i]);
     out_ << "\n";
   }
   void commit() { out_.commit(); }
@@ -71,6 +76,7 @@ class TrajectoryCsv {
   OutputFile out_;
   const Model* model_;
   Data data_;
+  Vec3 target_;
 };
 
 void run_evaluate(const EvaluateOptions& o) {

@@ -50,5 +50,6 @@ void register_export_mjcf(CLI::App& app);
 void register_crosscheck(CLI::App& app);
 void register_bench(CLI::App& app);
 void register_results(CLI::App& app);
+void register_animate(CLI::App& app);
 
 }  // namespace whip::cli

@@ -5,6 +5,7 @@ file(GLOB WHIP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*
 add_executable(whip_tests main.cpp ${WHIP_TEST_SOURCES})
 target_link_libraries(whip_tests PRIVATE whip::whip Catch2::Catch2)
 whip_set_warnings(whip_tests)
+target_compile_definitions(whip_tests PRIVATE WHIP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # Under the sanitizers, Catch2 v2's registry teardown trips ASan's
 # alloc-dealloc-mismatch check after every test has passed (scripts/test-sanitizers.sh).
 if(WHIP_SANITIZE)
@@ -18,6 +19,9 @@ if(TARGET whip)
   add_test(NAME cli_movement COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_movement.sh $<TARGET_FILE:whip>)
   # The results table (docs/results.md) reproduces from data/movements/best_known.json to 1e-9 m.
   add_test(NAME cli_results_reproduce COMMAND whip results --check --tolerance 1e-9)
+  # MJCF import and `whip animate` (python3-matplotlib, python3-pil; ffmpeg optional).
+  add_test(NAME cli_mjcf_animate
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_mjcf_animate.sh $<TARGET_FILE:whip> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 endif()
 
 # The exit-code table and result provenance (with the cross-check's verdicts in MuJoCo builds).
@@ -36,6 +40,7 @@ if(WHIP_HAVE_MUJOCO)
   add_executable(whip_mujoco_tests main.cpp ${WHIP_MUJOCO_TEST_SOURCES})
   target_link_libraries(whip_mujoco_tests PRIVATE whip_mujoco Catch2::Catch2)
   whip_set_warnings(whip_mujoco_tests)
+  target_compile_definitions(whip_mujoco_tests PRIVATE WHIP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   catch_discover_tests(whip_mujoco_tests PROPERTIES LABELS mujoco ${WHIP_CATCH_ENV})
   # Its exit code is the verdict (qacc and M <= 1e-9, tip at 1 s <= 1e-6 m): 0 met, 5 NOT met.
   add_test(NAME cli_crosscheck_task
