@@ -80,11 +80,17 @@ if(WHIP_HAVE_MUJOCO)
 endif()
 
 # ---- benchmarks and tests ---------------------------------------------------
+# The general 6-D baseline the bench times the passes against and the tests check them against.
+if(WHIP_BUILD_BENCH OR WHIP_BUILD_TESTS)
+  add_library(whip_baseline STATIC apps/bench/baseline.cpp)
+  target_link_libraries(whip_baseline PUBLIC whip::whip)
+  whip_set_warnings(whip_baseline)
+endif()
 if(WHIP_BUILD_BENCH)
   find_package(benchmark QUIET)
   if(benchmark_FOUND)
     add_executable(whip_bench apps/bench/bench_dynamics.cpp)
-    target_link_libraries(whip_bench PRIVATE whip::whip benchmark::benchmark)
+    target_link_libraries(whip_bench PRIVATE whip::whip whip_baseline benchmark::benchmark)
   else()
     message(STATUS "Google Benchmark not found: whip_bench is not built")
   endif()

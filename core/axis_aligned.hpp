@@ -1,6 +1,5 @@
-// Data of the axis-aligned fast path: every hinge about +-e_K and every joint
-// origin 0 or on a coordinate axis, which covers the spatial arm and whip.
-// Articulated inertias are kept as symmetric blocks [A B; B^T C] (21 numbers).
+// Storage of the spatial (6-D) passes: inertias as symmetric blocks
+// [A B; B^T C] (21 numbers) and the per-body scratch.
 #pragma once
 #include <cstdint>
 
@@ -29,24 +28,17 @@ struct SymInertia6 {
   }
 };
 
-// Hinge about sign * e_axis at `offset` * e_origin_axis in the parent frame
-// (origin_axis = -1: at the parent's origin).
-struct AxisJoint {
-  int kernel = 0;  // 4 * axis + (origin_axis + 1): selects the compiled kernel
-  double sign = 1.0;
-  double offset = 0.0;
-  bool massless = false;  // the body carries no inertia (e.g. between a node's two hinges)
-};
-
-// Per-body scratch of the axis-aligned ABA, kept together for locality.
-struct AxisAbaBody {
-  double c = 1.0, s = 0.0;  // cos q, sign * sin q
-  double v[6] = {0, 0, 0, 0, 0, 0};
+// Per-body scratch of the spatial (6-D) passes, kept together for locality.
+// c, s: the joint's rotation (cos q, sign sin q for an axis hinge; unused by a
+// general hinge, whose rotation lives in Data::general_rotation).
+struct SpatialBody {
+  double c = 1.0, s = 0.0;
+  double v[6] = {0, 0, 0, 0, 0, 0};     // body velocity
   double bias[6] = {0, 0, 0, 0, 0, 0};  // c_i = v_i x (S qd)
-  double p[6] = {0, 0, 0, 0, 0, 0};     // articulated bias force
-  double a[6] = {0, 0, 0, 0, 0, 0};
+  double p[6] = {0, 0, 0, 0, 0, 0};     // bias / body / subtree force
+  double a[6] = {0, 0, 0, 0, 0, 0};     // body acceleration
   double U[6] = {0, 0, 0, 0, 0, 0};     // I^A S
-  SymInertia6 I;                        // articulated inertia
+  SymInertia6 I;                        // articulated or composite inertia
 };
 
 }  // namespace whip

@@ -1,5 +1,10 @@
 // Preallocated workspace for the dynamics algorithms. Nothing in the step path
 // allocates: every buffer is sized here, once, from the model.
+//
+// The Data-member rule (docs/conventions.md): a member used by only one joint
+// kind's or one representation's passes is sized by how many joints of that
+// kind the model has (zero when none): body6 for spatial models, body3 for
+// planar ones, general_rotation one per general hinge.
 #pragma once
 #include <vector>
 
@@ -13,24 +18,17 @@ namespace whip {
 struct Data {
   explicit Data(const Model& model);
 
-  // Kinematics (forward_kinematics).
-  std::vector<Transform> X;       // parent -> body
+  int nv = 0;  // the model this Data was sized for (checked by the algorithms)
+  // Kinematics (forward_kinematics), every model.
+  std::vector<Transform> X;          // parent -> body
   std::vector<Mat3> world_rotation;  // body -> world
   std::vector<Vec3> world_position;  // body origin in the world
-  // Velocities and accelerations of the bodies, in body coordinates.
-  std::vector<Motion> v, a, c;
-  std::vector<Force> f;
-  // ABA scratch.
-  std::vector<Mat6> IA;
-  std::vector<Force> pA;
-  std::vector<Vec6> U;
-  Eigen::VectorXd D, u;
-  std::vector<AxisAbaBody> aba6;  // axis-aligned path
-  // Planar scratch.
-  std::vector<planar::Transform> X2;
-  std::vector<planar::AbaScratch> aba2;
-  std::vector<Eigen::Matrix3d> IA2;
-  std::vector<Eigen::Vector3d> v2, a2, c2, pA2, U2;
+  std::vector<Motion> v;             // body velocities, body coordinates (energy, momentum)
+  // Scratch of the passes (dynamics/passes.hpp), one representation per model.
+  std::vector<SpatialBody> body6;      // size nv unless the model is planar
+  std::vector<planar::Body> body3;     // size nv if the model is planar
+  std::vector<Mat3> general_rotation;  // E of each general hinge (model.general_joints)
+  Eigen::VectorXd D, u;                // ABA pivots and reduced torques
   // Outputs.
   Eigen::VectorXd qdd;
   Eigen::VectorXd tau;

@@ -1,8 +1,17 @@
 // The immutable multibody model: a tree of bodies, each attached to its parent
 // by one revolute hinge. A spatial whip node is two hinges at one point with a
 // massless body between them.
+//
+// One description of the tree (parent, joint origin, axis, inertia, spring,
+// damper); everything derived from it (joint kinds, inertia matrices, the
+// planar form, symmetric blocks) is computed once by derive_constants() when
+// the model is built, as mj_setConst does in MuJoCo. Callers read the fields
+// through const references: a field cannot be changed after build(), so the
+// derived data cannot go stale (tests/test_model_readonly.cpp).
 #pragma once
+#include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -28,45 +37,113 @@ struct ModelSummary {
   Vec3 hand_offset = Vec3::Zero();  // the hand (whip attachment) in the forearm frame
 };
 
-// Planar data in the x-z plane, filled when every hinge is about (0, -1, 0).
+// The closed set of joint kinds (dynamics/joint_traits.hpp holds one traits type each).
+namespace joint_kind {
+// Hinge about +-e_K with its origin at the parent's origin (T = -1) or on e_T:
+// kind = axis_hinge(K, T) = 4 K + T + 1, 0 .. 11.
+constexpr std::uint8_t axis_hinge(int K, int T) { return static_cast<std::uint8_t>(4 * K + T + 1); }
+constexpr std::uint8_t general_hinge = 12;  // any unit axis, any origin
+constexpr std::uint8_t count = 13;
+}  // namespace joint_kind
+
+// Per-joint constants, derived from the tree by derive_constants().
+struct Joint {
+  std::uint8_t kind = joint_kind::general_hinge;  // spatial (6-D) kind
+  bool massless = false;  // the body carries no inertia (e.g. between a node's two hinges)
+  int iq = 0, iv = 0;     // first index in q and in qd (nq = nv = 1 for every hinge)
+  int slot = -1;          // index among the joints of its kind that need Data storage (general hinges)
+  double sign = 1.0;      // axis = sign e_K (axis hinges)
+  double offset = 0.0;    // origin = offset e_T (axis hinges)
+  int origin_axis = -1;   // k when the origin is d e_k (any kind), else -1
+  Vec3 axis = Vec3::UnitX();
+  Vec3 origin = Vec3::Zero();
+};
+
+// Planar form in the x-z plane, filled when every hinge is about (0, -1, 0).
 // 2-D coordinates are (x, z); angles are about -y, so (x, z, -y) is right-handed.
 struct PlanarModel {
   std::vector<Eigen::Vector2d> placement;  // joint origin in the parent frame
-  std::vector<Eigen::Vector2d> com;
-  std::vector<double> mass;
-  std::vector<double> inertia_com;  // about -y (= Iyy)
-  std::vector<Eigen::Matrix3d> body_matrix;  // 3x3 planar inertia, cached
+  std::vector<Eigen::Matrix3d> body_matrix;  // 3x3 planar inertia
   std::vector<planar::Sym3> body_sym;         // the same, upper triangle
   Eigen::Vector2d gravity = Eigen::Vector2d::Zero();
 };
 
-struct Model {
+// The fields of a model: what ModelBuilder fills (the tree) and what
+// derive_constants() computes from it.
+struct ModelFields {
+  // The tree.
   int nv = 0;                       // = number of bodies = number of hinges
-  std::vector<int> parent;          // -1 is the world
+  int nq = 0;                       // = nv for hinge trees
+  std::vector<int> parent;          // -1 is the world; parents precede children
   // Every body frame is aligned with its parent's at q = 0, so a placement is
   // just the joint origin in the parent frame; any hinge tree fits this form.
   std::vector<Vec3> joint_origin;
   std::vector<Vec3> axis;           // unit hinge axis (same in parent and body frame)
-  std::vector<int> axis_index;      // k when axis = +-e_k, else -1
-  std::vector<int> origin_axis;     // k when joint_origin = d e_k, else -1
-  std::vector<Mat6> body_matrix;    // 6x6 inertia of each body, cached
   std::vector<Inertia> inertia;     // body inertia, in the body frame
   Eigen::VectorXd stiffness;        // k_i, rest angle 0
   Eigen::VectorXd damping;          // b_i
   std::vector<double> pivot_scale;  // m_i l_i^2: singularity threshold scale
   std::vector<std::string> joint_names;
   Vec3 gravity = Vec3(0.0, 0.0, -9.81);
-
-  int tip_body = -1;          // the last point mass
+  int tip_body = -1;                // the last point mass
   Vec3 tip_offset = Vec3::Zero();
-
-  bool planar = false;
-  PlanarModel planar_model;
-  // Set when every hinge is about +-e_k and every origin is 0 or on an axis.
-  bool axis_aligned = false;
-  std::vector<AxisJoint> axis_joint;
-  std::vector<SymInertia6> body_sym;
   ModelSummary summary;
+
+  // Derived (derive_constants).
+  std::vector<Joint> joint;
+  int general_joints = 0;           // joints of kind general_hinge
+  bool axis_aligned = false;        // no general hinge
+  std::vector<Mat6> body_matrix;    // 6x6 inertia of each body
+  std::vector<SymInertia6> body_sym;  // the same as symmetric blocks
+  bool planar = false;              // every hinge about (0, -1, 0) in the x-z plane
+  PlanarModel planar_model;         // filled when planar
+};
+
+// Every derived quantity of the model, from the tree: the one place they are computed.
+void derive_constants(ModelFields& m);
+
+class Model {
+  ModelFields f_;  // first: the references below bind to it
+
+ public:
+  Model() = default;
+  explicit Model(ModelFields fields) : f_(std::move(fields)) { derive_constants(f_); }
+  Model(const Model& o) : f_(o.f_) {}
+  Model(Model&& o) noexcept : f_(std::move(o.f_)) {}
+  Model& operator=(const Model& o) {
+    f_ = o.f_;
+    return *this;
+  }
+  Model& operator=(Model&& o) noexcept {
+    f_ = std::move(o.f_);
+    return *this;
+  }
+
+  // Read-only views of the fields (see ModelFields).
+  const int& nv = f_.nv;
+  const int& nq = f_.nq;
+  const std::vector<int>& parent = f_.parent;
+  const std::vector<Vec3>& joint_origin = f_.joint_origin;
+  const std::vector<Vec3>& axis = f_.axis;
+  const std::vector<Inertia>& inertia = f_.inertia;
+  const Eigen::VectorXd& stiffness = f_.stiffness;
+  const Eigen::VectorXd& damping = f_.damping;
+  const std::vector<double>& pivot_scale = f_.pivot_scale;
+  const std::vector<std::string>& joint_names = f_.joint_names;
+  const Vec3& gravity = f_.gravity;
+  const int& tip_body = f_.tip_body;
+  const Vec3& tip_offset = f_.tip_offset;
+  const ModelSummary& summary = f_.summary;
+  const std::vector<Joint>& joint = f_.joint;
+  const int& general_joints = f_.general_joints;
+  const bool& axis_aligned = f_.axis_aligned;
+  const std::vector<Mat6>& body_matrix = f_.body_matrix;
+  const std::vector<SymInertia6>& body_sym = f_.body_sym;
+  const bool& planar = f_.planar;
+  const PlanarModel& planar_model = f_.planar_model;
+
+  const ModelFields& fields() const { return f_; }
+  // A copy of the tree with one change goes through a new Model, which derives again.
 
   // D_i <= singular_pivot_ratio * pivot_scale_i in ABA is a singular state.
   static constexpr double singular_pivot_ratio = 1e-12;

@@ -20,16 +20,20 @@ struct HingeSpec {
 
 class ModelBuilder {
  public:
+  ModelBuilder() = default;
+  // Starts from a built model's tree: change it, then build() derives everything again.
+  explicit ModelBuilder(const Model& model) : fields_(model.fields()) {}
   int add_hinge(const HingeSpec& spec);  // returns the new body index
+  void set_axis(int joint, const Vec3& axis);  // a unit axis for an existing hinge
   void set_tip(int body, const Vec3& offset);
-  void set_gravity(const Vec3& g) { model_.gravity = g; }
-  ModelSummary& summary() { return model_.summary; }
-  int size() const { return model_.nv; }
-  // Validates and returns the finished, immutable model.
+  void set_gravity(const Vec3& g) { fields_.gravity = g; }
+  ModelSummary& summary() { return fields_.summary; }
+  int size() const { return fields_.nv; }
+  // Validates and returns the finished, immutable model (its derived constants computed).
   Model build() const;
 
  private:
-  Model model_;
+  ModelFields fields_;
 };
 
 }  // namespace whip

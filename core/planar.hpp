@@ -68,14 +68,15 @@ struct Sym3 {
   static Sym3 from(const Mat3& m) { return {m(0, 0), m(0, 1), m(0, 2), m(1, 1), m(1, 2), m(2, 2)}; }
 };
 
-// Per-joint scratch of the scalar planar ABA, kept together for locality.
-struct AbaScratch {
+// Per-body scratch of the planar passes, kept together for locality.
+struct Body {
   double c = 1, s = 0;           // cos q, sin q
   double v[3] = {0, 0, 0};       // body velocity
   double bias[3] = {0, 0, 0};    // velocity-product acceleration c_i
-  double p[3] = {0, 0, 0};       // articulated bias force
+  double p[3] = {0, 0, 0};       // bias / body / subtree force
   double a[3] = {0, 0, 0};       // body acceleration
-  Sym3 I;                        // articulated inertia
+  double U[3] = {0, 0, 0};       // I^A S
+  Sym3 I;                        // articulated or composite inertia
 };
 
 inline Vec3 cross_motion(const Vec3& m1, const Vec3& m2) {

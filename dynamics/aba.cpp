@@ -1,64 +1,99 @@
+// ABA written once (RBDA Table 7.1: three passes over the tree), run in the
+// model's representation; each joint's traits (dynamics/joint_traits.hpp)
+// supply its transform, motion subspace and velocity-product terms.
 #include "dynamics/aba.hpp"
-#include "dynamics/aba_detail.hpp"
 
+#include "dynamics/checks.hpp"
+#include "dynamics/representation.hpp"
 
 namespace whip {
+namespace {
+
+template <class Rep>
+Status aba_passes(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,
+                  const AbaOptions& options) {
+  using Body = typename Rep::Body;
+  constexpr int d = Rep::dim;
+  const int n = model.nv;
+  Body* bodies = Rep::bodies(data);
+  const int* parent = model.parent.data();
+  data.singular_joint = -1;
+
+  // Pass 1: v_i = X_i v_p + S_i qd_i, c_i = v_i x S_i qd_i, p_i = v_i x* I_i v_i, I^A_i = I_i.
+  for (int i = 0; i < n; ++i) {
+    Body& b = bodies[i];
+    const Body* p = parent[i] >= 0 ? &bodies[parent[i]] : nullptr;
+    Rep::visit(model, data, i, b, [&](const auto& J) {
+      J.calc(q[i]);
+      if (p) {
+        J.motion_in(p->v, b.v);
+      } else {
+        for (double& x : b.v) x = 0.0;
+      }
+      J.add_S(qd[i], b.v);
+      J.cross_S(b.v, qd[i], b.bias);
+    });
+    Rep::start_articulated(model, i, b);
+  }
+
+  // Pass 2 (leaves to root): U_i = I^A_i S_i, D_i = S_i^T U_i, u_i = tau_i - S_i^T p_i;
+  // the parent gains X^T (I^A - U D^-1 U^T) X and X^T (p + Ia c + U D^-1 u).
+  bool singular = false;
+  for (int i = n - 1; i >= 0 && !singular; --i) {
+    Body& b = bodies[i];
+    Rep::visit(model, data, i, b, [&](const auto& J) {
+      J.inertia_S(b.I, b.U);
+      data.D[i] = J.St(b.U) + (options.armature ? (*options.armature)[i] : 0.0);
+      if (!(data.D[i] > Model::singular_pivot_ratio * model.pivot_scale[i])) {
+        data.singular_joint = i;
+        singular = true;
+        return;
+      }
+      data.u[i] = tau[i] - model.stiffness[i] * q[i] - model.damping[i] * qd[i] - J.St(b.p);
+      const int pi = parent[i];
+      if (pi < 0) return;
+      const double inv_d = 1.0 / data.D[i];
+      Rep::reduce(b.I, b.U, inv_d);
+      double pa[d];
+      Rep::articulated_bias(b, data.u[i] * inv_d, pa);
+      J.force_out(pa, bodies[pi].p);
+      J.inertia_out(b.I, bodies[pi].I);
+    });
+  }
+  if (singular) return Status::singular;
+
+  // Pass 3: a'_i = X_i a_p + c_i, qdd_i = (u_i - U_i^T a'_i) / D_i, a_i = a'_i + S_i qdd_i.
+  double a0[d];
+  Rep::base_acceleration(model, options.base_acceleration, a0);
+  for (int i = 0; i < n; ++i) {
+    Body& b = bodies[i];
+    const double* ap = parent[i] >= 0 ? bodies[parent[i]].a : a0;
+    Rep::visit(model, data, i, b, [&](const auto& J) {
+      J.motion_in(ap, b.a);
+      double ua = 0.0;
+      for (int r = 0; r < d; ++r) {
+        b.a[r] += b.bias[r];
+        ua += b.U[r] * b.a[r];
+      }
+      const double qdd = (data.u[i] - ua) / data.D[i];
+      data.qdd[i] = qdd;
+      J.add_S(qdd, b.a);
+    });
+  }
+  return Status::ok;
+}
+
+}  // namespace
 
 Status aba(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,
            const AbaOptions& options) {
-  if (model.planar) return aba_planar(model, data, q, qd, tau, options);
-  if (model.axis_aligned) return aba_axis_aligned(model, data, q, qd, tau, options);
-  return aba_general(model, data, q, qd, tau, options);
-}
-
-Status aba_general(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,
-                   const AbaOptions& options) {
-  const int n = model.nv;
-  data.singular_joint = -1;
-  update_joint_transforms(model, data, q);
-  for (int i = 0; i < n; ++i) {  // velocities, bias accelerations and forces
-    const int p = model.parent[i];
-    Motion vJ = Motion::Zero();
-    vJ.head<3>() = model.axis[i] * qd[i];
-    if (p < 0) {
-      data.v[i] = vJ;
-      data.c[i].setZero();
-    } else {
-      data.v[i] = data.X[i].apply_motion(data.v[p]) + vJ;
-      data.c[i] = cross_motion(data.v[i], vJ);
-    }
-    data.IA[i] = model.body_matrix[i];
-    data.pA[i] = cross_force(data.v[i], model.inertia[i].apply(data.v[i]));
-  }
-  for (int i = n - 1; i >= 0; --i) {  // articulated inertias
-    const Vec3& s = model.axis[i];
-    const int k = model.axis_index[i];
-    if (k >= 0)  // s = +-e_k: U is a signed column
-      data.U[i] = s[k] * data.IA[i].col(k);
-    else
-      data.U[i].noalias() = data.IA[i].leftCols<3>() * s;
-    data.D[i] = s.dot(data.U[i].head<3>()) + detail::armature_of(options, i);
-    if (detail::is_singular(model, data, i)) return Status::singular;
-    data.u[i] = tau[i] - model.stiffness[i] * q[i] - model.damping[i] * qd[i] - s.dot(data.pA[i].head<3>());
-    const int p = model.parent[i];
-    if (p < 0) continue;
-    const double inv_d = 1.0 / data.D[i];
-    Mat6& Ia = data.IA[i];  // no longer needed as I^A: becomes Ia in place
-    Ia.noalias() -= (inv_d * data.U[i]) * data.U[i].transpose();
-    const Force pa = data.pA[i] + Ia * data.c[i] + (data.u[i] * inv_d) * data.U[i];
-    data.X[i].add_transpose_congruence(Ia, data.IA[p]);
-    data.pA[p] += data.X[i].transpose_apply_force(pa);
-  }
-  Motion a0 = Motion::Zero();
-  a0.tail<3>() = options.base_acceleration - model.gravity;
-  for (int i = 0; i < n; ++i) {  // accelerations
-    const int p = model.parent[i];
-    const Motion ap = data.X[i].apply_motion(p < 0 ? a0 : data.a[p]) + data.c[i];
-    data.qdd[i] = (data.u[i] - data.U[i].dot(ap)) / data.D[i];
-    data.a[i] = ap;
-    data.a[i].head<3>() += model.axis[i] * data.qdd[i];
-  }
-  return Status::ok;
+  detail::check_data("aba", model, data);
+  detail::check_size("aba", "q", q.size(), "model.nq", model.nq);
+  detail::check_size("aba", "qd", qd.size(), "model.nv", model.nv);
+  detail::check_size("aba", "tau", tau.size(), "model.nv", model.nv);
+  if (options.armature) detail::check_size("aba", "armature", options.armature->size(), "model.nv", model.nv);
+  return model.planar ? aba_passes<PlanarRep>(model, data, q, qd, tau, options)
+                      : aba_passes<SpatialRep>(model, data, q, qd, tau, options);
 }
 
 }  // namespace whip

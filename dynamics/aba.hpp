@@ -13,22 +13,14 @@ namespace whip {
 enum class Status { ok, singular };
 
 struct AbaOptions {
-  const Eigen::VectorXd* armature = nullptr;     // per-joint term added to D_i (e.g. h * b_i)
+  const Eigen::VectorXd* armature = nullptr;     // per-joint term added to D_i (e.g. h * b_i), size nv
   Vec3 base_acceleration = Vec3::Zero();         // prescribed linear acceleration of the pivot
 };
 
 // Result in data.qdd. A pivot D_i <= 1e-12 * m_i l_i^2 returns Status::singular
-// with data.singular_joint set; data.qdd is then not a result.
+// with data.singular_joint set; data.qdd is then not a result. q, qd, tau (and
+// the armature) of the wrong size, or a Data of another model, throw InputError.
 Status aba(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,
            const AbaOptions& options = {});
-
-// The paths behind aba(): general 6-D, the x-z plane specialisation, and the
-// axis-aligned one (every hinge about +-e_k, origins on axes: the spatial arm and whip).
-Status aba_general(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,
-                   const AbaOptions& options = {});
-Status aba_axis_aligned(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
-                        const VectorRef& tau, const AbaOptions& options = {});
-Status aba_planar(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,
-                  const AbaOptions& options = {});
 
 }  // namespace whip

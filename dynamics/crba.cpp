@@ -1,56 +1,56 @@
+// CRBA written once (RBDA Table 6.2: composite inertias leaves to root, then
+// each column F = I^c_i S_i carried up the path to the root), run in the
+// model's representation with each joint's traits.
 #include "dynamics/crba.hpp"
 
+#include "dynamics/checks.hpp"
+#include "dynamics/representation.hpp"
+
 namespace whip {
+namespace {
+
+template <class Rep>
+void crba_passes(const Model& model, Data& data, const VectorRef& q) {
+  using Body = typename Rep::Body;
+  constexpr int d = Rep::dim;
+  const int n = model.nv;
+  Body* bodies = Rep::bodies(data);
+  const int* parent = model.parent.data();
+  for (int i = 0; i < n; ++i) {
+    Body& b = bodies[i];
+    Rep::visit(model, data, i, b, [&](const auto& J) { J.calc(q[i]); });
+    b.I = Rep::body_inertia(model, i);
+  }
+  for (int i = n - 1; i >= 0; --i) {  // I^c_p += X_i^T I^c_i X_i
+    if (parent[i] < 0) continue;
+    Body& b = bodies[i];
+    Rep::visit(model, data, i, b, [&](const auto& J) { J.inertia_out(b.I, bodies[parent[i]].I); });
+  }
+  for (int i = 0; i < n; ++i) {
+    double F[d];
+    Rep::visit(model, data, i, bodies[i], [&](const auto& J) {
+      J.inertia_S(bodies[i].I, F);
+      data.M(i, i) = J.St(F);
+    });
+    for (int j = i; parent[j] >= 0;) {  // F = X_j^T F, M_ij = S_j^T F
+      double G[d] = {};
+      Rep::visit(model, data, j, bodies[j], [&](const auto& J) { J.force_out(F, G); });
+      j = parent[j];
+      for (int r = 0; r < d; ++r) F[r] = G[r];
+      Rep::visit(model, data, j, bodies[j], [&](const auto& J) { data.M(i, j) = data.M(j, i) = J.St(F); });
+    }
+  }
+}
+
+}  // namespace
 
 const Eigen::MatrixXd& crba(const Model& model, Data& data, const VectorRef& q) {
-  return model.planar ? crba_planar(model, data, q) : crba_general(model, data, q);
-}
-
-const Eigen::MatrixXd& crba_general(const Model& model, Data& data, const VectorRef& q) {
-  const int n = model.nv;
-  update_joint_transforms(model, data, q);
-  for (int i = 0; i < n; ++i) data.IA[i] = model.body_matrix[i];  // composite inertias
-  for (int i = n - 1; i >= 0; --i) {
-    const int p = model.parent[i];
-    if (p >= 0) data.X[i].add_transpose_congruence(data.IA[i], data.IA[p]);
-  }
-  for (int i = 0; i < n; ++i) {
-    Force F = data.IA[i].leftCols<3>() * model.axis[i];
-    data.M(i, i) = model.axis[i].dot(F.head<3>());
-    int j = i;
-    while (model.parent[j] >= 0) {
-      F = data.X[j].transpose_apply_force(F);
-      j = model.parent[j];
-      data.M(i, j) = data.M(j, i) = model.axis[j].dot(F.head<3>());
-    }
-  }
-  return data.M;
-}
-
-const Eigen::MatrixXd& crba_planar(const Model& model, Data& data, const VectorRef& q) {
-  const PlanarModel& pm = model.planar_model;
-  const int n = model.nv;
-  std::vector<planar::Transform>& X = data.X2;
-  for (int i = 0; i < n; ++i) {
-    X[i].c = std::cos(q[i]);
-    X[i].s = std::sin(q[i]);
-    X[i].r = pm.placement[i];
-    data.IA2[i] = pm.body_matrix[i];
-  }
-  for (int i = n - 1; i >= 0; --i) {
-    const int p = model.parent[i];
-    if (p >= 0) data.IA2[p] += X[i].transpose_congruence(data.IA2[i]);
-  }
-  for (int i = 0; i < n; ++i) {
-    Eigen::Vector3d F = data.IA2[i].col(0);
-    data.M(i, i) = F[0];
-    int j = i;
-    while (model.parent[j] >= 0) {
-      F = X[j].transpose_apply_force(F);
-      j = model.parent[j];
-      data.M(i, j) = data.M(j, i) = F[0];
-    }
-  }
+  detail::check_data("crba", model, data);
+  detail::check_size("crba", "q", q.size(), "model.nq", model.nq);
+  if (model.planar)
+    crba_passes<PlanarRep>(model, data, q);
+  else
+    crba_passes<SpatialRep>(model, data, q);
   return data.M;
 }
 

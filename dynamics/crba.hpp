@@ -6,9 +6,7 @@
 
 namespace whip {
 
-// Result (full, symmetric) in data.M.
+// Result (full, symmetric) in data.M. Wrong sizes of q or data throw InputError.
 const Eigen::MatrixXd& crba(const Model& model, Data& data, const VectorRef& q);
-const Eigen::MatrixXd& crba_general(const Model& model, Data& data, const VectorRef& q);
-const Eigen::MatrixXd& crba_planar(const Model& model, Data& data, const VectorRef& q);
 
 }  // namespace whip

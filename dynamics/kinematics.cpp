@@ -1,35 +1,32 @@
 #include "dynamics/kinematics.hpp"
 
+#include "dynamics/checks.hpp"
+#include "dynamics/joint_traits.hpp"
+
 namespace whip {
 
 namespace {
 
+// X_i from each joint's traits (the joint's own rotation and shift).
 void update_joint_transforms_prefix(const Model& model, Data& data, const VectorRef& q, int count) {
   for (int i = 0; i < count; ++i) {
     Transform& X = data.X[i];
-    const int k = model.axis_index[i];
-    X.r = model.joint_origin[i];
-    X.translates = !X.r.isZero();
-    X.translation_axis = model.origin_axis[i];
-    X.axis_index = k;
-    if (k < 0) {
-      X.E.noalias() = axis_rotation(model.axis[i], q[i]).transpose();
-      continue;
-    }
-    X.c = std::cos(q[i]);
-    X.s = model.axis[i][k] * std::sin(q[i]);  // axis = +-e_k
-    const int a = (k + 1) % 3, b = (k + 2) % 3;
-    X.E.setIdentity();  // E = R^T, R the rotation about +e_k by (c, s)
-    X.E(a, a) = X.c;
-    X.E(b, b) = X.c;
-    X.E(a, b) = X.s;
-    X.E(b, a) = -X.s;
+    joints::visit_spatial(model.joint[i], X.c, X.s, &X.E, [&](const auto& J) {
+      J.calc(q[i]);
+      J.transform(X);
+    });
   }
+}
+
+void check(const char* who, const Model& model, const Data& data, const VectorRef& q) {
+  if (data.nv != model.nv) detail::throw_data(who, model, data);
+  detail::check_size(who, "q", q.size(), "model.nq", model.nq);
 }
 
 }  // namespace
 
 void update_joint_transforms(const Model& model, Data& data, const VectorRef& q) {
+  check("update_joint_transforms", model, data, q);
   update_joint_transforms_prefix(model, data, q, model.nv);
 }
 
@@ -38,6 +35,9 @@ void forward_kinematics(const Model& model, Data& data, const VectorRef& q) {
 }
 
 void forward_kinematics_prefix(const Model& model, Data& data, const VectorRef& q, int count) {
+  check("forward_kinematics", model, data, q);
+  if (count < 0 || count > model.nv)
+    detail::throw_size("forward_kinematics_prefix", "count", count, "at most model.nv", model.nv);
   update_joint_transforms_prefix(model, data, q, count);
   for (int i = 0; i < count; ++i) {
     const int p = model.parent[i];
@@ -52,19 +52,15 @@ void forward_kinematics_prefix(const Model& model, Data& data, const VectorRef& 
 }
 
 Vec3 point_position(const Model& model, const VectorRef& q, int body, const Vec3& local) {
+  detail::check_size("point_position", "q", q.size(), "model.nq", model.nq);
   Vec3 p = local;
+  Transform X;
   for (int j = body; j >= 0; j = model.parent[j]) {  // p in body j's frame -> parent's frame
-    const int k = model.axis_index[j];
-    if (k < 0) {
-      p = axis_rotation(model.axis[j], q[j]) * p;
-    } else {
-      const double c = std::cos(q[j]), s = model.axis[j][k] * std::sin(q[j]);
-      const int a = (k + 1) % 3, b = (k + 2) % 3;
-      const double pa = p[a], pb = p[b];
-      p[a] = c * pa - s * pb;
-      p[b] = s * pa + c * pb;
-    }
-    p += model.joint_origin[j];
+    joints::visit_spatial(model.joint[j], X.c, X.s, &X.E, [&](const auto& J) {
+      J.calc(q[j]);
+      J.transform(X);
+    });
+    p = X.rotate_out(p) + model.joint_origin[j];
   }
   return p;
 }

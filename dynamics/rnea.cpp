@@ -1,71 +1,65 @@
+// RNEA written once (RBDA Table 5.1: an outward pass for velocities,
+// accelerations and body forces, an inward pass for the joint forces), run in
+// the model's representation with each joint's traits.
 #include "dynamics/rnea.hpp"
 
+#include "dynamics/checks.hpp"
+#include "dynamics/representation.hpp"
+
 namespace whip {
+namespace {
+
+template <class Rep>
+void rnea_passes(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd, const VectorRef& qdd,
+                 const Vec3& base_acceleration) {
+  using Body = typename Rep::Body;
+  constexpr int d = Rep::dim;
+  const int n = model.nv;
+  Body* bodies = Rep::bodies(data);
+  const int* parent = model.parent.data();
+  double a0[d];
+  Rep::base_acceleration(model, base_acceleration, a0);
+  // v_i = X_i v_p + S_i qd_i, a_i = X_i a_p + S_i qdd_i + v_i x S_i qd_i, f_i = I_i a_i + v_i x* I_i v_i.
+  for (int i = 0; i < n; ++i) {
+    Body& b = bodies[i];
+    const Body* p = parent[i] >= 0 ? &bodies[parent[i]] : nullptr;
+    Rep::visit(model, data, i, b, [&](const auto& J) {
+      J.calc(q[i]);
+      if (p) {
+        J.motion_in(p->v, b.v);
+      } else {
+        for (double& x : b.v) x = 0.0;
+      }
+      J.add_S(qd[i], b.v);
+      J.motion_in(p ? p->a : a0, b.a);
+      J.cross_S(b.v, qd[i], b.bias);
+      for (int r = 0; r < d; ++r) b.a[r] += b.bias[r];
+      J.add_S(qdd[i], b.a);
+    });
+    Rep::body_force(model, i, b.v, b.a, b.p);
+  }
+  // tau_i = S_i^T f_i + k q + b qd, f_p += X_i^T f_i.
+  for (int i = n - 1; i >= 0; --i) {
+    Body& b = bodies[i];
+    Rep::visit(model, data, i, b, [&](const auto& J) {
+      data.tau[i] = J.St(b.p) + model.stiffness[i] * q[i] + model.damping[i] * qd[i];
+      if (parent[i] >= 0) J.force_out(b.p, bodies[parent[i]].p);
+    });
+  }
+}
+
+}  // namespace
 
 const Eigen::VectorXd& rnea(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
                             const VectorRef& qdd, const Vec3& base_acceleration) {
-  return model.planar ? rnea_planar(model, data, q, qd, qdd, base_acceleration)
-                      : rnea_general(model, data, q, qd, qdd, base_acceleration);
-}
-
-const Eigen::VectorXd& rnea_general(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
-                                    const VectorRef& qdd, const Vec3& base_acceleration) {
-  const int n = model.nv;
-  update_joint_transforms(model, data, q);
-  Motion a0 = Motion::Zero();
-  a0.tail<3>() = base_acceleration - model.gravity;
-  for (int i = 0; i < n; ++i) {
-    const int p = model.parent[i];
-    Motion vJ = Motion::Zero();
-    vJ.head<3>() = model.axis[i] * qd[i];
-    if (p < 0) {
-      data.v[i] = vJ;
-      data.a[i] = data.X[i].apply_motion(a0);
-    } else {
-      data.v[i] = data.X[i].apply_motion(data.v[p]) + vJ;
-      data.a[i] = data.X[i].apply_motion(data.a[p]) + cross_motion(data.v[i], vJ);
-    }
-    data.a[i].head<3>() += model.axis[i] * qdd[i];
-    const Inertia& I = model.inertia[i];
-    data.f[i] = I.apply(data.a[i]) + cross_force(data.v[i], I.apply(data.v[i]));
-  }
-  for (int i = n - 1; i >= 0; --i) {
-    data.tau[i] = model.axis[i].dot(data.f[i].head<3>()) + model.stiffness[i] * q[i] + model.damping[i] * qd[i];
-    const int p = model.parent[i];
-    if (p >= 0) data.f[p] += data.X[i].transpose_apply_force(data.f[i]);
-  }
-  return data.tau;
-}
-
-const Eigen::VectorXd& rnea_planar(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
-                                   const VectorRef& qdd, const Vec3& base_acceleration) {
-  const PlanarModel& pm = model.planar_model;
-  const int n = model.nv;
-  std::vector<planar::Transform>& X = data.X2;
-  const planar::Vec2 base = planar::Vec2(base_acceleration.x(), base_acceleration.z()) - pm.gravity;
-  const Eigen::Vector3d a0(0.0, base.x(), base.y());
-  for (int i = 0; i < n; ++i) {
-    const int p = model.parent[i];
-    X[i].c = std::cos(q[i]);
-    X[i].s = std::sin(q[i]);
-    X[i].r = pm.placement[i];
-    const Eigen::Vector3d vJ(qd[i], 0.0, 0.0);
-    if (p < 0) {
-      data.v2[i] = vJ;
-      data.a2[i] = X[i].apply_motion(a0);
-    } else {
-      data.v2[i] = X[i].apply_motion(data.v2[p]) + vJ;
-      data.a2[i] = X[i].apply_motion(data.a2[p]) + planar::cross_motion(data.v2[i], vJ);
-    }
-    data.a2[i][0] += qdd[i];
-    const Eigen::Matrix3d& I = pm.body_matrix[i];
-    data.pA2[i] = I * data.a2[i] + planar::cross_force(data.v2[i], I * data.v2[i]);  // body force
-  }
-  for (int i = n - 1; i >= 0; --i) {
-    data.tau[i] = data.pA2[i][0] + model.stiffness[i] * q[i] + model.damping[i] * qd[i];
-    const int p = model.parent[i];
-    if (p >= 0) data.pA2[p] += X[i].transpose_apply_force(data.pA2[i]);
-  }
+  detail::check_data("rnea", model, data);
+  detail::check_size("rnea", "q", q.size(), "model.nq", model.nq);
+  detail::check_size("rnea", "qd", qd.size(), "model.nv", model.nv);
+  detail::check_size("rnea", "qdd", qdd.size(), "model.nv", model.nv);
+  if (model.planar)
+    rnea_passes<PlanarRep>(model, data, q, qd, qdd, base_acceleration);
+  else
+    rnea_passes<SpatialRep>(model, data, q, qd, qdd, base_acceleration);
   return data.tau;
 }
 

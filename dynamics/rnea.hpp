@@ -7,13 +7,9 @@
 
 namespace whip {
 
-// Result in data.tau.
+// Result in data.tau. Wrong sizes of q, qd, qdd or data throw InputError.
 const Eigen::VectorXd& rnea(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
                             const VectorRef& qdd, const Vec3& base_acceleration = Vec3::Zero());
-const Eigen::VectorXd& rnea_general(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
-                                    const VectorRef& qdd, const Vec3& base_acceleration = Vec3::Zero());
-const Eigen::VectorXd& rnea_planar(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
-                                   const VectorRef& qdd, const Vec3& base_acceleration = Vec3::Zero());
 
 // The bias term h(q, qd) + K q + B qd = rnea(q, qd, 0).
 const Eigen::VectorXd& bias_torques(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd);

@@ -1,9 +1,6 @@
 // Pieces of the Lagrangian L = T(q, qd) - V(q) that the variational integrator
 // needs, each in O(n) with one velocity pass and one momentum pass:
-//   p = dT/dqd = M(q) qd,   p_i = S_i . H_i
-//   dT/dq_i = -S_i . (v_i x* H_i)
-// with v_i the body velocity and H_i the spatial momentum of the subtree at i
-// (from dS_j/dq_i = S_i x S_j and dI_b/dq_i = S_i x* I_b - I_b S_i x).
+//   p = dT/dqd = M(q) qd and dT/dq (dynamics/momentum.hpp).
 // dV/dq is rnea(q, 0, 0, a_base): gravity (shifted by the base acceleration) and springs.
 #pragma once
 #include <Eigen/Core>
@@ -11,13 +8,9 @@
 #include "core/data.hpp"
 #include "core/model.hpp"
 #include "dynamics/kinematics.hpp"
+#include "dynamics/momentum.hpp"  // p = M qd and dT/dq (momentum_and_kinetic_gradient)
 
 namespace whip {
-
-// p = M(q) qd and dT/dq into preallocated vectors of size nv. Uses data's
-// velocity and force scratch (data.v, data.f or the planar v2, pA2).
-void momentum_and_kinetic_gradient(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,
-                                   Eigen::Ref<Eigen::VectorXd> p, Eigen::Ref<Eigen::VectorXd> dT_dq);
 
 // Linear momentum sum m_i v_com_i of all bodies relative to the pivot (world
 // coordinates). Runs forward_kinematics.

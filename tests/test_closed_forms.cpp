@@ -1,5 +1,5 @@
 // Forward dynamics of the one- and two-node planar pendulum against closed
-// forms derived by hand (Lagrange's equations), on both ABA paths.
+// forms derived by hand (Lagrange's equations), for the ABA passes and the 6-D baseline.
 #include <cmath>
 #include <limits>
 #include <random>
@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 #include <Eigen/Dense>
 
+#include "apps/bench/baseline.hpp"
 #include "core/builders.hpp"
 #include "dynamics/aba.hpp"
 #include "dynamics/crba.hpp"
@@ -19,12 +20,16 @@ namespace {
 constexpr double kG = 9.81;
 constexpr double kPi = 3.14159265358979323846;
 
-// Both forward-dynamics paths of the engine, so each is checked on its own.
+// The engine's ABA and the general 6-D baseline, so each is checked on its own.
 Eigen::VectorXd engine_qdd(const Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                            const Eigen::VectorXd& tau, bool general) {
+  if (general) {
+    baseline::Scratch s(model);
+    REQUIRE(baseline::aba(model, s, q, qd, tau) == Status::ok);
+    return s.qdd;
+  }
   Data data(model);
-  const Status s = general ? aba_general(model, data, q, qd, tau) : aba_planar(model, data, q, qd, tau);
-  REQUIRE(s == Status::ok);
+  REQUIRE(aba(model, data, q, qd, tau) == Status::ok);
   return data.qdd;
 }
 

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <Eigen/Dense>
 
+#include "apps/bench/baseline.hpp"
 #include "core/builders.hpp"
 #include "dynamics/crba.hpp"
 #include "dynamics/rnea.hpp"
@@ -46,7 +47,8 @@ TEST_CASE("Uniform chain mass matrix at rest is R^T M'_w R", "[linear][crba]") {
     // the largest entry: 4 n eps max|M|.
     const double tol = 4.0 * n * kEps * expected.cwiseAbs().maxCoeff();
     for (bool general : {false, true}) {
-      const Eigen::MatrixXd M = general ? crba_general(model, data, q0) : crba_planar(model, data, q0);
+      baseline::Scratch scratch(model);
+      const Eigen::MatrixXd M = general ? baseline::crba(model, scratch, q0) : crba(model, data, q0);
       CAPTURE(n, general, (M - expected).cwiseAbs().maxCoeff(), tol);
       REQUIRE((M - expected).cwiseAbs().maxCoeff() <= tol);
     }

@@ -1,6 +1,6 @@
-// (a) The x-z plane specialisations (aba/rnea/crba_planar) against the general
-// 6-D paths on planar models. (b) A spatial whip (and arm) started in the x-z
-// plane moves exactly like the planar model (issue test 6).
+// A spatial whip (and arm) started in the x-z plane moves exactly like the
+// planar model (issue test 6): the spatial and the planar representation of the
+// passes agree.
 #include <algorithm>
 #include <limits>
 #include <random>
@@ -12,7 +12,6 @@
 #include "core/builders.hpp"
 #include "dynamics/aba.hpp"
 #include "dynamics/crba.hpp"
-#include "dynamics/rnea.hpp"
 #include "numeric_helpers.hpp"
 
 using namespace whip;
@@ -38,60 +37,6 @@ RandomState random_state(int n, std::mt19937& rng) {
 }
 
 }  // namespace
-
-TEST_CASE("Planar paths agree with the general paths on planar models", "[planar][aba][rnea][crba]") {
-  std::mt19937 rng(99);
-  WhipSpec tapered;
-  for (int i = 0; i < 8; ++i) {
-    tapered.mass.push_back(0.05 / (1.0 + i));
-    tapered.length.push_back(0.12 - 0.01 * i);
-    tapered.stiffness.push_back(0.3 / (1.0 + i));
-    tapered.damping.push_back(0.02 / (1.0 + i));
-  }
-  tapered.node_radius = 0.01;  // rotational inertia Iyy in the planar body
-  const WhipSpec fitted = WhipSpec::uniform(25, 0.072, 0.012, 0.242, 0.092);
-  const WhipSpec* specs[] = {&fitted, &tapered};
-  for (const WhipSpec* w : specs) {
-    for (ArmKind arm : {ArmKind::none, ArmKind::planar}) {
-      const Model model = build_model(*w, arm);
-      REQUIRE(model.planar);
-      Data dp(model), dg(model);
-      const int n = model.nv;
-      for (int trial = 0; trial < 40; ++trial) {
-        const RandomState s = random_state(n, rng);
-        // Armature like an implicit integrator's h * b_i, and a pivot acceleration.
-        // Its y part cannot act on hinges about y: the planar path drops it, the
-        // general path must not feel it either.
-        const Eigen::VectorXd armature = 1e-3 * model.damping + Eigen::VectorXd::Constant(n, 1e-6);
-        AbaOptions opts;
-        opts.armature = (trial % 2 == 0) ? &armature : nullptr;
-        opts.base_acceleration = (trial % 3 == 0) ? Vec3::Zero() : Vec3(2.5, 1.7, -4.0);
-
-        const Eigen::MatrixXd Mp = crba_planar(model, dp, s.q);
-        const Eigen::MatrixXd Mg = crba_general(model, dg, s.q);
-        // Same sums in a different algebra: O(n) roundings of the largest entry.
-        CAPTURE(n, trial, static_cast<int>(arm));
-        REQUIRE((Mp - Mg).cwiseAbs().maxCoeff() <= 10.0 * n * kEps * Mg.cwiseAbs().maxCoeff());
-
-        const Eigen::VectorXd tp = rnea_planar(model, dp, s.q, s.qd, s.tau, opts.base_acceleration);
-        const Eigen::VectorXd tg = rnea_general(model, dg, s.q, s.qd, s.tau, opts.base_acceleration);
-        // A forward recursion of O(n) terms: 10 n eps of the largest torque.
-        REQUIRE((tp - tg).cwiseAbs().maxCoeff() <= 10.0 * n * kEps * std::max(1.0, max_abs(tg)));
-
-        REQUIRE(aba_planar(model, dp, s.q, s.qd, s.tau, opts) == Status::ok);
-        REQUIRE(aba_general(model, dg, s.q, s.qd, s.tau, opts) == Status::ok);
-        // Each path solves M qdd = rhs to eps cond(M) relative accuracy; the
-        // armature only lowers cond, so cond(M) bounds it. 10 n eps cond(M).
-        const double tol = 10.0 * n * kEps * condition_number(Mg) * std::max(1.0, max_abs(dg.qdd));
-        CAPTURE(max_abs(dp.qdd - dg.qdd), tol);
-        REQUIRE(max_abs(dp.qdd - dg.qdd) <= tol);
-        // The dispatcher picks the planar path.
-        REQUIRE(aba(model, dg, s.q, s.qd, s.tau, opts) == Status::ok);
-        REQUIRE(dg.qdd == dp.qdd);
-      }
-    }
-  }
-}
 
 TEST_CASE("Spatial whip started in the x-z plane moves like the planar whip", "[planar][spatial][aba]") {
   std::mt19937 rng(6);

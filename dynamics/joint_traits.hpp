@@ -1,0 +1,312 @@
+// Joint traits: everything an algorithm needs to know about one joint kind,
+// supplied at compile time. The passes (dynamics/aba.cpp, rnea.cpp, crba.cpp,
+// momentum.cpp, kinematics.cpp) are written once against this interface; a
+// traits object is built per joint by a visitor (dynamics/representation.hpp)
+// that switches over the closed set of kinds, so no call is virtual.
+//
+// Interface of a traits type J over a representation of dimension d (6 for
+// spatial motion/force [w; v], 3 for planar [w; vx; vz]), with
+// X the parent -> body Plücker transform and S the motion subspace (d x nv):
+//   nq, nv                         sizes in q and qd (1 and 1 for every hinge)
+//   calc(q)                        the joint's rotation for position q (jcalc, RBDA sec. 4.4)
+//   motion_in(m, out)              out = X m
+//   force_out(f, parent)           parent += X^T f
+//   inertia_out(I, P)              P += X^T I X                (RBDA eq. 2.66)
+//   add_S(x, m)                    m += S x
+//   St(f)                          S^T f
+//   cross_S(v, x, out)             out = v x (S x)             (c_J = 0 for these joints, RBDA eq. 7.4)
+//   inertia_S(I, U)                U = I S
+//   transform(X)                   fills a whip::Transform (kinematics, energy, Jacobians)
+// A kind with nv > 1 (the 2-DOF direction node) supplies the same calls with
+// x a vector of nv and St returning nv numbers; the passes index q, qd by
+// Joint::iq, Joint::iv. Adding a kind: one traits type here, one case in the
+// visitor, its tests (docs/conventions.md).
+#pragma once
+#include <cmath>
+
+#include <Eigen/Core>
+
+#include "core/axis_aligned.hpp"
+#include "core/model.hpp"
+#include "core/planar.hpp"
+#include "core/spatial.hpp"
+
+namespace whip::joints {
+
+using RowMat3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
+
+inline Eigen::Map<Vec3> map3(double* p) { return Eigen::Map<Vec3>(p); }
+inline Eigen::Map<const Vec3> map3(const double* p) { return Eigen::Map<const Vec3>(p); }
+inline Eigen::Map<RowMat3> map33(double* p) { return Eigen::Map<RowMat3>(p); }
+inline Eigen::Map<const RowMat3> map33(const double* p) { return Eigen::Map<const RowMat3>(p); }
+
+inline Mat3 unpack_sym(const double* S) {
+  Mat3 o;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) o(r, c) = S[sym_index(r, c)];
+  return o;
+}
+inline void add_sym(const Mat3& m, double* S) {
+  for (int r = 0; r < 3; ++r)
+    for (int c = r; c < 3; ++c) S[sym_index(r, c)] += m(r, c);
+}
+
+// Hinge about sign e_K with its origin at the parent's origin (T = -1) or at
+// offset e_T. Every transform is one coordinate rotation and one axis shift;
+// E^T is the rotation by (c, s) = (cos q, sign sin q) about e_K.
+template <int K, int T>
+struct AxisHinge {
+  static constexpr int nq = 1, nv = 1;
+  static constexpr int i = (K + 1) % 3, j = (K + 2) % 3;
+  const Joint& joint;
+  double& c;
+  double& s;
+
+  void calc(double q) const {
+    c = std::cos(q);
+    s = joint.sign * std::sin(q);
+  }
+  // v -> E v and v -> E^T v.
+  void rotate_in(const double* v, double* out) const {
+    out[K] = v[K];
+    out[i] = c * v[i] + s * v[j];
+    out[j] = -s * v[i] + c * v[j];
+  }
+  void rotate_out(const double* v, double* out) const {
+    out[K] = v[K];
+    out[i] = c * v[i] - s * v[j];
+    out[j] = s * v[i] + c * v[j];
+  }
+  void motion_in(const double* m, double* out) const {  // [E w; E (v - r x w)]
+    double lin[3] = {m[3], m[4], m[5]};
+    if constexpr (T >= 0) {
+      constexpr int P = (T + 1) % 3, Q = (T + 2) % 3;  // -r x w with r = d e_T: (P: d w_Q, Q: -d w_P)
+      lin[P] += joint.offset * m[Q];
+      lin[Q] -= joint.offset * m[P];
+    }
+    rotate_in(m, out);
+    rotate_in(lin, out + 3);
+  }
+  void force_out(const double* f, double* parent) const {  // [E^T n + r x E^T f; E^T f]
+    double n[3], l[3];
+    rotate_out(f, n);
+    rotate_out(f + 3, l);
+    if constexpr (T >= 0) {
+      constexpr int P = (T + 1) % 3, Q = (T + 2) % 3;
+      n[P] -= joint.offset * l[Q];
+      n[Q] += joint.offset * l[P];
+    }
+    for (int r = 0; r < 3; ++r) {
+      parent[r] += n[r];
+      parent[3 + r] += l[r];
+    }
+  }
+  // R S R^T for symmetric S, R = E^T.
+  void rotate_sym(const double* S, double o[3][3]) const {
+    const double a = S[sym_index(i, i)], b = S[sym_index(i, j)], d = S[sym_index(j, j)];
+    const double ki = S[sym_index(K, i)], kj = S[sym_index(K, j)];
+    const double cc = c * c, ss = s * s, cs = c * s;
+    o[K][K] = S[sym_index(K, K)];
+    o[K][i] = o[i][K] = c * ki - s * kj;
+    o[K][j] = o[j][K] = s * ki + c * kj;
+    o[i][i] = cc * a - 2.0 * cs * b + ss * d;
+    o[j][j] = ss * a + 2.0 * cs * b + cc * d;
+    o[i][j] = o[j][i] = cs * (a - d) + (cc - ss) * b;
+  }
+  // R B R^T for a general (row-major) B.
+  void rotate_general(const double* B, double o[3][3]) const {
+    double rows[3][3];
+    for (int col = 0; col < 3; ++col) {
+      rows[K][col] = B[3 * K + col];
+      rows[i][col] = c * B[3 * i + col] - s * B[3 * j + col];
+      rows[j][col] = s * B[3 * i + col] + c * B[3 * j + col];
+    }
+    for (int r = 0; r < 3; ++r) {
+      o[r][K] = rows[r][K];
+      o[r][i] = c * rows[r][i] - s * rows[r][j];
+      o[r][j] = s * rows[r][i] + c * rows[r][j];
+    }
+  }
+  // P += X^T I X: rotate the blocks, then shift by r = d e_T:
+  // [A + rx B^T - W rx, W; W^T, C] with W = B + rx C.
+  void inertia_out(const SymInertia6& I, SymInertia6& P) const {
+    double Ar[3][3], Br[3][3], Cr[3][3];
+    rotate_sym(I.A, Ar);
+    rotate_general(I.B, Br);
+    rotate_sym(I.C, Cr);
+    for (int r = 0; r < 3; ++r)
+      for (int cc = r; cc < 3; ++cc) P.C[sym_index(r, cc)] += Cr[r][cc];
+    if constexpr (T < 0) {
+      for (int r = 0; r < 3; ++r) {
+        for (int cc = r; cc < 3; ++cc) P.A[sym_index(r, cc)] += Ar[r][cc];
+        for (int cc = 0; cc < 3; ++cc) P.B[3 * r + cc] += Br[r][cc];
+      }
+    } else {
+      constexpr int Pi = (T + 1) % 3, Qi = (T + 2) % 3;  // rx rows: P = -d row Q, Q = d row P
+      const double d = joint.offset;
+      double W[3][3];
+      for (int r = 0; r < 3; ++r)
+        for (int cc = 0; cc < 3; ++cc) W[r][cc] = Br[r][cc];
+      for (int cc = 0; cc < 3; ++cc) {
+        W[Pi][cc] -= d * Cr[Qi][cc];
+        W[Qi][cc] += d * Cr[Pi][cc];
+      }
+      auto rx_bt = [&](int r, int cc) { return r == Pi ? -d * Br[cc][Qi] : (r == Qi ? d * Br[cc][Pi] : 0.0); };
+      auto w_rx = [&](int r, int cc) { return cc == Pi ? d * W[r][Qi] : (cc == Qi ? -d * W[r][Pi] : 0.0); };
+      for (int r = 0; r < 3; ++r) {
+        for (int cc = r; cc < 3; ++cc) P.A[sym_index(r, cc)] += Ar[r][cc] + rx_bt(r, cc) - w_rx(r, cc);
+        for (int cc = 0; cc < 3; ++cc) P.B[3 * r + cc] += W[r][cc];
+      }
+    }
+  }
+  void add_S(double x, double* m) const { m[K] += joint.sign * x; }
+  double St(const double* f) const { return joint.sign * f[K]; }
+  void cross_S(const double* v, double x, double* out) const {  // v x [sign x e_K; 0]
+    const double w = joint.sign * x;
+    out[K] = 0.0;
+    out[i] = w * v[j];
+    out[j] = -w * v[i];
+    out[3 + K] = 0.0;
+    out[3 + i] = w * v[3 + j];
+    out[3 + j] = -w * v[3 + i];
+  }
+  void inertia_S(const SymInertia6& I, double* U) const {  // sign [A e_K; B^T e_K]
+    for (int r = 0; r < 3; ++r) {
+      U[r] = joint.sign * I.A[sym_index(r, K)];
+      U[3 + r] = joint.sign * I.B[3 * K + r];
+    }
+  }
+  void transform(Transform& X) const {
+    X.axis_index = K;
+    X.c = c;
+    X.s = s;
+    X.E.setIdentity();  // E = R^T, R the rotation about +e_K by (c, s)
+    X.E(i, i) = c;
+    X.E(j, j) = c;
+    X.E(i, j) = s;
+    X.E(j, i) = -s;
+    X.r = joint.origin;
+    X.translates = T >= 0;
+    X.translation_axis = T;
+  }
+};
+
+// Hinge about any unit axis a, origin anywhere: E = R(a, q)^T in full.
+struct GeneralHinge {
+  static constexpr int nq = 1, nv = 1;
+  const Joint& joint;
+  Mat3& E;
+
+  void calc(double q) const { E.noalias() = axis_rotation(joint.axis, q).transpose(); }
+  void motion_in(const double* m, double* out) const {
+    const auto w = map3(m);
+    const auto v = map3(m + 3);
+    map3(out) = E * w;
+    map3(out + 3) = E * (v - joint.origin.cross(w));
+  }
+  void force_out(const double* f, double* parent) const {
+    const Vec3 l = E.transpose() * map3(f + 3);
+    map3(parent) += E.transpose() * map3(f) + joint.origin.cross(l);
+    map3(parent + 3) += l;
+  }
+  void inertia_out(const SymInertia6& I, SymInertia6& P) const {
+    const Mat3 A = E.transpose() * unpack_sym(I.A) * E;
+    const Mat3 B = E.transpose() * map33(I.B) * E;
+    const Mat3 C = E.transpose() * unpack_sym(I.C) * E;
+    const Mat3 rx = skew(joint.origin);
+    const Mat3 W = B + rx * C;
+    add_sym(A + rx * B.transpose() - W * rx, P.A);
+    map33(P.B) += W;
+    add_sym(C, P.C);
+  }
+  void add_S(double x, double* m) const { map3(m) += joint.axis * x; }
+  double St(const double* f) const { return joint.axis.dot(map3(f)); }
+  void cross_S(const double* v, double x, double* out) const {
+    const Vec3 w = joint.axis * x;
+    map3(out) = map3(v).cross(w);
+    map3(out + 3) = map3(v + 3).cross(w);
+  }
+  void inertia_S(const SymInertia6& I, double* U) const {
+    map3(U) = unpack_sym(I.A) * joint.axis;
+    map3(U + 3) = map33(I.B).transpose() * joint.axis;
+  }
+  void transform(Transform& X) const {
+    X.axis_index = -1;
+    if (&X.E != &E) X.E = E;
+    X.r = joint.origin;
+    X.translates = !joint.origin.isZero();
+    X.translation_axis = joint.origin_axis;
+  }
+};
+
+// Hinge about -y of a planar model, in the planar representation [w; vx; vz]
+// (core/planar.hpp): the transform is a 2-D rotation by q and a shift by the
+// in-plane origin r = (rx, rz).
+struct PlanarHinge {
+  static constexpr int nq = 1, nv = 1;
+  const Joint& joint;
+  double& c;
+  double& s;
+
+  void calc(double q) const {
+    c = std::cos(q);
+    s = std::sin(q);
+  }
+  void motion_in(const double* m, double* out) const {  // [w; E (v + w x r)]
+    const double rx = joint.origin.x(), rz = joint.origin.z();
+    const double tx = m[1] - m[0] * rz, tz = m[2] + m[0] * rx;
+    out[0] = m[0];
+    out[1] = c * tx + s * tz;
+    out[2] = -s * tx + c * tz;
+  }
+  void force_out(const double* f, double* parent) const {  // [n + r x E^T f; E^T f]
+    const double rx = joint.origin.x(), rz = joint.origin.z();
+    const double fx = c * f[1] - s * f[2], fz = s * f[1] + c * f[2];
+    parent[0] += f[0] + rx * fz - rz * fx;
+    parent[1] += fx;
+    parent[2] += fz;
+  }
+  // P += X^T I X (planar::Transform::transpose_congruence written out).
+  void inertia_out(const planar::Sym3& I, planar::Sym3& P) const {
+    const double rx = joint.origin.x(), rz = joint.origin.z();
+    const double ax = -c * rz + s * rx, az = s * rz + c * rx;  // E perp(r)
+    const double e0 = I.a01 + I.a11 * ax + I.a12 * az, e1 = I.a02 + I.a12 * ax + I.a22 * az;
+    const double cc = c * c, ss = s * s, cs = c * s;
+    P.a00 += I.a00 + ax * (I.a01 + e0) + az * (I.a02 + e1);
+    P.a01 += c * e0 - s * e1;
+    P.a02 += s * e0 + c * e1;
+    P.a11 += cc * I.a11 - 2.0 * cs * I.a12 + ss * I.a22;
+    P.a22 += ss * I.a11 + 2.0 * cs * I.a12 + cc * I.a22;
+    P.a12 += cs * (I.a11 - I.a22) + (cc - ss) * I.a12;
+  }
+  void add_S(double x, double* m) const { m[0] += x; }
+  double St(const double* f) const { return f[0]; }
+  void cross_S(const double* v, double x, double* out) const {  // v x [x; 0; 0]
+    out[0] = 0.0;
+    out[1] = x * v[2];
+    out[2] = -x * v[1];
+  }
+  void inertia_S(const planar::Sym3& I, double* U) const {
+    U[0] = I.a00;
+    U[1] = I.a01;
+    U[2] = I.a02;
+  }
+};
+
+// Calls f with the traits object of a spatial joint: a switch over the closed
+// set of kinds. c, s: the joint's rotation scratch; E: a general hinge's
+// rotation (read only for that kind, may be null otherwise).
+template <class F>
+inline void visit_spatial(const Joint& j, double& c, double& s, Mat3* E, F&& f) {
+  switch (j.kind) {
+#define WHIP_AXIS_CASE(K, T) \
+  case joint_kind::axis_hinge(K, T): f(AxisHinge<K, T>{j, c, s}); return;
+    WHIP_AXIS_CASE(0, -1) WHIP_AXIS_CASE(0, 0) WHIP_AXIS_CASE(0, 1) WHIP_AXIS_CASE(0, 2)
+    WHIP_AXIS_CASE(1, -1) WHIP_AXIS_CASE(1, 0) WHIP_AXIS_CASE(1, 1) WHIP_AXIS_CASE(1, 2)
+    WHIP_AXIS_CASE(2, -1) WHIP_AXIS_CASE(2, 0) WHIP_AXIS_CASE(2, 1) WHIP_AXIS_CASE(2, 2)
+#undef WHIP_AXIS_CASE
+    default: f(GeneralHinge{j, *E}); return;
+  }
+}
+
+}  // namespace whip::joints
