@@ -23,7 +23,7 @@ Status aba_passes(const Model& model, Data& data, const VectorRef& q, const Vect
   for (int i = 0; i < n; ++i) {
     Body& b = bodies[i];
     const Body* p = parent[i] >= 0 ? &bodies[parent[i]] : nullptr;
-    Rep::visit(model, data, i, b, [&](const auto& J) {
+    Rep::visit(model, data, i, b, [&](auto& J) WHIP_LAMBDA_INLINE {
       J.calc(q[i]);
       if (p) {
         J.motion_in(p->v, b.v);
@@ -41,23 +41,26 @@ Status aba_passes(const Model& model, Data& data, const VectorRef& q, const Vect
   bool singular = false;
   for (int i = n - 1; i >= 0 && !singular; --i) {
     Body& b = bodies[i];
-    Rep::visit(model, data, i, b, [&](const auto& J) {
+    Rep::visit(model, data, i, b, [&](auto& J) WHIP_LAMBDA_INLINE {
       J.inertia_S(b.I, b.U);
-      data.D[i] = J.St(b.U) + (options.armature ? (*options.armature)[i] : 0.0);
-      if (!(data.D[i] > Model::singular_pivot_ratio * model.pivot_scale[i])) {
+      const double D = J.St(b.U) + (options.armature ? (*options.armature)[i] : 0.0);
+      data.D[i] = D;
+      if (!(D > Model::singular_pivot_ratio * model.pivot_scale[i])) {
         data.singular_joint = i;
         singular = true;
         return;
       }
-      data.u[i] = tau[i] - model.stiffness[i] * q[i] - model.damping[i] * qd[i] - J.St(b.p);
+      const double u = tau[i] - model.stiffness[i] * q[i] - model.damping[i] * qd[i] - J.St(b.p);
+      data.u[i] = u;
       const int pi = parent[i];
       if (pi < 0) return;
-      const double inv_d = 1.0 / data.D[i];
-      Rep::reduce(b.I, b.U, inv_d);
+      const double inv_d = 1.0 / D;
+      typename Rep::Inertia Ia = b.I;  // a local: the compiler keeps it in registers
+      Rep::reduce(Ia, b.U, inv_d);
       double pa[d];
-      Rep::articulated_bias(b, data.u[i] * inv_d, pa);
+      Rep::articulated_bias(b, Ia, u * inv_d, pa);
       J.force_out(pa, bodies[pi].p);
-      J.inertia_out(b.I, bodies[pi].I);
+      J.inertia_out(Ia, bodies[pi].I);
     });
   }
   if (singular) return Status::singular;
@@ -68,7 +71,7 @@ Status aba_passes(const Model& model, Data& data, const VectorRef& q, const Vect
   for (int i = 0; i < n; ++i) {
     Body& b = bodies[i];
     const double* ap = parent[i] >= 0 ? bodies[parent[i]].a : a0;
-    Rep::visit(model, data, i, b, [&](const auto& J) {
+    Rep::visit(model, data, i, b, [&](auto& J) WHIP_LAMBDA_INLINE {
       J.motion_in(ap, b.a);
       double ua = 0.0;
       for (int r = 0; r < d; ++r) {

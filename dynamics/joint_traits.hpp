@@ -31,6 +31,18 @@
 #include "core/planar.hpp"
 #include "core/spatial.hpp"
 
+// The traits and representation calls are small and called once per joint per
+// pass from inside a switch: force them inline so each case compiles to one
+// straight kernel (GCC otherwise outlines the larger ones). The general hinge's
+// 3x3 products stay ordinary calls: inlined 13 times over they only bloat the passes.
+#if defined(__GNUC__) || defined(__clang__)
+#define WHIP_INLINE inline __attribute__((always_inline))
+#define WHIP_LAMBDA_INLINE __attribute__((always_inline))
+#else
+#define WHIP_INLINE inline
+#define WHIP_LAMBDA_INLINE
+#endif
+
 namespace whip::joints {
 
 using RowMat3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
@@ -54,47 +66,52 @@ inline void add_sym(const Mat3& m, double* S) {
 // Hinge about sign e_K with its origin at the parent's origin (T = -1) or at
 // offset e_T. Every transform is one coordinate rotation and one axis shift;
 // E^T is the rotation by (c, s) = (cos q, sign sin q) about e_K.
+// The traits objects copy what they read into values (c, s, sign, offset):
+// the passes store doubles into the body scratch, which would otherwise force
+// a reload of every referenced double after each store.
 template <int K, int T>
 struct AxisHinge {
   static constexpr int nq = 1, nv = 1;
   static constexpr int i = (K + 1) % 3, j = (K + 2) % 3;
   const Joint& joint;
-  double& c;
-  double& s;
+  double& c_out;  // the body's rotation scratch, written by calc
+  double& s_out;
+  double c = c_out, s = s_out;
+  double sign = joint.sign, offset = joint.offset;
 
-  void calc(double q) const {
-    c = std::cos(q);
-    s = joint.sign * std::sin(q);
+  WHIP_INLINE void calc(double q) {
+    c = c_out = std::cos(q);
+    s = s_out = sign * std::sin(q);
   }
   // v -> E v and v -> E^T v.
-  void rotate_in(const double* v, double* out) const {
+  WHIP_INLINE void rotate_in(const double* v, double* out) const {
     out[K] = v[K];
     out[i] = c * v[i] + s * v[j];
     out[j] = -s * v[i] + c * v[j];
   }
-  void rotate_out(const double* v, double* out) const {
+  WHIP_INLINE void rotate_out(const double* v, double* out) const {
     out[K] = v[K];
     out[i] = c * v[i] - s * v[j];
     out[j] = s * v[i] + c * v[j];
   }
-  void motion_in(const double* m, double* out) const {  // [E w; E (v - r x w)]
+  WHIP_INLINE void motion_in(const double* m, double* out) const {  // [E w; E (v - r x w)]
     double lin[3] = {m[3], m[4], m[5]};
     if constexpr (T >= 0) {
       constexpr int P = (T + 1) % 3, Q = (T + 2) % 3;  // -r x w with r = d e_T: (P: d w_Q, Q: -d w_P)
-      lin[P] += joint.offset * m[Q];
-      lin[Q] -= joint.offset * m[P];
+      lin[P] += offset * m[Q];
+      lin[Q] -= offset * m[P];
     }
     rotate_in(m, out);
     rotate_in(lin, out + 3);
   }
-  void force_out(const double* f, double* parent) const {  // [E^T n + r x E^T f; E^T f]
+  WHIP_INLINE void force_out(const double* f, double* parent) const {  // [E^T n + r x E^T f; E^T f]
     double n[3], l[3];
     rotate_out(f, n);
     rotate_out(f + 3, l);
     if constexpr (T >= 0) {
       constexpr int P = (T + 1) % 3, Q = (T + 2) % 3;
-      n[P] -= joint.offset * l[Q];
-      n[Q] += joint.offset * l[P];
+      n[P] -= offset * l[Q];
+      n[Q] += offset * l[P];
     }
     for (int r = 0; r < 3; ++r) {
       parent[r] += n[r];
@@ -102,7 +119,7 @@ struct AxisHinge {
     }
   }
   // R S R^T for symmetric S, R = E^T.
-  void rotate_sym(const double* S, double o[3][3]) const {
+  WHIP_INLINE void rotate_sym(const double* S, double o[3][3]) const {
     const double a = S[sym_index(i, i)], b = S[sym_index(i, j)], d = S[sym_index(j, j)];
     const double ki = S[sym_index(K, i)], kj = S[sym_index(K, j)];
     const double cc = c * c, ss = s * s, cs = c * s;
@@ -114,7 +131,7 @@ struct AxisHinge {
     o[i][j] = o[j][i] = cs * (a - d) + (cc - ss) * b;
   }
   // R B R^T for a general (row-major) B.
-  void rotate_general(const double* B, double o[3][3]) const {
+  WHIP_INLINE void rotate_general(const double* B, double o[3][3]) const {
     double rows[3][3];
     for (int col = 0; col < 3; ++col) {
       rows[K][col] = B[3 * K + col];
@@ -129,7 +146,7 @@ struct AxisHinge {
   }
   // P += X^T I X: rotate the blocks, then shift by r = d e_T:
   // [A + rx B^T - W rx, W; W^T, C] with W = B + rx C.
-  void inertia_out(const SymInertia6& I, SymInertia6& P) const {
+  WHIP_INLINE void inertia_out(const SymInertia6& I, SymInertia6& P) const {
     double Ar[3][3], Br[3][3], Cr[3][3];
     rotate_sym(I.A, Ar);
     rotate_general(I.B, Br);
@@ -143,7 +160,7 @@ struct AxisHinge {
       }
     } else {
       constexpr int Pi = (T + 1) % 3, Qi = (T + 2) % 3;  // rx rows: P = -d row Q, Q = d row P
-      const double d = joint.offset;
+      const double d = offset;
       double W[3][3];
       for (int r = 0; r < 3; ++r)
         for (int cc = 0; cc < 3; ++cc) W[r][cc] = Br[r][cc];
@@ -159,10 +176,10 @@ struct AxisHinge {
       }
     }
   }
-  void add_S(double x, double* m) const { m[K] += joint.sign * x; }
-  double St(const double* f) const { return joint.sign * f[K]; }
-  void cross_S(const double* v, double x, double* out) const {  // v x [sign x e_K; 0]
-    const double w = joint.sign * x;
+  WHIP_INLINE void add_S(double x, double* m) const { m[K] += sign * x; }
+  WHIP_INLINE double St(const double* f) const { return sign * f[K]; }
+  WHIP_INLINE void cross_S(const double* v, double x, double* out) const {  // v x [sign x e_K; 0]
+    const double w = sign * x;
     out[K] = 0.0;
     out[i] = w * v[j];
     out[j] = -w * v[i];
@@ -170,13 +187,13 @@ struct AxisHinge {
     out[3 + i] = w * v[3 + j];
     out[3 + j] = -w * v[3 + i];
   }
-  void inertia_S(const SymInertia6& I, double* U) const {  // sign [A e_K; B^T e_K]
+  WHIP_INLINE void inertia_S(const SymInertia6& I, double* U) const {  // sign [A e_K; B^T e_K]
     for (int r = 0; r < 3; ++r) {
-      U[r] = joint.sign * I.A[sym_index(r, K)];
-      U[3 + r] = joint.sign * I.B[3 * K + r];
+      U[r] = sign * I.A[sym_index(r, K)];
+      U[3 + r] = sign * I.B[3 * K + r];
     }
   }
-  void transform(Transform& X) const {
+  WHIP_INLINE void transform(Transform& X) const {
     X.axis_index = K;
     X.c = c;
     X.s = s;
@@ -197,7 +214,7 @@ struct GeneralHinge {
   const Joint& joint;
   Mat3& E;
 
-  void calc(double q) const { E.noalias() = axis_rotation(joint.axis, q).transpose(); }
+  void calc(double q) { E.noalias() = axis_rotation(joint.axis, q).transpose(); }
   void motion_in(const double* m, double* out) const {
     const auto w = map3(m);
     const auto v = map3(m + 3);
@@ -219,9 +236,9 @@ struct GeneralHinge {
     map33(P.B) += W;
     add_sym(C, P.C);
   }
-  void add_S(double x, double* m) const { map3(m) += joint.axis * x; }
-  double St(const double* f) const { return joint.axis.dot(map3(f)); }
-  void cross_S(const double* v, double x, double* out) const {
+  WHIP_INLINE void add_S(double x, double* m) const { map3(m) += joint.axis * x; }
+  WHIP_INLINE double St(const double* f) const { return joint.axis.dot(map3(f)); }
+  WHIP_INLINE void cross_S(const double* v, double x, double* out) const {
     const Vec3 w = joint.axis * x;
     map3(out) = map3(v).cross(w);
     map3(out + 3) = map3(v + 3).cross(w);
@@ -230,7 +247,7 @@ struct GeneralHinge {
     map3(U) = unpack_sym(I.A) * joint.axis;
     map3(U + 3) = map33(I.B).transpose() * joint.axis;
   }
-  void transform(Transform& X) const {
+  WHIP_INLINE void transform(Transform& X) const {
     X.axis_index = -1;
     if (&X.E != &E) X.E = E;
     X.r = joint.origin;
@@ -245,30 +262,29 @@ struct GeneralHinge {
 struct PlanarHinge {
   static constexpr int nq = 1, nv = 1;
   const Joint& joint;
-  double& c;
-  double& s;
+  double& c_out;  // the body's rotation scratch, written by calc
+  double& s_out;
+  double c = c_out, s = s_out;
+  double rx = joint.origin.x(), rz = joint.origin.z();
 
-  void calc(double q) const {
-    c = std::cos(q);
-    s = std::sin(q);
+  WHIP_INLINE void calc(double q) {
+    c = c_out = std::cos(q);
+    s = s_out = std::sin(q);
   }
-  void motion_in(const double* m, double* out) const {  // [w; E (v + w x r)]
-    const double rx = joint.origin.x(), rz = joint.origin.z();
+  WHIP_INLINE void motion_in(const double* m, double* out) const {  // [w; E (v + w x r)]
     const double tx = m[1] - m[0] * rz, tz = m[2] + m[0] * rx;
     out[0] = m[0];
     out[1] = c * tx + s * tz;
     out[2] = -s * tx + c * tz;
   }
-  void force_out(const double* f, double* parent) const {  // [n + r x E^T f; E^T f]
-    const double rx = joint.origin.x(), rz = joint.origin.z();
+  WHIP_INLINE void force_out(const double* f, double* parent) const {  // [n + r x E^T f; E^T f]
     const double fx = c * f[1] - s * f[2], fz = s * f[1] + c * f[2];
     parent[0] += f[0] + rx * fz - rz * fx;
     parent[1] += fx;
     parent[2] += fz;
   }
   // P += X^T I X (planar::Transform::transpose_congruence written out).
-  void inertia_out(const planar::Sym3& I, planar::Sym3& P) const {
-    const double rx = joint.origin.x(), rz = joint.origin.z();
+  WHIP_INLINE void inertia_out(const planar::Sym3& I, planar::Sym3& P) const {
     const double ax = -c * rz + s * rx, az = s * rz + c * rx;  // E perp(r)
     const double e0 = I.a01 + I.a11 * ax + I.a12 * az, e1 = I.a02 + I.a12 * ax + I.a22 * az;
     const double cc = c * c, ss = s * s, cs = c * s;
@@ -279,14 +295,14 @@ struct PlanarHinge {
     P.a22 += ss * I.a11 + 2.0 * cs * I.a12 + cc * I.a22;
     P.a12 += cs * (I.a11 - I.a22) + (cc - ss) * I.a12;
   }
-  void add_S(double x, double* m) const { m[0] += x; }
-  double St(const double* f) const { return f[0]; }
-  void cross_S(const double* v, double x, double* out) const {  // v x [x; 0; 0]
+  WHIP_INLINE void add_S(double x, double* m) const { m[0] += x; }
+  WHIP_INLINE double St(const double* f) const { return f[0]; }
+  WHIP_INLINE void cross_S(const double* v, double x, double* out) const {  // v x [x; 0; 0]
     out[0] = 0.0;
     out[1] = x * v[2];
     out[2] = -x * v[1];
   }
-  void inertia_S(const planar::Sym3& I, double* U) const {
+  WHIP_INLINE void inertia_S(const planar::Sym3& I, double* U) const {
     U[0] = I.a00;
     U[1] = I.a01;
     U[2] = I.a02;
@@ -297,15 +313,23 @@ struct PlanarHinge {
 // set of kinds. c, s: the joint's rotation scratch; E: a general hinge's
 // rotation (read only for that kind, may be null otherwise).
 template <class F>
-inline void visit_spatial(const Joint& j, double& c, double& s, Mat3* E, F&& f) {
+WHIP_INLINE void visit_spatial(const Joint& j, double& c, double& s, Mat3* E, F&& f) {
   switch (j.kind) {
-#define WHIP_AXIS_CASE(K, T) \
-  case joint_kind::axis_hinge(K, T): f(AxisHinge<K, T>{j, c, s}); return;
+#define WHIP_AXIS_CASE(K, T)         \
+  case joint_kind::axis_hinge(K, T): { \
+    AxisHinge<K, T> J{j, c, s};        \
+    f(J);                              \
+    return;                            \
+  }
     WHIP_AXIS_CASE(0, -1) WHIP_AXIS_CASE(0, 0) WHIP_AXIS_CASE(0, 1) WHIP_AXIS_CASE(0, 2)
     WHIP_AXIS_CASE(1, -1) WHIP_AXIS_CASE(1, 0) WHIP_AXIS_CASE(1, 1) WHIP_AXIS_CASE(1, 2)
     WHIP_AXIS_CASE(2, -1) WHIP_AXIS_CASE(2, 0) WHIP_AXIS_CASE(2, 1) WHIP_AXIS_CASE(2, 2)
 #undef WHIP_AXIS_CASE
-    default: f(GeneralHinge{j, *E}); return;
+    default: {
+      GeneralHinge J{j, *E};
+      f(J);
+      return;
+    }
   }
 }
 

@@ -11,7 +11,7 @@ namespace {
 void update_joint_transforms_prefix(const Model& model, Data& data, const VectorRef& q, int count) {
   for (int i = 0; i < count; ++i) {
     Transform& X = data.X[i];
-    joints::visit_spatial(model.joint[i], X.c, X.s, &X.E, [&](const auto& J) {
+    joints::visit_spatial(model.joint[i], X.c, X.s, &X.E, [&](auto& J) {
       J.calc(q[i]);
       J.transform(X);
     });
@@ -56,7 +56,7 @@ Vec3 point_position(const Model& model, const VectorRef& q, int body, const Vec3
   Vec3 p = local;
   Transform X;
   for (int j = body; j >= 0; j = model.parent[j]) {  // p in body j's frame -> parent's frame
-    joints::visit_spatial(model.joint[j], X.c, X.s, &X.E, [&](const auto& J) {
+    joints::visit_spatial(model.joint[j], X.c, X.s, &X.E, [&](auto& J) {
       J.calc(q[j]);
       J.transform(X);
     });

@@ -19,7 +19,7 @@ void momentum_passes(const Model& model, Data& data, const VectorRef& q, const V
   for (int i = 0; i < n; ++i) {
     Body& b = bodies[i];
     const Body* par = parent[i] >= 0 ? &bodies[parent[i]] : nullptr;
-    Rep::visit(model, data, i, b, [&](const auto& J) {
+    Rep::visit(model, data, i, b, [&](auto& J) WHIP_LAMBDA_INLINE {
       J.calc(q[i]);
       if (par) {
         J.motion_in(par->v, b.v);
@@ -32,7 +32,7 @@ void momentum_passes(const Model& model, Data& data, const VectorRef& q, const V
   }
   for (int i = n - 1; i >= 0; --i) {
     Body& b = bodies[i];
-    Rep::visit(model, data, i, b, [&](const auto& J) {
+    Rep::visit(model, data, i, b, [&](auto& J) WHIP_LAMBDA_INLINE {
       double t[d];
       Rep::cross_force(b.v, b.p, t);
       p[i] = J.St(b.p);

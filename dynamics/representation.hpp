@@ -18,33 +18,33 @@ struct SpatialRep {
   using Body = SpatialBody;
   using Inertia = SymInertia6;
 
-  static Body* bodies(Data& d) { return d.body6.data(); }
+  WHIP_INLINE static Body* bodies(Data& d) { return d.body6.data(); }
   template <class F>
-  static void visit(const Model& m, Data& d, int i, Body& b, F&& f) {
+  WHIP_INLINE static void visit(const Model& m, Data& d, int i, Body& b, F&& f) {
     const Joint& j = m.joint[i];
     Mat3* E = j.slot >= 0 ? &d.general_rotation[static_cast<std::size_t>(j.slot)] : nullptr;
     joints::visit_spatial(j, b.c, b.s, E, f);
   }
-  static const Inertia& body_inertia(const Model& m, int i) { return m.body_sym[i]; }
-  static void base_acceleration(const Model& m, const Vec3& base, double* a0) {
+  WHIP_INLINE static const Inertia& body_inertia(const Model& m, int i) { return m.body_sym[i]; }
+  WHIP_INLINE static void base_acceleration(const Model& m, const Vec3& base, double* a0) {
     for (int r = 0; r < 3; ++r) {
       a0[r] = 0.0;
       a0[3 + r] = base[r] - m.gravity[r];
     }
   }
   // h = I v (RBDA eq. 2.63, inertia about the body origin from mass, com, Ic).
-  static void momentum(const Model& m, int i, const double* v, double* h) {
+  WHIP_INLINE static void momentum(const Model& m, int i, const double* v, double* h) {
     const Inertia6View I{m.inertia[i]};
     I.apply(v, h);
   }
   // out = v x* f (RBDA eq. 2.32).
-  static void cross_force(const double* v, const double* f, double* out) {
+  WHIP_INLINE static void cross_force(const double* v, const double* f, double* out) {
     const auto w = joints::map3(v), l = joints::map3(v + 3), n = joints::map3(f), fl = joints::map3(f + 3);
     joints::map3(out) = w.cross(n) + l.cross(fl);
     joints::map3(out + 3) = w.cross(fl);
   }
   // p = v x* I v, and the articulated inertia starts as the body's (RBDA Table 7.1, first loop).
-  static void start_articulated(const Model& m, int i, Body& b) {
+  WHIP_INLINE static void start_articulated(const Model& m, int i, Body& b) {
     if (m.joint[i].massless) {
       for (double& x : b.p) x = 0.0;
       b.I = SymInertia6{};
@@ -56,7 +56,7 @@ struct SpatialRep {
     b.I = m.body_sym[i];
   }
   // f = I a + v x* I v (RBDA Table 5.1).
-  static void body_force(const Model& m, int i, const double* v, const double* a, double* f) {
+  WHIP_INLINE static void body_force(const Model& m, int i, const double* v, const double* a, double* f) {
     double h[6], ia[6];
     momentum(m, i, v, h);
     momentum(m, i, a, ia);
@@ -64,7 +64,7 @@ struct SpatialRep {
     for (int r = 0; r < 6; ++r) f[r] += ia[r];
   }
   // I -= U U^T / D (RBDA eq. 7.43, Ia = I^A - U D^-1 U^T).
-  static void reduce(Inertia& I, const double* U, double inv_d) {
+  WHIP_INLINE static void reduce(Inertia& I, const double* U, double inv_d) {
     for (int r = 0; r < 3; ++r) {
       const double gr = U[r] * inv_d, hr = U[3 + r] * inv_d;
       for (int c = r; c < 3; ++c) {
@@ -75,10 +75,10 @@ struct SpatialRep {
     }
   }
   // pa = p + Ia c + U (u / D) (RBDA eq. 7.44).
-  static void articulated_bias(const Body& b, double ud, double* pa) {
-    const double* A = b.I.A;
-    const double* B = b.I.B;
-    const double* C = b.I.C;
+  WHIP_INLINE static void articulated_bias(const Body& b, const Inertia& Ia, double ud, double* pa) {
+    const double* A = Ia.A;
+    const double* B = Ia.B;
+    const double* C = Ia.C;
     const double* c = b.bias;
     for (int r = 0; r < 3; ++r) {
       pa[r] = b.p[r] + A[sym_index(r, 0)] * c[0] + A[sym_index(r, 1)] * c[1] + A[sym_index(r, 2)] * c[2] +
@@ -91,7 +91,7 @@ struct SpatialRep {
  private:
   struct Inertia6View {
     const whip::Inertia& I;
-    void apply(const double* v, double* h) const {
+    WHIP_INLINE void apply(const double* v, double* h) const {
       const auto w = joints::map3(v);
       const auto l = joints::map3(v + 3);
       const Vec3 hl = I.mass * (l - I.com.cross(w));
@@ -106,29 +106,30 @@ struct PlanarRep {
   using Body = planar::Body;
   using Inertia = planar::Sym3;
 
-  static Body* bodies(Data& d) { return d.body3.data(); }
+  WHIP_INLINE static Body* bodies(Data& d) { return d.body3.data(); }
   template <class F>
-  static void visit(const Model& m, Data&, int i, Body& b, F&& f) {
-    f(joints::PlanarHinge{m.joint[i], b.c, b.s});
+  WHIP_INLINE static void visit(const Model& m, Data&, int i, Body& b, F&& f) {
+    joints::PlanarHinge J{m.joint[i], b.c, b.s};
+    f(J);
   }
-  static const Inertia& body_inertia(const Model& m, int i) { return m.planar_model.body_sym[i]; }
-  static void base_acceleration(const Model& m, const Vec3& base, double* a0) {
+  WHIP_INLINE static const Inertia& body_inertia(const Model& m, int i) { return m.planar_model.body_sym[i]; }
+  WHIP_INLINE static void base_acceleration(const Model& m, const Vec3& base, double* a0) {
     a0[0] = 0.0;
     a0[1] = base.x() - m.planar_model.gravity.x();
     a0[2] = base.z() - m.planar_model.gravity.y();
   }
-  static void momentum(const Model& m, int i, const double* v, double* h) {
+  WHIP_INLINE static void momentum(const Model& m, int i, const double* v, double* h) {
     const Inertia& b = m.planar_model.body_sym[i];
     h[0] = b.a00 * v[0] + b.a01 * v[1] + b.a02 * v[2];
     h[1] = b.a01 * v[0] + b.a11 * v[1] + b.a12 * v[2];
     h[2] = b.a02 * v[0] + b.a12 * v[1] + b.a22 * v[2];
   }
-  static void cross_force(const double* v, const double* f, double* out) {  // planar v x* f
+  WHIP_INLINE static void cross_force(const double* v, const double* f, double* out) {  // planar v x* f
     out[0] = v[1] * f[2] - v[2] * f[1];
     out[1] = -v[0] * f[2];
     out[2] = v[0] * f[1];
   }
-  static void start_articulated(const Model& m, int i, Body& b) {
+  WHIP_INLINE static void start_articulated(const Model& m, int i, Body& b) {
     const Inertia& I = m.planar_model.body_sym[i];
     const double h1 = I.a01 * b.v[0] + I.a11 * b.v[1] + I.a12 * b.v[2];  // linear part of h = I v
     const double h2 = I.a02 * b.v[0] + I.a12 * b.v[1] + I.a22 * b.v[2];
@@ -137,14 +138,14 @@ struct PlanarRep {
     b.p[2] = b.v[0] * h1;
     b.I = I;
   }
-  static void body_force(const Model& m, int i, const double* v, const double* a, double* f) {
+  WHIP_INLINE static void body_force(const Model& m, int i, const double* v, const double* a, double* f) {
     double h[3], ia[3];
     momentum(m, i, v, h);
     momentum(m, i, a, ia);
     cross_force(v, h, f);
     for (int r = 0; r < 3; ++r) f[r] += ia[r];
   }
-  static void reduce(Inertia& I, const double* U, double inv_d) {
+  WHIP_INLINE static void reduce(Inertia& I, const double* U, double inv_d) {
     const double g0 = U[0] * inv_d, g1 = U[1] * inv_d, g2 = U[2] * inv_d;
     I.a00 -= U[0] * g0;
     I.a01 -= U[0] * g1;
@@ -153,8 +154,7 @@ struct PlanarRep {
     I.a12 -= U[1] * g2;
     I.a22 -= U[2] * g2;
   }
-  static void articulated_bias(const Body& b, double ud, double* pa) {
-    const Inertia& I = b.I;
+  WHIP_INLINE static void articulated_bias(const Body& b, const Inertia& I, double ud, double* pa) {
     const double* c = b.bias;  // c[0] = 0 for a planar hinge, kept for generality
     pa[0] = b.p[0] + I.a00 * c[0] + I.a01 * c[1] + I.a02 * c[2] + b.U[0] * ud;
     pa[1] = b.p[1] + I.a01 * c[0] + I.a11 * c[1] + I.a12 * c[2] + b.U[1] * ud;

@@ -23,7 +23,7 @@ void rnea_passes(const Model& model, Data& data, const VectorRef& q, const Vecto
   for (int i = 0; i < n; ++i) {
     Body& b = bodies[i];
     const Body* p = parent[i] >= 0 ? &bodies[parent[i]] : nullptr;
-    Rep::visit(model, data, i, b, [&](const auto& J) {
+    Rep::visit(model, data, i, b, [&](auto& J) WHIP_LAMBDA_INLINE {
       J.calc(q[i]);
       if (p) {
         J.motion_in(p->v, b.v);
@@ -41,7 +41,7 @@ void rnea_passes(const Model& model, Data& data, const VectorRef& q, const Vecto
   // tau_i = S_i^T f_i + k q + b qd, f_p += X_i^T f_i.
   for (int i = n - 1; i >= 0; --i) {
     Body& b = bodies[i];
-    Rep::visit(model, data, i, b, [&](const auto& J) {
+    Rep::visit(model, data, i, b, [&](auto& J) WHIP_LAMBDA_INLINE {
       data.tau[i] = J.St(b.p) + model.stiffness[i] * q[i] + model.damping[i] * qd[i];
       if (parent[i] >= 0) J.force_out(b.p, bodies[parent[i]].p);
     });
