@@ -40,7 +40,7 @@ Lb=$(printf '%s' "$b" | sed -n 's/.*"L_star":\([0-9.eE+-]*\).*/\1/p')
 # The authors' N10 at the table 7.3 optimum, 1.5 s, and its movie.
 "$whip" evaluate --task planar --model "$data/1_2D_model_w_N10.xml" --params=$p --duration 1.5 \
   --trajectory "$dir/traj.csv" --trajectory-rate 100 >/dev/null 2>&1 || fail "evaluate N10 trajectory"
-head -1 "$dir/traj.csv" | grep -q ",target_x,target_y,target_z,q_1,q_2,.*,q_12$" || fail "trajectory header: $(head -1 "$dir/traj.csv")"
+grep -v "^#" "$dir/traj.csv" | head -1 | grep -q ",target_x,target_y,target_z,q_1,q_2,.*,q_12$" || fail "trajectory header: $(head -1 "$dir/traj.csv")"
 "$whip" animate "$dir/traj.csv" --out "$dir/movie.gif" --fps 10 --slow 2 --frame "$dir/frame.png" >/dev/null ||
   fail "animate gif"
 [ -s "$dir/frame.png" ] || fail "no frame PNG"
@@ -56,7 +56,7 @@ fi
 # Spatial: the authors' T1 file, its target from the file, a 3-D movie.
 "$whip" evaluate --task spatial --model "$data/1_3D_model_w_N25_T1.xml" --params thesis --duration 0.4 \
   --trajectory "$dir/spatial.csv" --trajectory-rate 100 >/dev/null 2>&1 || fail "evaluate T1 trajectory"
-head -1 "$dir/spatial.csv" | grep -q ",theta_4,.*,q_54$" || fail "spatial header: $(head -1 "$dir/spatial.csv")"
+grep -v "^#" "$dir/spatial.csv" | head -1 | grep -q ",theta_4,.*,q_54$" || fail "spatial header: $(head -1 "$dir/spatial.csv")"
 "$whip" animate "$dir/spatial.csv" --out "$dir/spatial.gif" --fps 10 >/dev/null || fail "animate spatial"
 frames=$("$python" -c 'import sys; from PIL import Image; print(Image.open(sys.argv[1]).n_frames)' "$dir/spatial.gif")
 [ "$frames" = 4 ] || fail "spatial GIF frames $frames, expected 0.4 s x 10 fps = 4"
