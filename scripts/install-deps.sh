@@ -29,7 +29,7 @@ packages=(
 optional=(ffmpeg)
 
 # True when the package is installed. The output is read into a variable first:
-# `cmd | grep -q` under pipefail fails at random when grep exits before cmd has
+# piping a command into a quiet grep under pipefail fails at random when grep exits before the command has
 # finished writing (SIGPIPE, status 141).
 installed() {
   local status
