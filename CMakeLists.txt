@@ -127,11 +127,15 @@ if(WHIP_BUILD_FUZZER)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "WHIP_BUILD_FUZZER needs clang (CXX=clang++), not ${CMAKE_CXX_COMPILER_ID}")
   endif()
-  add_executable(whip_fuzz_model_json tests/fuzz/fuzz_model_json.cpp ${WHIP_CORE_SOURCES}
-                 ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_presets.cpp ${WHIP_BUILD_INFO})
-  add_dependencies(whip_fuzz_model_json whip_build_info)
-  target_include_directories(whip_fuzz_model_json PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(whip_fuzz_model_json PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt)
-  target_compile_options(whip_fuzz_model_json PRIVATE -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
-  target_link_options(whip_fuzz_model_json PRIVATE -fsanitize=fuzzer,address,undefined)
+  foreach(_format json mjcf)
+    add_executable(whip_fuzz_model_${_format} tests/fuzz/fuzz_model_${_format}.cpp ${WHIP_CORE_SOURCES}
+                   ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_presets.cpp ${WHIP_BUILD_INFO})
+    add_dependencies(whip_fuzz_model_${_format} whip_build_info)
+    target_include_directories(whip_fuzz_model_${_format} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(whip_fuzz_model_${_format} PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt
+                          tinyxml2::tinyxml2)
+    target_compile_options(whip_fuzz_model_${_format} PRIVATE -g -fsanitize=fuzzer,address,undefined
+                           -fno-sanitize-recover=all)
+    target_link_options(whip_fuzz_model_${_format} PRIVATE -fsanitize=fuzzer,address,undefined)
+  endforeach()
 endif()

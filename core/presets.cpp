@@ -76,7 +76,7 @@ ModelConfig parse_model_json(const std::string& text, const std::string& source)
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // a syntax error, or a number out of range (2e308)
     throw InputError(fmt::format("{}: not valid JSON ({})", source, e.what()));
   }
   if (!j.is_object() || !j.contains("whip") || !j.at("whip").is_object())

@@ -15,25 +15,31 @@ CXX=clang++ cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWHIP_
   cat "$build_dir.configure.log" >&2
   exit 1
 }
-cmake --build "$build_dir" -j"${WHIP_JOBS:-$(nproc)}" --target whip_fuzz_model_json
+cmake --build "$build_dir" -j"${WHIP_JOBS:-$(nproc)}" --target whip_fuzz_model_json whip_fuzz_model_mjcf
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-cp tests/fuzz/corpus/* "$work/"
-mkdir -p "$work/artifacts"
-log="$build_dir/fuzz.log"
-if "$build_dir/whip_fuzz_model_json" "$work" -max_total_time="$seconds" -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
-    -artifact_prefix="$work/artifacts/" > "$log" 2>&1; then
-  stats=$(grep -E '^#[0-9]+.*(DONE|pulse)' "$log" | tail -n 1 || true)
-  echo "fuzz: no crash in ${seconds} s: ${stats}"
-  echo "fuzz: corpus $(ls tests/fuzz/corpus | wc -l) seed files, $(ls "$work" | grep -vc artifacts) after the run"
-else
-  tail -n 40 "$log" >&2
-  for f in "$work"/artifacts/*; do
-    [ -f "$f" ] || continue
-    echo "fuzz: crashing input $(basename "$f") (base64):" >&2
-    base64 -w0 "$f" >&2
-    echo >&2
-  done
-  exit 1
-fi
+status=0
+# fuzz FORMAT SEEDS: half the time each.
+fuzz() {
+  local format=$1 seeds=$2 corpus="$work/$1" log="$build_dir/fuzz_$1.log"
+  mkdir -p "$corpus" "$work/artifacts_$1"
+  cp "$seeds"/* "$corpus/"
+  if "$build_dir/whip_fuzz_model_$format" "$corpus" -max_total_time=$((seconds / 2)) -max_len=4096 -timeout=10 \
+      -rss_limit_mb=2048 -artifact_prefix="$work/artifacts_$1/" > "$log" 2>&1; then
+    echo "fuzz $format: no crash in $((seconds / 2)) s: $(grep -E '^#[0-9]+' "$log" | tail -n 1)"
+    echo "fuzz $format: $(ls "$seeds" | wc -l) seed files, $(ls "$corpus" | wc -l) in the corpus after the run"
+  else
+    status=1
+    tail -n 40 "$log" >&2
+    for f in "$work/artifacts_$1"/*; do
+      [ -f "$f" ] || continue
+      echo "fuzz $format: crashing input $(basename "$f") (base64):" >&2
+      base64 -w0 "$f" >&2
+      echo >&2
+    done
+  fi
+}
+fuzz json tests/fuzz/corpus
+fuzz mjcf tests/fuzz/corpus_mjcf
+exit $status

@@ -55,7 +55,10 @@ endif()
 
 # The fuzz target's seed corpus, replayed in every build (tests/fuzz). The
 # libFuzzer build itself is scripts/fuzz.sh (clang, -DWHIP_BUILD_FUZZER=ON).
-add_executable(whip_fuzz_replay fuzz/fuzz_replay.cpp fuzz/fuzz_model_json.cpp)
-target_link_libraries(whip_fuzz_replay PRIVATE whip::whip)
-whip_set_warnings(whip_fuzz_replay)
-add_test(NAME fuzz_corpus_replay COMMAND whip_fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
+foreach(_format json mjcf)
+  add_executable(whip_fuzz_replay_${_format} fuzz/fuzz_replay.cpp fuzz/fuzz_model_${_format}.cpp)
+  target_link_libraries(whip_fuzz_replay_${_format} PRIVATE whip::whip)
+  whip_set_warnings(whip_fuzz_replay_${_format})
+endforeach()
+add_test(NAME fuzz_corpus_replay_json COMMAND whip_fuzz_replay_json ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
+add_test(NAME fuzz_corpus_replay_mjcf COMMAND whip_fuzz_replay_mjcf ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus_mjcf)

@@ -1,0 +1,1 @@
+<mujoco><worldbody><body name="a"><joint type="slide"/></body></worldbody></mujoco>
