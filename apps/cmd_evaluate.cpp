@@ -125,6 +125,7 @@ void run_evaluate(const EvaluateOptions& o) {
                         {"wall_s", wall},
                         {"time_convention", "the state after step k has time k*dt"}};
     if (thesis) j["thesis_L_star"] = table.L_star;
+    j["provenance"] = to_json(make_provenance(task_settings_text(task)));
     fmt::print("{}\n", j.dump());
     return;
   }

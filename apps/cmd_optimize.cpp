@@ -172,6 +172,7 @@ void run_optimize(const OptimizeCliOptions& o) {
                         {"seed", o.optimizer.seed},
                         {"task", to_string(kind)},
                         {"stop_reason", res.stop_reason}};
+    j["provenance"] = to_json(provenance);
     fmt::print("{}\n", j.dump());
     return;
   }
