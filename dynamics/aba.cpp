@@ -25,12 +25,7 @@ Status aba_passes(const Model& model, Data& data, const VectorRef& q, const Vect
     const Body* p = parent[i] >= 0 ? &bodies[parent[i]] : nullptr;
     Rep::visit(model, data, i, b, [&](auto& J) WHIP_LAMBDA_INLINE {
       J.calc(q[i]);
-      if (p) {
-        J.motion_in(p->v, b.v);
-      } else {
-        for (double& x : b.v) x = 0.0;
-      }
-      J.add_S(qd[i], b.v);
+      joint_velocity(J, p, qd[i], b);
       J.cross_S(b.v, qd[i], b.bias);
     });
     Rep::start_articulated(model, i, b);

@@ -21,12 +21,7 @@ void momentum_passes(const Model& model, Data& data, const VectorRef& q, const V
     const Body* par = parent[i] >= 0 ? &bodies[parent[i]] : nullptr;
     Rep::visit(model, data, i, b, [&](auto& J) WHIP_LAMBDA_INLINE {
       J.calc(q[i]);
-      if (par) {
-        J.motion_in(par->v, b.v);
-      } else {
-        for (double& x : b.v) x = 0.0;
-      }
-      J.add_S(qd[i], b.v);
+      joint_velocity(J, par, qd[i], b);
     });
     Rep::momentum(model, i, b.v, b.p);
   }

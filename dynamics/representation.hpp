@@ -162,4 +162,16 @@ struct PlanarRep {
   }
 };
 
+// The outward velocity step every pass shares (RBDA Table 5.1, 7.1):
+// v_i = X_i v_p + S_i qd_i, with v_p = 0 at the root (`parent` null).
+template <class Joint, class Body>
+WHIP_INLINE void joint_velocity(Joint& J, const Body* parent, double qd, Body& b) {
+  if (parent) {
+    J.motion_in(parent->v, b.v);
+  } else {
+    for (double& x : b.v) x = 0.0;
+  }
+  J.add_S(qd, b.v);
+}
+
 }  // namespace whip
