@@ -24,7 +24,7 @@ void GravityCompensation::compute(const Model& model, Data& data, const VectorRe
     const Vec3 force = -load.mass * model.gravity;
     // J^T f, column j of J = axis_j x (point - o_j) for the joints above the body.
     for (int j = load.body; j >= 0; j = model.parent[j]) {
-      const Vec3 axis_world = data.world_rotation[j] * model.axis[j];
+      const Vec3 axis_world = data.world_rotation[j] * motion_axis(model, data, j);
       tau_arm[j] += axis_world.cross(point - data.world_position[j]).dot(force);
     }
   }

@@ -35,6 +35,14 @@ Inertia limb_inertia(double mass, double com, const Vec3& principal) {
 
 }  // namespace
 
+NodeJoint parse_node_joint(const std::string& name) {
+  if (name == "hinge2") return NodeJoint::hinge2;
+  if (name == "direction") return NodeJoint::direction;
+  throw InputError(fmt::format("node joint '{}' is unknown: expected hinge2 or direction", name));
+}
+
+const char* to_string(NodeJoint joint) { return joint == NodeJoint::direction ? "direction" : "hinge2"; }
+
 WhipSpec WhipSpec::uniform(int nodes, double length, double mass, double stiffness, double damping) {
   if (nodes < 1) throw InputError(fmt::format("nodes = {}: expected N >= 1", nodes));
   WhipSpec w;
@@ -62,6 +70,8 @@ void WhipSpec::validate() const {
     check_non_negative(damping[i], fmt::format("node {} damping", i + 1));
   }
   check_non_negative(node_radius, "node radius");
+  if (node_joint == NodeJoint::direction && !spatial)
+    throw InputError("node joint = direction with a planar whip: expected a spatial whip");
 }
 
 void ArmSpec::validate() const {
@@ -82,6 +92,7 @@ int add_whip(ModelBuilder& builder, const WhipSpec& whip, int parent, const Vec3
   ModelSummary& s = builder.summary();
   s.whip_nodes = whip.nodes();
   s.spatial_whip = whip.spatial;
+  s.direction_nodes = whip.spatial && whip.node_joint == NodeJoint::direction;
   s.first_whip_joint = builder.size();
   s.whip_mass = whip.total_mass();
   s.whip_length = whip.total_length();
@@ -100,6 +111,20 @@ int add_whip(ModelBuilder& builder, const WhipSpec& whip, int parent, const Vec3
     h.damping = b;
     h.pivot_scale = scale;
     h.parent = parent;
+    if (s.direction_nodes) {
+      DirectionNodeSpec d;
+      d.parent = parent;
+      d.origin = at;
+      d.body = node_inertia(whip.mass[u], whip.length[u], whip.node_radius);
+      d.stiffness = k;
+      d.damping = b;
+      d.pivot_scale = scale;
+      d.name = fmt::format("node {}", i + 1);
+      parent = builder.add_direction_node(d);
+      s.node_bodies.push_back(parent);
+      at = Vec3(0.0, 0.0, -whip.length[u]);
+      continue;
+    }
     if (whip.spatial) {  // hinge about (1, 0, 0), then (0, -1, 0) at the same point
       h.axis = Vec3(1.0, 0.0, 0.0);
       h.name = fmt::format("node {} x", i + 1);

@@ -1,5 +1,6 @@
 // Builders for the whip (planar or spatial, uniform or tapered) and the arms.
 #pragma once
+#include <string>
 #include <vector>
 
 #include "core/model.hpp"
@@ -11,12 +12,22 @@ namespace whip {
 // accept: one limit for all of them (protects against runaway allocations).
 constexpr int max_whip_nodes = 100000;
 
+// How a spatial node is jointed: two hinges, (1, 0, 0) then (0, -1, 0)
+// (MuJoCo's and the thesis's model; singular when the link lies along the
+// first axis), or a direction node (core/direction_node.hpp; singular only at
+// theta = pi).
+enum class NodeJoint { hinge2, direction };
+// "hinge2", "direction"; throws InputError naming the value otherwise.
+NodeJoint parse_node_joint(const std::string& name);
+const char* to_string(NodeJoint joint);
+
 // An N-node whip. Node i: massless link of length l_i, point mass m_i at its
 // end (optionally a solid sphere of radius r), spring k_i and damper b_i.
 struct WhipSpec {
   std::vector<double> mass, length, stiffness, damping;
   double node_radius = 0.0;
   bool spatial = false;
+  NodeJoint node_joint = NodeJoint::hinge2;  // spatial whips only
 
   static WhipSpec uniform(int nodes, double length, double mass, double stiffness, double damping);
   int nodes() const { return static_cast<int>(mass.size()); }

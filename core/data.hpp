@@ -4,12 +4,14 @@
 // The Data-member rule (docs/conventions.md): a member used by only one joint
 // kind's or one representation's passes is sized by how many joints of that
 // kind the model has (zero when none): body6 for spatial models, body3 for
-// planar ones, general_rotation one per general hinge.
+// planar ones, general_rotation one per general hinge, direction one per
+// direction node.
 #pragma once
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "core/direction_node.hpp"
 #include "core/model.hpp"
 #include "core/planar.hpp"
 
@@ -28,6 +30,7 @@ struct Data {
   std::vector<SpatialBody> body6;      // size nv unless the model is planar
   std::vector<planar::Body> body3;     // size nv if the model is planar
   std::vector<Mat3> general_rotation;  // E of each general hinge (model.general_joints)
+  std::vector<DirectionScratch> direction;  // each direction node's geometry (model.direction_nodes)
   Eigen::VectorXd D, u;                // ABA pivots and reduced torques
   // Outputs.
   Eigen::VectorXd qdd;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/error.hpp"
+
 namespace whip {
 namespace {
 
@@ -21,11 +23,21 @@ int on_axis(const Vec3& v) {
 
 Joint classify(const ModelFields& m, int i) {
   Joint j;
-  j.iq = j.iv = i;
+  j.iv = i;
   j.axis = m.axis[i];
   j.origin = m.joint_origin[i];
   j.origin_axis = on_axis(j.origin);
   j.massless = m.inertia[i].mass == 0.0 && m.inertia[i].inertia_com.isZero();
+  if (m.joint_type[i] == JointType::direction_first) {
+    j.kind = joint_kind::direction_first;
+    j.nq = 3;
+    return j;
+  }
+  if (m.joint_type[i] == JointType::direction_second) {
+    j.kind = joint_kind::direction_second;
+    j.nq = 0;
+    return j;
+  }
   int k = -1;
   for (int a = 0; a < 3; ++a)
     if (std::abs(j.axis[a]) == 1.0 && j.axis.squaredNorm() == 1.0) k = a;
@@ -41,21 +53,32 @@ Joint classify(const ModelFields& m, int i) {
 }  // namespace
 
 void derive_constants(ModelFields& m) {
-  m.nq = m.nv;
+  m.joint_type.resize(static_cast<std::size_t>(m.nv), JointType::hinge);
+  m.nq = 0;
   m.joint.clear();
   m.body_matrix.clear();
   m.body_sym.clear();
   m.general_joints = 0;
+  m.direction_nodes = 0;
   for (int i = 0; i < m.nv; ++i) {
     Joint j = classify(m, i);
+    j.iq = m.nq;
     if (j.kind == joint_kind::general_hinge) j.slot = m.general_joints++;
+    if (j.kind == joint_kind::direction_first) j.slot = m.direction_nodes++;
+    if (j.kind == joint_kind::direction_second) {  // shares its first part's d and scratch
+      if (m.parent[i] != i - 1 || m.joint_type[static_cast<std::size_t>(m.parent[i])] != JointType::direction_first)
+        throw InputError(m.joint_names[i] + ": a direction node's second part must directly follow its first part");
+      j.iq = m.joint[static_cast<std::size_t>(m.parent[i])].iq;
+      j.slot = m.joint[static_cast<std::size_t>(m.parent[i])].slot;
+    }
+    m.nq += j.nq;
     m.joint.push_back(j);
     m.body_matrix.push_back(m.inertia[i].matrix());
     m.body_sym.push_back(SymInertia6::from(m.body_matrix.back()));
   }
-  m.axis_aligned = m.general_joints == 0;
+  m.axis_aligned = m.general_joints == 0 && m.direction_nodes == 0;
 
-  m.planar = m.nv > 0 && m.gravity.y() == 0.0;
+  m.planar = m.nv > 0 && m.gravity.y() == 0.0 && m.direction_nodes == 0;
   for (int i = 0; i < m.nv; ++i) m.planar = m.planar && is_planar_hinge(m, i);
   m.planar_model = PlanarModel{};
   if (!m.planar) return;

@@ -1,6 +1,9 @@
 // The immutable multibody model: a tree of bodies, each attached to its parent
-// by one revolute hinge. A spatial whip node is two hinges at one point with a
-// massless body between them.
+// by one revolute hinge or one part of a direction node. A spatial whip node is
+// two hinges at one point with a massless body between them (hinge2), or a
+// direction node (core/direction_node.hpp): configuration the unit link
+// direction d (nq = 3), velocity the two rates perpendicular to the link
+// (nv = 2), carried by the same two bodies, so nq != nv for such models.
 //
 // One description of the tree (parent, joint origin, axis, inertia, spring,
 // damper); everything derived from it (joint kinds, inertia matrices, the
@@ -28,6 +31,7 @@ struct ModelSummary {
   int whip_nodes = 0;        // N
   bool spatial_whip = false; // 2 DOF per node
   int first_whip_joint = 0;  // index of the handle joint
+  bool direction_nodes = false;  // the spatial nodes are direction nodes, not hinge2
   double whip_mass = 0.0;
   double whip_length = 0.0;
   double arm_mass = 0.0;
@@ -43,15 +47,28 @@ namespace joint_kind {
 // kind = axis_hinge(K, T) = 4 K + T + 1, 0 .. 11.
 constexpr std::uint8_t axis_hinge(int K, int T) { return static_cast<std::uint8_t>(4 * K + T + 1); }
 constexpr std::uint8_t general_hinge = 12;  // any unit axis, any origin
-constexpr std::uint8_t count = 13;
+// The two bodies of a direction node: the first (massless) carries the link
+// rotation R(d) and the rate about body x, the second the rate about body -y.
+constexpr std::uint8_t direction_first = 13;
+constexpr std::uint8_t direction_second = 14;
+constexpr std::uint8_t count = 15;
 }  // namespace joint_kind
+
+// What joins a body to its parent, in the tree description.
+enum class JointType : std::uint8_t {
+  hinge,             // one rotation angle about a fixed axis: nq = nv = 1
+  direction_first,   // a direction node's first body: nq = 3 (d), nv = 1
+  direction_second,  // its second body: nq = 0 (it reads the first's d), nv = 1
+};
 
 // Per-joint constants, derived from the tree by derive_constants().
 struct Joint {
   std::uint8_t kind = joint_kind::general_hinge;  // spatial (6-D) kind
   bool massless = false;  // the body carries no inertia (e.g. between a node's two hinges)
-  int iq = 0, iv = 0;     // first index in q and in qd (nq = nv = 1 for every hinge)
-  int slot = -1;          // index among the joints of its kind that need Data storage (general hinges)
+  int nq = 1;             // numbers of q this joint owns (3, 0 for the direction parts)
+  int iq = 0, iv = 0;     // first index in q and in qd (a direction node's second part: its first's iq)
+  int slot = -1;          // index among the joints of its kind that need Data storage
+                          // (general hinges; direction nodes, both parts sharing one)
   double sign = 1.0;      // axis = sign e_K (axis hinges)
   double offset = 0.0;    // origin = offset e_T (axis hinges)
   int origin_axis = -1;   // k when the origin is d e_k (any kind), else -1
@@ -73,7 +90,8 @@ struct PlanarModel {
 struct ModelFields {
   // The tree.
   int nv = 0;                       // = number of bodies = number of hinges
-  int nq = 0;                       // = nv for hinge trees
+  int nq = 0;                       // = nv for hinge trees; + 1 per direction node (derived)
+  std::vector<JointType> joint_type;  // hinge unless a direction node's part
   std::vector<int> parent;          // -1 is the world; parents precede children
   // Every body frame is aligned with its parent's at q = 0, so a placement is
   // just the joint origin in the parent frame; any hinge tree fits this form.
@@ -92,6 +110,7 @@ struct ModelFields {
   // Derived (derive_constants).
   std::vector<Joint> joint;
   int general_joints = 0;           // joints of kind general_hinge
+  int direction_nodes = 0;          // direction nodes (two bodies each)
   bool axis_aligned = false;        // no general hinge
   std::vector<Mat6> body_matrix;    // 6x6 inertia of each body
   std::vector<SymInertia6> body_sym;  // the same as symmetric blocks
@@ -122,6 +141,7 @@ class Model {
   // Read-only views of the fields (see ModelFields).
   const int& nv = f_.nv;
   const int& nq = f_.nq;
+  const std::vector<JointType>& joint_type = f_.joint_type;
   const std::vector<int>& parent = f_.parent;
   const std::vector<Vec3>& joint_origin = f_.joint_origin;
   const std::vector<Vec3>& axis = f_.axis;
@@ -136,6 +156,7 @@ class Model {
   const ModelSummary& summary = f_.summary;
   const std::vector<Joint>& joint = f_.joint;
   const int& general_joints = f_.general_joints;
+  const int& direction_nodes = f_.direction_nodes;
   const bool& axis_aligned = f_.axis_aligned;
   const std::vector<Mat6>& body_matrix = f_.body_matrix;
   const std::vector<SymInertia6>& body_sym = f_.body_sym;
@@ -147,6 +168,9 @@ class Model {
 
   // D_i <= singular_pivot_ratio * pivot_scale_i in ABA is a singular state.
   static constexpr double singular_pivot_ratio = 1e-12;
+  // A direction node with 1 + cos(theta) <= this (theta the angle between d and
+  // its parent's link) is singular: theta = pi, where R(d) is undefined.
+  static constexpr double singular_direction = 1e-10;
 };
 
 }  // namespace whip

@@ -45,6 +45,8 @@ int ModelBuilder::add_hinge(const HingeSpec& spec) {
   require_finite(spec.pivot_scale, who + " pivot scale");
   if (spec.pivot_scale <= 0.0) throw InputError(fmt::format("{}: pivot scale {} must be > 0", who, spec.pivot_scale));
 
+  fields_.joint_type.resize(static_cast<std::size_t>(fields_.nv), JointType::hinge);
+  fields_.joint_type.push_back(JointType::hinge);
   fields_.parent.push_back(spec.parent);
   fields_.joint_origin.push_back(spec.origin);
   fields_.axis.push_back(spec.axis);
@@ -58,6 +60,28 @@ int ModelBuilder::add_hinge(const HingeSpec& spec) {
   fields_.damping[n - 1] = spec.damping;
   fields_.nv = n;
   return n - 1;
+}
+
+int ModelBuilder::add_direction_node(const DirectionNodeSpec& spec) {
+  // The rates at rest are about body x and -y: the hinge2 node's axes.
+  HingeSpec h;
+  h.parent = spec.parent;
+  h.origin = spec.origin;
+  h.axis = Vec3(1.0, 0.0, 0.0);
+  h.stiffness = spec.stiffness;
+  h.damping = spec.damping;
+  h.pivot_scale = spec.pivot_scale;
+  h.name = spec.name + " x";
+  const int first = add_hinge(h);
+  h.parent = first;
+  h.origin = Vec3::Zero();
+  h.axis = Vec3(0.0, -1.0, 0.0);
+  h.body = spec.body;
+  h.name = spec.name + " y";
+  const int second = add_hinge(h);
+  fields_.joint_type[static_cast<std::size_t>(first)] = JointType::direction_first;
+  fields_.joint_type[static_cast<std::size_t>(second)] = JointType::direction_second;
+  return second;
 }
 
 void ModelBuilder::set_tip(int body, const Vec3& offset) {

@@ -18,12 +18,26 @@ struct HingeSpec {
   std::string name;
 };
 
+// A direction node (core/direction_node.hpp): two bodies at `origin`, the
+// first massless, the second carrying `body`; spring k on the angle between
+// the link and the parent's link, damper b on the perpendicular rates.
+struct DirectionNodeSpec {
+  int parent = -1;
+  Vec3 origin = Vec3::Zero();
+  Inertia body;
+  double stiffness = 0.0;
+  double damping = 0.0;
+  double pivot_scale = 1.0;
+  std::string name;  // the node; its parts are "<name> x" and "<name> y"
+};
+
 class ModelBuilder {
  public:
   ModelBuilder() = default;
   // Starts from a built model's tree: change it, then build() derives everything again.
   explicit ModelBuilder(const Model& model) : fields_(model.fields()) {}
   int add_hinge(const HingeSpec& spec);  // returns the new body index
+  int add_direction_node(const DirectionNodeSpec& spec);  // returns the second (mass) body
   void set_axis(int joint, const Vec3& axis);  // a unit axis for an existing hinge
   void set_tip(int body, const Vec3& offset);
   void set_gravity(const Vec3& g) { fields_.gravity = g; }

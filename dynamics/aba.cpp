@@ -1,6 +1,6 @@
 // ABA written once (RBDA Table 7.1: three passes over the tree), run in the
 // model's representation; each joint's traits (dynamics/joint_traits.hpp)
-// supply its transform, motion subspace and velocity-product terms.
+// supply its transform, motion subspace, velocity-product terms and spring.
 #include "dynamics/aba.hpp"
 
 #include "dynamics/checks.hpp"
@@ -24,12 +24,14 @@ Status aba_passes(const Model& model, Data& data, const VectorRef& q, const Vect
     Body& b = bodies[i];
     const Body* p = parent[i] >= 0 ? &bodies[parent[i]] : nullptr;
     Rep::visit(model, data, i, b, [&](auto& J) WHIP_LAMBDA_INLINE {
-      J.calc(q[i]);
+      J.calc(q.data() + model.joint[i].iq);
+      if (!J.regular()) data.singular_joint = i;
       joint_velocity(J, p, qd[i], b);
       J.cross_S(b.v, qd[i], b.bias);
     });
     Rep::start_articulated(model, i, b);
   }
+  if (data.singular_joint >= 0) return Status::singular;  // a direction node at theta = pi
 
   // Pass 2 (leaves to root): U_i = I^A_i S_i, D_i = S_i^T U_i, u_i = tau_i - S_i^T p_i;
   // the parent gains X^T (I^A - U D^-1 U^T) X and X^T (p + Ia c + U D^-1 u).
@@ -45,7 +47,7 @@ Status aba_passes(const Model& model, Data& data, const VectorRef& q, const Vect
         singular = true;
         return;
       }
-      const double u = tau[i] - model.stiffness[i] * q[i] - model.damping[i] * qd[i] - J.St(b.p);
+      const double u = tau[i] + J.spring(q.data() + model.joint[i].iq, model.stiffness[i]) - model.damping[i] * qd[i] - J.St(b.p);
       data.u[i] = u;
       const int pi = parent[i];
       if (pi < 0) return;

@@ -18,7 +18,7 @@ void crba_passes(const Model& model, Data& data, const VectorRef& q) {
   const int* parent = model.parent.data();
   for (int i = 0; i < n; ++i) {
     Body& b = bodies[i];
-    Rep::visit(model, data, i, b, [&](auto& J) WHIP_LAMBDA_INLINE { J.calc(q[i]); });
+    Rep::visit(model, data, i, b, [&](auto& J) WHIP_LAMBDA_INLINE { J.calc(q.data() + model.joint[i].iq); });
     b.I = Rep::body_inertia(model, i);
   }
   for (int i = n - 1; i >= 0; --i) {  // I^c_p += X_i^T I^c_i X_i

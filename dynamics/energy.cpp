@@ -1,21 +1,25 @@
 #include "dynamics/energy.hpp"
 
+#include "core/direction_node.hpp"
+
 namespace whip {
 
 double spring_energy(const Model& model, const VectorRef& q) {
-  return 0.5 * (model.stiffness.array() * q.array().square()).sum();
+  double e = 0.0;
+  for (int i = 0; i < model.nv; ++i) {
+    const Joint& j = model.joint[i];
+    if (j.kind == joint_kind::direction_second) continue;  // one spring per direction node
+    const double angle = j.kind == joint_kind::direction_first ? direction_angle(q.data() + j.iq) : q[j.iq];
+    e += 0.5 * model.stiffness[i] * angle * angle;  // 1/2 k q^2, a direction node's 1/2 k theta^2
+  }
+  return e;
 }
 
 Energy energy(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd, const Vec3& base_velocity) {
   forward_kinematics(model, data, q);
+  body_velocities(model, data, qd, base_velocity);
   Energy e;
-  Motion v0 = Motion::Zero();
-  v0.tail<3>() = base_velocity;
   for (int i = 0; i < model.nv; ++i) {
-    const int p = model.parent[i];
-    Motion vJ = Motion::Zero();
-    vJ.head<3>() = model.axis[i] * qd[i];
-    data.v[i] = data.X[i].apply_motion(p < 0 ? v0 : data.v[p]) + vJ;
     const Inertia& I = model.inertia[i];
     e.kinetic += 0.5 * data.v[i].dot(I.apply(data.v[i]));
     const Vec3 com = body_point(data, i, I.com);

@@ -1,5 +1,5 @@
 // Energies: kinetic 1/2 qd^T M qd, gravity sum m g z (z from the origin),
-// spring 1/2 sum k q^2.
+// spring 1/2 sum k q^2 (a direction node: 1/2 k theta^2, core/direction_node.hpp).
 #pragma once
 #include "core/data.hpp"
 #include "core/model.hpp"

@@ -6,7 +6,7 @@ void point_jacobian(const Model& model, const Data& data, int body, const Vec3& 
   J.setZero(3, model.nv);
   const Vec3 point = body_point(data, body, local);
   for (int j = body; j >= 0; j = model.parent[j]) {
-    const Vec3 axis_world = data.world_rotation[j] * model.axis[j];
+    const Vec3 axis_world = data.world_rotation[j] * motion_axis(model, data, j);
     J.col(j) = axis_world.cross(point - data.world_position[j]);
   }
 }

@@ -8,7 +8,9 @@
 // spatial motion/force [w; v], 3 for planar [w; vx; vz]), with
 // X the parent -> body Plücker transform and S the motion subspace (d x nv):
 //   nq, nv                         sizes in q and qd (1 and 1 for every hinge)
-//   calc(q)                        the joint's rotation for position q (jcalc, RBDA sec. 4.4)
+//   calc(q)                        the joint's rotation for its nq numbers at q (jcalc, RBDA sec. 4.4)
+//   regular()                      false in a singular configuration (a direction node at theta = pi)
+//   spring(q, k)                   the spring's generalised force (-k q for a hinge)
 //   motion_in(m, out)              out = X m
 //   force_out(f, parent)           parent += X^T f
 //   inertia_out(I, P)              P += X^T I X                (RBDA eq. 2.66)
@@ -17,10 +19,11 @@
 //   cross_S(v, x, out)             out = v x (S x)             (c_J = 0 for these joints, RBDA eq. 7.4)
 //   inertia_S(I, U)                U = I S
 //   transform(X)                   fills a whip::Transform (kinematics, energy, Jacobians)
-// A kind with nv > 1 (the 2-DOF direction node) supplies the same calls with
-// x a vector of nv and St returning nv numbers; the passes index q, qd by
-// Joint::iq, Joint::iv. Adding a kind: one traits type here, one case in the
-// visitor, its tests (docs/conventions.md).
+// The passes index q by Joint::iq and qd by the body. The 2-DOF direction node
+// is two bodies of one DOF each (dynamics/direction_traits.hpp), as the hinge2
+// node is; its S depends on q, so its bias includes c_J = dS/dt qd.
+// Adding a kind: one traits type, one case in the visitor
+// (dynamics/joint_visitor.hpp), its tests (docs/conventions.md).
 #pragma once
 #include <cmath>
 
@@ -79,10 +82,12 @@ struct AxisHinge {
   double c = c_out, s = s_out;
   double sign = joint.sign, offset = joint.offset;
 
-  WHIP_INLINE void calc(double q) {
-    c = c_out = std::cos(q);
-    s = s_out = sign * std::sin(q);
+  WHIP_INLINE void calc(const double* q) {
+    c = c_out = std::cos(q[0]);
+    s = s_out = sign * std::sin(q[0]);
   }
+  WHIP_INLINE bool regular() const { return true; }
+  WHIP_INLINE double spring(const double* q, double k) const { return -k * q[0]; }
   // v -> E v and v -> E^T v.
   WHIP_INLINE void rotate_in(const double* v, double* out) const {
     out[K] = v[K];
@@ -208,13 +213,12 @@ struct AxisHinge {
   }
 };
 
-// Hinge about any unit axis a, origin anywhere: E = R(a, q)^T in full.
-struct GeneralHinge {
-  static constexpr int nq = 1, nv = 1;
+// A joint transform in full: rotation E (parent -> body) and the joint origin r
+// (RBDA eq. 2.24, X = [E 0; -E rx E]), for joints whose E is no coordinate rotation.
+struct FullTransform {
   const Joint& joint;
   Mat3& E;
 
-  void calc(double q) { E.noalias() = axis_rotation(joint.axis, q).transpose(); }
   void motion_in(const double* m, double* out) const {
     const auto w = map3(m);
     const auto v = map3(m + 3);
@@ -236,16 +240,10 @@ struct GeneralHinge {
     map33(P.B) += W;
     add_sym(C, P.C);
   }
-  WHIP_INLINE void add_S(double x, double* m) const { map3(m) += joint.axis * x; }
-  WHIP_INLINE double St(const double* f) const { return joint.axis.dot(map3(f)); }
-  WHIP_INLINE void cross_S(const double* v, double x, double* out) const {
-    const Vec3 w = joint.axis * x;
-    map3(out) = map3(v).cross(w);
-    map3(out + 3) = map3(v + 3).cross(w);
-  }
-  void inertia_S(const SymInertia6& I, double* U) const {
-    map3(U) = unpack_sym(I.A) * joint.axis;
-    map3(U + 3) = map33(I.B).transpose() * joint.axis;
+  // U = I [s; 0] for an angular motion axis s.
+  static void inertia_axis(const SymInertia6& I, const Vec3& s, double* U) {
+    map3(U) = unpack_sym(I.A) * s;
+    map3(U + 3) = map33(I.B).transpose() * s;
   }
   WHIP_INLINE void transform(Transform& X) const {
     X.axis_index = -1;
@@ -254,6 +252,23 @@ struct GeneralHinge {
     X.translates = !joint.origin.isZero();
     X.translation_axis = joint.origin_axis;
   }
+};
+
+// Hinge about any unit axis a, origin anywhere: E = R(a, q)^T in full.
+struct GeneralHinge : FullTransform {
+  static constexpr int nq = 1, nv = 1;
+
+  void calc(const double* q) { E.noalias() = axis_rotation(joint.axis, q[0]).transpose(); }
+  WHIP_INLINE bool regular() const { return true; }
+  WHIP_INLINE double spring(const double* q, double k) const { return -k * q[0]; }
+  WHIP_INLINE void add_S(double x, double* m) const { map3(m) += joint.axis * x; }
+  WHIP_INLINE double St(const double* f) const { return joint.axis.dot(map3(f)); }
+  WHIP_INLINE void cross_S(const double* v, double x, double* out) const {
+    const Vec3 w = joint.axis * x;
+    map3(out) = map3(v).cross(w);
+    map3(out + 3) = map3(v + 3).cross(w);
+  }
+  void inertia_S(const SymInertia6& I, double* U) const { inertia_axis(I, joint.axis, U); }
 };
 
 // Hinge about -y of a planar model, in the planar representation [w; vx; vz]
@@ -267,10 +282,12 @@ struct PlanarHinge {
   double c = c_out, s = s_out;
   double rx = joint.origin.x(), rz = joint.origin.z();
 
-  WHIP_INLINE void calc(double q) {
-    c = c_out = std::cos(q);
-    s = s_out = std::sin(q);
+  WHIP_INLINE void calc(const double* q) {
+    c = c_out = std::cos(q[0]);
+    s = s_out = std::sin(q[0]);
   }
+  WHIP_INLINE bool regular() const { return true; }
+  WHIP_INLINE double spring(const double* q, double k) const { return -k * q[0]; }
   WHIP_INLINE void motion_in(const double* m, double* out) const {  // [w; E (v + w x r)]
     const double tx = m[1] - m[0] * rz, tz = m[2] + m[0] * rx;
     out[0] = m[0];
@@ -308,29 +325,5 @@ struct PlanarHinge {
     U[2] = I.a02;
   }
 };
-
-// Calls f with the traits object of a spatial joint: a switch over the closed
-// set of kinds. c, s: the joint's rotation scratch; E: a general hinge's
-// rotation (read only for that kind, may be null otherwise).
-template <class F>
-WHIP_INLINE void visit_spatial(const Joint& j, double& c, double& s, Mat3* E, F&& f) {
-  switch (j.kind) {
-#define WHIP_AXIS_CASE(K, T)         \
-  case joint_kind::axis_hinge(K, T): { \
-    AxisHinge<K, T> J{j, c, s};        \
-    f(J);                              \
-    return;                            \
-  }
-    WHIP_AXIS_CASE(0, -1) WHIP_AXIS_CASE(0, 0) WHIP_AXIS_CASE(0, 1) WHIP_AXIS_CASE(0, 2)
-    WHIP_AXIS_CASE(1, -1) WHIP_AXIS_CASE(1, 0) WHIP_AXIS_CASE(1, 1) WHIP_AXIS_CASE(1, 2)
-    WHIP_AXIS_CASE(2, -1) WHIP_AXIS_CASE(2, 0) WHIP_AXIS_CASE(2, 1) WHIP_AXIS_CASE(2, 2)
-#undef WHIP_AXIS_CASE
-    default: {
-      GeneralHinge J{j, *E};
-      f(J);
-      return;
-    }
-  }
-}
 
 }  // namespace whip::joints

@@ -1,18 +1,24 @@
 #include "dynamics/kinematics.hpp"
 
 #include "dynamics/checks.hpp"
-#include "dynamics/joint_traits.hpp"
+#include "dynamics/joint_visitor.hpp"
 
 namespace whip {
 
 namespace {
 
+DirectionScratch* direction_of(const Model& model, Data& data, int i) {
+  const Joint& j = model.joint[i];
+  const bool direction = j.kind == joint_kind::direction_first || j.kind == joint_kind::direction_second;
+  return direction ? &data.direction[static_cast<std::size_t>(j.slot)] : nullptr;
+}
+
 // X_i from each joint's traits (the joint's own rotation and shift).
 void update_joint_transforms_prefix(const Model& model, Data& data, const VectorRef& q, int count) {
   for (int i = 0; i < count; ++i) {
     Transform& X = data.X[i];
-    joints::visit_spatial(model.joint[i], X.c, X.s, &X.E, [&](auto& J) {
-      J.calc(q[i]);
+    joints::visit_spatial(model.joint[i], X.c, X.s, &X.E, direction_of(model, data, i), [&](auto& J) {
+      J.calc(q.data() + model.joint[i].iq);
       J.transform(X);
     });
   }
@@ -51,13 +57,32 @@ void forward_kinematics_prefix(const Model& model, Data& data, const VectorRef& 
   }
 }
 
+Vec3 motion_axis(const Model& model, const Data& data, int i) {
+  const Joint& j = model.joint[i];
+  if (j.kind == joint_kind::direction_first) return Vec3(1.0, 0.0, data.direction[j.slot].beta[0]);
+  if (j.kind == joint_kind::direction_second) return Vec3(0.0, -1.0, data.direction[j.slot].beta[1]);
+  return model.axis[i];
+}
+
+void body_velocities(const Model& model, Data& data, const VectorRef& qd, const Vec3& base_velocity) {
+  Motion v0 = Motion::Zero();
+  v0.tail<3>() = base_velocity;
+  for (int i = 0; i < model.nv; ++i) {
+    const int p = model.parent[i];
+    Motion vJ = Motion::Zero();
+    vJ.head<3>() = motion_axis(model, data, i) * qd[i];
+    data.v[i] = data.X[i].apply_motion(p < 0 ? v0 : data.v[p]) + vJ;
+  }
+}
+
 Vec3 point_position(const Model& model, const VectorRef& q, int body, const Vec3& local) {
   detail::check_size("point_position", "q", q.size(), "model.nq", model.nq);
   Vec3 p = local;
   Transform X;
+  DirectionScratch dir;  // a direction node's second body needs none of it: its transform is the identity
   for (int j = body; j >= 0; j = model.parent[j]) {  // p in body j's frame -> parent's frame
-    joints::visit_spatial(model.joint[j], X.c, X.s, &X.E, [&](auto& J) {
-      J.calc(q[j]);
+    joints::visit_spatial(model.joint[j], X.c, X.s, &X.E, &dir, [&](auto& J) {
+      J.calc(q.data() + model.joint[j].iq);
       J.transform(X);
     });
     p = X.rotate_out(p) + model.joint_origin[j];

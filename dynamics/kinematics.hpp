@@ -16,6 +16,14 @@ void forward_kinematics(const Model& model, Data& data, const VectorRef& q);
 // The same for bodies 0 .. count-1 only (parents precede children), e.g. the arm.
 void forward_kinematics_prefix(const Model& model, Data& data, const VectorRef& q, int count);
 
+// The angular motion axis s_i of joint i in its body's frame, S_i = [s_i; 0]
+// (every joint here turns its body about the body origin), after
+// forward_kinematics: the hinge axis, or a direction node's q-dependent axes.
+Vec3 motion_axis(const Model& model, const Data& data, int i);
+// data.v: body velocities v_i = X_i v_p + S_i qd_i (RBDA eq. 5.7), the root's
+// parent moving at `base_velocity` (linear), after forward_kinematics.
+void body_velocities(const Model& model, Data& data, const VectorRef& qd, const Vec3& base_velocity = Vec3::Zero());
+
 // World position of `local` in `body` for configuration q, walking from the
 // body up to the root: no Data, one sin/cos per joint on the path.
 Vec3 point_position(const Model& model, const VectorRef& q, int body, const Vec3& local);

@@ -11,6 +11,7 @@
 
 #include "core/error.hpp"
 #include "dynamics/aba.hpp"
+#include "dynamics/configuration.hpp"
 #include "dynamics/crba.hpp"
 
 namespace whip {
@@ -101,8 +102,9 @@ Linearization linearize_analytic(const WhipSpec& whip, double gravity) {
 Linearization linearize_engine(const Model& model, const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0,
                                const Eigen::VectorXd& tau0, const LinearizeOptions& options) {
   const int n = model.nv;
-  if (q0.size() != n || qd0.size() != n || tau0.size() != n)
-    throw InputError("linearisation point has the wrong size for a model with " + std::to_string(n) + " DOF");
+  if (q0.size() != model.nq || qd0.size() != n || tau0.size() != n)
+    throw InputError("linearisation point has the wrong size for a model with nq = " + std::to_string(model.nq) +
+                     ", nv = " + std::to_string(n));
   if (!(options.position_step > 0.0) || !(options.velocity_step > 0.0))
     throw InputError("finite-difference steps must be > 0");
   Data data(model);
@@ -116,12 +118,18 @@ Linearization linearize_engine(const Model& model, const Eigen::VectorXd& q0, co
                                " while linearising");
     out = data.qdd;
   };
+  // Positions in tangent coordinates: q0 (+) (+-h e_j) (dynamics/configuration.hpp),
+  // a hinge angle +-h or a direction node turned by +-h about its rate axis j.
   for (int j = 0; j < n; ++j) {
-    const double h = options.position_step * std::max(1.0, std::abs(q0[j]));
+    const Joint& jt = model.joint[j];
+    const bool hinge = jt.kind != joint_kind::direction_first && jt.kind != joint_kind::direction_second;
+    const double h = options.position_step * (hinge ? std::max(1.0, std::abs(q0[jt.iq])) : 1.0);
+    const Eigen::VectorXd e = Eigen::VectorXd::Unit(n, j);
     Eigen::VectorXd q = q0;
-    q[j] = q0[j] + h;
+    integrate_configuration(model, q, e, h);
     qdd(q, qd0, plus);
-    q[j] = q0[j] - h;
+    q = q0;
+    integrate_configuration(model, q, e, -h);
     qdd(q, qd0, minus);
     lin.dqdd_dq.col(j) = (plus - minus) / (2.0 * h);
   }
@@ -142,7 +150,7 @@ Linearization linearize_engine(const Model& model, const Eigen::VectorXd& q0, co
 
 Linearization linearize_engine(const Model& model, const LinearizeOptions& options) {
   const Eigen::VectorXd z = Eigen::VectorXd::Zero(model.nv);
-  return linearize_engine(model, z, z, z, options);
+  return linearize_engine(model, neutral_configuration(model), z, z, options);
 }
 
 Eigen::MatrixXd state_matrix(const Linearization& lin) {

@@ -82,12 +82,14 @@ struct LinearizeOptions {
 };
 
 // Central differences of aba() about (q0, qd0) with applied torques tau0
-// (an equilibrium: aba(q0, qd0, tau0) = 0; not checked). M is crba(q0);
+// (an equilibrium: aba(q0, qd0, tau0) = 0; not checked), in the tangent
+// coordinates of dynamics/configuration.hpp (size nv; the hinge angles
+// themselves for hinge trees). M is crba(q0);
 // stiffness and damping are -M dqdd_dq and -M dqdd_dqd. Throws
 // LinearizationError on a singular state. 4 nv aba calls.
 Linearization linearize_engine(const Model& model, const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0,
                                const Eigen::VectorXd& tau0, const LinearizeOptions& options = {});
-// About the rest state q = qd = tau = 0 (hanging straight down).
+// About the rest state (neutral_configuration, qd = tau = 0: hanging straight down).
 Linearization linearize_engine(const Model& model, const LinearizeOptions& options = {});
 
 // The state matrix A = [0 I; dqdd_dq dqdd_dqd] (eq. 5.1, A.20), x = (q, qd).

@@ -20,7 +20,7 @@ void momentum_passes(const Model& model, Data& data, const VectorRef& q, const V
     Body& b = bodies[i];
     const Body* par = parent[i] >= 0 ? &bodies[parent[i]] : nullptr;
     Rep::visit(model, data, i, b, [&](auto& J) WHIP_LAMBDA_INLINE {
-      J.calc(q[i]);
+      J.calc(q.data() + model.joint[i].iq);
       joint_velocity(J, par, qd[i], b);
     });
     Rep::momentum(model, i, b.v, b.p);

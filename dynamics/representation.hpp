@@ -9,7 +9,7 @@
 
 #include "core/data.hpp"
 #include "core/model.hpp"
-#include "dynamics/joint_traits.hpp"
+#include "dynamics/joint_visitor.hpp"
 
 namespace whip {
 
@@ -22,8 +22,10 @@ struct SpatialRep {
   template <class F>
   WHIP_INLINE static void visit(const Model& m, Data& d, int i, Body& b, F&& f) {
     const Joint& j = m.joint[i];
-    Mat3* E = j.slot >= 0 ? &d.general_rotation[static_cast<std::size_t>(j.slot)] : nullptr;
-    joints::visit_spatial(j, b.c, b.s, E, f);
+    const auto slot = static_cast<std::size_t>(j.slot);
+    Mat3* E = j.kind == joint_kind::general_hinge ? &d.general_rotation[slot] : nullptr;
+    DirectionScratch* dir = j.slot >= 0 && j.kind != joint_kind::general_hinge ? &d.direction[slot] : nullptr;
+    joints::visit_spatial(j, b.c, b.s, E, dir, f);
   }
   WHIP_INLINE static const Inertia& body_inertia(const Model& m, int i) { return m.body_sym[i]; }
   WHIP_INLINE static void base_acceleration(const Model& m, const Vec3& base, double* a0) {

@@ -24,7 +24,7 @@ void rnea_passes(const Model& model, Data& data, const VectorRef& q, const Vecto
     Body& b = bodies[i];
     const Body* p = parent[i] >= 0 ? &bodies[parent[i]] : nullptr;
     Rep::visit(model, data, i, b, [&](auto& J) WHIP_LAMBDA_INLINE {
-      J.calc(q[i]);
+      J.calc(q.data() + model.joint[i].iq);
       joint_velocity(J, p, qd[i], b);
       J.motion_in(p ? p->a : a0, b.a);
       J.cross_S(b.v, qd[i], b.bias);
@@ -33,11 +33,11 @@ void rnea_passes(const Model& model, Data& data, const VectorRef& q, const Vecto
     });
     Rep::body_force(model, i, b.v, b.a, b.p);
   }
-  // tau_i = S_i^T f_i + k q + b qd, f_p += X_i^T f_i.
+  // tau_i = S_i^T f_i - spring_i + b qd (a hinge's spring: -k q), f_p += X_i^T f_i.
   for (int i = n - 1; i >= 0; --i) {
     Body& b = bodies[i];
     Rep::visit(model, data, i, b, [&](auto& J) WHIP_LAMBDA_INLINE {
-      data.tau[i] = J.St(b.p) + model.stiffness[i] * q[i] + model.damping[i] * qd[i];
+      data.tau[i] = J.St(b.p) - J.spring(q.data() + model.joint[i].iq, model.stiffness[i]) + model.damping[i] * qd[i];
       if (parent[i] >= 0) J.force_out(b.p, bodies[parent[i]].p);
     });
   }

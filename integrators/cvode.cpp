@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "integrators/direction_chart.hpp"
 
 namespace whip {
 
@@ -30,7 +31,10 @@ std::string flag_name(int flag) {
 struct Cvode::Impl {
   Cvode* self = nullptr;
   IntegratorOptions options;
-  int n = 0;  // joints; the state is [q, qd, W, W_abs]
+  int n = 0;  // DOF; the state is [y, qd, W, W_abs], y = q for hinge trees, else the chart's coordinates
+  std::unique_ptr<DirectionChart> chart;  // models with direction nodes (integrators/direction_chart.hpp)
+  Eigen::VectorXd q_chart;                // the configuration at a chart point (size nq)
+  long recentrings = 0;
   SUNContext ctx = nullptr;
   void* mem = nullptr;
   N_Vector y = nullptr, abstol = nullptr;
@@ -56,13 +60,19 @@ struct Cvode::Impl {
   static int rhs(realtype t, N_Vector yv, N_Vector ydot, void* user) {
     return static_cast<Impl*>(user)->evaluate(t, N_VGetArrayPointer(yv), N_VGetArrayPointer(ydot));
   }
+  static int roots(realtype, N_Vector yv, realtype* g, void* user) {
+    static_cast<Impl*>(user)->chart->root_functions(N_VGetArrayPointer(yv), g);
+    return 0;
+  }
   static void on_error(int code, const char* module, const char* function, char* msg, void* user) {
     if (code < 0) static_cast<Impl*>(user)->error = fmt::format("{} {}: {}", module, function, msg);
   }
 
   int evaluate(double t, const double* yp, double* dp) {
     System& sys = self->system_;
-    const Eigen::Map<const Eigen::VectorXd> q(yp, n), qd(yp + n, n);
+    const Eigen::Map<const Eigen::VectorXd> qd(yp + n, n);
+    if (chart) chart->configuration(yp, q_chart.data());
+    const Eigen::Map<const Eigen::VectorXd> q(chart ? q_chart.data() : yp, chart ? q_chart.size() : n);
     if (sys.acceleration(t, q, qd) != Status::ok) {
       singular_joint = sys.data().singular_joint;
       return -1;  // unrecoverable
@@ -70,7 +80,10 @@ struct Cvode::Impl {
     const Eigen::VectorXd& qdd = sys.data().qdd;
     if (!qdd.allFinite()) return 1;  // recoverable: CVODE retries with a smaller step
     const double P = sys.input_power(t, q, qd, sys.tau());
-    Eigen::Map<Eigen::VectorXd>(dp, n) = qd;
+    if (chart)
+      chart->chart_rate(yp, q.data(), qd.data(), dp);
+    else
+      Eigen::Map<Eigen::VectorXd>(dp, n) = qd;
     Eigen::Map<Eigen::VectorXd>(dp + n, n) = qdd;
     dp[2 * n] = P;
     dp[2 * n + 1] = std::abs(P);
@@ -110,6 +123,7 @@ struct Cvode::Impl {
       check(CVodeSetErrHandlerFn(mem, on_error, this), "SetErrHandlerFn");
       check(CVodeSetMaxNumSteps(mem, options.max_steps), "SetMaxNumSteps");
       if (options.max_step > 0.0) check(CVodeSetMaxStep(mem, options.max_step), "SetMaxStep");
+      if (chart) check(CVodeRootInit(mem, chart->roots(), roots), "RootInit");
       initialised = true;
     }
     begin_segment(t);
@@ -121,6 +135,10 @@ Cvode::Cvode(System system, const IntegratorOptions& options) : Integrator(std::
   m.self = this;
   m.options = options;
   m.n = system_.nv();
+  if (model().direction_nodes > 0) {
+    m.chart = std::make_unique<DirectionChart>(model());
+    m.q_chart = Eigen::VectorXd::Zero(model().nq);
+  }
   m.breakpoints = system_.inputs().all_breakpoints();
   const sunindextype len = 2 * m.n + 2;
   if (SUNContext_Create(nullptr, &m.ctx) != 0) throw std::runtime_error("SUNContext_Create failed");
@@ -141,8 +159,12 @@ void Cvode::reset(double t0, const VectorRef& q, const VectorRef& qd) {
   Integrator::reset(t0, q, qd);
   Impl& m = *impl_;
   double* y = N_VGetArrayPointer(m.y);
-  Eigen::Map<Eigen::VectorXd>(y, m.n) = q;
+  if (m.chart)
+    m.chart->centre(q_.data(), y);
+  else
+    Eigen::Map<Eigen::VectorXd>(y, m.n) = q;
   Eigen::Map<Eigen::VectorXd>(y + m.n, m.n) = qd;
+  m.recentrings = 0;
   y[2 * m.n] = y[2 * m.n + 1] = 0.0;
   m.next_bp = 0;
   while (m.next_bp < m.breakpoints.size() && m.breakpoints[m.next_bp] <= t0) ++m.next_bp;
@@ -172,6 +194,14 @@ StepStatus Cvode::advance_to(double t_out) {
                            model().joint_names[static_cast<std::size_t>(m.singular_joint)] + "'");
       return failure(StepCode::solver_failure, t_ret, fmt::format("{} ({})", flag_name(flag), m.error));
     }
+    if (flag == CV_ROOT_RETURN) {  // a direction node passed its chart's max angle
+      t_ = t_ret;
+      if (m.chart->recentre(y) > 0) {
+        ++m.recentrings;
+        m.restart(t_ret);
+      }
+      continue;
+    }
     t_ = target;  // the stop time, or the dense output at t_out
     if (target == bp) {
       ++m.next_bp;
@@ -179,7 +209,10 @@ StepStatus Cvode::advance_to(double t_out) {
     }
   }
   const int n = m.n;
-  q_ = Eigen::Map<const Eigen::VectorXd>(y, n);
+  if (m.chart)
+    m.chart->configuration(y, q_.data());
+  else
+    q_ = Eigen::Map<const Eigen::VectorXd>(y, n);
   qd_ = Eigen::Map<const Eigen::VectorXd>(y + n, n);
   work_ = y[2 * n];
   work_abs_ = y[2 * n + 1];
@@ -195,6 +228,7 @@ IntegratorStats Cvode::stats() const {
   }
   s.steps = impl_->steps_done + steps;
   s.newton_iterations = impl_->nonlin_done + it;
+  s.chart_recentrings = impl_->recentrings;
   return s;
 }
 

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "dynamics/configuration.hpp"
 #include "integrators/cvode.hpp"
 #include "integrators/rk4.hpp"
 #include "integrators/semi_implicit_euler.hpp"
@@ -43,11 +44,12 @@ void IntegratorOptions::validate() const {
 }
 
 Integrator::Integrator(System system)
-    : system_(std::move(system)), q_(Eigen::VectorXd::Zero(system_.nv())), qd_(Eigen::VectorXd::Zero(system_.nv())) {}
+    : system_(std::move(system)), q_(neutral_configuration(system_.model())), qd_(Eigen::VectorXd::Zero(system_.nv())) {}
 
 void Integrator::reset(double t0, const VectorRef& q, const VectorRef& qd) {
   if (q.size() != q_.size() || qd.size() != qd_.size())
-    throw InputError(fmt::format("initial state has sizes q:{} qd:{}: expected {} each", q.size(), qd.size(), q_.size()));
+    throw InputError(fmt::format("initial state has sizes q:{} qd:{}: expected nq = {} and nv = {}", q.size(),
+                                 qd.size(), q_.size(), qd_.size()));
   t_ = t0;
   q_ = q;
   qd_ = qd;

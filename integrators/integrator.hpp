@@ -31,6 +31,7 @@ struct IntegratorOptions {
   double max_step = 0.0;          // 0: unlimited
   long max_steps = 10000000;      // per output interval
   // All: |qd_i| above this is divergence.
+  // (Models with direction nodes: the symplectic scheme refuses them, InputError.)
   double max_velocity = 1e6;
   void validate() const;          // throws InputError naming the value
 };
@@ -49,6 +50,7 @@ struct IntegratorStats {
   long evaluations = 0;     // dynamics evaluations (ABA calls; VI residuals)
   long newton_iterations = 0;
   long factorizations = 0;  // Newton matrix factorizations (symplectic)
+  long chart_recentrings = 0;  // CVODE's direction-node chart re-centred (integrators/direction_chart.hpp)
 };
 
 class Integrator {

@@ -1,5 +1,7 @@
 #include "integrators/semi_implicit_euler.hpp"
 
+#include "dynamics/configuration.hpp"
+
 namespace whip {
 
 SemiImplicitEuler::SemiImplicitEuler(System system, double h, bool explicit_damping)
@@ -14,7 +16,10 @@ StepStatus SemiImplicitEuler::do_step(double t, double /*t_next*/, double h) {
                        model().joint_names[static_cast<std::size_t>(system_.data().singular_joint)] + "'");
   add_work(h, system_.input_power(t, q_, qd_, system_.tau()));
   qd_.noalias() += h * system_.data().qdd;
-  q_.noalias() += h * qd_;
+  if (model().direction_nodes > 0)
+    integrate_configuration(model(), q_, qd_, h);  // d <- exp(h [w]x) d on the sphere
+  else
+    q_.noalias() += h * qd_;
   return {};
 }
 

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "dynamics/configuration.hpp"
 #include "dynamics/energy.hpp"
 #include "dynamics/jacobian.hpp"
 
@@ -23,7 +24,8 @@ void SimulationOptions::validate() const {
 
 void write_csv(std::ostream& out, const Trajectory& tr) {
   out << "t";
-  for (int i = 0; i < tr.nv; ++i) out << ",q" << i + 1;
+  for (int i = 0; i < tr.nq; ++i)
+    out << ',' << (static_cast<std::size_t>(i) < tr.q_names.size() ? tr.q_names[i] : fmt::format("q{}", i + 1));
   for (int i = 0; i < tr.nv; ++i) out << ",qd" << i + 1;
   out << ",kinetic,gravity,spring,total,tip_x,tip_y,tip_z\n";
   for (int r = 0; r < tr.rows; ++r) {
@@ -34,7 +36,7 @@ void write_csv(std::ostream& out, const Trajectory& tr) {
 
 Simulator::Simulator(const Model& model, Inputs inputs, const IntegratorOptions& options)
     : model_(&model), base_(inputs.base), integrator_(make_integrator(model, std::move(inputs), options)), data_(model) {
-  forward_kinematics(model, data_, Eigen::VectorXd::Zero(model.nv));
+  forward_kinematics(model, data_, neutral_configuration(model));
   for (int i = 0; i < model.nv; ++i) {
     const Inertia& I = model.inertia[i];
     gravity_scale_ += I.mass * model.gravity.norm() * body_point(data_, i, I.com).norm();
@@ -54,6 +56,8 @@ SimulationResult Simulator::run(const VectorRef& q0, const VectorRef& qd0, const
   SimulationResult res;
   Trajectory& tr = res.trajectory;
   tr.nv = n;
+  tr.nq = model.nq;
+  tr.q_names = configuration_names(model);
   tr.samples.resize(last + 1 + (extra ? 1 : 0), tr.cols());
   Integrator& integ = *integrator_;
   integ.reset(opt.t0, q0, qd0);
@@ -104,8 +108,8 @@ SimulationResult Simulator::run(const VectorRef& q0, const VectorRef& qd0, const
     const double gravity = e.gravity - mass * model.gravity.dot(pb);
     auto row = tr.samples.row(tr.rows);
     row(0) = t;
-    row.segment(1, n) = q.transpose();
-    row.segment(1 + n, n) = qd.transpose();
+    row.segment(1, tr.nq) = q.transpose();
+    row.segment(1 + tr.nq, n) = qd.transpose();
     row(tr.col_kinetic()) = e.kinetic;
     row(tr.col_gravity()) = gravity;
     row(tr.col_spring()) = e.spring;

@@ -17,6 +17,7 @@
 #pragma once
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -34,21 +35,24 @@ struct SimulationOptions {
 
 enum class SimulationStatus { ok, diverged, singular, solver_failure };
 
-// One row per sample: t, q_1..q_n, qd_1..qd_n, kinetic, gravity, spring, total, tip x, y, z.
+// One row per sample: t, q_1..q_nq, qd_1..qd_nv, kinetic, gravity, spring, total, tip x, y, z
+// (nq = nv for hinge trees; a direction node's q is d_x, d_y, d_z).
 // Energies are inertial (the pivot's velocity and height included), gravity is
 // sum m g z with z = 0 at the pivot's rest position; the tip is in the world.
 struct Trajectory {
   int nv = 0;
+  int nq = 0;
   int rows = 0;
   Eigen::MatrixXd samples;
+  std::vector<std::string> q_names;  // CSV names of the q columns (configuration_names)
   int col_q(int i) const { return 1 + i; }
-  int col_qd(int i) const { return 1 + nv + i; }
-  int col_kinetic() const { return 1 + 2 * nv; }
-  int col_gravity() const { return 2 + 2 * nv; }
-  int col_spring() const { return 3 + 2 * nv; }
-  int col_total() const { return 4 + 2 * nv; }
-  int col_tip() const { return 5 + 2 * nv; }
-  int cols() const { return 8 + 2 * nv; }
+  int col_qd(int i) const { return 1 + nq + i; }
+  int col_kinetic() const { return 1 + nq + nv; }
+  int col_gravity() const { return 2 + nq + nv; }
+  int col_spring() const { return 3 + nq + nv; }
+  int col_total() const { return 4 + nq + nv; }
+  int col_tip() const { return 5 + nq + nv; }
+  int cols() const { return 8 + nq + nv; }
   double t(int row) const { return samples(row, 0); }
   double total_energy(int row) const { return samples(row, col_total()); }
 };

@@ -2,6 +2,10 @@
 
 #include <algorithm>
 
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+
 #include "dynamics/crba.hpp"
 #include "dynamics/rnea.hpp"
 #include "integrators/lagrangian.hpp"
@@ -10,6 +14,11 @@ namespace whip {
 
 Symplectic::Symplectic(System system, double h)
     : FixedStepIntegrator(std::move(system), h), ldlt_(system_.nv()), ldlt_mass_(system_.nv()) {
+  if (model().direction_nodes > 0)
+    throw InputError(fmt::format(
+        "integrator symplectic: the model has {} direction node(s), whose configuration (a unit direction, nq = 3) "
+        "is no vector of angles; the variational scheme needs nq = nv: expected semi-implicit-euler, rk4 or cvode",
+        model().direction_nodes));
   const Eigen::VectorXd z = Eigen::VectorXd::Zero(system_.nv());
   p_ = delta_ = d1_ = d2_ = qm_ = v_ = pm_ = dT_ = F_ = R_ = dx_ = cq_ = cp_ = z;
   J_ = Eigen::MatrixXd::Zero(system_.nv(), system_.nv());

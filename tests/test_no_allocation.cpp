@@ -11,6 +11,7 @@
 #include "control/impedance.hpp"
 #include "core/builders.hpp"
 #include "dynamics/aba.hpp"
+#include "dynamics/configuration.hpp"
 #include "dynamics/crba.hpp"
 #include "dynamics/energy.hpp"
 #include "dynamics/rnea.hpp"
@@ -166,6 +167,57 @@ TEST_CASE("fixed-step integrators allocate nothing per step", "[alloc][integrato
     REQUIRE(fixed->step_index() == 620);
     REQUIRE(by_step == 0);
     REQUIRE(by_advance == 0);
+  }
+}
+
+// The direction node (nq != nv): the passes, its configuration update and
+// semi-implicit Euler and RK4 on the sphere, on the fitted whip held by the
+// spatial arm.
+TEST_CASE("direction-node dynamics and integrators allocate nothing per step", "[alloc][direction]") {
+  if (!WHIP_COUNT_ALLOCATIONS) {
+    WARN("allocation counting is off under AddressSanitizer: run the plain build's whip_tests");
+    return;
+  }
+  WhipSpec w = WhipSpec::uniform(25, 0.072, 0.012, 0.242, 0.092);
+  w.spatial = true;
+  w.node_radius = default_spatial_node_radius;
+  w.node_joint = NodeJoint::direction;
+  const Model model = build_model(w, ArmKind::spatial);
+  REQUIRE(model.nq == model.nv + 25);
+  Data data(model);
+  Eigen::VectorXd q = neutral_configuration(model), qd = Eigen::VectorXd::Constant(model.nv, 0.1);
+  integrate_configuration(model, q, Eigen::VectorXd::Constant(model.nv, 0.3), 1.0);
+  const Eigen::VectorXd tau = Eigen::VectorXd::Zero(model.nv);
+  Eigen::VectorXd rate = Eigen::VectorXd::Zero(model.nq);
+  bool all_ok = true;
+  const long before = g_allocations.load();  // no Catch2 assertion inside: it allocates
+  for (int k = 0; k < 10; ++k) {
+    all_ok = all_ok && aba(model, data, q, qd, tau) == Status::ok;
+    rnea(model, data, q, qd, data.qdd);
+    crba(model, data, q);
+    (void)energy(model, data, q, qd);
+    configuration_rate(model, q, qd, rate);
+    integrate_configuration(model, q, qd, 1e-4);
+  }
+  const long by_passes = g_allocations.load() - before;
+  REQUIRE(all_ok);
+  REQUIRE(by_passes == 0);
+  for (IntegratorKind kind : {IntegratorKind::semi_implicit_euler, IntegratorKind::rk4}) {
+    IntegratorOptions options;
+    options.kind = kind;
+    options.dt = 1e-4;
+    std::unique_ptr<Integrator> integrator = make_integrator(model, Inputs{}, options);
+    auto* fixed = dynamic_cast<FixedStepIntegrator*>(integrator.get());
+    REQUIRE(fixed != nullptr);
+    fixed->reset(0.0, q, qd);
+    for (int k = 0; k < 20; ++k) all_ok = fixed->step().ok() && all_ok;  // warm-up
+    const long before_steps = g_allocations.load();
+    for (int k = 0; k < 300; ++k) all_ok = fixed->step().ok() && all_ok;
+    all_ok = fixed->advance_to(fixed->time() + 300 * options.dt).ok() && all_ok;
+    const long by_steps = g_allocations.load() - before_steps;
+    CAPTURE(to_string(kind));
+    REQUIRE(all_ok);
+    REQUIRE(by_steps == 0);
   }
 }
 

@@ -1,0 +1,78 @@
+#include "dynamics/configuration.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/direction_node.hpp"
+#include "dynamics/checks.hpp"
+
+namespace whip {
+
+Eigen::VectorXd neutral_configuration(const Model& model) {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nq);
+  for (int i = 0; i < model.nv; ++i)
+    if (is_direction_first(model, i)) q[model.joint[i].iq + 2] = -1.0;
+  return q;
+}
+
+void integrate_configuration(const Model& model, Eigen::Ref<Eigen::VectorXd> q, const VectorRef& qd, double h) {
+  detail::check_size("integrate_configuration", "q", q.size(), "model.nq", model.nq);
+  detail::check_size("integrate_configuration", "qd", qd.size(), "model.nv", model.nv);
+  DirectionScratch ds;
+  for (int i = 0; i < model.nv; ++i) {
+    const Joint& j = model.joint[i];
+    if (j.kind == joint_kind::direction_second) continue;
+    if (j.kind == joint_kind::direction_first) {
+      direction_calc(q.data() + j.iq, ds);
+      q.segment<3>(j.iq) = direction_step(ds, qd[i], qd[i + 1], h);
+    } else {
+      q[j.iq] += h * qd[i];
+    }
+  }
+}
+
+void configuration_rate(const Model& model, const VectorRef& q, const VectorRef& qd, Eigen::Ref<Eigen::VectorXd> rate) {
+  detail::check_size("configuration_rate", "q", q.size(), "model.nq", model.nq);
+  detail::check_size("configuration_rate", "qd", qd.size(), "model.nv", model.nv);
+  detail::check_size("configuration_rate", "rate", rate.size(), "model.nq", model.nq);
+  DirectionScratch ds;
+  for (int i = 0; i < model.nv; ++i) {
+    const Joint& j = model.joint[i];
+    if (j.kind == joint_kind::direction_second) continue;
+    if (j.kind == joint_kind::direction_first) {
+      direction_calc(q.data() + j.iq, ds);
+      rate.segment<3>(j.iq) = direction_rate(ds, qd[i], qd[i + 1]);
+    } else {
+      rate[j.iq] = qd[i];
+    }
+  }
+}
+
+void normalize_configuration(const Model& model, Eigen::Ref<Eigen::VectorXd> q) {
+  for (int i = 0; i < model.nv; ++i)
+    if (is_direction_first(model, i)) q.segment<3>(model.joint[i].iq).normalize();
+}
+
+std::vector<std::string> configuration_names(const Model& model) {
+  std::vector<std::string> names;
+  int node = 0;
+  for (int i = 0; i < model.nv; ++i) {
+    const Joint& j = model.joint[i];
+    if (j.kind == joint_kind::direction_first) {
+      ++node;
+      for (const char* axis : {"x", "y", "z"}) names.push_back("d" + std::to_string(node) + "_" + axis);
+    } else if (j.kind != joint_kind::direction_second) {
+      names.push_back("q" + std::to_string(j.iq + 1));
+    }
+  }
+  return names;
+}
+
+double direction_norm_error(const Model& model, const VectorRef& q) {
+  double e = 0.0;
+  for (int i = 0; i < model.nv; ++i)
+    if (is_direction_first(model, i)) e = std::max(e, std::abs(q.segment<3>(model.joint[i].iq).norm() - 1.0));
+  return e;
+}
+
+}  // namespace whip

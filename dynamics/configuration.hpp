@@ -1,0 +1,41 @@
+// Operations on configurations q (size nq) with velocities qd (size nv), as
+// Pinocchio's neutral / integrate: for a hinge q_i is an angle and its rate is
+// qd_i; a direction node's q is its unit link direction d (3 numbers) and its
+// rates are (u1, u2) (core/direction_node.hpp). None of these allocate.
+#pragma once
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/model.hpp"
+#include "dynamics/kinematics.hpp"
+
+namespace whip {
+
+// The rest state: every hinge at 0, every direction along its parent's link (0, 0, -1).
+Eigen::VectorXd neutral_configuration(const Model& model);
+
+// q <- q (+) h qd: a hinge angle q + h qd, a direction d <- exp(h [w]x) d
+// (the exact rotation at the constant perpendicular angular velocity w).
+void integrate_configuration(const Model& model, Eigen::Ref<Eigen::VectorXd> q, const VectorRef& qd, double h);
+
+// dq/dt (size nq): qd for a hinge, d' = w x d for a direction node.
+void configuration_rate(const Model& model, const VectorRef& q, const VectorRef& qd, Eigen::Ref<Eigen::VectorXd> rate);
+
+// Puts each direction back on the unit sphere (after a step in R^3).
+void normalize_configuration(const Model& model, Eigen::Ref<Eigen::VectorXd> q);
+
+// The largest |1 - |d|| over the direction nodes (0 without any).
+double direction_norm_error(const Model& model, const VectorRef& q);
+
+// Names of the q entries: "q<k>" (k = 1 + index in q) for a hinge, "d<n>_x",
+// "d<n>_y", "d<n>_z" for the n-th direction node (1-based).
+std::vector<std::string> configuration_names(const Model& model);
+
+// A direction node's first body (the one that owns its d in q).
+inline bool is_direction_first(const Model& model, int i) {
+  return model.joint[i].kind == joint_kind::direction_first;
+}
+
+}  // namespace whip

@@ -1,0 +1,44 @@
+// The visitor that hands each spatial joint's traits object to a pass: a
+// switch over the closed set of kinds (core/model.hpp, joint_kind), so no call
+// is virtual.
+#pragma once
+#include "dynamics/direction_traits.hpp"
+#include "dynamics/joint_traits.hpp"
+
+namespace whip::joints {
+
+// Calls f with the traits object of a spatial joint. c, s: the joint's rotation
+// scratch; E: a general hinge's rotation; dir: a direction node's geometry
+// (each read only for its kind, may be null otherwise).
+template <class F>
+WHIP_INLINE void visit_spatial(const Joint& j, double& c, double& s, Mat3* E, DirectionScratch* dir, F&& f) {
+  switch (j.kind) {
+#define WHIP_AXIS_CASE(K, T)         \
+  case joint_kind::axis_hinge(K, T): { \
+    AxisHinge<K, T> J{j, c, s};        \
+    f(J);                              \
+    return;                            \
+  }
+    WHIP_AXIS_CASE(0, -1) WHIP_AXIS_CASE(0, 0) WHIP_AXIS_CASE(0, 1) WHIP_AXIS_CASE(0, 2)
+    WHIP_AXIS_CASE(1, -1) WHIP_AXIS_CASE(1, 0) WHIP_AXIS_CASE(1, 1) WHIP_AXIS_CASE(1, 2)
+    WHIP_AXIS_CASE(2, -1) WHIP_AXIS_CASE(2, 0) WHIP_AXIS_CASE(2, 1) WHIP_AXIS_CASE(2, 2)
+#undef WHIP_AXIS_CASE
+    case joint_kind::direction_first: {
+      DirectionFirst J{{j, dir->E}, *dir};
+      f(J);
+      return;
+    }
+    case joint_kind::direction_second: {
+      DirectionSecond J{*dir};
+      f(J);
+      return;
+    }
+    default: {
+      GeneralHinge J{{j, *E}};
+      f(J);
+      return;
+    }
+  }
+}
+
+}  // namespace whip::joints
