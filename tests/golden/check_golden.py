@@ -1,0 +1,173 @@
+#!/usr/bin/python3
+"""The golden-output record (issue 12): the documented example commands give the same answers.
+
+tests/golden/commands.json lists the example commands of README.md and docs/*.md that print JSON
+(cut short with documented options where they run long). tests/golden/<name>.json holds, for each,
+the exact command line and the JSON it printed when recorded. This script reruns every command with
+the given `whip` and compares the output with the record: the same keys, the same list lengths, the
+same strings, and the same numbers to every printed digit (the JSON is printed with round-trip
+precision, so this is exact equality of the doubles), except the timing keys below.
+
+This is a regression lock: the recorded values are the program's own output. The independent evidence
+(closed forms, the thesis's tables, MuJoCo) is in the Catch2 tests and docs/.
+
+Usage:
+  check_golden.py WHIP [--mujoco 0|1] [--only NAME,...]    compare (exit 1 on any difference)
+  check_golden.py WHIP --update [--only NAME,...]          re-record (say why in the commit)
+
+Outputs a later issue may change on purpose (re-record them with --update in that issue, and say so):
+  - every command: issue 11 adds provenance (version, git describe, command line) to the result
+    JSON; new keys are differences until re-recorded;
+  - every command using the dynamics (all but info and fit): issue 14 rewrites ABA/RNEA/CRBA; the
+    last printed digits may move at round-off (the Catch2 tests hold the physics to 1e-12);
+  - evaluate, optimize, landscape, compare-optimizers, crosscheck --task: issue 16 adds movement
+    families; the default (the thesis's minimum-jerk movement) must keep these values.
+"""
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+# Keys whose values are timings (or depend on them) and are not compared; their presence is.
+TIMING_KEYS = {
+    "wall_s",                         # every command: wall-clock seconds
+    "speedup",                        # crosscheck, bench: a ratio of timings
+    "evaluations_per_s",              # landscape
+    "thread_seconds_per_evaluation",  # landscape: CPU seconds per evaluation
+    "seconds_per_evaluation",         # optimize
+    "cpu_s",                          # CPU seconds, wherever reported
+    "repeats",                        # integrators: timed repeats stop after 1 s of runs
+    "cheapest",                       # integrators: per scheme, the run reaching the target in the least wall time
+    "best",                           # integrators: the cheapest of those, by wall time
+}
+TIMING_PATTERNS = [re.compile(p) for p in (r".*_us$", r"^us_.*", r"^step_us.*", r".*_us_.*")]
+
+
+def is_timing(key):
+    return key in TIMING_KEYS or any(p.match(key) for p in TIMING_PATTERNS)
+
+
+def compare(expected, actual, path, diffs):
+    if isinstance(expected, dict) and isinstance(actual, dict):
+        for k in sorted(set(expected) | set(actual)):
+            where = f"{path}.{k}"
+            if k not in actual:
+                diffs.append(f"{where}: missing (recorded {json.dumps(expected[k])[:80]})")
+            elif k not in expected:
+                diffs.append(f"{where}: new key (value {json.dumps(actual[k])[:80]})")
+            elif not is_timing(k):
+                compare(expected[k], actual[k], where, diffs)
+        return
+    if isinstance(expected, list) and isinstance(actual, list):
+        if len(expected) != len(actual):
+            diffs.append(f"{path}: {len(actual)} items, recorded {len(expected)}")
+            return
+        for i, (e, a) in enumerate(zip(expected, actual)):
+            compare(e, a, f"{path}[{i}]", diffs)
+        return
+    numbers = (int, float)
+    if isinstance(expected, bool) or isinstance(actual, bool):
+        same = expected is actual
+    elif isinstance(expected, numbers) and isinstance(actual, numbers):
+        same = float(expected) == float(actual)
+    else:
+        same = expected == actual
+    if not same:
+        diffs.append(f"{path}: {json.dumps(actual)[:100]}, recorded {json.dumps(expected)[:100]}")
+
+
+def unroot(value, root):
+    """The temporary directory written back as $OUT, so that paths compare."""
+    if isinstance(value, dict):
+        return {k: unroot(v, root) for k, v in value.items()}
+    if isinstance(value, list):
+        return [unroot(v, root) for v in value]
+    if isinstance(value, str):
+        return value.replace(root, "$OUT")
+    return value
+
+
+def run(whip, args, root, expect_exit=0):
+    """The command's JSON output; for a command expected to fail, its exit code and one-line stderr."""
+    argv = [whip] + [a.replace("$OUT", root) for a in args]
+    p = subprocess.run(argv, capture_output=True, text=True, timeout=300)
+    if p.returncode != expect_exit:
+        raise RuntimeError(f"exit {p.returncode}, expected {expect_exit}: {p.stderr.strip()}")
+    if expect_exit != 0:
+        return {"exit": p.returncode, "stderr": unroot(p.stderr.strip(), root)}
+    return unroot(json.loads(p.stdout), root)
+
+
+def main():
+    argv = sys.argv[1:]
+    if not argv:
+        print(__doc__)
+        return 2
+    whip = argv[0]
+    update = "--update" in argv
+    mujoco = "1"
+    only = None
+    if "--mujoco" in argv:
+        mujoco = argv[argv.index("--mujoco") + 1]
+    if "--only" in argv:
+        only = set(argv[argv.index("--only") + 1].split(","))
+    with open(os.path.join(HERE, "commands.json")) as f:
+        commands = json.load(f)["commands"]
+    failures = 0
+    # One $OUT for the whole run: a command may read what an earlier one wrote.
+    tmp = tempfile.TemporaryDirectory(prefix="whip_golden_")
+    root = tmp.name
+    for c in commands:
+        name = c["name"]
+        if only and name not in only:
+            continue
+        if c.get("needs") == "mujoco" and mujoco != "1":
+            print(f"SKIPPED {name}: needs the MuJoCo bridge, which this build does not have")
+            continue
+        record_path = os.path.join(HERE, name + ".json")
+        line = "whip " + " ".join(c["args"])
+        try:
+            out = run(whip, c["args"], root, c.get("expect_exit", 0))
+        except Exception as e:  # noqa: BLE001 - report and go on
+            print(f"FAILED  {name}: {line}: {e}")
+            failures += 1
+            continue
+        if update:
+            with open(record_path, "w") as f:
+                json.dump({"command": line, "doc": c.get("doc", ""), "cut": c.get("cut", ""), "output": out}, f,
+                          indent=1, sort_keys=True)
+                f.write("\n")
+            print(f"RECORDED {name}")
+            continue
+        if not os.path.exists(record_path):
+            print(f"FAILED  {name}: no record {record_path} (run with --update)")
+            failures += 1
+            continue
+        with open(record_path) as f:
+            record = json.load(f)
+        diffs = []
+        if record["command"] != line:
+            diffs.append(f"command line changed: recorded '{record['command']}'")
+        compare(record["output"], out, "$", diffs)
+        if diffs:
+            failures += 1
+            print(f"FAILED  {name}: {line}")
+            for d in diffs[:20]:
+                print(f"    {d}")
+            if len(diffs) > 20:
+                print(f"    ... {len(diffs) - 20} more")
+        else:
+            print(f"ok      {name}")
+    tmp.cleanup()
+    if failures:
+        print(f"{failures} command(s) differ from the record (tests/golden/)")
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
