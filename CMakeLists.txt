@@ -61,19 +61,27 @@ if(WHIP_NATIVE)
   target_compile_options(whip_lib PUBLIC -march=native)
 endif()
 
+# ---- the studies: whip::studies (each thesis experiment as a library call) ----
+file(GLOB WHIP_STUDY_SOURCES CONFIGURE_DEPENDS apps/studies/*.cpp)
+add_library(whip_studies STATIC ${WHIP_STUDY_SOURCES})
+add_library(whip::studies ALIAS whip_studies)
+target_link_libraries(whip_studies PUBLIC whip::whip PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+whip_set_warnings(whip_studies)
+
 # ---- the executable: whip ---------------------------------------------------
-file(GLOB WHIP_APP_SOURCES CONFIGURE_DEPENDS apps/*.cpp)
+file(GLOB WHIP_APP_SOURCES CONFIGURE_DEPENDS apps/cli/*.cpp)
 add_executable(whip ${WHIP_APP_SOURCES})
-target_link_libraries(whip PRIVATE whip::whip CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(whip PRIVATE whip::studies CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 whip_set_warnings(whip)
 target_compile_definitions(whip PRIVATE WHIP_VERSION="${PROJECT_VERSION}"
   WHIP_PLOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/apps/plots")  # --plot runs these scripts
 
 # ---- the optional MuJoCo 2.2 bridge (crosscheck, MuJoCo columns of bench) ----
+# It may use the studies, never apps/cli.
 if(WHIP_HAVE_MUJOCO)
   file(GLOB WHIP_MUJOCO_SOURCES CONFIGURE_DEPENDS apps/mujoco/*.cpp)
   add_library(whip_mujoco STATIC ${WHIP_MUJOCO_SOURCES})
-  target_link_libraries(whip_mujoco PUBLIC whip::whip mujoco::mujoco PRIVATE fmt::fmt)
+  target_link_libraries(whip_mujoco PUBLIC whip::studies mujoco::mujoco PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
   target_compile_definitions(whip_mujoco PUBLIC WHIP_WITH_MUJOCO=1)
   whip_set_warnings(whip_mujoco)
   target_link_libraries(whip PRIVATE whip_mujoco)

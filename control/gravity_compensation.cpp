@@ -7,7 +7,7 @@ namespace whip {
 GravityCompensation::GravityCompensation(const Model& model) {
   const ModelSummary& s = model.summary;
   if (s.arm_dof == 0 || s.arm_bodies.size() != 2)
-    throw InputError("gravity compensation needs an arm: expected --arm planar or spatial");
+    throw InputError("gravity compensation needs an arm: expected arm = planar or spatial");
   const int upper = s.arm_bodies[0], fore = s.arm_bodies[1];
   loads_[0] = {upper, model.inertia[upper].com, model.inertia[upper].mass};
   loads_[1] = {fore, model.inertia[fore].com, model.inertia[fore].mass};

@@ -163,9 +163,9 @@ Model build_model(const WhipSpec& whip, ArmKind arm, const ArmSpec& arm_spec) {
     add_whip(builder, whip, -1, Vec3::Zero(), false);
   } else {
     if (arm == ArmKind::spatial && !whip.spatial)
-      throw InputError("arm = spatial with a planar whip: expected a spatial whip (--spatial)");
+      throw InputError("arm = spatial with a planar whip: expected a spatial whip");
     if (arm == ArmKind::planar && whip.spatial)
-      throw InputError("arm = planar with a spatial whip: expected a planar whip or --arm spatial");
+      throw InputError("arm = planar with a spatial whip: expected a planar whip or arm = spatial");
     const int fore = add_arm(builder, arm, arm_spec);
     add_whip(builder, whip, fore, Vec3(0.0, 0.0, -arm_spec.fore_length), true);
   }

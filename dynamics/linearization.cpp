@@ -1,5 +1,7 @@
 #include "dynamics/linearization.hpp"
 
+#include "core/constants.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -17,12 +19,11 @@ namespace whip {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 void require_planar_chain(const WhipSpec& whip, double gravity) {
   whip.validate();
   if (whip.spatial)
-    throw InputError("the analytic linearisation (appendix A) is for a planar whip: drop --spatial or use --source engine");
+    throw InputError("the analytic linearisation (appendix A) is for a planar whip: expected a planar whip or the engine linearisation");
   if (!(gravity >= 0.0) || !std::isfinite(gravity))
     throw InputError("gravity must be finite and >= 0, got " + std::to_string(gravity));
 }
@@ -176,7 +177,7 @@ ModalAnalysis modal_analysis(const Linearization& lin) {
         Mode m;
         const double w = std::sqrt(w2);
         m.eigenvalue = {0.0, w};
-        m.frequency_hz = w / (2.0 * kPi);
+        m.frequency_hz = w / (2.0 * pi);
         m.decay_time_s = std::numeric_limits<double>::infinity();
         m.damping_ratio = 0.0;
         m.undamped = true;
@@ -202,7 +203,7 @@ ModalAnalysis modal_analysis(const Linearization& lin) {
       if (lam.imag() < 0.0) continue;  // its conjugate is reported
       Mode m;
       m.eigenvalue = lam;
-      m.frequency_hz = lam.imag() / (2.0 * kPi);
+      m.frequency_hz = lam.imag() / (2.0 * pi);
       m.decay_time_s = lam.real() != 0.0 ? -1.0 / lam.real() : std::numeric_limits<double>::infinity();  // < 0: growing
       m.damping_ratio = -lam.real() / std::abs(lam);
       m.shape = normalised_shape(es.eigenvectors().col(i).head(n));

@@ -1,5 +1,7 @@
 #include "integrators/inputs.hpp"
 
+#include "core/constants.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -29,19 +31,19 @@ bool PivotExcitation::inside(double t, int side) const {
 
 Vec3 PivotExcitation::position(double t) const {
   if (!inside(t, 0)) return Vec3::Zero();
-  const double k = 2.0 * M_PI / w_;
+  const double k = 2.0 * pi / w_;
   return dir_ * (0.5 * A_ * (1.0 - std::cos(k * (t - t0_))));
 }
 
 Vec3 PivotExcitation::velocity(double t) const {
   if (!inside(t, 0)) return Vec3::Zero();
-  const double k = 2.0 * M_PI / w_;
+  const double k = 2.0 * pi / w_;
   return dir_ * (0.5 * A_ * k * std::sin(k * (t - t0_)));
 }
 
 Vec3 PivotExcitation::acceleration(double t, int side) const {
   if (!inside(t, side)) return Vec3::Zero();
-  const double k = 2.0 * M_PI / w_;
+  const double k = 2.0 * pi / w_;
   return dir_ * (0.5 * A_ * k * k * std::cos(k * (t - t0_)));
 }
 

@@ -1,5 +1,7 @@
 #include "optimize/damped_sine_fit.hpp"
 
+#include "core/constants.hpp"
+
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -13,7 +15,6 @@
 namespace whip {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 struct Samples {
   const Eigen::VectorXd* t;
@@ -42,10 +43,10 @@ double objective(const std::vector<double>& p, std::vector<double>& /*grad: deri
 DampedSine canonical(DampedSine c) {
   if (c.amplitude < 0.0) {
     c.amplitude = -c.amplitude;
-    c.phase += kPi;
+    c.phase += pi;
   }
-  c.phase = std::remainder(c.phase, 2.0 * kPi);
-  if (c.phase <= -kPi) c.phase += 2.0 * kPi;
+  c.phase = std::remainder(c.phase, 2.0 * pi);
+  if (c.phase <= -pi) c.phase += 2.0 * pi;
   return c;
 }
 
@@ -59,7 +60,7 @@ void check_samples(const Eigen::VectorXd& t, const Eigen::VectorXd& x) {
 }  // namespace
 
 double DampedSine::operator()(double t) const {  // eq. 6.1
-  return amplitude * std::exp(-decay_rate * t) * std::sin(2.0 * kPi * frequency_hz * t + phase);
+  return amplitude * std::exp(-decay_rate * t) * std::sin(2.0 * pi * frequency_hz * t + phase);
 }
 
 double DampedSine::decay_time() const {
@@ -77,7 +78,7 @@ DampedSine damped_sine_start(const Eigen::VectorXd& t, const Eigen::VectorXd& x,
   // x ~ e^(-sigma t) (a sin + b cos) = C e^(-sigma t) sin(. + phi), a = C cos phi, b = C sin phi.
   Eigen::MatrixXd basis(n, 2);
   for (Eigen::Index j = 0; j < n; ++j) {
-    const double e = std::exp(-c.decay_rate * t[j]), w = 2.0 * kPi * frequency_hz * t[j];
+    const double e = std::exp(-c.decay_rate * t[j]), w = 2.0 * pi * frequency_hz * t[j];
     basis(j, 0) = e * std::sin(w);
     basis(j, 1) = e * std::cos(w);
   }

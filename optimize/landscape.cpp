@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
-#include <istream>
 #include <mutex>
 #include <numeric>
 #include <sstream>
@@ -19,87 +18,6 @@
 #include "optimize/thesis_data.hpp"
 
 namespace whip {
-namespace {
-
-std::string trim(const std::string& s) {
-  const auto first = s.find_first_not_of(" \t\r");
-  if (first == std::string::npos) return {};
-  const auto last = s.find_last_not_of(" \t\r");
-  return s.substr(first, last - first + 1);
-}
-
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> cells;
-  std::string cell;
-  std::istringstream ss(line);
-  while (std::getline(ss, cell, ',')) cells.push_back(trim(cell));
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
-  return cells;
-}
-
-double parse_cell(const std::string& text, const std::string& source, int line, const std::string& column) {
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (used == text.size() && !std::isnan(v)) return v;
-  } catch (const std::exception&) {
-  }
-  throw InputError(fmt::format("{} line {} column '{}': '{}' is not a number: expected a number", source, line, column,
-                               text));
-}
-
-}  // namespace
-
-EvaluationLog parse_evaluations_csv(std::istream& in, const std::string& source) {
-  std::string line;
-  if (!std::getline(in, line))
-    throw InputError(fmt::format("{} is empty: expected an evaluations.csv header 'index,<parameters>,L,wall_s,ok'", source));
-  const std::vector<std::string> header = split_csv(line);
-  int col_l = -1, col_ok = -1;
-  std::vector<int> param_cols;
-  EvaluationLog log;
-  for (int c = 0; c < static_cast<int>(header.size()); ++c) {
-    const std::string& h = header[static_cast<std::size_t>(c)];
-    if (h == "L") {
-      col_l = c;
-    } else if (h == "ok") {
-      col_ok = c;
-    } else if (h == "index" || h == "wall_s") {
-      // not needed
-    } else if (col_l < 0) {
-      if (h.empty()) throw InputError(fmt::format("{} header column {} is empty: expected a parameter name", source, c + 1));
-      param_cols.push_back(c);
-      log.names.push_back(h);
-    }
-  }
-  if (col_l < 0 || param_cols.empty())
-    throw InputError(fmt::format("{} header '{}': expected 'index,<parameter names>,L,wall_s,ok' (as written by whip "
-                                 "optimize --out)",
-                                 source, trim(line)));
-  int line_no = 1;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (trim(line).empty()) continue;
-    const std::vector<std::string> cells = split_csv(line);
-    if (cells.size() != header.size())
-      throw InputError(fmt::format("{} line {} has {} columns: expected {} (as in the header)", source, line_no,
-                                   cells.size(), header.size()));
-    Eigen::VectorXd p(static_cast<Eigen::Index>(param_cols.size()));
-    for (std::size_t i = 0; i < param_cols.size(); ++i)
-      p[static_cast<Eigen::Index>(i)] = parse_cell(cells[static_cast<std::size_t>(param_cols[i])], source, line_no,
-                                                    log.names[i]);
-    log.params.push_back(std::move(p));
-    log.values.push_back(parse_cell(cells[static_cast<std::size_t>(col_l)], source, line_no, "L"));
-    log.ok.push_back(col_ok < 0 || parse_cell(cells[static_cast<std::size_t>(col_ok)], source, line_no, "ok") != 0.0);
-  }
-  return log;
-}
-
-EvaluationLog read_evaluations_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(fmt::format("'{}' cannot be read: expected an evaluations.csv from whip optimize --out", path));
-  return parse_evaluations_csv(in, fmt::format("'{}'", path));
-}
 
 SampleStatistics sample_statistics(const EvaluationLog& log, double threshold) {
   if (!std::isfinite(threshold)) throw InputError(fmt::format("threshold {}: expected a finite number", threshold));
@@ -109,7 +27,7 @@ SampleStatistics sample_statistics(const EvaluationLog& log, double threshold) {
   const auto n = static_cast<int>(kept.size());
   if (n < 2)
     throw InputError(fmt::format("{} of {} evaluations have L < {}: expected at least 2 for the statistics (raise "
-                                 "--threshold or run a longer optimisation)",
+                                 "the threshold or run a longer optimisation)",
                                  n, log.size(), threshold));
   SampleStatistics s;
   s.names = log.names;
@@ -146,7 +64,7 @@ SampleStatistics parse_statistics_json(const std::string& text, const std::strin
   } catch (const nlohmann::json::exception& e) {
     throw InputError(fmt::format("{} is not valid JSON: {}", source, e.what()));
   }
-  if (j.is_object() && j.contains("statistics")) j = nlohmann::json(j.at("statistics"));  // `whip landscape --json`
+  if (j.is_object() && j.contains("statistics")) j = nlohmann::json(j.at("statistics"));  // the output of `whip landscape`
   SampleStatistics s;
   s.source = source;
   try {

@@ -5,7 +5,6 @@
 #pragma once
 #include <cstddef>
 #include <functional>
-#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -15,8 +14,8 @@
 
 namespace whip {
 
-// An optimisation's evaluations.csv (`whip optimize --out DIR`): the header
-// `index,<parameter names>,L,wall_s,ok`; `index`, `wall_s` and `ok` are optional.
+// An optimisation's evaluation log (apps/studies/evaluation_log.hpp reads and
+// writes its evaluations.csv).
 struct EvaluationLog {
   std::vector<std::string> names;  // the parameter columns, in order
   std::vector<Eigen::VectorXd> params;
@@ -24,9 +23,6 @@ struct EvaluationLog {
   std::vector<bool> ok;
   std::size_t size() const { return values.size(); }
 };
-// Throws InputError naming the file, line and column on malformed input.
-EvaluationLog parse_evaluations_csv(std::istream& in, const std::string& source);
-EvaluationLog read_evaluations_csv(const std::string& path);
 
 // Table 7.4's measures of one parameter. std is the sample standard deviation
 // (divisor N - 1); C.O.V. = |std / mean|; S.E. = std / sqrt(N) (thesis footnote 1).
@@ -47,7 +43,7 @@ struct SampleStatistics {
 SampleStatistics sample_statistics(const EvaluationLog& log, double threshold = 0.05);
 // The data/thesis/table_7_4.json format: {"parameters": [names], "mean": [...],
 // "std", "max", "min", optional "cov", "se", "samples", "threshold"}, or the
-// output of `whip landscape --json`, whose "statistics" object has that format.
+// JSON output of `whip landscape`, whose "statistics" object has that format.
 SampleStatistics parse_statistics_json(const std::string& text, const std::string& source);
 // Table 7.4 itself (embedded from data/thesis/table_7_4.json).
 SampleStatistics thesis_table_7_4();

@@ -1,5 +1,7 @@
 #include "optimize/spectrum.hpp"
 
+#include "core/constants.hpp"
+
 #include <cmath>
 #include <complex>
 #include <vector>
@@ -11,13 +13,12 @@
 
 namespace whip {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 }
 
 Eigen::VectorXd window_weights(Window window, Eigen::Index n) {
   Eigen::VectorXd w = Eigen::VectorXd::Ones(n);
   if (window == Window::hann && n > 1)
-    for (Eigen::Index j = 0; j < n; ++j) w[j] = 0.5 * (1.0 - std::cos(2.0 * kPi * j / static_cast<double>(n - 1)));
+    for (Eigen::Index j = 0; j < n; ++j) w[j] = 0.5 * (1.0 - std::cos(2.0 * pi * j / static_cast<double>(n - 1)));
   return w;
 }
 

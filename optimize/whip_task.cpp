@@ -1,5 +1,7 @@
 #include "optimize/whip_task.hpp"
 
+#include "core/constants.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -11,7 +13,6 @@
 namespace whip {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 int arm_dof_of(TaskKind kind) { return kind == TaskKind::planar ? 2 : 4; }
 
@@ -33,30 +34,30 @@ std::vector<std::string> task_parameter_names(TaskKind kind) {
 }
 
 void task_bounds(TaskKind kind, Eigen::VectorXd& lower, Eigen::VectorXd& upper) {
-  const double h = kPi / 2;
+  const double h = pi / 2;
   if (kind == TaskKind::planar) {  // table 7.2
     lower.resize(5);
     upper.resize(5);
     lower << -h, 0.0, 0.0, 0.0, 0.4;
-    upper << 0.0, kPi, kPi, kPi, 1.2;
+    upper << 0.0, pi, pi, pi, 1.2;
   } else {  // table 8.1
     lower.resize(9);
     upper.resize(9);
-    lower << -h, -h, -h, 0.0, 0.1 * kPi, -h, -h, 0.0, 0.4;
-    upper << -0.1 * kPi, h, h, 0.9 * kPi, kPi, h, h, 0.9 * kPi, 1.5;
+    lower << -h, -h, -h, 0.0, 0.1 * pi, -h, -h, 0.0, 0.4;
+    upper << -0.1 * pi, h, h, 0.9 * pi, pi, h, h, 0.9 * pi, 1.5;
   }
 }
 
 Vec3 default_target(const Model& model, TaskKind kind, int target_index) {
   const ModelSummary& s = model.summary;
-  if (s.arm_bodies.size() != 2) throw InputError("the whip task needs an arm: expected --arm planar or spatial");
+  if (s.arm_bodies.size() != 2) throw InputError("the whip task needs an arm: expected arm = planar or spatial");
   const double upper = model.joint_origin[s.arm_bodies[1]].norm();
   const double reach = upper + s.hand_offset.norm() + s.whip_length + 0.01;
   if (kind == TaskKind::planar) return Vec3(reach, 0.0, 0.0);
   if (target_index < 1 || target_index > 3)
     throw InputError(fmt::format("target index {} is unknown: expected 1, 2 or 3", target_index));
-  const double azimuth = target_index == 1 ? 0.0 : kPi / 4;
-  const double elevation = target_index == 3 ? kPi / 4 : 0.0;
+  const double azimuth = target_index == 1 ? 0.0 : pi / 4;
+  const double elevation = target_index == 3 ? pi / 4 : 0.0;
   return reach * Vec3(std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
                       std::sin(elevation));
 }

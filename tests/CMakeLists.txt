@@ -3,12 +3,23 @@ include(Catch)
 
 file(GLOB WHIP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(whip_tests main.cpp ${WHIP_TEST_SOURCES})
-target_link_libraries(whip_tests PRIVATE whip::whip Catch2::Catch2)
+target_link_libraries(whip_tests PRIVATE whip::studies Catch2::Catch2)
 whip_set_warnings(whip_tests)
 catch_discover_tests(whip_tests)
 
 # Command-line behaviour of the spatial task (exit codes, one-line errors).
 if(TARGET whip)
+  # The golden-output record (issue 12): every documented example command gives
+  # the same JSON, to every printed digit, except the timing keys.
+  if(WHIP_HAVE_MUJOCO)
+    set(WHIP_GOLDEN_MUJOCO 1)
+  else()
+    set(WHIP_GOLDEN_MUJOCO 0)
+  endif()
+  add_test(NAME golden_outputs
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_golden.py $<TARGET_FILE:whip>
+                   --mujoco ${WHIP_GOLDEN_MUJOCO})
+  set_tests_properties(golden_outputs PROPERTIES TIMEOUT 600)
   add_test(NAME cli_spatial_task COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_spatial_task.sh $<TARGET_FILE:whip>)
 endif()
 

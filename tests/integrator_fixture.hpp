@@ -9,6 +9,7 @@
 
 #include "core/builders.hpp"
 #include "integrators/simulation.hpp"
+#include "tests/fitted_model.hpp"
 
 namespace whip::test {
 
@@ -40,7 +41,7 @@ inline Model planar_chain(int nodes, double length, double mass, double stiffnes
   return build_model(WhipSpec::uniform(nodes, length, mass, stiffness, damping), ArmKind::none);
 }
 
-inline Model fitted_whip() { return planar_chain(25, 0.072, 0.012, 0.242, 0.092); }
+inline Model fitted_whip() { return build_model(fitted_spec(25), ArmKind::none); }
 
 // The state (q, qd) reached at T from (q0, qd0) at t = 0.
 inline Eigen::VectorXd final_state(const Model& model, const Inputs& inputs, const IntegratorOptions& options,

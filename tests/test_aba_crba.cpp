@@ -8,6 +8,7 @@
 #include "dynamics/aba.hpp"
 #include "dynamics/crba.hpp"
 #include "dynamics/rnea.hpp"
+#include "tests/fitted_model.hpp"
 
 using namespace whip;
 
@@ -20,7 +21,7 @@ struct Case {
 };
 
 Model make_model(const Case& c) {
-  WhipSpec w = WhipSpec::uniform(c.nodes, 0.072, 0.012, 0.242, 0.092);
+  WhipSpec w = whip::test::fitted_spec(c.nodes);
   w.spatial = c.spatial;
   w.node_radius = c.spatial ? default_spatial_node_radius : 0.0;
   return build_model(w, c.arm);

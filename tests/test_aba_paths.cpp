@@ -12,6 +12,7 @@
 #include "dynamics/aba.hpp"
 #include "dynamics/crba.hpp"
 #include "numeric_helpers.hpp"
+#include "tests/fitted_model.hpp"
 
 using namespace whip;
 
@@ -36,7 +37,7 @@ WhipSpec tapered_spatial() {
 TEST_CASE("Axis-aligned ABA agrees with the general path", "[aba][spatial]") {
   std::mt19937 rng(2024);
   std::uniform_real_distribution<double> angle(-1.5, 1.5), rate(-4.0, 4.0), torque(-0.5, 0.5);
-  WhipSpec fitted = WhipSpec::uniform(25, 0.072, 0.012, 0.242, 0.092);
+  WhipSpec fitted = whip::test::fitted_spec(25);
   fitted.spatial = true;
   fitted.node_radius = default_spatial_node_radius;
   WhipSpec planar_whip = WhipSpec::uniform(6, 0.1, 0.02, 0.05, 0.001);

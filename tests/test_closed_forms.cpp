@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 #include <Eigen/Dense>
 
+#include "core/constants.hpp"
 #include "core/builders.hpp"
 #include "dynamics/aba.hpp"
 #include "dynamics/crba.hpp"
@@ -17,7 +18,6 @@ using namespace whip;
 namespace {
 
 constexpr double kG = 9.81;
-constexpr double kPi = 3.14159265358979323846;
 
 // Both forward-dynamics paths of the engine, so each is checked on its own.
 Eigen::VectorXd engine_qdd(const Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
@@ -108,7 +108,7 @@ TEST_CASE("Double pendulum matches hand-derived Lagrange equations", "[closed_fo
   const DoublePendulum tapered{0.35, 0.04, 0.6, 0.18, 0.9, 0.07, 0.05, 0.004};
   const DoublePendulum light_tip{1.0, 1e-3, 0.3, 0.05, 0.0, 0.0, 0.0, 0.0};  // badly conditioned M
   std::mt19937 rng(2024);
-  std::uniform_real_distribution<double> angle(-kPi, kPi), rate(-6.0, 6.0), torque(-1.0, 1.0);
+  std::uniform_real_distribution<double> angle(-pi, pi), rate(-6.0, 6.0), torque(-1.0, 1.0);
   for (const DoublePendulum& p : {uniform, tapered, light_tip}) {
     const Model model = build_model(p.spec(), ArmKind::none);
     REQUIRE(model.nv == 2);

@@ -5,6 +5,7 @@
 #include "control/min_jerk.hpp"
 #include "core/builders.hpp"
 #include "dynamics/aba.hpp"
+#include "tests/fitted_model.hpp"
 
 using namespace whip;
 
@@ -60,7 +61,7 @@ TEST_CASE("gravity compensation balances the arm with the whip hanging straight 
   // At rest with the whip vertical, tau_G is exactly the static torque, so every
   // joint acceleration vanishes (to round-off of ABA, ~1e-13 at these scales).
   for (bool spatial : {false, true}) {
-    WhipSpec w = WhipSpec::uniform(25, 0.072, 0.012, 0.242, 0.092);
+    WhipSpec w = whip::test::fitted_spec(25);
     w.spatial = spatial;
     w.node_radius = spatial ? default_spatial_node_radius : 0.0;
     const Model model = build_model(w, spatial ? ArmKind::spatial : ArmKind::planar);

@@ -6,8 +6,9 @@
 #include <catch2/catch.hpp>
 #include <Eigen/Core>
 
+#include "core/constants.hpp"
 #include "optimize/damped_sine_fit.hpp"
-#include "optimize/decay_experiment.hpp"
+#include "apps/studies/decay_experiment.hpp"
 #include "optimize/spectrum.hpp"
 #include "core/error.hpp"
 
@@ -22,7 +23,7 @@ TEST_CASE("Nelder-Mead recovers all four parameters of eq. 6.1", "[decay-fit]") 
   Eigen::VectorXd x(n), xt(n);
   for (Eigen::Index j = 0; j < n; ++j) {
     x[j] = truth(t[j]);
-    xt[j] = x[j] + 0.02 * std::exp(-t[j] / 0.157) * std::sin(2 * M_PI * 1.79 * t[j]);
+    xt[j] = x[j] + 0.02 * std::exp(-t[j] / 0.157) * std::sin(2 * pi * 1.79 * t[j]);
   }
   const Spectrum s = amplitude_spectrum(x, 500.0, Window::hann, 1 << 18);
   const auto peak = find_peak(s, 0.1, 250.0);

@@ -14,6 +14,7 @@
 #include "dynamics/crba.hpp"
 #include "dynamics/energy.hpp"
 #include "numeric_helpers.hpp"
+#include "tests/fitted_model.hpp"
 
 using namespace whip;
 
@@ -150,7 +151,7 @@ TEST_CASE("Kinetic energy is 1/2 qd^T M qd", "[energy][crba]") {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> angle(-1.5, 1.5), rate(-4.0, 4.0);
   for (bool spatial : {false, true}) {
-    WhipSpec w = WhipSpec::uniform(6, 0.072, 0.012, 0.242, 0.092);
+    WhipSpec w = whip::test::fitted_spec(6);
     w.spatial = spatial;
     w.node_radius = spatial ? 0.012 : 0.0;
     const Model model = build_model(w, spatial ? ArmKind::spatial : ArmKind::planar);

@@ -1,6 +1,7 @@
 // Checks every integrator passes (tests/integrator_fixture.hpp).
 #include <catch2/catch.hpp>
 
+#include "core/constants.hpp"
 #include "dynamics/rnea.hpp"
 #include "integrator_fixture.hpp"
 
@@ -117,7 +118,7 @@ TEST_CASE("every integrator: a singular configuration is an error naming the joi
   w.node_radius = 0.0;  // ideal point masses: singular at a second hinge of pi/2
   const Model model = build_model(w, ArmKind::none);
   Eigen::VectorXd q0 = Eigen::VectorXd::Zero(model.nv);
-  q0[1] = M_PI / 2;
+  q0[1] = pi / 2;
   Simulator sim(model, {}, s.options);
   SimulationOptions opt;
   opt.duration = 0.1;

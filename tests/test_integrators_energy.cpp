@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 #include <Eigen/Eigenvalues>
 
+#include "core/constants.hpp"
 #include "dynamics/crba.hpp"
 #include "integrator_fixture.hpp"
 
@@ -112,7 +113,7 @@ TEST_CASE("eq. 4.1 pivot excitation is exact, with one-sided accelerations at it
   CHECK(p.position(t0 + w + 0.01).isZero());
   CHECK(p.position(t0 + 0.5 * w).x() == Approx(A).epsilon(1e-15));
   CHECK(std::abs(p.position(t0 + w).x()) <= 1e-17);
-  const double k = 2.0 * M_PI / w;
+  const double k = 2.0 * pi / w;
   CHECK(p.acceleration(t0, -1).isZero());
   CHECK(p.acceleration(t0, +1).x() == Approx(0.5 * A * k * k).epsilon(1e-15));
   CHECK(p.acceleration(t0 + w, +1).isZero());

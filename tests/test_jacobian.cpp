@@ -10,6 +10,7 @@
 #include "core/builders.hpp"
 #include "dynamics/jacobian.hpp"
 #include "dynamics/kinematics.hpp"
+#include "tests/fitted_model.hpp"
 
 using namespace whip;
 
@@ -21,7 +22,7 @@ struct Point {
 };
 
 Model arm_and_whip(bool spatial, int nodes) {
-  WhipSpec w = WhipSpec::uniform(nodes, 0.072, 0.012, 0.242, 0.092);
+  WhipSpec w = whip::test::fitted_spec(nodes);
   w.spatial = spatial;
   w.node_radius = spatial ? 0.012 : 0.0;
   return build_model(w, spatial ? ArmKind::spatial : ArmKind::planar);
@@ -136,7 +137,7 @@ TEST_CASE("Centre of mass of a planar whip on a pivot by hand", "[jacobian][com]
 TEST_CASE("Centre of mass of the arm and whip hanging straight down by hand", "[jacobian][com]") {
   const ArmSpec arm;
   const int nodes = 5;
-  const double l = 0.072, m = 0.012;
+  const double l = whip::test::fitted_node().l, m = whip::test::fitted_node().m;
   for (bool spatial : {false, true}) {
     const Model model = arm_and_whip(spatial, nodes);
     Data data(model);

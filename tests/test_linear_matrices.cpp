@@ -9,6 +9,7 @@
 #include "dynamics/crba.hpp"
 #include "dynamics/rnea.hpp"
 #include "numeric_helpers.hpp"
+#include "tests/fitted_model.hpp"
 
 using namespace whip;
 
@@ -32,7 +33,7 @@ Eigen::MatrixXd absolute_mass_pattern(int n) {
 }  // namespace
 
 TEST_CASE("Uniform chain mass matrix at rest is R^T M'_w R", "[linear][crba]") {
-  const double l = 0.072, m = 0.012, k = 0.242, b = 0.092;
+  const auto [l, m, k, b] = whip::test::fitted_node();
   for (int n : {1, 2, 5, 25, 50}) {
     const Model model = build_model(WhipSpec::uniform(n, l, m, k, b), ArmKind::none);
     REQUIRE(model.nv == n);

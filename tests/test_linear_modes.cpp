@@ -8,15 +8,16 @@
 #include <catch2/catch.hpp>
 #include <Eigen/Dense>
 
+#include "core/constants.hpp"
 #include "core/builders.hpp"
 #include "dynamics/linearization.hpp"
-#include "dynamics/modal_fit.hpp"
+#include "optimize/modal_fit.hpp"
+#include "tests/fitted_model.hpp"
 
 using namespace whip;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double g = 9.81;
 
 double max_abs(const Eigen::MatrixXd& X) { return X.cwiseAbs().maxCoeff(); }
@@ -47,13 +48,14 @@ std::vector<double> frequencies(const ModalAnalysis& a) {
 }  // namespace
 
 TEST_CASE("N = 1: omega^2 = g/l + k/(m l^2)", "[linear][modes]") {
+  const whip::test::FittedNode fitted = whip::test::fitted_node();
   for (const auto& [l, m, k] : std::vector<std::tuple<double, double, double>>{
-           {0.1, 0.02, 0.05}, {0.072, 0.012, 0.242}, {1.0, 1.0, 0.0}, {0.3, 2.5, 7.0}}) {
+           {0.1, 0.02, 0.05}, {fitted.l, fitted.m, fitted.k}, {1.0, 1.0, 0.0}, {0.3, 2.5, 7.0}}) {
     const ModalAnalysis a = modal_analysis(linearize_analytic(WhipSpec::uniform(1, l, m, k, 0.0), g));
     REQUIRE(a.undamped);
     REQUIRE(a.modes.size() == 1);
     REQUIRE(a.real_eigenvalues.empty());
-    const double w = 2.0 * kPi * a.modes[0].frequency_hz;
+    const double w = 2.0 * pi * a.modes[0].frequency_hz;
     const double expected = g / l + k / (m * l * l);
     CAPTURE(l, m, k, w * w, expected);
     REQUIRE(std::abs(w * w - expected) <= 1e-12 * expected);
@@ -63,19 +65,20 @@ TEST_CASE("N = 1: omega^2 = g/l + k/(m l^2)", "[linear][modes]") {
 }
 
 TEST_CASE("N = 2: the hand-derived characteristic polynomial", "[linear][modes]") {
+  const whip::test::FittedNode fitted = whip::test::fitted_node();
   // Absolute angles, a = m l^2, c = m g l: det(K' + G' - x M') with
   //   M' = a [2 1; 1 1], G' = c diag(2, 1), K' = k [2 -1; -1 1]
   //   = 2 (k + c - a x)^2 - (k + a x)^2 = a^2 x^2 - (6k + 4c) a x + k^2 + 4kc + 2c^2,
   // discriminant 8 (2k + c)^2, so x = omega^2 = [(3k + 2c) -+ sqrt(2) (2k + c)] / a.
   // (k = 0: the double pendulum's (2 -+ sqrt 2) g/l.)
   for (const auto& [l, m, k] : std::vector<std::tuple<double, double, double>>{
-           {0.1, 0.02, 0.05}, {0.072, 0.012, 0.242}, {0.5, 0.3, 0.0}, {0.2, 0.1, 3.0}}) {
+           {0.1, 0.02, 0.05}, {fitted.l, fitted.m, fitted.k}, {0.5, 0.3, 0.0}, {0.2, 0.1, 3.0}}) {
     const double a = m * l * l, c = m * g * l;
     const double x1 = ((3 * k + 2 * c) - std::sqrt(2.0) * (2 * k + c)) / a;
     const double x2 = ((3 * k + 2 * c) + std::sqrt(2.0) * (2 * k + c)) / a;
     const ModalAnalysis an = modal_analysis(linearize_analytic(WhipSpec::uniform(2, l, m, k, 0.0), g));
     REQUIRE(an.modes.size() == 2);
-    const double f1 = std::sqrt(x1) / (2 * kPi), f2 = std::sqrt(x2) / (2 * kPi);
+    const double f1 = std::sqrt(x1) / (2 * pi), f2 = std::sqrt(x2) / (2 * pi);
     CAPTURE(l, m, k, an.modes[0].frequency_hz, f1, an.modes[1].frequency_hz, f2);
     REQUIRE(std::abs(an.modes[0].frequency_hz - f1) <= 1e-10 * f1);
     REQUIRE(std::abs(an.modes[1].frequency_hz - f2) <= 1e-10 * f2);
@@ -126,7 +129,7 @@ TEST_CASE("Engine linearisation (central differences of ABA) equals the analytic
   // Tolerance 1e-7 relative, as the issue asks of central differences.
   std::vector<WhipSpec> specs = {WhipSpec::uniform(1, 0.1, 0.02, 0.05, 0.001),
                                  WhipSpec::uniform(3, 0.1, 0.02, 0.05, 0.0005),
-                                 WhipSpec::uniform(25, 0.072, 0.012, 0.242, 0.092), tapered_spec(2, 0.0),
+                                 whip::test::fitted_spec(25), tapered_spec(2, 0.0),
                                  tapered_spec(7, 0.0), tapered_spec(20, 0.0), tapered_spec(9, 0.01)};
   for (std::size_t s = 0; s < specs.size(); ++s) {
     const WhipSpec& w = specs[s];
@@ -173,8 +176,8 @@ TEST_CASE("Thesis figure 5-1 chain (3, 0.1, 0.02, 0.05, b)", "[linear][modes]") 
   }
 }
 
-TEST_CASE("Fitted whip (25, 0.072, 0.012, 0.242, 0.092): lowest mode and overdamped rest", "[linear][modes]") {
-  const WhipSpec w = WhipSpec::uniform(25, 0.072, 0.012, 0.242, 0.092);
+TEST_CASE("Fitted whip (table 6.1): lowest mode and overdamped rest", "[linear][modes]") {
+  const WhipSpec w = whip::test::fitted_spec(25);
   const ModalAnalysis a = modal_analysis(linearize_analytic(w, g));
   REQUIRE(a.modes.size() == 3);
   REQUIRE(a.real_eigenvalues.size() == 44);

@@ -2,6 +2,7 @@
 // placeholder, sites, and exact number round trips.
 #include <catch2/catch.hpp>
 
+#include <charconv>
 #include <cstdlib>
 #include <regex>
 #include <string>
@@ -17,6 +18,13 @@ using namespace whip;
 using whip::test::fitted_model;
 
 namespace {
+
+// The shortest decimal that reads back as x, as the MJCF writer prints numbers.
+std::string shortest(double x) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
+}
 
 int count(const std::string& text, const std::string& what) {
   int n = 0;
@@ -51,7 +59,10 @@ TEST_CASE("a spatial whip on the spatial arm merges massless hinges into multi-j
   REQUIRE(count(xml, "contype=\"0\" conaffinity=\"0\"") == 1);  // the geom default
   REQUIRE(xml.find("<joint name=\"shoulder_J1\" axis=\"0 -1 0\"") != std::string::npos);
   REQUIRE(xml.find("<joint name=\"node_1_x\" axis=\"1 0 0\" stiffness=\"0\" damping=\"0\"/>") != std::string::npos);
-  REQUIRE(xml.find("<joint name=\"node_2_y\" axis=\"0 -1 0\" stiffness=\"0.242\" damping=\"0.092\"/>") != std::string::npos);
+  const test::FittedNode node = test::fitted_node();
+  const std::string node_2_y = "<joint name=\"node_2_y\" axis=\"0 -1 0\" stiffness=\"" + shortest(node.k) +
+                               "\" damping=\"" + shortest(node.b) + "\"/>";
+  REQUIRE(xml.find(node_2_y) != std::string::npos);
   // The sphere: (2/5) m r^2, no placeholder.
   REQUIRE(count(xml, "diaginertia=\"1e-12") == 0);
 }

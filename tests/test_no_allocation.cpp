@@ -14,6 +14,7 @@
 #include "dynamics/energy.hpp"
 #include "dynamics/rnea.hpp"
 #include "integrators/integrator.hpp"
+#include "tests/fitted_model.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -31,7 +32,7 @@ using namespace whip;
 
 TEST_CASE("dynamics and control allocate nothing per step", "[alloc]") {
   for (bool spatial : {false, true}) {
-    WhipSpec w = WhipSpec::uniform(25, 0.072, 0.012, 0.242, 0.092);
+    WhipSpec w = whip::test::fitted_spec(25);
     w.spatial = spatial;
     w.node_radius = spatial ? default_spatial_node_radius : 0.0;
     const Model model = build_model(w, spatial ? ArmKind::spatial : ArmKind::planar);
@@ -66,7 +67,7 @@ TEST_CASE("dynamics and control allocate nothing per step", "[alloc]") {
 // impedance controller through the Inputs torque callback, through step() and
 // advance_to(), after the first steps.
 TEST_CASE("fixed-step integrators allocate nothing per step", "[alloc][integrators]") {
-  const Model model = build_model(WhipSpec::uniform(25, 0.072, 0.012, 0.242, 0.092), ArmKind::planar);
+  const Model model = build_model(whip::test::fitted_spec(25), ArmKind::planar);
   const int arm = model.summary.arm_dof;
   const Eigen::VectorXd phi_i = Eigen::VectorXd::Constant(arm, 0.1), phi_f = Eigen::VectorXd::Constant(arm, 0.5);
   // The movement starts within the counted steps; the controller is active from t = 0.

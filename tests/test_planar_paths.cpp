@@ -14,6 +14,7 @@
 #include "dynamics/crba.hpp"
 #include "dynamics/rnea.hpp"
 #include "numeric_helpers.hpp"
+#include "tests/fitted_model.hpp"
 
 using namespace whip;
 
@@ -49,7 +50,7 @@ TEST_CASE("Planar paths agree with the general paths on planar models", "[planar
     tapered.damping.push_back(0.02 / (1.0 + i));
   }
   tapered.node_radius = 0.01;  // rotational inertia Iyy in the planar body
-  const WhipSpec fitted = WhipSpec::uniform(25, 0.072, 0.012, 0.242, 0.092);
+  const WhipSpec fitted = whip::test::fitted_spec(25);
   const WhipSpec* specs[] = {&fitted, &tapered};
   for (const WhipSpec* w : specs) {
     for (ArmKind arm : {ArmKind::none, ArmKind::planar}) {
@@ -98,7 +99,7 @@ TEST_CASE("Spatial whip started in the x-z plane moves like the planar whip", "[
   for (double radius : {0.0, 0.012}) {
     for (ArmKind arm : {ArmKind::none, ArmKind::planar}) {
       const int nodes = 10;
-      WhipSpec w = WhipSpec::uniform(nodes, 0.072, 0.012, 0.242, 0.092);
+      WhipSpec w = whip::test::fitted_spec(nodes);
       w.node_radius = radius;
       const Model planar = build_model(w, arm);
       w.spatial = true;

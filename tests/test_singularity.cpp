@@ -14,6 +14,7 @@
 #include "dynamics/crba.hpp"
 #include "dynamics/rnea.hpp"
 #include "numeric_helpers.hpp"
+#include "tests/fitted_model.hpp"
 
 using namespace whip;
 
@@ -22,7 +23,7 @@ namespace {
 constexpr double kHalfPi = 1.57079632679489661923;
 
 Model fitted_spatial(double radius) {
-  WhipSpec w = WhipSpec::uniform(25, 0.072, 0.012, 0.242, 0.092);
+  WhipSpec w = whip::test::fitted_spec(25);
   w.spatial = true;
   w.node_radius = radius;
   return build_model(w, ArmKind::spatial);

@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 #include <Eigen/Dense>
 
+#include "core/constants.hpp"
 #include "control/impedance.hpp"
 #include "core/error.hpp"
 #include "core/presets.hpp"
@@ -25,7 +26,6 @@ using namespace whip;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 Model fitted(ArmKind arm, double radius) {
   WhipSpec w = preset("fitted").whip;
@@ -185,7 +185,7 @@ TEST_CASE("the straight-down handle solve puts every node below the hand", "[tas
     REQUIRE(std::abs(tip.x() - hand.x()) < 1e-12);
     REQUIRE(std::abs(tip.y() - hand.y()) < 1e-12);
     REQUIRE(tip.z() == Approx(hand.z() - 1.8).margin(1e-12));
-    REQUIRE(std::abs(q0[handle + 1]) < kPi / 2);
+    REQUIRE(std::abs(q0[handle + 1]) < pi / 2);
   }
 }
 
@@ -196,7 +196,7 @@ TEST_CASE("a posture that puts the straight-down handle at beta = +-pi/2 is repo
   const WhipTask task(model, TaskKind::spatial, options(model, TaskKind::spatial, ImpedanceGains::spatial(), 3.0));
   for (double sign : {1.0, -1.0}) {
     Eigen::VectorXd phi(4), q0;
-    phi << -0.4, 0.0, 0.0, 0.4 - sign * kPi / 2;
+    phi << -0.4, 0.0, 0.0, 0.4 - sign * pi / 2;
     std::string why;
     CAPTURE(sign);
     REQUIRE_FALSE(task.try_initial_state(phi, q0, why));
@@ -212,7 +212,7 @@ TEST_CASE("a posture that puts the straight-down handle at beta = +-pi/2 is repo
     // A micro-radian away the solve succeeds, with beta next to the pole.
     phi[3] += 1e-6 * sign;
     REQUIRE(task.try_initial_state(phi, q0, why));
-    REQUIRE(std::abs(q0[model.summary.first_whip_joint + 1]) == Approx(kPi / 2 - 1e-6).margin(1e-9));
+    REQUIRE(std::abs(q0[model.summary.first_whip_joint + 1]) == Approx(pi / 2 - 1e-6).margin(1e-9));
   }
 }
 
@@ -311,8 +311,8 @@ TEST_CASE("a landscape slice through table 8.2's T1 optimum", "[task][spatial][l
   for (int i : {0, 1, 2, 3, 5, 6, 7}) REQUIRE(corner[i] == c[i]);
   // Clipped to table 8.1: phi_2i = 0 +- 2 covers [-pi/2, pi/2] only, D = 0.95 +- 2 [0.4, 1.5].
   const LandscapeGrid wide = make_slice_grid(c, 1, 8, 2.0, 0.5, lo, hi);
-  REQUIRE(wide.a.front() == -kPi / 2);
-  REQUIRE(wide.a.back() <= kPi / 2);
+  REQUIRE(wide.a.front() == -pi / 2);
+  REQUIRE(wide.a.back() <= pi / 2);
   REQUIRE(wide.a.size() == 7);  // -pi/2 + 0.5 k, k = 0 .. 6
   REQUIRE(wide.b.front() == 0.4);  // D in [0.4, 1.5]: 0.4, 0.9, 1.4
   REQUIRE(wide.b.size() == 3);

@@ -6,15 +6,15 @@
 #include <catch2/catch.hpp>
 #include <Eigen/Core>
 
+#include "core/constants.hpp"
 #include "optimize/spectrum.hpp"
-#include "optimize/spectrum_experiment.hpp"
+#include "apps/studies/spectrum_experiment.hpp"
 #include "core/error.hpp"
 
 using namespace whip;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kRate = 500.0;  // Hz, the thesis's sampling
 
 // a sin(2 pi f t + phase) + b sin(2 pi g t) at kRate, n samples from t = 0.
@@ -22,7 +22,7 @@ Eigen::VectorXd two_tones(Eigen::Index n, double a, double f, double phase, doub
   Eigen::VectorXd x(n);
   for (Eigen::Index j = 0; j < n; ++j) {
     const double t = j / kRate;
-    x[j] = a * std::sin(2 * kPi * f * t + phase) + b * std::sin(2 * kPi * g * t) + 0.01;  // + an offset
+    x[j] = a * std::sin(2 * pi * f * t + phase) + b * std::sin(2 * pi * g * t) + 0.01;  // + an offset
   }
   return x;
 }

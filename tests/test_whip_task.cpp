@@ -5,6 +5,7 @@
 #include "core/presets.hpp"
 #include "dynamics/kinematics.hpp"
 #include "optimize/whip_task.hpp"
+#include "tests/fitted_model.hpp"
 
 using namespace whip;
 
@@ -29,7 +30,7 @@ Eigen::VectorXd params(std::initializer_list<double> v) {
 TEST_CASE("planar target sits 0.01 m beyond the reach", "[task]") {
   const Model model = build_model(preset("fitted").whip, ArmKind::planar);
   const Vec3 target = default_target(model, TaskKind::planar);
-  REQUIRE(target.x() == Approx(0.294 + 0.291 + 25 * 0.072 + 0.01).epsilon(1e-15));
+  REQUIRE(target.x() == Approx(0.294 + 0.291 + 25 * whip::test::fitted_node().l + 0.01).epsilon(1e-15));
   REQUIRE(target.y() == 0.0);
   REQUIRE(target.z() == 0.0);
 }
@@ -50,7 +51,7 @@ TEST_CASE("a held posture gives the hand-computed objective and keeps the arm st
   REQUIRE(worst_arm < 1e-9);
   // Hand at L1 (sin a, -cos a) + L2 (sin(a+b), -cos(a+b)) in (x, z).
   const Vec3 hand(0.294 * std::sin(a) + 0.291 * std::sin(a + b), 0.0, -0.294 * std::cos(a) - 0.291 * std::cos(a + b));
-  const Vec3 tip = hand + Vec3(0.0, 0.0, -25 * 0.072);
+  const Vec3 tip = hand + Vec3(0.0, 0.0, -25 * whip::test::fitted_node().l);
   const Vec3 target(0.294 + 0.291 + 1.8 + 0.01, 0.0, 0.0);
   REQUIRE(e.L_star == Approx((tip - target).norm()).epsilon(1e-9));
   REQUIRE((e.tip_at_min - tip).norm() < 1e-9);

@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include "core/builders.hpp"
+#include "core/presets.hpp"
 #include "dynamics/aba.hpp"
 #include "dynamics/crba.hpp"
 #include "dynamics/rnea.hpp"
@@ -28,7 +29,8 @@ struct Fixture {
     }
   }
   static Model make(int nodes, bool spatial) {
-    WhipSpec w = WhipSpec::uniform(nodes, 0.072, 0.012, 0.242, 0.092);
+    WhipSpec w = preset("fitted").whip;  // the fitted whip's node, `nodes` times
+    for (auto* v : {&w.length, &w.mass, &w.stiffness, &w.damping}) v->assign(static_cast<std::size_t>(nodes), v->front());
     w.spatial = spatial;
     w.node_radius = spatial ? default_spatial_node_radius : 0.0;
     return build_model(w, spatial ? ArmKind::spatial : ArmKind::planar);

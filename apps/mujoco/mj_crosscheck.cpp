@@ -8,9 +8,9 @@
 #include <Eigen/Eigenvalues>
 #include <fmt/format.h>
 
-#include "apps/commands.hpp"
 #include "apps/mujoco/mj_run.hpp"
 #include "core/error.hpp"
+#include "core/numerical_error.hpp"
 #include "dynamics/aba.hpp"
 #include "dynamics/crba.hpp"
 #include "dynamics/energy.hpp"
@@ -19,7 +19,6 @@
 namespace whip::mujoco {
 namespace {
 
-using cli::NumericalError;
 
 // max_i |a_i - b_i| / max_i |b_i|
 template <class A, class B>

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "core/constants.hpp"
 #include "core/model.hpp"
 #include "optimize/whip_task.hpp"
 
@@ -18,7 +19,7 @@ namespace whip::mujoco {
 struct StateDraw {
   int states = 100;
   std::uint64_t seed = 2022;
-  double q_range = 3.14159265358979323846;
+  double q_range = pi;
   double qd_range = 5.0;
   double tau_range = 1.0;
   double max_cond = 1e8;

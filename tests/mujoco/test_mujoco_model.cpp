@@ -42,9 +42,11 @@ TEST_CASE("MuJoCo is 2.2 and compiles the spatial whip on the spatial arm", "[mu
   }
   // Node 1's body: mass and sphere inertia as modelled, COM l below the joint.
   const int b = mj_name2id(m, mjOBJ_BODY, "node_1");
-  REQUIRE(m->body_mass[b] == 0.012);
-  REQUIRE(m->body_inertia[3 * b] == Approx(0.4 * 0.012 * 0.012 * 0.012).epsilon(1e-15));
-  REQUIRE(m->body_ipos[3 * b + 2] == -0.072);
+  const test::FittedNode node = test::fitted_node();
+  const double r = default_spatial_node_radius;
+  REQUIRE(m->body_mass[b] == node.m);
+  REQUIRE(m->body_inertia[3 * b] == Approx(0.4 * node.m * r * r).epsilon(1e-15));
+  REQUIRE(m->body_ipos[3 * b + 2] == -node.l);
 }
 
 TEST_CASE("point masses load with the placeholder, which the exact mode sets to 0", "[mujoco]") {

@@ -1,0 +1,49 @@
+// `whip crosscheck`: our engine against MuJoCo 2.2 on the same exported model
+// (docs/mujoco-crosscheck.md). Without MuJoCo support it exits 2.
+#include <memory>
+
+#include <CLI/CLI.hpp>
+
+#include "apps/cli/commands.hpp"
+#include "apps/cli/crosscheck_cli.hpp"
+#include "core/error.hpp"
+
+namespace whip::cli {
+
+void register_crosscheck(CLI::App& app) {
+  auto o = std::make_shared<CrosscheckOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "crosscheck", "Compare with MuJoCo 2.2: qacc, mass matrix, energy, release runs, the whip task, step cost");
+  add_task_options(*sub, o->task);
+  CLI::Option* task = sub->get_option("--task");
+  CLI::Option* duration = sub->get_option("--duration");
+  const char* g = "Cross-check";
+  sub->add_option("--params", o->params, "Task movement parameters (default: the thesis's optimum for the preset)")
+      ->type_name("LIST")
+      ->group(g);
+  sub->add_option("--states", o->states, "Random states for qacc, M and energy (default 100)")->group(g);
+  sub->add_option("--seed", o->seed, "Seed of the random states (default 2022)")->group(g);
+  sub->add_option("--max-cond", o->max_cond, "Redraw states with cond(M) above this (default 1e8)")->group(g);
+  sub->add_option("--angle", o->angle, "Without --task: release angle of the first joint [rad] (default 0.3)")->group(g);
+  sub->add_option("--repeats", o->repeats, "Timing rounds, engines alternating; the median is reported (default 31)")->group(g);
+  sub->add_option("--timing-steps", o->timing_steps, "Steps per timing round; rounds go on along the run (default 1000)")->group(g);
+  sub->add_flag("--no-timing{false}", o->timing, "Skip the per-step timing")->group(g);
+  sub->add_flag("--suite", o->suite, "Every acceptance case (models, release study, thesis optima, timing)")->group(g);
+  sub->add_flag("--json", o->json, "Print one JSON object")->group(g);
+  sub->callback([o, task, duration] {
+    o->task_given = task->count() > 0;
+    o->duration_given = duration->count() > 0;
+#if WHIP_WITH_MUJOCO
+    if (o->suite)
+      run_crosscheck_suite(*o);
+    else
+      run_crosscheck(*o);
+#else
+    throw InputError(
+        "MuJoCo support is not built: expected a build with MuJoCo 2.2 (Debian libmujoco-dev and libqhull-dev; "
+        "cmake -DWHIP_WITH_MUJOCO=ON)");
+#endif
+  });
+}
+
+}  // namespace whip::cli

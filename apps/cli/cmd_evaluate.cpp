@@ -1,0 +1,99 @@
+// `whip evaluate`: one whip-task simulation for given movement parameters
+// (or, spatial, table 8.2's optimum for the target: --params thesis): L*, t*
+// and the tip at the minimum; optionally the trajectory as CSV.
+#include <memory>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "apps/cli/commands.hpp"
+#include "apps/cli/list_parse.hpp"
+#include "apps/cli/task_options.hpp"
+#include "core/error.hpp"
+#include "optimize/thesis_data.hpp"
+
+namespace whip::cli {
+namespace {
+
+struct EvaluateOptions {
+  TaskCliOptions task;
+  std::string params;
+  std::string trajectory;
+  double trajectory_rate = 100.0;
+  bool json = false;
+};
+
+void print_json(const WhipTask& task, const Eigen::VectorXd& params, const studies::TaskRun& run,
+                const ThesisOptimum* thesis) {
+  const TaskEvaluation& e = run.evaluation;
+  const Vec3& target = task.options().target;
+  nlohmann::json j = {{"L_star", e.L_star},
+                      {"t_star", e.t_star},
+                      {"tip_at_min", {e.tip_at_min.x(), e.tip_at_min.y(), e.tip_at_min.z()}},
+                      {"target", {target.x(), target.y(), target.z()}},
+                      {"params", std::vector<double>(params.data(), params.data() + params.size())},
+                      {"task", to_string(task.kind())},
+                      {"integrator", to_string(task.options().integrator.kind)},
+                      {"dt", task.options().integrator.dt},
+                      {"steps", e.steps},
+                      {"wall_s", run.wall_s},
+                      {"time_convention", "the state after step k has time k*dt"}};
+  if (thesis) j["thesis_L_star"] = thesis->L_star;
+  fmt::print("{}\n", j.dump());
+}
+
+void print_text(const ResolvedTask& r, const studies::TaskRun& run, const ThesisOptimum* thesis, int target_index) {
+  const WhipTask& task = *r.task;
+  const TaskEvaluation& e = run.evaluation;
+  const Vec3& target = task.options().target;
+  fmt::print("task {} ({}), {} at dt = {:g}\n", to_string(task.kind()), r.model_description,
+             to_string(task.options().integrator.kind), task.options().integrator.dt);
+  fmt::print("L*  = {:.6f} m   (minimum tip-to-target distance)\n", e.L_star);
+  if (thesis) fmt::print("      table 8.2 gives {:.6f} m for target {}\n", thesis->L_star, target_index);
+  fmt::print("t*  = {:.4f} s   (state after step k has time k*dt)\n", e.t_star);
+  fmt::print("tip = ({:.6f}, {:.6f}, {:.6f}) m, target ({:.4f}, {:.4f}, {:.4f}) m\n", e.tip_at_min.x(),
+             e.tip_at_min.y(), e.tip_at_min.z(), target.x(), target.y(), target.z());
+  fmt::print("{} steps in {:.3f} s ({:.3f} us/step)\n", e.steps, run.wall_s,
+             1e6 * run.wall_s / static_cast<double>(e.steps));
+}
+
+void run_evaluate(const EvaluateOptions& o) {
+  const ResolvedTask r = resolve_task(o.task);
+  const WhipTask& task = *r.task;
+  const bool thesis = o.params == "thesis";
+  if (thesis && (task.kind() != TaskKind::spatial || !o.task.target.empty()))
+    throw InputError("--params thesis: expected --task spatial with --target-index 1|2|3 (table 8.2), not --target");
+  const ThesisOptimum table = thesis ? thesis_spatial_optimum(o.task.target_index) : ThesisOptimum{};
+  const Eigen::VectorXd params =
+      thesis ? table.params_vector()
+             : parse_vector(o.params, "--params", task_parameter_count(task.kind()),
+                            fmt::format("{} task parameters", to_string(task.kind())));
+  const studies::TaskRun run = with_flags(task_flag_names(), [&] {
+    return studies::evaluate_task(task, params, o.trajectory, o.trajectory_rate);
+  });
+  if (!run.evaluation.ok) throw NumericalError(fmt::format("evaluation failed: {}", run.evaluation.message));
+  if (o.json)
+    print_json(task, params, run, thesis ? &table : nullptr);
+  else
+    print_text(r, run, thesis ? &table : nullptr, o.task.target_index);
+}
+
+}  // namespace
+
+void register_evaluate(CLI::App& app) {
+  auto o = std::make_shared<EvaluateOptions>();
+  CLI::App* sub = app.add_subcommand("evaluate", "One whip-task simulation: L*, t* and the tip at the minimum");
+  add_task_options(*sub, o->task);
+  sub->add_option("--params", o->params,
+                  "Movement parameters: planar phi_1i,phi_2i,phi_1f,phi_2f,D; spatial phi_i (4), phi_f (4), D; or "
+                  "'thesis': table 8.2's optimum for --target-index (spatial)")
+      ->type_name("LIST")
+      ->required();
+  sub->add_option("--trajectory", o->trajectory, "Write the trajectory CSV here")->type_name("FILE.csv");
+  sub->add_option("--trajectory-rate", o->trajectory_rate, "Trajectory sample rate [Hz] (default 100)");
+  sub->add_flag("--json", o->json, "Print one JSON object {L_star, t_star, tip_at_min, ...}");
+  sub->callback([o] { run_evaluate(*o); });
+}
+
+}  // namespace whip::cli

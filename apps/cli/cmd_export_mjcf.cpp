@@ -1,0 +1,70 @@
+// `whip export-mjcf`: writes the model as MJCF, for MuJoCo (core/mjcf.hpp).
+#include <fstream>
+#include <memory>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "apps/cli/commands.hpp"
+#include "apps/cli/list_parse.hpp"
+#include "apps/cli/model_options.hpp"
+#include "core/error.hpp"
+#include "core/mjcf.hpp"
+#include "optimize/whip_task.hpp"
+
+namespace whip::cli {
+namespace {
+
+struct ExportOptions {
+  ModelOptions model;
+  std::string out, target;
+  std::optional<double> dt;
+  int target_index = 1;
+  bool no_geoms = false;
+};
+
+// The task's target with an arm; 0.01 m beyond the straight whip along +x on a fixed pivot.
+Vec3 default_export_target(const Model& model, int target_index) {
+  const ModelSummary& s = model.summary;
+  if (s.arm_dof == 0) return Vec3(s.whip_length + 0.01, 0.0, 0.0);
+  return default_target(model, s.arm_dof == 2 ? TaskKind::planar : TaskKind::spatial, target_index);
+}
+
+void run_export(const ExportOptions& o) {
+  const ModelConfig config = resolve_model(o.model);
+  const Model model = config.build();
+  MjcfOptions mo;
+  mo.timestep = o.dt.value_or(1e-4);
+  if (!(mo.timestep > 0.0)) throw InputError(fmt::format("--dt {}: expected a finite number > 0", mo.timestep));
+  mo.visual_geoms = !o.no_geoms;
+  mo.description = config.description;
+  mo.target = o.target.empty() ? default_export_target(model, o.target_index)
+                               : Vec3(parse_vector(o.target, "--target", 3, "X,Y,Z"));
+  const std::string xml = write_mjcf(model, mo);
+  if (o.out.empty()) {
+    fmt::print("{}", xml);
+    return;
+  }
+  std::ofstream f(o.out);
+  if (!f || !(f << xml) || !(f.flush()))
+    throw InputError(fmt::format("--out '{}' cannot be written: expected a writable path", o.out));
+}
+
+}  // namespace
+
+void register_export_mjcf(CLI::App& app) {
+  auto o = std::make_shared<ExportOptions>();
+  CLI::App* sub = app.add_subcommand("export-mjcf", "Write the model as MuJoCo MJCF (XML), with tip and target sites");
+  add_model_options(*sub, o->model);
+  sub->add_option("--out", o->out, "Write the MJCF here (default: standard output)")->type_name("FILE.xml");
+  sub->add_option_function<std::string>(
+         "--dt", [o](const std::string& v) { o->dt = parse_number(v, "--dt"); }, "MuJoCo timestep h [s] (default 1e-4)")
+      ->type_name("H");
+  sub->add_option("--target", o->target, "Target site X,Y,Z [m] (default: the task's target, see README)")
+      ->type_name("X,Y,Z");
+  sub->add_option("--target-index", o->target_index, "Spatial target 1, 2 or 3 (table 8.2) for the default target");
+  sub->add_flag("--no-geoms", o->no_geoms, "Leave out the visual capsules and spheres (sites only)");
+  sub->callback([o] { run_export(*o); });
+}
+
+}  // namespace whip::cli

@@ -1,0 +1,104 @@
+// `whip integrators`: the work-precision study (apps/studies/work_precision_study.hpp):
+// chapter 4's release case (N = 10 to T = 3 s by default) integrated by every
+// scheme at several step sizes (CVODE: tolerances), against a converged
+// reference; a table, --json and a CSV (--out) that
+// apps/plots/plot_work_precision.py draws.
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "apps/cli/commands.hpp"
+#include "apps/cli/flag_names.hpp"
+#include "apps/cli/integrators_report.hpp"
+#include "apps/cli/list_parse.hpp"
+#include "apps/cli/model_options.hpp"
+#include "apps/cli/number_option.hpp"
+#include "core/error.hpp"
+
+namespace whip::cli {
+namespace {
+
+struct IntegratorsOptions {
+  studies::WorkPrecisionStudyOptions study;
+  std::string labels = "semi-implicit-euler,symplectic,rk4,cvode-bdf,cvode-adams";
+  std::string dts, rtols;
+  std::string out;
+  bool json = false;
+};
+
+std::vector<std::string> split(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+const FlagNames& flags() {
+  static const FlagNames f = {{"nodes", "--nodes"},          {"angle", "--angle"},
+                              {"duration", "--duration"},    {"sample rate", "--sample-rate"},
+                              {"repeats", "--repeats"},      {"atol ratio", "--atol-ratio"},
+                              {"target", "--target"},        {"the integrator list", "--integrators"},
+                              {"integrator", "--integrators item"}, {"reference step", "--reference-dt"},
+                              {"step", "--dts item"},        {"output file", "--out"}};
+  return f;
+}
+
+void run_integrators(IntegratorsOptions o) {
+  studies::WorkPrecisionStudyOptions& s = o.study;
+  if (s.c.nodes > max_nodes) throw InputError(fmt::format("--nodes {}: expected at most {}", s.c.nodes, max_nodes));
+  s.labels = split(o.labels);
+  if (!o.dts.empty()) s.dts = parse_list(o.dts, "--dts");
+  if (!o.rtols.empty()) s.rtols = parse_list(o.rtols, "--rtols");
+  const studies::WorkPrecisionStudyResult r = with_flags(flags(), [&] {
+    return studies::run_work_precision_study(
+        s, [&](const WorkPrecisionRun& run) { if (!o.json) print_work_precision_row(run); },
+        [&](const studies::WorkPrecisionStudyResult& ref) { if (!o.json) print_work_precision_header(s, ref); });
+  });
+  if (!o.out.empty()) with_flags(flags(), [&] { studies::write_work_precision_csv(o.out, r.runs); });
+  if (o.json)
+    print_work_precision_json(s, r);
+  else
+    print_work_precision_summary(s, r);
+}
+
+}  // namespace
+
+void register_integrators(CLI::App& app) {
+  auto o = std::make_shared<IntegratorsOptions>();
+  studies::WorkPrecisionStudyOptions& s = o->study;
+  CLI::App* sub = app.add_subcommand(
+      "integrators", "Work-precision study: every integrator on the release case (N = 10, T = 3 s by default)");
+  const auto number = [&](const char* name, double& out, const char* help) { add_number_option(*sub, name, out, help); };
+  const auto integer = [&](const char* name, int& out, const char* help) { add_integer_option(*sub, name, out, help); };
+  integer("--nodes", s.c.nodes, "Chain nodes N (default 10)");
+  number("--length", s.c.length, "Link length l [m] (default 0.1)");
+  number("--mass", s.c.mass, "Node mass m [kg] (default 0.1)");
+  number("--stiffness", s.c.stiffness, "Joint spring k [N m/rad] (default 0)");
+  number("--damping", s.c.damping, "Joint damper b [N m s/rad] (default 0)");
+  number("--angle", s.c.angle, "Initial angle of the straight chain [rad] (default 0.3)");
+  number("--duration", s.c.duration, "Simulated time T [s] (default 3)");
+  number("--sample-rate", s.c.sample_rate, "Energy samples per second [Hz] (default 100)");
+  sub->add_option("--integrators", o->labels,
+                  "LIST of semi-implicit-euler, symplectic, rk4, cvode-bdf, cvode-adams (default all)")
+      ->type_name("LIST");
+  sub->add_option("--dts", o->dts, "Steps h [s] for every fixed-step scheme, LIST (default: per scheme, 2e-2 .. 1e-6)")
+      ->type_name("LIST");
+  sub->add_option("--rtols", o->rtols, "CVODE relative tolerances, LIST (default 1e-3 .. 1e-12)")->type_name("LIST");
+  number("--atol-ratio", s.atol_ratio, "CVODE atol = this x rtol (default 1e-2)");
+  number("--reference-dt", s.reference_dt, "The reference: RK4 at this step [s] (default 1e-5)");
+  number("--reference-rtol", s.reference_rtol, "Its cross-check: CVODE Adams at this rtol (default 1e-13)");
+  number("--target", s.target, "Tip accuracy [m] for the summary (default 1e-6)");
+  number("--baseline-dt", s.baseline_dt, "The semi-implicit Euler step compared against (default 1e-4)");
+  integer("--repeats", s.repeats, "Timed runs per configuration, best taken (default 3, fewer past 1 s)");
+  sub->add_option("--out", o->out, "Write one CSV row per run to FILE")->type_name("FILE.csv");
+  sub->add_flag("--json", o->json, "Print one JSON object {case, reference, runs, cheapest, baseline, best}");
+  sub->callback([o] { run_integrators(*o); });
+}
+
+}  // namespace whip::cli

@@ -1,0 +1,135 @@
+// `whip simulate`: one run of any model from an initial state, recorded as CSV
+// (t, q, qd, kinetic, gravity, spring, total energy, tip x, y, z).
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <optional>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "apps/cli/commands.hpp"
+#include "apps/cli/integrator_options.hpp"
+#include "apps/cli/list_parse.hpp"
+#include "apps/cli/model_options.hpp"
+#include "apps/cli/number_option.hpp"
+#include "core/error.hpp"
+#include "integrators/simulation.hpp"
+
+namespace whip::cli {
+namespace {
+
+struct SimulateOptions {
+  ModelOptions model;
+  IntegratorCliOptions integrator;
+  std::optional<double> angle;
+  std::string q, qd;
+  double duration = 0.0;
+  double sample_rate = 100.0;
+  double energy_tolerance = 0.05;
+  std::optional<double> amplitude;
+  double start = 1.5, width = 0.1;
+  std::string out;
+  bool json = false;
+};
+
+// --angle A: the straight chain rotated by A about the fixed pivot in the x-z plane.
+Eigen::VectorXd initial_angles(const SimulateOptions& o, const Model& model) {
+  if (o.angle && !o.q.empty()) throw InputError("--angle and --q both given: expected one of them");
+  if (!o.q.empty()) return parse_vector(o.q, "--q", model.nv);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nv);
+  if (!o.angle) return q;
+  if (!std::isfinite(*o.angle)) throw InputError(fmt::format("--angle {}: expected a finite number", *o.angle));
+  if (model.summary.arm_dof > 0)
+    throw InputError("--angle with an arm: expected --q LIST (the arm's and whip's joint angles)");
+  q[model.summary.spatial_whip ? 1 : 0] = *o.angle;  // node 1's (0, -1, 0) hinge
+  return q;
+}
+
+void run_simulate(const SimulateOptions& o) {
+  const Model model = resolve_model(o.model).build();
+  const IntegratorOptions io = resolve_integrator(o.integrator);
+  const Eigen::VectorXd q0 = initial_angles(o, model);
+  const Eigen::VectorXd qd0 = o.qd.empty() ? Eigen::VectorXd::Zero(model.nv) : parse_vector(o.qd, "--qd", model.nv);
+  SimulationOptions so;
+  so.duration = o.duration;
+  so.sample_rate = o.sample_rate;
+  so.energy_tolerance = o.energy_tolerance;
+  if (!(o.duration > 0.0) || !std::isfinite(o.duration))
+    throw InputError(fmt::format("--duration {}: expected a finite number > 0", o.duration));
+  so.validate();
+  Inputs inputs;
+  if (o.amplitude) inputs.base = std::make_shared<PivotExcitation>(*o.amplitude, o.start, o.width);
+  std::ofstream csv;
+  if (!o.out.empty()) {
+    csv.open(o.out);
+    if (!csv) throw InputError(fmt::format("--out '{}' cannot be written: expected a writable path", o.out));
+  }
+
+  Simulator sim(model, inputs, io);
+  const SimulationResult r = sim.run(q0, qd0, so);
+  if (csv.is_open()) write_csv(csv, r.trajectory);  // only the samples before a divergence
+
+  const Trajectory& tr = r.trajectory;
+  const bool any = tr.rows > 0;
+  const double e0 = any ? tr.total_energy(0) : NAN, e1 = any ? tr.total_energy(tr.rows - 1) : NAN;
+  const char* status = r.ok() ? "ok"
+                       : r.status == SimulationStatus::singular       ? "singular"
+                       : r.status == SimulationStatus::solver_failure ? "solver_failure"
+                                                                      : "diverged";
+  if (o.json) {
+    nlohmann::json j = {{"status", status},
+                        {"integrator", to_string(io.kind)},
+                        {"dt", io.dt},
+                        {"dof", model.nv},
+                        {"duration", o.duration},
+                        {"samples", tr.rows},
+                        {"t_end", any ? tr.t(tr.rows - 1) : 0.0},
+                        {"E0", e0},
+                        {"E_end", e1},
+                        {"drift_rel", (e1 - e0) / std::abs(e0)},
+                        {"max_balance", r.max_balance},
+                        {"steps", r.stats.steps},
+                        {"evaluations", r.stats.evaluations},
+                        {"wall_s", r.wall_s}};
+    if (any) j["tip_end"] = {tr.samples(tr.rows - 1, tr.col_tip()), tr.samples(tr.rows - 1, tr.col_tip() + 1),
+                             tr.samples(tr.rows - 1, tr.col_tip() + 2)};
+    if (!r.ok()) j["message"] = r.message;
+    fmt::print("{}\n", j.dump());
+  } else if (r.ok()) {
+    fmt::print("{} samples to t = {:.6g} s with {} ({} steps, {} evaluations, {:.3f} s)\n", tr.rows,
+               tr.t(tr.rows - 1), to_string(io.kind), r.stats.steps, r.stats.evaluations, r.wall_s);
+    fmt::print("energy {:.12g} J -> {:.12g} J (relative change {:.3e})\n", e0, e1, (e1 - e0) / std::abs(e0));
+  }
+  if (!r.ok()) throw NumericalError(r.message);
+}
+
+}  // namespace
+
+void register_simulate(CLI::App& app) {
+  auto o = std::make_shared<SimulateOptions>();
+  CLI::App* sub = app.add_subcommand("simulate", "Simulate a model from an initial state; CSV of states, energies, tip");
+  add_model_options(*sub, o->model);
+  add_integrator_options(*sub, o->integrator);
+  const auto number = [&](const char* name, auto& out, const char* help) {
+    add_number_option(*sub, name, out, help);
+  };
+  number("--angle", o->angle, "Initial state: the straight chain rotated by A [rad] about the pivot (x-z plane)");
+  sub->add_option("--q", o->q, "Initial joint angles, LIST of DOF numbers [rad] (not with --angle)")->type_name("LIST");
+  sub->add_option("--qd", o->qd, "Initial joint velocities, LIST of DOF numbers [rad/s] (default 0)")
+      ->type_name("LIST");
+  number("--duration", o->duration, "Simulated time T [s]");
+  sub->get_option("--duration")->required();
+  number("--sample-rate", o->sample_rate, "Samples per second [Hz] (default 100)");
+  number("--energy-tolerance", o->energy_tolerance,
+         "Divergence when |E - E0 - work| exceeds this times the energy scale (default 0.05; 0: off)");
+  number("--amplitude", o->amplitude, "Pivot excitation eq. 4.1: amplitude A [m] (off unless given)");
+  number("--start", o->start, "Pivot excitation start t0 [s] (default 1.5)");
+  number("--width", o->width, "Pivot excitation duration w [s] (default 0.1)");
+  sub->add_option("--out", o->out, "Write the samples as CSV to FILE")->type_name("FILE.csv");
+  sub->add_flag("--json", o->json, "Print one JSON object (status, E0, E_end, drift_rel, steps, wall_s, ...)");
+  sub->callback([o] { run_simulate(*o); });
+}
+
+}  // namespace whip::cli

@@ -1,0 +1,39 @@
+#include "apps/cli/integrator_options.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include "apps/cli/list_parse.hpp"
+#include "apps/cli/number_option.hpp"
+
+namespace whip::cli {
+
+void add_integrator_options(CLI::App& app, IntegratorCliOptions& o) {
+  const char* group = "Integrator";
+  app.add_option("--integrator", o.integrator, "semi-implicit-euler (default, MuJoCo's Euler), symplectic, rk4, cvode")
+      ->group(group);
+  const auto number = [&](const char* name, std::optional<double>& out, const char* help) {
+    add_number_option(app, name, out, help)->group(group);
+  };
+  number("--dt", o.dt, "Step h [s] (default 1e-4); CVODE: its maximum step");
+  number("--rtol", o.rtol, "CVODE relative tolerance (default 1e-8)");
+  number("--atol", o.atol, "CVODE absolute tolerance (default 1e-10)");
+  app.add_flag("--adams", o.adams, "CVODE: Adams-Moulton instead of BDF")->group(group);
+  app.add_flag("--explicit-damping", o.explicit_damping,
+               "semi-implicit-euler ablation: integrate joint damping explicitly")
+      ->group(group);
+}
+
+IntegratorOptions resolve_integrator(const IntegratorCliOptions& o, double grid_dt) {
+  IntegratorOptions io;
+  io.kind = parse_integrator(o.integrator);
+  io.dt = o.dt.value_or(grid_dt);
+  if (io.kind == IntegratorKind::cvode && o.dt) io.max_step = *o.dt;
+  if (o.rtol) io.rtol = *o.rtol;
+  if (o.atol) io.atol = *o.atol;
+  io.adams = o.adams;
+  io.explicit_damping = o.explicit_damping;
+  io.validate();
+  return io;
+}
+
+}  // namespace whip::cli

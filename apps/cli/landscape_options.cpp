@@ -1,0 +1,64 @@
+#include "apps/cli/landscape_options.hpp"
+
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "apps/cli/list_parse.hpp"
+#include "core/error.hpp"
+#include "optimize/thesis_data.hpp"
+
+namespace whip::cli {
+
+const FlagNames& landscape_flag_names() {
+  static const FlagNames f = {{"threads", "--threads"}, {"damping", "--damping-values item"},
+                              {"slice parameter", "--vary parameter"}, {"slice parameters", "--vary"},
+                              {"ranges", "--ranges"}, {"output file", "--out"}, {"threshold", "--threshold"}};
+  return f;
+}
+
+void set_statistics_or_slice(const LandscapeCliOptions& o, studies::LandscapeStudyOptions& s) {
+  const bool slice = !o.around.empty();
+  if (slice && (!o.from.empty() || !o.ranges.empty()))
+    throw InputError("--around with --from or --ranges: expected exactly one of them");
+  if (!slice && !o.vary.empty()) throw InputError("--vary without --around: expected --around LIST|thesis for a slice");
+  if (!slice && o.from.empty() == o.ranges.empty())
+    throw InputError(
+        "expected exactly one of --from FILE (an evaluations.csv), --ranges thesis|FILE.json and --around LIST|thesis");
+  if (!slice) {
+    s.statistics = with_flags(landscape_flag_names(), [&] {
+      return o.from.empty() ? studies::statistics_from_ranges(o.ranges) : studies::statistics_from_log(o.from, o.threshold);
+    });
+    return;
+  }
+  studies::LandscapeSlice sl;
+  if (o.around == "thesis") {
+    if (s.task.kind != TaskKind::spatial || !o.task.target.empty())
+      throw InputError("--around thesis: expected --task spatial with --target-index 1|2|3 (table 8.2), not --target");
+    sl.centre = thesis_spatial_optimum(o.task.target_index).params_vector();
+  } else {
+    sl.centre = parse_vector(o.around, "--around", task_parameter_count(s.task.kind),
+                             fmt::format("{} task parameters", to_string(s.task.kind)));
+  }
+  std::stringstream ss(o.vary);
+  std::vector<std::string> pair;
+  for (std::string item; std::getline(ss, item, ',');) pair.push_back(item);
+  if (pair.size() != 2 || pair[0] == pair[1])
+    throw InputError(fmt::format("--vary '{}': expected two different parameter names, e.g. phi_1f,D", o.vary));
+  sl.param_a = pair[0];
+  sl.param_b = pair[1];
+  sl.half_width = o.half_width;
+  s.slice = sl;
+}
+
+std::vector<double> landscape_dampings(const LandscapeCliOptions& o) {
+  if (!o.damping_values.empty() && o.damping_sweep)
+    throw InputError("--damping-values and --damping-sweep both given: expected at most one of them");
+  std::vector<double> d = o.damping_sweep ? studies::default_damping_sweep() : std::vector<double>{};
+  if (!o.damping_values.empty()) d = parse_list(o.damping_values, "--damping-values");
+  if (!d.empty() && o.task.model.damping)
+    throw InputError("--damping with --damping-values or --damping-sweep: expected only one way to set the damping");
+  return d;
+}
+
+}  // namespace whip::cli

@@ -1,0 +1,28 @@
+// The options of `whip landscape` and their translation into the landscape
+// study's (apps/studies/landscape_study.hpp).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "apps/cli/task_options.hpp"
+#include "apps/studies/landscape_study.hpp"
+
+namespace whip::cli {
+
+struct LandscapeCliOptions {
+  TaskCliOptions task;
+  std::string from, ranges, around, vary;  // evaluations.csv; thesis|FILE; slice centre; its two parameters
+  double half_width = 0.1, threshold = 0.05, step = 0.01;
+  int threads = 0;
+  std::string damping_values, out;
+  bool damping_sweep = false, stats_only = false, json = false, quiet = false;
+};
+
+// The study's quantities and their options, for with_flags().
+const FlagNames& landscape_flag_names();
+// --from / --ranges (the statistics) or --around / --vary (a slice) into `study`.
+void set_statistics_or_slice(const LandscapeCliOptions& options, studies::LandscapeStudyOptions& study);
+// --damping-values or --damping-sweep (empty: the whip's own damping).
+std::vector<double> landscape_dampings(const LandscapeCliOptions& options);
+
+}  // namespace whip::cli

@@ -1,0 +1,145 @@
+#include "apps/cli/model_options.hpp"
+
+#include <cmath>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "apps/cli/list_parse.hpp"
+#include "apps/cli/number_option.hpp"
+#include "core/error.hpp"
+
+namespace whip::cli {
+namespace {
+
+void check_value(const std::optional<double>& v, const char* option, bool allow_zero) {
+  if (!v) return;
+  const bool ok = std::isfinite(*v) && (allow_zero ? *v >= 0.0 : *v > 0.0);
+  if (!ok) throw InputError(fmt::format("{} {}: expected a finite number {} 0", option, *v, allow_zero ? ">=" : ">"));
+}
+
+void set_all(std::vector<double>& per_node, const std::optional<double>& v) {
+  if (v) per_node.assign(per_node.size(), *v);
+}
+
+void resize_keeping_first(std::vector<double>& per_node, int nodes) {
+  const double first = per_node.front();
+  per_node.assign(static_cast<std::size_t>(nodes), first);
+}
+
+}  // namespace
+
+void add_model_options(CLI::App& app, ModelOptions& o) {
+  const std::string group = "Model (a preset, a model file, or --nodes, --length and --mass)";
+  const auto text = [&](const char* name, std::optional<std::string>& out, const char* type, const char* help) {
+    app.add_option_function<std::string>(
+           name, [&out](const std::string& v) { out = v; }, help)
+        ->type_name(type)
+        ->group(group);
+  };
+  // Values are parsed here, not by CLI11, for one-line errors that say what was expected.
+  const auto number = [&](const char* name, std::optional<double>& out, const char* help) {
+    add_number_option(app, name, out, help)->group(group);
+  };
+  text("--whip", o.preset, "NAME", "Whip preset: short, medium, long (table 7.1) or fitted (table 6.1)");
+  text("--model", o.model_file, "FILE", "Model file (JSON, see README.md); not with --whip");
+  app.add_option_function<std::string>(
+         "--nodes", [&o](const std::string& v) { o.nodes = parse_integer(v, "--nodes"); }, "Number of whip nodes N")
+      ->type_name("N")
+      ->group(group);
+  number("--length", o.length, "Link length l of every node [m]");
+  number("--mass", o.mass, "Point mass m of every node [kg]");
+  number("--stiffness", o.stiffness, "Joint spring k of every node [N m/rad] (default 0)");
+  number("--damping", o.damping, "Joint damper b of every node [N m s/rad] (default 0)");
+  app.add_flag("--spatial", o.spatial, "Spatial whip: two hinges per node, (1,0,0) then (0,-1,0)")->group(group);
+  number("--node-radius", o.node_radius, "Node sphere radius [m] (default 0 planar, 0.012 spatial)");
+  text("--arm", o.arm, "KIND",
+       "none (fixed pivot, first joint sprung; default), planar, or spatial (implies --spatial)");
+}
+
+namespace {
+
+void check_options(const ModelOptions& o) {
+  if (o.preset && o.model_file) throw InputError("--whip and --model both given: expected at most one of them");
+  if (o.nodes && (*o.nodes < 1 || *o.nodes > max_nodes))
+    throw InputError(fmt::format("--nodes {}: expected an integer 1 <= N <= {}", *o.nodes, max_nodes));
+  check_value(o.length, "--length", false);
+  check_value(o.mass, "--mass", false);
+  check_value(o.stiffness, "--stiffness", true);
+  check_value(o.damping, "--damping", true);
+  check_value(o.node_radius, "--node-radius", true);
+}
+
+// The preset, the model file, or the uniform whip of --nodes, --length, --mass.
+ModelConfig base_model(const ModelOptions& o) {
+  ModelConfig c;
+  if (o.preset) {
+    c = preset(*o.preset);
+    c.description = fmt::format("preset '{}': {}", *o.preset, c.description);
+  } else if (o.model_file) {
+    c = load_model_file(*o.model_file);
+    c.description = c.description.empty() ? fmt::format("model file '{}'", *o.model_file)
+                                          : fmt::format("model file '{}': {}", *o.model_file, c.description);
+  } else {
+    std::vector<std::string> missing;
+    if (!o.nodes) missing.emplace_back("--nodes");
+    if (!o.length) missing.emplace_back("--length");
+    if (!o.mass) missing.emplace_back("--mass");
+    if (!missing.empty())
+      throw InputError(
+          fmt::format("{} missing: expected --whip NAME, --model FILE, or all of --nodes, --length and --mass",
+                      fmt::join(missing, ", ")));
+    c.whip = WhipSpec::uniform(*o.nodes, *o.length, *o.mass, o.stiffness.value_or(0.0), o.damping.value_or(0.0));
+    c.description = "uniform whip from the command line";
+  }
+  return c;
+}
+
+// Explicit values over the preset's or file's; the description says which.
+void apply_overrides(const ModelOptions& o, ModelConfig& c) {
+  std::vector<std::string> changed;
+  if (o.nodes) {
+    for (auto* v : {&c.whip.mass, &c.whip.length, &c.whip.stiffness, &c.whip.damping})
+      resize_keeping_first(*v, *o.nodes);
+    changed.push_back(fmt::format("--nodes {}", *o.nodes));
+  }
+  set_all(c.whip.length, o.length);
+  set_all(c.whip.mass, o.mass);
+  set_all(c.whip.stiffness, o.stiffness);
+  set_all(c.whip.damping, o.damping);
+  if (o.length) changed.push_back(fmt::format("--length {}", *o.length));
+  if (o.mass) changed.push_back(fmt::format("--mass {}", *o.mass));
+  if (o.stiffness) changed.push_back(fmt::format("--stiffness {}", *o.stiffness));
+  if (o.damping) changed.push_back(fmt::format("--damping {}", *o.damping));
+  if (!changed.empty()) c.description += fmt::format(" (with {})", fmt::join(changed, " "));
+}
+
+}  // namespace
+
+ModelConfig resolve_model(const ModelOptions& o) {
+  check_options(o);
+  const ArmKind arm_given = o.arm ? parse_arm_kind(*o.arm) : ArmKind::none;
+  const bool has_base = o.preset || o.model_file;
+  ModelConfig c = base_model(o);
+  if (has_base) apply_overrides(o, c);
+  // Arm and spatial whip: --arm overrides the model file's arm; --arm spatial implies --spatial.
+  const ArmKind arm = o.arm ? arm_given : (has_base ? c.arm : ArmKind::none);
+  if (arm == ArmKind::planar && o.spatial)
+    throw InputError("--arm planar with --spatial: expected --arm spatial for a spatial whip, or no --spatial");
+  const bool spatial = c.whip.spatial || o.spatial || (o.arm && arm == ArmKind::spatial);
+  const bool became_spatial = spatial && !c.whip.spatial;
+  c.whip.spatial = spatial;
+  c.arm = arm;
+  if (o.node_radius)
+    c.whip.node_radius = *o.node_radius;
+  else if (!has_base)
+    c.whip.node_radius = spatial ? default_spatial_node_radius : 0.0;
+  else if (became_spatial && c.whip.node_radius == 0.0)
+    c.whip.node_radius = default_spatial_node_radius;
+  c.whip.validate();
+  return c;
+}
+
+}  // namespace whip::cli

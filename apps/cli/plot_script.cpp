@@ -1,0 +1,119 @@
+#include "apps/cli/plot_script.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <system_error>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "apps/cli/commands.hpp"
+#include "core/error.hpp"
+
+#ifndef WHIP_PLOTS_DIR
+#define WHIP_PLOTS_DIR "apps/plots"
+#endif
+
+extern char** environ;
+
+namespace whip::cli {
+namespace {
+
+std::string env_or(const char* name, const std::string& fallback) {
+  const char* v = std::getenv(name);
+  return v && *v ? std::string(v) : fallback;
+}
+
+std::string python_interpreter() {
+  const std::string debian = "/usr/bin/python3";
+  return env_or("WHIP_PYTHON", access(debian.c_str(), X_OK) == 0 ? debian : "python3");
+}
+
+}  // namespace
+
+void add_plot_option(CLI::App& app, std::optional<std::string>& plot, const std::string& what, const PlotKind& kind) {
+  app.add_option_function<std::string>(
+         "--plot", [&plot](const std::string& v) { plot = v; },
+         fmt::format("Draw {}: DIR/{}.png (default {}) or FILE.png, with the data beside it (python3 apps/plots/{})",
+                     what, kind.name, kind.default_dir, kind.script))
+      ->expected(0, 1)
+      ->type_name("[DIR|FILE]");
+}
+
+std::filesystem::path PlotTarget::data(const std::string& suffix) const {
+  return image.parent_path() / (image.stem().string() + suffix);
+}
+
+PlotTarget plot_target(const std::string& arg, const PlotKind& kind) {
+  const std::filesystem::path p = arg.empty() ? std::filesystem::path(kind.default_dir) : std::filesystem::path(arg);
+  const std::string ext = p.extension().string();
+  const bool file = ext == ".png" || ext == ".pdf" || ext == ".svg";
+  PlotTarget t;
+  t.image = file ? p : p / (std::string(kind.name) + ".png");
+  const std::filesystem::path dir = t.image.parent_path();
+  std::error_code ec;
+  if (!dir.empty()) std::filesystem::create_directories(dir, ec);
+  if (ec || (!dir.empty() && !std::filesystem::is_directory(dir)))
+    throw InputError(fmt::format("--plot '{}': cannot create the folder '{}': expected a writable DIR or FILE.png",
+                                 arg, dir.string()));
+  return t;
+}
+
+void write_columns(const std::filesystem::path& path, const std::vector<std::string>& names,
+                   const std::vector<const Eigen::VectorXd*>& columns) {
+  std::ofstream f(path);
+  for (std::size_t c = 0; c < names.size(); ++c) f << (c ? "," : "") << names[c];
+  f << '\n';
+  const Eigen::Index rows = columns.empty() ? 0 : columns.front()->size();
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    for (std::size_t c = 0; c < columns.size(); ++c) f << (c ? "," : "") << fmt::format("{:.17g}", (*columns[c])[r]);
+    f << '\n';
+  }
+  if (!f) throw InputError(fmt::format("--plot: cannot write '{}': expected a writable path", path.string()));
+}
+
+void run_plot_script(const std::string& script, const std::vector<std::string>& args) {
+  const std::string python = python_interpreter();
+  const std::string path = (std::filesystem::path(env_or("WHIP_PLOTS_DIR", WHIP_PLOTS_DIR)) / script).string();
+  std::vector<std::string> words = {python, path};
+  words.insert(words.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  // The script's stdout (the image's name) is dropped: the command reports the image itself and its
+  // --json output stays one object. Its stderr (a traceback) stays ours.
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  const int err = posix_spawnp(&pid, python.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (err != 0)
+    throw PlotError(fmt::format("cannot run the plot script: '{}' did not start ({}); set WHIP_PYTHON to a "
+                                         "python3 with matplotlib",
+                                         python, std::generic_category().message(err)));
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw PlotError(fmt::format("plot script {} failed (status {}): expected python3 with matplotlib "
+                                         "(Debian python3-matplotlib; WHIP_PYTHON picks the interpreter)",
+                                         path, WIFEXITED(status) ? WEXITSTATUS(status) : -1));
+}
+
+std::string draw_plot(const PlotTarget& target, const PlotKind& kind, const nlohmann::json& data) {
+  const std::string path = target.data("_data.json").string();
+  std::ofstream f(path);
+  if (!(f << data.dump() << '\n'))
+    throw InputError(fmt::format("--plot: cannot write '{}': expected a writable path", path));
+  f.close();
+  run_plot_script(kind.script, {path, "--out", target.image.string()});
+  return target.image.string();
+}
+
+}  // namespace whip::cli

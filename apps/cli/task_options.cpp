@@ -1,0 +1,79 @@
+#include "apps/cli/task_options.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "apps/cli/list_parse.hpp"
+#include "core/error.hpp"
+
+namespace whip::cli {
+
+void add_task_options(CLI::App& app, TaskCliOptions& o) {
+  app.add_option("--task", o.task, "planar (ch. 7, 2-DOF arm) or spatial (ch. 8, 4-DOF arm)")->group("Task");
+  app.add_option("--target", o.target, "Target X,Y,Z [m] (default: 0.01 m beyond the reach along +x)")
+      ->type_name("X,Y,Z")
+      ->group("Task");
+  app.add_option("--target-index", o.target_index, "Spatial target 1, 2 or 3 (table 8.2)")->group("Task");
+  app.add_option("--duration", o.duration, "Simulated time T [s] (default 3)")->group("Task");
+  app.add_option("--t0", o.activation_time, "Movement start t0 [s]; before it only gravity compensation acts (default 0.1)")
+      ->group("Task");
+  add_model_options(app, o.model);
+  add_integrator_options(app, o.integrator);
+}
+
+const FlagNames& task_flag_names() {
+  static const FlagNames names = {{"duration", "--duration"},
+                                  {"activation time", "--t0"},
+                                  {"trajectory file", "--trajectory"},
+                                  {"trajectory rate", "--trajectory-rate"},
+                                  {"output directory", "--out"},
+                                  {"output file", "--out"}};
+  return names;
+}
+
+ModelConfig resolve_task_model(const TaskCliOptions& o) {
+  const TaskKind kind = parse_task_kind(o.task);
+  ModelOptions mo = o.model;
+  if (!mo.preset && !mo.model_file && !mo.nodes) mo.preset = "fitted";
+  const std::string arm = to_string(kind);
+  if (mo.arm && *mo.arm != arm)
+    throw InputError(fmt::format("--arm {} with --task {}: expected --arm {} (or no --arm)", *mo.arm, arm, arm));
+  mo.arm = arm;
+  return resolve_model(mo);
+}
+
+namespace {
+
+// Everything but the model.
+studies::TaskSetupOptions timing_options(const TaskCliOptions& o) {
+  studies::TaskSetupOptions s;
+  s.kind = parse_task_kind(o.task);
+  s.integrator = resolve_integrator(o.integrator);
+  if (!o.target.empty()) s.target = Vec3(parse_vector(o.target, "--target", 3, "X,Y,Z"));
+  s.target_index = o.target_index;
+  s.duration = o.duration;
+  s.activation_time = o.activation_time;
+  return s;
+}
+
+}  // namespace
+
+studies::TaskSetupOptions task_setup_options(const TaskCliOptions& o) {
+  studies::TaskSetupOptions s = timing_options(o);
+  s.model = resolve_task_model(o);
+  return s;
+}
+
+ResolvedTask resolve_task(const TaskCliOptions& o) {
+  const studies::TaskSetupOptions s = task_setup_options(o);
+  return with_flags(task_flag_names(), [&] { return studies::make_task(s); });
+}
+
+ResolvedTask resolve_preset_task(const TaskCliOptions& base, const std::string& task, const std::string& preset,
+                                 int target) {
+  const studies::TaskSetupOptions s = timing_options(base);
+  return with_flags(task_flag_names(),
+                    [&] { return studies::make_preset_task(s, parse_task_kind(task), preset, target); });
+}
+
+}  // namespace whip::cli

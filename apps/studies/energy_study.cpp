@@ -1,0 +1,130 @@
+#include "apps/studies/energy_study.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "core/builders.hpp"
+#include "core/error.hpp"
+#include "core/numerical_error.hpp"
+#include "dynamics/energy.hpp"
+
+namespace whip::studies {
+namespace {
+
+constexpr double kSampleRate = 50.0;  // the thesis's energy samples per second
+
+// Rows from `first` on: E0 = E(first), deviations, and the least-squares trend.
+void summarise(const Trajectory& tr, int first, EnergyRun& s) {
+  s.E0 = tr.total_energy(first);
+  s.E_end = tr.total_energy(tr.rows - 1);
+  const double scale = std::abs(s.E0);
+  s.drift_rel = (s.E_end - s.E0) / scale;
+  s.drift_rel_dynamic = (s.E_end - s.E0) / std::abs(s.E0 - s.E_rest);
+  const int n = tr.rows - first;
+  double mt = 0.0, me = 0.0;
+  for (int r = first; r < tr.rows; ++r) {
+    s.max_dev_rel = std::max(s.max_dev_rel, std::abs(tr.total_energy(r) - s.E0) / scale);
+    mt += tr.t(r) / n;
+    me += tr.total_energy(r) / n;
+  }
+  double sxx = 0.0, sxy = 0.0;
+  for (int r = first; r < tr.rows; ++r) {
+    sxx += (tr.t(r) - mt) * (tr.t(r) - mt);
+    sxy += (tr.t(r) - mt) * (tr.total_energy(r) - me);
+  }
+  if (n < 3 || sxx <= 0.0) return;
+  const double slope = sxy / sxx;
+  double ss = 0.0;
+  for (int r = first; r < tr.rows; ++r) {
+    const double res = tr.total_energy(r) - me - slope * (tr.t(r) - mt);
+    ss += res * res;
+  }
+  const double span = tr.t(tr.rows - 1) - tr.t(first);
+  s.trend_rel = slope * span / scale;
+  s.trend_stderr_rel = std::sqrt(ss / (n - 2) / sxx) * span / scale;
+}
+
+void write_series(const std::string& dir, const char* method, const Trajectory& tr, int nodes, double rest) {
+  const std::string path = (std::filesystem::path(dir) / fmt::format("energy_{}_N{}.csv", method, nodes)).string();
+  std::ofstream f(path);
+  if (!f) throw InputError(fmt::format("output directory '{}': cannot write {}", dir, path));
+  f << "t,kinetic,gravity,spring,total,rest\n";  // rest: E of the chain hanging at rest
+  for (int r = 0; r < tr.rows; ++r)
+    f << fmt::format("{:.6f},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", tr.t(r), tr.samples(r, tr.col_kinetic()),
+                     tr.samples(r, tr.col_gravity()), tr.samples(r, tr.col_spring()), tr.total_energy(r), rest);
+}
+
+void check_options(const EnergyStudyOptions& o, double T, double t0, double w) {
+  const bool excite = o.method == EnergyMethod::excite;
+  if (excite && o.angle) throw InputError("release angle with the excite method: expected it only for release");
+  if (!excite && (o.amplitude || o.start || o.width))
+    throw InputError("pulse amplitude/start/width with the release method: expected them only for excite");
+  for (int N : o.node_counts)
+    if (N < 1) throw InputError(fmt::format("node count {}: expected an integer N >= 1", N));
+  if (!(T > 0.0) || !std::isfinite(T)) throw InputError(fmt::format("duration {}: expected a finite number > 0", T));
+  if (excite && !(t0 + w < T))
+    throw InputError(fmt::format("pulse start {} + width {}: expected to end before the duration {}", t0, w, T));
+}
+
+}  // namespace
+
+EnergyMethod parse_energy_method(const std::string& name) {
+  if (name == "release") return EnergyMethod::release;
+  if (name == "excite") return EnergyMethod::excite;
+  throw InputError(fmt::format("method '{}': expected release or excite", name));
+}
+
+const char* to_string(EnergyMethod method) { return method == EnergyMethod::excite ? "excite" : "release"; }
+
+bool EnergyStudyResult::all_ok() const {
+  for (const EnergyRun& r : runs)
+    if (!r.ok) return false;
+  return true;
+}
+
+EnergyStudyResult run_energy_study(const EnergyStudyOptions& o, const std::function<void(const EnergyRun&)>& on_run) {
+  const bool excite = o.method == EnergyMethod::excite;
+  const double l = o.length.value_or(0.1), m = o.mass.value_or(excite ? 0.02 : 0.1);
+  const double k = o.stiffness.value_or(excite ? 0.05 : 0.0), b = o.damping.value_or(0.0);
+  const double T = o.duration.value_or(excite ? 300.0 : 60.0);
+  const double A = o.amplitude.value_or(0.02), t0 = o.start.value_or(1.5), w = o.width.value_or(0.1);
+  check_options(o, T, t0, w);
+  if (!o.series_dir.empty()) std::filesystem::create_directories(o.series_dir);
+  EnergyStudyResult result{o.method, o.integrator, T, {}};
+  for (int N : o.node_counts) {
+    const Model model = build_model(WhipSpec::uniform(N, l, m, k, b), ArmKind::none);
+    Inputs inputs;
+    if (excite) inputs.base = std::make_shared<PivotExcitation>(A, t0, w);
+    SimulationOptions so;
+    so.duration = T;
+    so.sample_rate = kSampleRate;
+    so.energy_tolerance = o.energy_tolerance;
+    Eigen::VectorXd q0 = Eigen::VectorXd::Zero(N);
+    if (!excite) q0[0] = o.angle.value_or(0.3);
+    Simulator sim(model, inputs, o.integrator);
+    const SimulationResult r = sim.run(q0, Eigen::VectorXd::Zero(N), so);
+    EnergyRun s;
+    s.nodes = N;
+    Data data(model);
+    s.E_rest = energy(model, data, Eigen::VectorXd::Zero(N), Eigen::VectorXd::Zero(N)).total();
+    s.wall_s = r.wall_s;
+    s.steps = r.stats.steps;
+    s.evaluations = r.stats.evaluations;
+    const int first = excite ? static_cast<int>(std::lround((t0 + w) * kSampleRate)) : 0;
+    if (!r.ok()) {
+      s.ok = false;
+      s.message = r.message;
+    }
+    if (r.trajectory.rows > first + 1) summarise(r.trajectory, first, s);
+    if (!o.series_dir.empty()) write_series(o.series_dir, to_string(o.method), r.trajectory, N, s.E_rest);
+    if (on_run) on_run(s);
+    result.runs.push_back(s);
+  }
+  return result;
+}
+
+}  // namespace whip::studies

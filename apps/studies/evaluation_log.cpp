@@ -1,0 +1,116 @@
+#include "apps/studies/evaluation_log.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+#include "core/text.hpp"
+
+namespace whip::studies {
+namespace {
+
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  std::istringstream ss(line);
+  while (std::getline(ss, cell, ',')) cells.push_back(trim(cell));
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+double parse_cell(const std::string& text, const std::string& source, int line, const std::string& column) {
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used == text.size() && !std::isnan(v)) return v;
+  } catch (const std::exception&) {
+  }
+  throw InputError(fmt::format("{} line {} column '{}': '{}' is not a number: expected a number", source, line, column,
+                               text));
+}
+
+}  // namespace
+
+EvaluationLogWriter::EvaluationLogWriter(const std::string& dir, const std::vector<std::string>& names) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  out_.open(std::filesystem::path(dir) / "evaluations.csv");
+  if (ec || !out_)
+    throw InputError(fmt::format("output directory '{}' cannot be written: expected a writable directory", dir));
+  out_ << "index," << fmt::format("{}", fmt::join(names, ",")) << ",L,wall_s,ok\n" << std::flush;
+}
+
+void EvaluationLogWriter::append(const EvaluationRecord& rec) {
+  out_ << rec.index;
+  for (Eigen::Index i = 0; i < rec.params.size(); ++i) out_ << fmt::format(",{:.17g}", rec.params[i]);
+  out_ << fmt::format(",{:.17g},{:.6f},{}\n", rec.value, rec.wall_s, rec.ok ? 1 : 0) << std::flush;
+}
+
+void write_best_json(const std::string& dir, double L_star, const Eigen::VectorXd& params,
+                     const std::vector<std::string>& names) {
+  const std::vector<double> p(params.data(), params.data() + params.size());
+  std::ofstream f(std::filesystem::path(dir) / "best.json");
+  f << nlohmann::json{{"L_star", L_star}, {"params", p}, {"names", names}}.dump(2) << "\n";
+  if (!f) throw InputError(fmt::format("output directory '{}': best.json cannot be written", dir));
+}
+
+EvaluationLog parse_evaluations_csv(std::istream& in, const std::string& source) {
+  std::string line;
+  if (!std::getline(in, line))
+    throw InputError(fmt::format("{} is empty: expected an evaluations.csv header 'index,<parameters>,L,wall_s,ok'", source));
+  const std::vector<std::string> header = split_csv(line);
+  int col_l = -1, col_ok = -1;
+  std::vector<int> param_cols;
+  EvaluationLog log;
+  for (int c = 0; c < static_cast<int>(header.size()); ++c) {
+    const std::string& h = header[static_cast<std::size_t>(c)];
+    if (h == "L") {
+      col_l = c;
+    } else if (h == "ok") {
+      col_ok = c;
+    } else if (h == "index" || h == "wall_s") {
+      // not needed
+    } else if (col_l < 0) {
+      if (h.empty()) throw InputError(fmt::format("{} header column {} is empty: expected a parameter name", source, c + 1));
+      param_cols.push_back(c);
+      log.names.push_back(h);
+    }
+  }
+  if (col_l < 0 || param_cols.empty())
+    throw InputError(fmt::format("{} header '{}': expected 'index,<parameter names>,L,wall_s,ok' (the evaluation log "
+                                 "of an optimisation)",
+                                 source, trim(line)));
+  int line_no = 1;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (trim(line).empty()) continue;
+    const std::vector<std::string> cells = split_csv(line);
+    if (cells.size() != header.size())
+      throw InputError(fmt::format("{} line {} has {} columns: expected {} (as in the header)", source, line_no,
+                                   cells.size(), header.size()));
+    Eigen::VectorXd p(static_cast<Eigen::Index>(param_cols.size()));
+    for (std::size_t i = 0; i < param_cols.size(); ++i)
+      p[static_cast<Eigen::Index>(i)] = parse_cell(cells[static_cast<std::size_t>(param_cols[i])], source, line_no,
+                                                    log.names[i]);
+    log.params.push_back(std::move(p));
+    log.values.push_back(parse_cell(cells[static_cast<std::size_t>(col_l)], source, line_no, "L"));
+    log.ok.push_back(col_ok < 0 || parse_cell(cells[static_cast<std::size_t>(col_ok)], source, line_no, "ok") != 0.0);
+  }
+  return log;
+}
+
+EvaluationLog read_evaluations_csv(const std::string& path) {
+  std::filesystem::path p = path;
+  if (std::filesystem::is_directory(p)) p /= "evaluations.csv";
+  std::ifstream in(p);
+  if (!in)
+    throw InputError(fmt::format("'{}' cannot be read: expected an evaluations.csv (the log of an optimisation)", p.string()));
+  return parse_evaluations_csv(in, fmt::format("'{}'", p.string()));
+}
+
+}  // namespace whip::studies

@@ -1,0 +1,146 @@
+#include "apps/studies/landscape_study.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "apps/studies/evaluation_log.hpp"
+#include "core/error.hpp"
+#include "optimize/parallel.hpp"
+
+namespace whip::studies {
+namespace {
+
+int parameter_index(const std::vector<std::string>& names, const std::string& name, TaskKind kind) {
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end())
+    throw InputError(fmt::format("slice parameter '{}' is unknown: the {} task has {}", name, to_string(kind),
+                                 fmt::join(names, ", ")));
+  return static_cast<int>(it - names.begin());
+}
+
+ModelConfig with_damping(ModelConfig c, double b) {
+  for (double& d : c.whip.damping) d = b;
+  c.description += fmt::format(" (with damping {})", b);
+  return c;
+}
+
+std::ofstream open_csv(const std::string& path, const std::string& a, const std::string& b) {
+  const std::filesystem::path p = path;
+  if (p.has_parent_path()) {
+    std::error_code ec;
+    std::filesystem::create_directories(p.parent_path(), ec);
+  }
+  std::ofstream csv(p);
+  if (!csv) throw InputError(fmt::format("output file '{}' cannot be written: expected a writable file path", path));
+  csv << fmt::format("damping,{},{},L,t_star,ok\n", a, b);
+  return csv;
+}
+
+LandscapeRun run_one(const LandscapeStudyOptions& o, const LandscapeGrid& grid, int threads, double b, bool sweep) {
+  TaskSetupOptions to = o.task;
+  if (sweep) to.model = o.model_for_damping ? o.model_for_damping(b) : with_damping(o.task.model, b);
+  const TaskSetup setup = make_task(to);
+  LandscapeRun run;
+  run.damping = b;
+  run.model = setup.model_description;
+  run.result = evaluate_landscape(*setup.task, grid, threads, [&](std::size_t done) {
+    if (o.progress) o.progress(b, done, grid.size());
+  });
+  const LandscapeResult& res = run.result;
+  double sum = 0.0;
+  for (std::size_t k = 0; k < res.L.size(); ++k) {
+    if (!res.ok[k]) continue;
+    sum += res.L[k];
+    run.L_max = std::max(run.L_max, res.L[k]);
+  }
+  const auto ok_count = static_cast<double>(res.L.size()) - res.failed;
+  run.L_mean = ok_count > 0 ? sum / ok_count : 0.0;
+  run.L_min = res.L[res.argmin];
+  run.argmin = grid.point(res.argmin);
+  run.thread_seconds_per_evaluation =
+      res.wall_s * threads / static_cast<double>(std::max<std::size_t>(1, res.L.size()));
+  return run;
+}
+
+}  // namespace
+
+const std::vector<double>& default_damping_sweep() {
+  static const std::vector<double> sweep = {0.005, 0.001, 0.0005, 0.0001};
+  return sweep;
+}
+
+SampleStatistics statistics_from_log(const std::string& path, double threshold) {
+  return sample_statistics(read_evaluations_csv(path), threshold);
+}
+
+SampleStatistics statistics_from_ranges(const std::string& ranges) {
+  if (ranges == "thesis") return thesis_table_7_4();
+  std::ifstream in(ranges);
+  if (!in) throw InputError(fmt::format("ranges '{}' cannot be read: expected 'thesis' or a JSON file", ranges));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_statistics_json(ss.str(), fmt::format("'{}'", ranges));
+}
+
+LandscapeGrid landscape_grid(const LandscapeStudyOptions& o) {
+  const TaskKind kind = o.task.kind;
+  const std::vector<std::string> names = task_parameter_names(kind);
+  if (o.statistics.has_value() == o.slice.has_value())
+    throw InputError("expected exactly one of the statistics (an evaluation log or ranges) and a slice");
+  if (o.statistics) {
+    if (o.statistics->names != names)
+      throw InputError(fmt::format("the statistics' parameters are {}: the {} task has {}",
+                                   fmt::join(o.statistics->names, ", "), to_string(kind), fmt::join(names, ", ")));
+    return make_landscape_grid(*o.statistics, o.step);
+  }
+  const LandscapeSlice& s = *o.slice;
+  if (s.centre.size() != task_parameter_count(kind))
+    throw InputError(fmt::format("slice centre has {} values: expected {} {} task parameters", s.centre.size(),
+                                 task_parameter_count(kind), to_string(kind)));
+  if (s.param_a == s.param_b)
+    throw InputError(fmt::format("slice parameters '{}' and '{}': expected two different parameters", s.param_a,
+                                 s.param_b));
+  int a = parameter_index(names, s.param_a, kind), b = parameter_index(names, s.param_b, kind);
+  if (a > b) std::swap(a, b);
+  Eigen::VectorXd lower, upper;
+  task_bounds(kind, lower, upper);
+  return make_slice_grid(s.centre, a, b, s.half_width, o.step, lower, upper);
+}
+
+LandscapeStudyResult run_landscape_study(const LandscapeStudyOptions& o) {
+  if (o.threads < 0) throw InputError(fmt::format("threads {}: expected >= 1 (or 0 for all cores)", o.threads));
+  for (double b : o.dampings)
+    if (!(b >= 0.0)) throw InputError(fmt::format("damping {}: expected a damping >= 0", b));
+  LandscapeStudyResult r;
+  r.names = task_parameter_names(o.task.kind);
+  r.grid = landscape_grid(o);
+  r.threads = o.threads == 0 ? hardware_threads() : o.threads;
+  const std::string& name_a = r.names[static_cast<std::size_t>(r.grid.axis_a)];
+  const std::string& name_b = r.names[static_cast<std::size_t>(r.grid.axis_b)];
+  std::ofstream csv;
+  if (!o.csv_path.empty()) csv = open_csv(o.csv_path, name_a, name_b);
+  const bool sweep = !o.dampings.empty();
+  const std::vector<double> dampings =
+      sweep ? o.dampings
+            : std::vector<double>{o.task.model.whip.damping.empty() ? 0.0 : o.task.model.whip.damping.back()};
+  for (double b : dampings) {
+    LandscapeRun run = run_one(o, r.grid, r.threads, b, sweep);
+    if (csv.is_open()) {
+      const LandscapeResult& res = run.result;
+      const LandscapeGrid& g = r.grid;
+      for (std::size_t k = 0; k < res.L.size(); ++k)
+        csv << fmt::format("{:g},{:.17g},{:.17g},{:.17g},{:.6f},{}\n", b, g.a[k / g.b.size()], g.b[k % g.b.size()],
+                           res.L[k], res.t_star[k], res.ok[k] ? 1 : 0);
+      csv << std::flush;
+    }
+    r.runs.push_back(std::move(run));
+  }
+  return r;
+}
+
+}  // namespace whip::studies

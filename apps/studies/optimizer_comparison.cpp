@@ -1,0 +1,148 @@
+#include "apps/studies/optimizer_comparison.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+#include "optimize/parallel.hpp"
+#include "optimize/task_objective.hpp"
+#include "optimize/thesis_data.hpp"
+
+namespace whip::studies {
+namespace {
+
+void check_options(const ComparisonStudyOptions& o) {
+  if (o.whips.empty()) throw InputError("the whip list is empty: expected a list of presets, e.g. short,medium,long");
+  if (o.algorithms.empty()) throw InputError("the algorithm list is empty: expected e.g. esch,direct-l,ags,isres");
+  if (o.seeds < 1) throw InputError(fmt::format("seeds {}: expected >= 1", o.seeds));
+  if (o.evaluations < 1) throw InputError(fmt::format("evaluations {}: expected >= 1", o.evaluations));
+  if (o.threads < 0) throw InputError(fmt::format("threads {}: expected >= 1 (or 0 for all cores)", o.threads));
+  for (const auto& a : o.algorithms) {
+    OptimizerOptions oo;
+    oo.algorithm = a;
+    oo.validate();
+  }
+}
+
+std::vector<ComparisonJob> make_jobs(const ComparisonStudyOptions& o, const std::vector<TaskSetup>& tasks) {
+  std::vector<ComparisonJob> jobs;
+  for (std::size_t w = 0; w < o.whips.size(); ++w) {
+    const WhipTask& task = *tasks[w].task;
+    Eigen::VectorXd lower, upper;
+    task_bounds(task.kind(), lower, upper);
+    for (const auto& a : o.algorithms) {
+      const int n_seeds = algorithm_is_stochastic(a) ? o.seeds : 1;
+      for (int s = 0; s < n_seeds; ++s) {
+        ComparisonJob j;
+        j.problem = o.whips[w];
+        j.algorithm = a;
+        j.seed = o.first_seed + static_cast<unsigned>(s);
+        j.objective = task_objective(task);
+        j.lower = lower;
+        j.upper = upper;
+        j.cost = static_cast<double>(task.model().nv);
+        jobs.push_back(std::move(j));
+      }
+    }
+  }
+  return jobs;
+}
+
+}  // namespace
+
+std::string comparison_cell(const ValueSummary& s, bool stochastic) {
+  if (s.n == 0) return "-";
+  if (!stochastic || s.n == 1) return fmt::format("{:.4f}", s.mean);
+  return fmt::format("{:.4f} ± {:.4f}", s.mean, s.sd);
+}
+
+ThesisTableC1 thesis_table_c1() {
+  const nlohmann::json j = nlohmann::json::parse(thesis_data("table_c_1"));
+  ThesisTableC1 t;
+  const auto algs = j.at("algorithms").get<std::vector<std::string>>();
+  for (const auto& [whip, values] : j.at("whips").items())
+    for (std::size_t i = 0; i < algs.size(); ++i) t[whip][algs[i]] = values.at(i).get<double>();
+  return t;
+}
+
+ComparisonStudyResult run_comparison_study(const ComparisonStudyOptions& o) {
+  check_options(o);
+  ComparisonStudyResult r;
+  r.threads = o.threads == 0 ? hardware_threads() : o.threads;
+  std::vector<TaskSetup> tasks;  // one per whip; the jobs refer to them
+  for (const auto& w : o.whips) {
+    TaskSetupOptions to = o.task;
+    to.model = o.model_for_whip ? o.model_for_whip(w) : preset_task_model(w, o.task.kind);
+    tasks.push_back(make_task(to));
+  }
+  r.parameter_names = task_parameter_names(tasks.front().task->kind());
+  const std::vector<ComparisonJob> jobs = make_jobs(o, tasks);
+  const long total = static_cast<long>(jobs.size()) * o.evaluations;
+  long done = 0;
+  std::vector<int> per_job(jobs.size(), 0);
+  int runs_done = 0;
+  const auto start = std::chrono::steady_clock::now();
+  r.runs = run_comparison(jobs, o.evaluations, r.threads, [&](int job, const EvaluationRecord&) {
+    if (++per_job[static_cast<std::size_t>(job)] == o.evaluations) ++runs_done;
+    ++done;
+    if (o.progress) o.progress(done, total, runs_done, static_cast<int>(jobs.size()));
+  });
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.thesis = thesis_table_c1();
+  for (const auto& w : o.whips)
+    for (const auto& a : o.algorithms) {
+      std::vector<double> best;
+      for (const auto& run : r.runs)
+        if (run.problem == w && run.algorithm == a) best.push_back(run.result.best_value);
+      r.table[w][a] = summarize(best);
+    }
+  for (const auto& run : r.runs) r.total_evaluations += run.result.evaluations;
+  return r;
+}
+
+void write_comparison_files(const std::string& out_dir, const ComparisonStudyOptions& o,
+                            const ComparisonStudyResult& r) {
+  const std::filesystem::path dir = out_dir;
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  std::ofstream conv(dir / "convergence.csv"), rs(dir / "runs.csv"), md(dir / "table.md");
+  if (ec || !conv || !rs || !md)
+    throw InputError(fmt::format("output directory '{}' cannot be written: expected a writable directory", out_dir));
+  conv << "whip,algorithm,seed,evaluation,L,best\n";
+  for (const auto& run : r.runs) {
+    const std::vector<double> best = best_so_far(run.values);
+    for (std::size_t k = 0; k < run.values.size(); ++k)
+      conv << fmt::format("{},{},{},{},{:.10g},{:.10g}\n", run.problem, run.algorithm, run.stochastic ? run.seed : 0,
+                          k + 1, run.values[k], best[k]);
+  }
+  rs << fmt::format("whip,algorithm,seed,L_star,{},evaluations,failed,wall_s\n", fmt::join(r.parameter_names, ","));
+  for (const auto& run : r.runs) {
+    std::vector<std::string> p;
+    for (Eigen::Index i = 0; i < run.result.best_params.size(); ++i)
+      p.push_back(fmt::format("{:.6f}", run.result.best_params[i]));
+    rs << fmt::format("{},{},{},{:.10g},{},{},{},{:.3f}\n", run.problem, run.algorithm, run.stochastic ? run.seed : 0,
+                      run.result.best_value, fmt::join(p, ","), run.result.evaluations, run.failed, run.result.wall_s);
+  }
+  md << fmt::format("Minimum L* [m] within {} evaluations (stochastic: mean ± sd over {} seeds, {}..{}); thesis "
+                    "table C.1 in brackets (one run each).\n\n",
+                    o.evaluations, o.seeds, o.first_seed, o.first_seed + static_cast<unsigned>(o.seeds) - 1);
+  md << "| whip | " << fmt::format("{}", fmt::join(o.algorithms, " | ")) << " |\n|---|";
+  for (std::size_t i = 0; i < o.algorithms.size(); ++i) md << "---|";
+  md << "\n";
+  for (const auto& w : o.whips) {
+    md << "| " << w << " |";
+    for (const auto& a : o.algorithms) {
+      md << " " << comparison_cell(r.table.at(w).at(a), algorithm_is_stochastic(a));
+      if (r.thesis.count(w) && r.thesis.at(w).count(a)) md << fmt::format(" ({:.4f})", r.thesis.at(w).at(a));
+      md << " |";
+    }
+    md << "\n";
+  }
+}
+
+}  // namespace whip::studies

@@ -1,0 +1,76 @@
+// The whip task (thesis ch. 7, 8) as library calls: its set-up (model, gains by
+// kind, default target), one evaluation (optionally with the trajectory CSV),
+// and one optimisation with its evaluation log (apps/studies/evaluation_log.hpp).
+//
+//   studies::TaskSetupOptions o;             // planar, the fitted whip, T = 3 s, t0 = 0.1 s
+//   o.model = studies::fitted_task_model(o.kind);
+//   const studies::TaskSetup s = studies::make_task(o);
+//   const studies::TaskRun run = studies::evaluate_task(*s.task, params);
+#pragma once
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "core/presets.hpp"
+#include "optimize/optimizer.hpp"
+#include "optimize/whip_task.hpp"
+
+namespace whip::studies {
+
+struct TaskSetupOptions {
+  TaskKind kind = TaskKind::planar;
+  ModelConfig model;             // must carry the task's arm (fitted_task_model(kind) is the default whip)
+  IntegratorOptions integrator;  // semi-implicit Euler, h = 1e-4
+  std::optional<Vec3> target;    // default: default_target(model, kind, target_index)
+  int target_index = 1;          // spatial: table 8.2's target 1, 2 or 3
+  double duration = 3.0;         // T [s]
+  double activation_time = 0.1;  // t0 [s]: only gravity compensation acts before it
+};
+
+// A preset whip (core/presets.hpp) held by the task's arm: planar, or made
+// spatial with node spheres of the default radius (as `--whip NAME --arm KIND`).
+ModelConfig preset_task_model(const std::string& preset, TaskKind kind);
+// The fitted whip (table 6.1) held by the task's arm: the default model.
+ModelConfig fitted_task_model(TaskKind kind);
+// The impedance gains of the task's arm: eq. 7.1 (planar) or eq. 8.2 (spatial).
+ImpedanceGains task_gains(TaskKind kind);
+
+// The model and the task built from the options (the task refers to *model).
+struct TaskSetup {
+  std::unique_ptr<Model> model;
+  std::unique_ptr<WhipTask> task;
+  std::string model_description;
+};
+// Throws InputError for a duration or t0 that is not finite and positive
+// ("duration 0: expected ...", "activation time -1: ...") or a bad target index.
+TaskSetup make_task(const TaskSetupOptions& options);
+// `base` (its integrator and timing) with the task, preset and target index
+// replaced: the set-up of a thesis optimum (optimize/thesis_data.hpp).
+TaskSetup make_preset_task(TaskSetupOptions base, TaskKind kind, const std::string& preset, int target_index);
+
+// One evaluation, timed. With `trajectory_csv`, the trajectory is written there
+// at `trajectory_rate` Hz: t, theta_j, phi_j, tau_j, elbow, hand, node k, tip
+// (x, y, z each; the shoulder is at the origin).
+struct TaskRun {
+  TaskEvaluation evaluation;
+  double wall_s = 0.0;
+};
+TaskRun evaluate_task(const WhipTask& task, const Eigen::VectorXd& params, const std::string& trajectory_csv = {},
+                      double trajectory_rate = 100.0);
+
+// One optimisation of the task's parameters within its bounds (tables 7.2, 8.1).
+// With `out_dir`, every evaluation is appended to out_dir/evaluations.csv and
+// flushed as it completes, and the optimum goes to out_dir/best.json.
+// `progress(index, best L so far)` is called after each evaluation.
+struct TaskOptimization {
+  OptimizerResult result;
+  TaskEvaluation best;  // the task evaluated at result.best_params
+  int failed = 0;       // evaluations that failed (penalty failed_evaluation_penalty)
+};
+TaskOptimization optimize_task(const WhipTask& task, const OptimizerOptions& options, const std::string& out_dir = {},
+                               const std::function<void(int index, double best)>& progress = {});
+
+}  // namespace whip::studies
