@@ -10,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "core/presets.hpp"
+#include "apps/studies/evaluation_log.hpp"
 #include "optimize/landscape.hpp"
 #include "optimize/parallel.hpp"
 #include "optimize/thesis_data.hpp"
@@ -33,7 +34,7 @@ const char* synthetic_csv =
 
 TEST_CASE("table 7.4's statistics match a hand computation", "[landscape]") {
   std::istringstream in(synthetic_csv);
-  const EvaluationLog log = parse_evaluations_csv(in, "synthetic");
+  const EvaluationLog log = studies::parse_evaluations_csv(in, "synthetic");
   REQUIRE(log.size() == 6);
   REQUIRE(log.names == std::vector<std::string>{"phi_1i", "phi_2i", "phi_1f", "phi_2f", "D"});
   const SampleStatistics s = sample_statistics(log, 0.05);
@@ -72,14 +73,14 @@ TEST_CASE("table 7.4's statistics match a hand computation", "[landscape]") {
 
 TEST_CASE("too few samples and malformed logs are refused", "[landscape]") {
   std::istringstream in(synthetic_csv);
-  const EvaluationLog log = parse_evaluations_csv(in, "synthetic");
+  const EvaluationLog log = studies::parse_evaluations_csv(in, "synthetic");
   REQUIRE_THROWS_AS(sample_statistics(log, 0.025), InputError);  // one sample
   std::istringstream bad_header("index,a,b,wall_s\n1,2,3,4\n");
-  REQUIRE_THROWS_AS(parse_evaluations_csv(bad_header, "x"), InputError);
+  REQUIRE_THROWS_AS(studies::parse_evaluations_csv(bad_header, "x"), InputError);
   std::istringstream bad_cell("index,a,b,L\n1,2,zz,4\n");
-  REQUIRE_THROWS_AS(parse_evaluations_csv(bad_cell, "x"), InputError);
+  REQUIRE_THROWS_AS(studies::parse_evaluations_csv(bad_cell, "x"), InputError);
   std::istringstream short_row("index,a,b,L\n1,2,4\n");
-  REQUIRE_THROWS_AS(parse_evaluations_csv(short_row, "x"), InputError);
+  REQUIRE_THROWS_AS(studies::parse_evaluations_csv(short_row, "x"), InputError);
 }
 
 TEST_CASE("grid axes: min + 0.01 k for k = 0 .. floor((max - min) / 0.01)", "[landscape]") {
