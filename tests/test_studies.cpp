@@ -13,6 +13,7 @@
 #include <fstream>
 #include <numeric>
 
+#include "core/provenance.hpp"
 #include "apps/studies/decay_study.hpp"
 #include "apps/studies/energy_study.hpp"
 #include "apps/studies/evaluation_log.hpp"
@@ -106,7 +107,7 @@ TEST_CASE("work-precision study: orders, the reference, the cheapest run and the
   studies::write_work_precision_csv(csv.string(), r.runs);
   std::ifstream in(csv);
   const long lines = std::count(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>(), '\n');
-  REQUIRE(lines == 5);  // header + 4 runs
+  REQUIRE(lines == 6);  // provenance + header + 4 runs
 }
 
 TEST_CASE("spectrum study: each damping's dominant peak is the lowest linear mode (5.2.2)", "[studies]") {
@@ -173,7 +174,7 @@ TEST_CASE("identification: table 6.1's k and b from the lowest mode, for one N a
 TEST_CASE("evaluation log: what optimize_task writes, the reader reads; the statistics follow", "[studies]") {
   const auto dir = scratch_dir("log");
   {
-    studies::EvaluationLogWriter log(dir.string(), {"a", "b"});
+    studies::EvaluationLogWriter log(dir.string(), {"a", "b"}, make_provenance("test settings"));
     EvaluationRecord rec;
     rec.params = Eigen::Vector2d(1.0, 2.0);
     for (int i = 1; i <= 3; ++i) {
@@ -181,8 +182,10 @@ TEST_CASE("evaluation log: what optimize_task writes, the reader reads; the stat
       rec.params[0] = 0.5 * i;
       rec.value = 0.01 * i;
       rec.ok = i != 2;
+      rec.phase = i == 3 ? "polish-1" : "global";
       log.append(rec);
     }
+    log.commit();
   }
   const EvaluationLog read = studies::read_evaluations_csv(dir.string());  // the directory finds evaluations.csv
   REQUIRE(read.names == std::vector<std::string>{"a", "b"});
@@ -267,15 +270,15 @@ TEST_CASE("task run: table 7.5's optimum on the fitted whip, and an optimisation
   REQUIRE_THROWS_WITH(studies::make_task(bad), Catch::StartsWith("duration 0"));
 
   const auto dir = scratch_dir("optimize");
-  OptimizerOptions oo;
-  oo.max_evaluations = 6;
+  studies::TaskOptimizationOptions oo;
+  oo.optimizer.max_evaluations = 6;
+  oo.out_dir = dir.string();
   const studies::TaskSetup quick = studies::make_task(short_task(1.0));
   int calls = 0;
-  const studies::TaskOptimization r =
-      studies::optimize_task(*quick.task, oo, dir.string(), [&](int, double) { ++calls; });
-  REQUIRE(calls == r.result.evaluations);
+  const studies::TaskOptimization r = studies::optimize_task(*quick.task, oo, [&](int, double) { ++calls; });
+  REQUIRE(calls == r.result.evaluations());
   const EvaluationLog log = studies::read_evaluations_csv((dir / "evaluations.csv").string());
-  REQUIRE(static_cast<int>(log.size()) == r.result.evaluations);
+  REQUIRE(static_cast<int>(log.size()) == r.result.evaluations());
   REQUIRE(r.result.best_value == *std::min_element(log.values.begin(), log.values.end()));
   REQUIRE(r.best.L_star == r.result.best_value);  // the optimum re-evaluated gives the same L*
   REQUIRE(std::filesystem::exists(dir / "best.json"));

@@ -32,13 +32,16 @@ void set_statistics_or_slice(const LandscapeCliOptions& o, studies::LandscapeStu
     return;
   }
   studies::LandscapeSlice sl;
+  const MovementSpace space = movement_space(s.task.kind, s.task.movement);
   if (o.around == "thesis") {
+    if (space.family != MovementFamily::single)
+      throw InputError("--around thesis: expected --movement single (table 8.2 holds single movements)");
     if (s.task.kind != TaskKind::spatial || !o.task.target.empty())
       throw InputError("--around thesis: expected --task spatial with --target-index 1|2|3 (table 8.2), not --target");
     sl.centre = thesis_spatial_optimum(o.task.target_index).params_vector();
   } else {
-    sl.centre = parse_vector(o.around, "--around", task_parameter_count(s.task.kind),
-                             fmt::format("{} task parameters", to_string(s.task.kind)));
+    sl.centre = parse_vector(o.around, "--around", space.size(),
+                             fmt::format("{} {} movement parameters", to_string(s.task.kind), to_string(space.family)));
   }
   std::stringstream ss(o.vary);
   std::vector<std::string> pair;

@@ -5,7 +5,6 @@
 
 #include "apps/studies/chain_record.hpp"
 #include "core/error.hpp"
-#include "core/numerical_error.hpp"
 
 namespace whip::studies {
 

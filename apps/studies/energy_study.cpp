@@ -2,14 +2,14 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 
 #include <fmt/format.h>
 
 #include "core/builders.hpp"
 #include "core/error.hpp"
-#include "core/numerical_error.hpp"
+#include "core/output_file.hpp"
+#include "core/provenance.hpp"
 #include "dynamics/energy.hpp"
 
 namespace whip::studies {
@@ -50,12 +50,13 @@ void summarise(const Trajectory& tr, int first, EnergyRun& s) {
 
 void write_series(const std::string& dir, const char* method, const Trajectory& tr, int nodes, double rest) {
   const std::string path = (std::filesystem::path(dir) / fmt::format("energy_{}_N{}.csv", method, nodes)).string();
-  std::ofstream f(path);
-  if (!f) throw InputError(fmt::format("output directory '{}': cannot write {}", dir, path));
+  OutputFile f(path);
+  f << csv_provenance_line(make_provenance(command_line()));
   f << "t,kinetic,gravity,spring,total,rest\n";  // rest: E of the chain hanging at rest
   for (int r = 0; r < tr.rows; ++r)
     f << fmt::format("{:.6f},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", tr.t(r), tr.samples(r, tr.col_kinetic()),
                      tr.samples(r, tr.col_gravity()), tr.samples(r, tr.col_spring()), tr.total_energy(r), rest);
+  f.commit();
 }
 
 void check_options(const EnergyStudyOptions& o, double T, double t0, double w) {
@@ -93,7 +94,7 @@ EnergyStudyResult run_energy_study(const EnergyStudyOptions& o, const std::funct
   const double T = o.duration.value_or(excite ? 300.0 : 60.0);
   const double A = o.amplitude.value_or(0.02), t0 = o.start.value_or(1.5), w = o.width.value_or(0.1);
   check_options(o, T, t0, w);
-  if (!o.series_dir.empty()) std::filesystem::create_directories(o.series_dir);
+  if (!o.series_dir.empty()) create_output_folder(o.series_dir);
   EnergyStudyResult result{o.method, o.integrator, T, {}};
   for (int N : o.node_counts) {
     const Model model = build_model(WhipSpec::uniform(N, l, m, k, b), ArmKind::none);

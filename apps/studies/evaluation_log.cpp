@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -36,32 +37,33 @@ double parse_cell(const std::string& text, const std::string& source, int line, 
 
 }  // namespace
 
-EvaluationLogWriter::EvaluationLogWriter(const std::string& dir, const std::vector<std::string>& names) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  out_.open(std::filesystem::path(dir) / "evaluations.csv");
-  if (ec || !out_)
-    throw InputError(fmt::format("output directory '{}' cannot be written: expected a writable directory", dir));
-  out_ << "index," << fmt::format("{}", fmt::join(names, ",")) << ",L,wall_s,ok\n" << std::flush;
+namespace {
+std::filesystem::path log_path(const std::string& dir) {
+  create_output_folder(dir);
+  return std::filesystem::path(dir) / "evaluations.csv";
+}
+}  // namespace
+
+EvaluationLogWriter::EvaluationLogWriter(const std::string& dir, const std::vector<std::string>& names,
+                                         const Provenance& provenance)
+    : out_(log_path(dir), OutputFile::Mode::log) {
+  out_.record(csv_provenance_line(provenance) + fmt::format("index,{},L,wall_s,ok,phase\n", fmt::join(names, ",")));
 }
 
 void EvaluationLogWriter::append(const EvaluationRecord& rec) {
-  out_ << rec.index;
-  for (Eigen::Index i = 0; i < rec.params.size(); ++i) out_ << fmt::format(",{:.17g}", rec.params[i]);
-  out_ << fmt::format(",{:.17g},{:.6f},{}\n", rec.value, rec.wall_s, rec.ok ? 1 : 0) << std::flush;
+  std::string line = std::to_string(rec.index);
+  for (Eigen::Index i = 0; i < rec.params.size(); ++i) line += fmt::format(",{:.17g}", rec.params[i]);
+  out_.record(line + fmt::format(",{:.17g},{:.6f},{},{}\n", rec.value, rec.wall_s, rec.ok ? 1 : 0, rec.phase));
 }
 
-void write_best_json(const std::string& dir, double L_star, const Eigen::VectorXd& params,
-                     const std::vector<std::string>& names) {
-  const std::vector<double> p(params.data(), params.data() + params.size());
-  std::ofstream f(std::filesystem::path(dir) / "best.json");
-  f << nlohmann::json{{"L_star", L_star}, {"params", p}, {"names", names}}.dump(2) << "\n";
-  if (!f) throw InputError(fmt::format("output directory '{}': best.json cannot be written", dir));
-}
+void EvaluationLogWriter::commit() { out_.commit(); }
 
 EvaluationLog parse_evaluations_csv(std::istream& in, const std::string& source) {
   std::string line;
-  if (!std::getline(in, line))
+  bool got = false;
+  while ((got = static_cast<bool>(std::getline(in, line))) && !line.empty() && line[0] == '#') {
+  }  // provenance lines (core/provenance.hpp)
+  if (!got)
     throw InputError(fmt::format("{} is empty: expected an evaluations.csv header 'index,<parameters>,L,wall_s,ok'", source));
   const std::vector<std::string> header = split_csv(line);
   int col_l = -1, col_ok = -1;
@@ -73,7 +75,7 @@ EvaluationLog parse_evaluations_csv(std::istream& in, const std::string& source)
       col_l = c;
     } else if (h == "ok") {
       col_ok = c;
-    } else if (h == "index" || h == "wall_s") {
+    } else if (h == "index" || h == "wall_s" || h == "phase") {
       // not needed
     } else if (col_l < 0) {
       if (h.empty()) throw InputError(fmt::format("{} header column {} is empty: expected a parameter name", source, c + 1));
@@ -88,7 +90,7 @@ EvaluationLog parse_evaluations_csv(std::istream& in, const std::string& source)
   int line_no = 1;
   while (std::getline(in, line)) {
     ++line_no;
-    if (trim(line).empty()) continue;
+    if (trim(line).empty() || line[0] == '#') continue;
     const std::vector<std::string> cells = split_csv(line);
     if (cells.size() != header.size())
       throw InputError(fmt::format("{} line {} has {} columns: expected {} (as in the header)", source, line_no,

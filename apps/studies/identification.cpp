@@ -1,7 +1,6 @@
 #include "apps/studies/identification.hpp"
 
 #include "core/error.hpp"
-#include "core/numerical_error.hpp"
 #include "dynamics/linearization.hpp"
 
 namespace whip::studies {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -10,6 +11,8 @@
 
 #include "apps/studies/evaluation_log.hpp"
 #include "core/error.hpp"
+#include "core/output_file.hpp"
+#include "core/provenance.hpp"
 #include "optimize/parallel.hpp"
 
 namespace whip::studies {
@@ -29,16 +32,12 @@ ModelConfig with_damping(ModelConfig c, double b) {
   return c;
 }
 
-std::ofstream open_csv(const std::string& path, const std::string& a, const std::string& b) {
+void open_csv(std::optional<OutputFile>& csv, const std::string& path, const std::string& a, const std::string& b) {
   const std::filesystem::path p = path;
-  if (p.has_parent_path()) {
-    std::error_code ec;
-    std::filesystem::create_directories(p.parent_path(), ec);
-  }
-  std::ofstream csv(p);
-  if (!csv) throw InputError(fmt::format("output file '{}' cannot be written: expected a writable file path", path));
-  csv << fmt::format("damping,{},{},L,t_star,ok\n", a, b);
-  return csv;
+  if (p.has_parent_path()) create_output_folder(p.parent_path());
+  csv.emplace(p, OutputFile::Mode::log);
+  csv->record(csv_provenance_line(make_provenance(command_line())) +
+              fmt::format("damping,{},{},L,t_star,ok\n", a, b));
 }
 
 LandscapeRun run_one(const LandscapeStudyOptions& o, const LandscapeGrid& grid, int threads, double b, bool sweep) {
@@ -89,7 +88,8 @@ SampleStatistics statistics_from_ranges(const std::string& ranges) {
 
 LandscapeGrid landscape_grid(const LandscapeStudyOptions& o) {
   const TaskKind kind = o.task.kind;
-  const std::vector<std::string> names = task_parameter_names(kind);
+  const MovementSpace space = movement_space(kind, o.task.movement);
+  const std::vector<std::string>& names = space.names;
   if (o.statistics.has_value() == o.slice.has_value())
     throw InputError("expected exactly one of the statistics (an evaluation log or ranges) and a slice");
   if (o.statistics) {
@@ -99,17 +99,15 @@ LandscapeGrid landscape_grid(const LandscapeStudyOptions& o) {
     return make_landscape_grid(*o.statistics, o.step);
   }
   const LandscapeSlice& s = *o.slice;
-  if (s.centre.size() != task_parameter_count(kind))
-    throw InputError(fmt::format("slice centre has {} values: expected {} {} task parameters", s.centre.size(),
-                                 task_parameter_count(kind), to_string(kind)));
+  if (s.centre.size() != space.size())
+    throw InputError(fmt::format("slice centre has {} values: expected {} {} {} movement parameters", s.centre.size(),
+                                 space.size(), to_string(kind), to_string(space.family)));
   if (s.param_a == s.param_b)
     throw InputError(fmt::format("slice parameters '{}' and '{}': expected two different parameters", s.param_a,
                                  s.param_b));
   int a = parameter_index(names, s.param_a, kind), b = parameter_index(names, s.param_b, kind);
   if (a > b) std::swap(a, b);
-  Eigen::VectorXd lower, upper;
-  task_bounds(kind, lower, upper);
-  return make_slice_grid(s.centre, a, b, s.half_width, o.step, lower, upper);
+  return make_slice_grid(s.centre, a, b, s.half_width, o.step, space.lower, space.upper);
 }
 
 LandscapeStudyResult run_landscape_study(const LandscapeStudyOptions& o) {
@@ -117,29 +115,30 @@ LandscapeStudyResult run_landscape_study(const LandscapeStudyOptions& o) {
   for (double b : o.dampings)
     if (!(b >= 0.0)) throw InputError(fmt::format("damping {}: expected a damping >= 0", b));
   LandscapeStudyResult r;
-  r.names = task_parameter_names(o.task.kind);
+  r.names = movement_space(o.task.kind, o.task.movement).names;
   r.grid = landscape_grid(o);
   r.threads = o.threads == 0 ? hardware_threads() : o.threads;
   const std::string& name_a = r.names[static_cast<std::size_t>(r.grid.axis_a)];
   const std::string& name_b = r.names[static_cast<std::size_t>(r.grid.axis_b)];
-  std::ofstream csv;
-  if (!o.csv_path.empty()) csv = open_csv(o.csv_path, name_a, name_b);
+  std::optional<OutputFile> csv;
+  if (!o.csv_path.empty()) open_csv(csv, o.csv_path, name_a, name_b);
   const bool sweep = !o.dampings.empty();
   const std::vector<double> dampings =
       sweep ? o.dampings
             : std::vector<double>{o.task.model.whip.damping.empty() ? 0.0 : o.task.model.whip.damping.back()};
   for (double b : dampings) {
     LandscapeRun run = run_one(o, r.grid, r.threads, b, sweep);
-    if (csv.is_open()) {
+    if (csv) {
       const LandscapeResult& res = run.result;
       const LandscapeGrid& g = r.grid;
       for (std::size_t k = 0; k < res.L.size(); ++k)
-        csv << fmt::format("{:g},{:.17g},{:.17g},{:.17g},{:.6f},{}\n", b, g.a[k / g.b.size()], g.b[k % g.b.size()],
-                           res.L[k], res.t_star[k], res.ok[k] ? 1 : 0);
-      csv << std::flush;
+        *csv << fmt::format("{:g},{:.17g},{:.17g},{:.17g},{:.6f},{}\n", b, g.a[k / g.b.size()], g.b[k % g.b.size()],
+                            res.L[k], res.t_star[k], res.ok[k] ? 1 : 0);
+      csv->flush();
     }
     r.runs.push_back(std::move(run));
   }
+  if (csv) csv->commit();
   return r;
 }
 

@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/output_file.hpp"
+#include "core/provenance.hpp"
 #include "optimize/parallel.hpp"
 #include "optimize/task_objective.hpp"
 #include "optimize/thesis_data.hpp"
@@ -33,8 +35,8 @@ std::vector<ComparisonJob> make_jobs(const ComparisonStudyOptions& o, const std:
   std::vector<ComparisonJob> jobs;
   for (std::size_t w = 0; w < o.whips.size(); ++w) {
     const WhipTask& task = *tasks[w].task;
-    Eigen::VectorXd lower, upper;
-    task_bounds(task.kind(), lower, upper);
+    const Eigen::VectorXd& lower = task.space().lower;
+    const Eigen::VectorXd& upper = task.space().upper;
     for (const auto& a : o.algorithms) {
       const int n_seeds = algorithm_is_stochastic(a) ? o.seeds : 1;
       for (int s = 0; s < n_seeds; ++s) {
@@ -80,7 +82,7 @@ ComparisonStudyResult run_comparison_study(const ComparisonStudyOptions& o) {
     to.model = o.model_for_whip ? o.model_for_whip(w) : preset_task_model(w, o.task.kind);
     tasks.push_back(make_task(to));
   }
-  r.parameter_names = task_parameter_names(tasks.front().task->kind());
+  r.parameter_names = tasks.front().task->parameter_names();
   const std::vector<ComparisonJob> jobs = make_jobs(o, tasks);
   const long total = static_cast<long>(jobs.size()) * o.evaluations;
   long done = 0;
@@ -108,11 +110,11 @@ ComparisonStudyResult run_comparison_study(const ComparisonStudyOptions& o) {
 void write_comparison_files(const std::string& out_dir, const ComparisonStudyOptions& o,
                             const ComparisonStudyResult& r) {
   const std::filesystem::path dir = out_dir;
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  std::ofstream conv(dir / "convergence.csv"), rs(dir / "runs.csv"), md(dir / "table.md");
-  if (ec || !conv || !rs || !md)
-    throw InputError(fmt::format("output directory '{}' cannot be written: expected a writable directory", out_dir));
+  create_output_folder(dir);
+  OutputFile conv(dir / "convergence.csv"), rs(dir / "runs.csv"), md(dir / "table.md");
+  const std::string provenance = csv_provenance_line(make_provenance(command_line()));
+  conv << provenance;
+  rs << provenance;
   conv << "whip,algorithm,seed,evaluation,L,best\n";
   for (const auto& run : r.runs) {
     const std::vector<double> best = best_so_far(run.values);
@@ -143,6 +145,9 @@ void write_comparison_files(const std::string& out_dir, const ComparisonStudyOpt
     }
     md << "\n";
   }
+  conv.commit();
+  rs.commit();
+  md.commit();
 }
 
 }  // namespace whip::studies

@@ -2,12 +2,17 @@
 
 #include <chrono>
 #include <cmath>
-#include <fstream>
+#include <filesystem>
+#include <optional>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <nlohmann/json.hpp>
 
 #include "apps/studies/evaluation_log.hpp"
 #include "core/error.hpp"
+#include "core/output_file.hpp"
+#include "optimize/task_settings.hpp"
 #include "dynamics/kinematics.hpp"
 #include "optimize/task_objective.hpp"
 
@@ -17,8 +22,10 @@ namespace {
 // The trajectory CSV of evaluate_task.
 class TrajectoryCsv {
  public:
-  TrajectoryCsv(const std::string& path, const Model& model) : out_(path), model_(&model), data_(model) {
-    if (!out_) throw InputError(fmt::format("trajectory file '{}' cannot be written: expected a writable path", path));
+  TrajectoryCsv(const std::string& path, const WhipTask& task)
+      : out_(path), model_(&task.model()), data_(task.model()), target_(task.options().target) {
+    const Model& model = task.model();
+    out_ << csv_provenance_line(make_provenance(task_settings_text(task)));
     const int arm = model.summary.arm_dof;
     out_ << "t";
     for (int j = 0; j < arm; ++j) out_ << ",theta_" << j + 1;
@@ -26,7 +33,9 @@ class TrajectoryCsv {
     for (int j = 0; j < arm; ++j) out_ << ",tau_" << j + 1;
     out_ << ",elbow_x,elbow_y,elbow_z,hand_x,hand_y,hand_z";
     for (int k = 0; k < model.summary.whip_nodes; ++k) out_ << fmt::format(",node{0}_x,node{0}_y,node{0}_z", k + 1);
-    out_ << ",tip_x,tip_y,tip_z\n";
+    out_ << ",tip_x,tip_y,tip_z,target_x,target_y,target_z";
+    for (int i = 0; i < model.nv; ++i) out_ << ",q_" << i + 1;
+    out_ << "\n";
   }
   void write(const TaskSample& s) {
     const Model& m = *model_;
@@ -41,16 +50,53 @@ class TrajectoryCsv {
     point(body_point(data_, fore, m.summary.hand_offset));
     for (int body : m.summary.node_bodies) point(body_point(data_, body, m.inertia[body].com));
     point(tip_position(m, data_));
+    point(target_);
+    for (int i = 0; i < m.nv; ++i) out_ << fmt::format(",{:.17g}", s.q[i]);
     out_ << "\n";
   }
+  void commit() { out_.commit(); }
 
  private:
   void point(const Vec3& p) { out_ << fmt::format(",{:.12g},{:.12g},{:.12g}", p.x(), p.y(), p.z()); }
 
-  std::ofstream out_;
+  OutputFile out_;
   const Model* model_;
   Data data_;
+  Vec3 target_;
 };
+
+// The start point within the bounds (empty stays empty: the midpoint).
+void check_start(const MovementSpace& space, const Eigen::VectorXd& x0) {
+  if (x0.size() == 0) return;
+  if (x0.size() != space.size())
+    throw InputError(fmt::format("start point has {} values: expected {} ({})", x0.size(), space.size(),
+                                 fmt::join(space.names, ",")));
+  for (Eigen::Index i = 0; i < x0.size(); ++i)
+    if (x0[i] < space.lower[i] || x0[i] > space.upper[i])
+      throw InputError(fmt::format("start point: {} = {} lies outside its bounds [{}, {}]",
+                                   space.names[static_cast<std::size_t>(i)], x0[i], space.lower[i], space.upper[i]));
+}
+
+// The upper corner is the longest movement the bounds allow (every family's end grows with its durations).
+void check_duration(const WhipTask& task) {
+  const MovementSpace& space = task.space();
+  const double longest = space.end_time(space.upper, task.options().activation_time);
+  if (space.family != MovementFamily::single && longest > task.options().duration)
+    throw InputError(fmt::format("duration {} s: the {} movement's bounds allow movements that end at {} s: expected "
+                                 "a duration >= {}",
+                                 task.options().duration, to_string(space.family), longest, longest));
+}
+
+nlohmann::json best_json(const TaskOptimization& r, const std::vector<std::string>& names, const char* movement) {
+  const Eigen::VectorXd& p = r.result.best_params;
+  return {{"L_star", r.result.best_value},
+          {"L_star_continuous", r.best.L_star_continuous},
+          {"params", std::vector<double>(p.data(), p.data() + p.size())},
+          {"names", names},
+          {"movement", movement},
+          {"evaluations", r.result.evaluations()},
+          {"provenance", to_json(r.provenance)}};
+}
 
 }  // namespace
 
@@ -84,8 +130,12 @@ TaskSetup make_task(const TaskSetupOptions& o) {
   to.duration = o.duration;
   to.activation_time = o.activation_time;
   to.integrator = o.integrator;
+  to.movement = o.movement;
   to.gains = task_gains(o.kind);
-  to.target = o.target ? *o.target : default_target(*r.model, o.kind, o.target_index);
+  if (o.target)
+    to.target = *o.target;
+  else  // a model file's target (MJCF), else the task's
+    to.target = o.model.target ? *o.model.target : default_target(*r.model, o.kind, o.target_index);
   r.task = std::make_unique<WhipTask>(*r.model, o.kind, to);
   return r;
 }
@@ -105,7 +155,7 @@ TaskRun evaluate_task(const WhipTask& task, const Eigen::VectorXd& params, const
   int every = 1;
   if (!trajectory_csv.empty()) {
     if (!(trajectory_rate > 0.0)) throw InputError(fmt::format("trajectory rate {}: expected > 0", trajectory_rate));
-    csv = std::make_unique<TrajectoryCsv>(trajectory_csv, task.model());
+    csv = std::make_unique<TrajectoryCsv>(trajectory_csv, task);
     every = std::max(1, static_cast<int>(std::lround(1.0 / (trajectory_rate * task.options().integrator.dt))));
     sample = [&csv](const TaskSample& s) { csv->write(s); };
   }
@@ -113,19 +163,27 @@ TaskRun evaluate_task(const WhipTask& task, const Eigen::VectorXd& params, const
   TaskRun run;
   run.evaluation = task.evaluate(params, sample, every);
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (csv && run.evaluation.ok) csv->commit();
   return run;
 }
 
-TaskOptimization optimize_task(const WhipTask& task, const OptimizerOptions& options, const std::string& out_dir,
+int TaskOptimizationOptions::budget() const {
+  return optimizer.max_evaluations + (polish.algorithm.empty() ? 0 : polish.evaluations);
+}
+
+TaskOptimization optimize_task(const WhipTask& task, const TaskOptimizationOptions& o,
                                const std::function<void(int, double)>& progress) {
-  options.validate();
-  const TaskKind kind = task.kind();
-  const std::vector<std::string> names = task_parameter_names(kind);
-  std::unique_ptr<EvaluationLogWriter> log;
-  if (!out_dir.empty()) log = std::make_unique<EvaluationLogWriter>(out_dir, names);
-  Eigen::VectorXd lower, upper;
-  task_bounds(kind, lower, upper);
+  o.optimizer.validate();
+  if (!o.polish.algorithm.empty() && o.polish.evaluations == 0)
+    throw InputError("polish: expected a local evaluation budget as well");
+  o.polish.validate();
+  const MovementSpace& space = task.space();
+  check_duration(task);
+  check_start(space, o.x0);
   TaskOptimization r;
+  r.provenance = make_provenance(optimization_settings_text(task, o.optimizer));
+  std::optional<EvaluationLogWriter> log;
+  if (!o.out_dir.empty()) log.emplace(o.out_dir, space.names, r.provenance);
   double best = failed_evaluation_penalty;
   const EvaluationCallback on_evaluation = [&](const EvaluationRecord& rec) {
     if (!rec.ok) ++r.failed;
@@ -133,9 +191,14 @@ TaskOptimization optimize_task(const WhipTask& task, const OptimizerOptions& opt
     if (log) log->append(rec);
     if (progress) progress(rec.index, best);
   };
-  r.result = minimize(task_objective(task), lower, upper, {}, options, on_evaluation);
+  r.result = minimize_and_polish(task_objective(task), space.lower, space.upper, o.x0, o.optimizer, o.polish,
+                                 on_evaluation);
   r.best = task.evaluate(r.result.best_params);
-  if (log) write_best_json(out_dir, r.result.best_value, r.result.best_params, names);
+  if (log) {
+    log->commit();
+    write_file(std::filesystem::path(o.out_dir) / "best.json",
+               best_json(r, space.names, to_string(space.family)).dump(2) + "\n");
+  }
   return r;
 }
 

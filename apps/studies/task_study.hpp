@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 
 #include "core/presets.hpp"
+#include "core/provenance.hpp"
 #include "optimize/optimizer.hpp"
 #include "optimize/whip_task.hpp"
 
@@ -24,10 +25,11 @@ struct TaskSetupOptions {
   TaskKind kind = TaskKind::planar;
   ModelConfig model;             // must carry the task's arm (fitted_task_model(kind) is the default whip)
   IntegratorOptions integrator;  // semi-implicit Euler, h = 1e-4
-  std::optional<Vec3> target;    // default: default_target(model, kind, target_index)
+  std::optional<Vec3> target;    // default: the model file's target (MJCF), else default_target(model, kind, target_index)
   int target_index = 1;          // spatial: table 8.2's target 1, 2 or 3
   double duration = 3.0;         // T [s]
   double activation_time = 0.1;  // t0 [s]: only gravity compensation acts before it
+  MovementFamily movement = MovementFamily::single;  // optimize/movement.hpp
 };
 
 // A preset whip (core/presets.hpp) held by the task's arm: planar, or made
@@ -52,8 +54,10 @@ TaskSetup make_task(const TaskSetupOptions& options);
 TaskSetup make_preset_task(TaskSetupOptions base, TaskKind kind, const std::string& preset, int target_index);
 
 // One evaluation, timed. With `trajectory_csv`, the trajectory is written there
-// at `trajectory_rate` Hz: t, theta_j, phi_j, tau_j, elbow, hand, node k, tip
-// (x, y, z each; the shoulder is at the origin).
+// at `trajectory_rate` Hz: t, theta_j, phi_j, tau_j, elbow, hand, node k, tip,
+// target (x, y, z each; the shoulder is at the origin), then every joint angle
+// q_1..q_nv at full precision (the whole state replays). The file is committed
+// only when the evaluation succeeds.
 struct TaskRun {
   TaskEvaluation evaluation;
   double wall_s = 0.0;
@@ -61,16 +65,27 @@ struct TaskRun {
 TaskRun evaluate_task(const WhipTask& task, const Eigen::VectorXd& params, const std::string& trajectory_csv = {},
                       double trajectory_rate = 100.0);
 
-// One optimisation of the task's parameters within its bounds (tables 7.2, 8.1).
-// With `out_dir`, every evaluation is appended to out_dir/evaluations.csv and
-// flushed as it completes, and the optimum goes to out_dir/best.json.
+// One optimisation of the task's parameters within its movement family's
+// bounds (tables 7.2, 8.1, data/movements/bounds.json), from `x0` (empty: the
+// midpoint of the bounds), optionally polished by a local method from the best
+// distinct global points. With `out_dir`, every evaluation is appended to
+// out_dir/evaluations.csv with its phase and flushed as it completes, and the
+// optimum goes to out_dir/best.json; both carry the provenance.
 // `progress(index, best L so far)` is called after each evaluation.
-struct TaskOptimization {
-  OptimizerResult result;
-  TaskEvaluation best;  // the task evaluated at result.best_params
-  int failed = 0;       // evaluations that failed (penalty failed_evaluation_penalty)
+struct TaskOptimizationOptions {
+  OptimizerOptions optimizer;
+  PolishOptions polish;  // algorithm empty: no polish
+  Eigen::VectorXd x0;    // empty: the midpoint of the bounds
+  std::string out_dir;   // empty: no files
+  int budget() const;    // the global plus the local evaluation budget
 };
-TaskOptimization optimize_task(const WhipTask& task, const OptimizerOptions& options, const std::string& out_dir = {},
+struct TaskOptimization {
+  PolishedResult result;  // result.global: the global run; best_* over both phases
+  TaskEvaluation best;    // the task evaluated at result.best_params
+  int failed = 0;         // evaluations that failed (penalty failed_evaluation_penalty)
+  Provenance provenance;  // of the task and the optimiser's settings
+};
+TaskOptimization optimize_task(const WhipTask& task, const TaskOptimizationOptions& options,
                                const std::function<void(int index, double best)>& progress = {});
 
 }  // namespace whip::studies

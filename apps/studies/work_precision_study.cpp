@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 
 #include <fmt/format.h>
 
 #include "core/error.hpp"
-#include "core/numerical_error.hpp"
+#include "core/output_file.hpp"
+#include "core/provenance.hpp"
 
 namespace whip::studies {
 namespace {
@@ -104,8 +104,8 @@ WorkPrecisionStudyResult run_work_precision_study(const WorkPrecisionStudyOption
 }
 
 void write_work_precision_csv(const std::string& path, const std::vector<WorkPrecisionRun>& runs) {
-  std::ofstream f(path);
-  if (!f) throw InputError(fmt::format("output file '{}' cannot be written: expected a writable path", path));
+  OutputFile f(path);
+  f << csv_provenance_line(make_provenance(command_line()));
   f << "integrator,dt,rtol,atol,status,steps,evaluations,newton_iterations,factorizations,wall_s,max_energy_error,"
        "max_energy_error_rel,max_energy_error_dynamic,tip_x,tip_y,tip_z,tip_error\n";
   for (const WorkPrecisionRun& r : runs) {
@@ -119,6 +119,7 @@ void write_work_precision_csv(const std::string& path, const std::vector<WorkPre
                      num(r.max_energy_error), num(r.max_energy_error_rel), num(r.max_energy_error_dynamic),
                      num(r.tip.x()), num(r.tip.y()), num(r.tip.z()), num(r.tip_error));
   }
+  f.commit();
 }
 
 }  // namespace whip::studies

@@ -15,13 +15,17 @@ Usage:
   check_golden.py WHIP [--mujoco 0|1] [--only NAME,...]    compare (exit 1 on any difference)
   check_golden.py WHIP --update [--only NAME,...]          re-record (say why in the commit)
 
+Recorded with the `whip` of main ec5b072 (issues 11, 14, 16 and 21 landed, before the studies move),
+and unchanged by the move: the studies library and the thin CLI give the same keys and values.
+The provenance object's date, git_describe and command line name the run, not the result, and are
+not compared; its version and settings_hash are.
+
 Outputs a later issue may change on purpose (re-record them with --update in that issue, and say so):
-  - every command: issue 11 adds provenance (version, git describe, command line) to the result
-    JSON; new keys are differences until re-recorded;
-  - every command using the dynamics (all but info and fit): issue 14 rewrites ABA/RNEA/CRBA; the
-    last printed digits may move at round-off (the Catch2 tests hold the physics to 1e-12);
-  - evaluate, optimize, landscape, compare-optimizers, crosscheck --task: issue 16 adds movement
-    families; the default (the thesis's minimum-jerk movement) must keep these values.
+  - issue 13 (one run loop, one error model): simulate, energy, integrators and the task commands
+    may gain keys (a divergence report); the numbers must not move;
+  - issue 15 (direction node): info may gain a node_joint key; hinge2 models keep every value;
+  - issue 22 (one CLI vocabulary): renamed options change the recorded command lines; re-record
+    with the new spelling and check that the outputs are unchanged.
 """
 import json
 import os
@@ -44,6 +48,10 @@ TIMING_KEYS = {
     "cheapest",                       # integrators: per scheme, the run reaching the target in the least wall time
     "best",                           # integrators: the cheapest of those, by wall time
 }
+# Keys of the provenance object that name the run, not the result: the date, the
+# build's git describe and the command line (which holds the binary's path).
+# Its version and settings_hash are compared.
+RUN_KEYS = {"date", "git_describe", "command"}
 TIMING_PATTERNS = [re.compile(p) for p in (r".*_us$", r"^us_.*", r"^step_us.*", r".*_us_.*")]
 
 
@@ -59,7 +67,9 @@ def compare(expected, actual, path, diffs):
                 diffs.append(f"{where}: missing (recorded {json.dumps(expected[k])[:80]})")
             elif k not in expected:
                 diffs.append(f"{where}: new key (value {json.dumps(actual[k])[:80]})")
-            elif not is_timing(k):
+            elif is_timing(k) or (path.endswith(".provenance") and k in RUN_KEYS):
+                continue
+            else:
                 compare(expected[k], actual[k], where, diffs)
         return
     if isinstance(expected, list) and isinstance(actual, list):

@@ -1,0 +1,80 @@
+#include "apps/cli/optimize_report.hpp"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+namespace whip::cli {
+namespace {
+
+std::vector<double> as_vector(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+
+nlohmann::json polish_json(const studies::TaskOptimizationOptions& o, const PolishedResult& pr) {
+  if (o.polish.algorithm.empty()) return nullptr;
+  nlohmann::json polish = {
+      {"algorithm", o.polish.algorithm}, {"evaluations", pr.local_evaluations()}, {"starts", nlohmann::json::array()}};
+  for (std::size_t k = 0; k < pr.local.size(); ++k)
+    polish["starts"].push_back({{"from", as_vector(pr.starts[k])},
+                                {"L_star", pr.local[k].best_value},
+                                {"evaluations", pr.local[k].evaluations},
+                                {"stop_reason", pr.local[k].stop_reason}});
+  return polish;
+}
+
+}  // namespace
+
+void print_optimization_json(const WhipTask& task, const studies::TaskOptimizationOptions& o,
+                             const studies::TaskOptimization& opt) {
+  const PolishedResult& pr = opt.result;
+  const OptimizerResult& res = pr.global;
+  const int evaluations = pr.evaluations();
+  const double wall = pr.wall_s();
+  nlohmann::json j = {{"L_star", pr.best_value},
+                      {"t_star", opt.best.t_star},
+                      {"L_star_continuous", opt.best.L_star_continuous},
+                      {"t_star_continuous", opt.best.t_star_continuous},
+                      {"params", as_vector(pr.best_params)},
+                      {"names", task.parameter_names()},
+                      {"movement", to_string(task.space().family)},
+                      {"evaluations", evaluations},
+                      {"global_evaluations", res.evaluations},
+                      {"polish_evaluations", pr.local_evaluations()},
+                      {"best_phase", pr.best_phase},
+                      {"global_L_star", res.best_value},
+                      {"polish", polish_json(o, pr)},
+                      {"failed_evaluations", opt.failed},
+                      {"wall_s", wall},
+                      {"seconds_per_evaluation", wall / std::max(1, evaluations)},
+                      {"algorithm", res.algorithm},
+                      {"seed", o.optimizer.seed},
+                      {"task", to_string(task.kind())},
+                      {"stop_reason", res.stop_reason}};
+  j["provenance"] = to_json(opt.provenance);
+  fmt::print("{}\n", j.dump());
+}
+
+void print_optimization_text(const ResolvedTask& r, const studies::TaskOptimizationOptions& o,
+                             const studies::TaskOptimization& opt) {
+  const WhipTask& task = *r.task;
+  const PolishedResult& pr = opt.result;
+  const OptimizerResult& res = pr.global;
+  fmt::print("task {} ({}), {} movement, {} with {} evaluations ({} failed), {:.2f} s wall ({:.4f} s per evaluation)\n",
+             to_string(task.kind()), r.model_description, to_string(task.space().family), res.algorithm,
+             res.evaluations, opt.failed, res.wall_s, res.wall_s / std::max(1, res.evaluations));
+  if (!o.polish.algorithm.empty()) {
+    fmt::print("global L* = {:.6f} m; polish {} from {} start(s), {} evaluations:\n", res.best_value, o.polish.algorithm,
+               pr.local.size(), pr.local_evaluations());
+    for (std::size_t k = 0; k < pr.local.size(); ++k)
+      fmt::print("  polish-{}: L* = {:.6f} m in {} evaluations ({})\n", k + 1, pr.local[k].best_value,
+                 pr.local[k].evaluations, pr.local[k].stop_reason);
+    fmt::print("split: {} global + {} local = {} evaluations; best from {}\n", res.evaluations, pr.local_evaluations(),
+               pr.evaluations(), pr.best_phase);
+  }
+  fmt::print("L* = {:.6f} m at t* = {:.4f} s; between steps L*c = {:.6f} m at {:.5f} s\n", pr.best_value,
+             opt.best.t_star, opt.best.L_star_continuous, opt.best.t_star_continuous);
+  const auto& names = task.parameter_names();
+  for (std::size_t i = 0; i < names.size(); ++i) fmt::print("  {:<7} = {:+.6f}\n", names[i], pr.best_params[i]);
+}
+
+}  // namespace whip::cli

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Fuzzes the JSON model-file parser with libFuzzer for WHIP_FUZZ_SECONDS
+# (default 60) seconds, starting from tests/fuzz/corpus, in its own build
+# folder (build-fuzz, clang with address and undefined-behaviour sanitizers).
+# A crash fails the script and prints the crashing input in base64, to be added
+# to tests/fuzz/corpus as a regression case. Needs clang and libclang-rt-14-dev
+# (libFuzzer's runtime), which scripts/install-deps.sh installs.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+build_dir="${WHIP_FUZZ_BUILD_DIR:-build-fuzz}"
+seconds="${WHIP_FUZZ_SECONDS:-60}"
+CXX=clang++ cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWHIP_BUILD_FUZZER=ON \
+  -DWHIP_BUILD_TESTS=OFF -DWHIP_BUILD_BENCH=OFF -DWHIP_WITH_MUJOCO=OFF > "$build_dir.configure.log" 2>&1 || {
+  cat "$build_dir.configure.log" >&2
+  exit 1
+}
+cmake --build "$build_dir" -j"${WHIP_JOBS:-$(nproc)}" --target whip_fuzz_model_json whip_fuzz_model_mjcf
+
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+status=0
+# fuzz FORMAT SEEDS: half the time each.
+fuzz() {
+  local format=$1 seeds=$2 corpus="$work/$1" log="$build_dir/fuzz_$1.log"
+  mkdir -p "$corpus" "$work/artifacts_$1"
+  cp "$seeds"/* "$corpus/"
+  if "$build_dir/whip_fuzz_model_$format" "$corpus" -max_total_time=$((seconds / 2)) -max_len=4096 -timeout=10 \
+      -rss_limit_mb=2048 -artifact_prefix="$work/artifacts_$1/" > "$log" 2>&1; then
+    echo "fuzz $format: no crash in $((seconds / 2)) s: $(grep -E '^#[0-9]+' "$log" | tail -n 1)"
+    echo "fuzz $format: $(ls "$seeds" | wc -l) seed files, $(ls "$corpus" | wc -l) in the corpus after the run"
+  else
+    status=1
+    tail -n 40 "$log" >&2
+    for f in "$work/artifacts_$1"/*; do
+      [ -f "$f" ] || continue
+      echo "fuzz $format: crashing input $(basename "$f") (base64):" >&2
+      base64 -w0 "$f" >&2
+      echo >&2
+    done
+  fi
+}
+fuzz json tests/fuzz/corpus
+fuzz mjcf tests/fuzz/corpus_mjcf
+exit $status
