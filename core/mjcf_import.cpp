@@ -35,7 +35,7 @@ class Recogniser {
     const int K = arm_joints ? *arm_joints : named_arm_joints();
     if (K != 0 && K != 2 && K != 4)
       throw InputError(fmt::format("{}: {} arm joints{}: expected 0, 2 (planar arm) or 4 (spatial arm)", source_, K,
-                                   arm_joints ? " (--arm-joints)" : " (hinges in bodies named like an arm); state them with --arm-joints K"));
+                                   arm_joints ? " (given)" : " (hinges in bodies named like an arm); state the arm's joint count"));
     if (K >= static_cast<int>(h_.size()))
       throw InputError(fmt::format("{}: {} arm joints and {} hinges in all: expected a whip after the arm", source_, K,
                                    h_.size()));
@@ -210,8 +210,8 @@ MjcfImport import_mjcf(const std::string& xml, const std::string& source, const 
   if (geoms + pairs > 0) {
     const std::string what = fmt::format("{}: contacts dropped ({} colliding geoms, {} contact pairs): this engine "
                                          "models no contacts", source, geoms, pairs);
-    if (options.strict) throw InputError(what + " (--strict)");
-    r.warning = "warning: " + what + "; --strict makes this an error";
+    if (options.strict) throw InputError(what + " (a strict import)");
+    r.warning = "warning: " + what + "; a strict import makes this an error";
   }
   r.config = Recogniser(r.tree, source).run(options.arm_joints);
   for (const MjcfHinge& h : r.tree.hinges) r.joint_names.push_back(h.joint);

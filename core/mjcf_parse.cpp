@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 #include <tinyxml2.h>
 
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "core/mjcf.hpp"
 #include "core/mjcf_import.hpp"
@@ -20,7 +21,6 @@ namespace whip {
 namespace {
 
 using tinyxml2::XMLElement;
-constexpr double kPi = 3.14159265358979323846;
 
 std::string lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -431,17 +431,17 @@ class Parser {
     if (type == "sphere") {
       need(1);
       const double r = size[0];
-      volume = 4.0 / 3.0 * kPi * r * r * r;
+      volume = 4.0 / 3.0 * pi * r * r * r;
       p.sphere_radius = r;
     } else if (type == "capsule" || type == "cylinder") {
       need(2);
       const double r = size[0];
       if (ft.empty()) half = size[1];
       const double height = 2.0 * half;
-      volume = kPi * r * r * height + (type == "capsule" ? 4.0 / 3.0 * kPi * r * r * r : 0.0);
+      volume = pi * r * r * height + (type == "capsule" ? 4.0 / 3.0 * pi * r * r * r : 0.0);
     } else if (type == "box" || type == "ellipsoid") {
       need(3);
-      volume = type == "box" ? 8.0 * size[0] * size[1] * size[2] : 4.0 / 3.0 * kPi * size[0] * size[1] * size[2];
+      volume = type == "box" ? 8.0 * size[0] * size[1] * size[2] : 4.0 / 3.0 * pi * size[0] * size[1] * size[2];
     } else {
       fail(g, fmt::format("geom type \"{}\" with mass: expected sphere, capsule, cylinder, box or ellipsoid (or mass=\"0\")", type));
     }

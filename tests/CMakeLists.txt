@@ -3,7 +3,7 @@ include(Catch)
 
 file(GLOB WHIP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(whip_tests main.cpp ${WHIP_TEST_SOURCES})
-target_link_libraries(whip_tests PRIVATE whip::whip whip_baseline Catch2::Catch2)
+target_link_libraries(whip_tests PRIVATE whip::studies whip_baseline Catch2::Catch2)
 whip_set_warnings(whip_tests)
 target_compile_definitions(whip_tests PRIVATE WHIP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # Under the sanitizers, Catch2 v2's registry teardown trips ASan's
@@ -13,8 +13,24 @@ if(WHIP_SANITIZE)
 endif()
 catch_discover_tests(whip_tests PROPERTIES ${WHIP_CATCH_ENV})
 
+# The layout rules (issue 12): a thin apps/cli, no CLI flag in a library
+# message, dependencies one way; and the checker's own self-test.
+add_test(NAME layout_rules COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layout.py ${PROJECT_SOURCE_DIR})
+add_test(NAME layout_rules_selftest COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layout.py --self-test)
+
 # Command-line behaviour of the spatial task (exit codes, one-line errors).
 if(TARGET whip)
+  # The golden-output record (issue 12): every documented example command gives
+  # the same JSON, to every printed digit, except the timing keys.
+  if(WHIP_HAVE_MUJOCO)
+    set(WHIP_GOLDEN_MUJOCO 1)
+  else()
+    set(WHIP_GOLDEN_MUJOCO 0)
+  endif()
+  add_test(NAME golden_outputs
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_golden.py $<TARGET_FILE:whip>
+                   --mujoco ${WHIP_GOLDEN_MUJOCO})
+  set_tests_properties(golden_outputs PROPERTIES TIMEOUT 600)
   add_test(NAME cli_spatial_task COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_spatial_task.sh $<TARGET_FILE:whip>)
   add_test(NAME cli_movement COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_movement.sh $<TARGET_FILE:whip>)
   # The results table (docs/results.md) reproduces from data/movements/best_known.json to 1e-9 m.

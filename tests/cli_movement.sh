@@ -27,5 +27,5 @@ rc=$?
   fail "--movement three: exit $rc, stderr '$(cat "$err")'"
 "$whip" optimize --task planar --movement two --duration 2 --evals 3 2>"$err"
 rc=$?
-[ $rc -eq 2 ] && grep -q "expected --duration >=" "$err" || fail "--duration 2 with two: exit $rc, stderr '$(cat "$err")'"
+[ $rc -eq 2 ] && grep -q "error: --duration 2 s: .*expected a duration >= 2.5" "$err" || fail "--duration 2 with two: exit $rc, stderr '$(cat "$err")'"
 echo "ok"

@@ -176,7 +176,7 @@ TEST_CASE("an arm the names do not tell is stated with arm_joints (--arm-joints)
   REQUIRE(r.config.arm == ArmKind::planar);
   REQUIRE(max_model_difference(original, r.config.build()) <= 1e-15);
   o.arm_joints = 3;
-  require_error(xml, "3 arm joints (--arm-joints): expected 0, 2", o);
+  require_error(xml, "3 arm joints (given): expected 0, 2", o);
 }
 
 TEST_CASE("bad MJCF is one InputError naming the element", "[mjcf][import]") {

@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "core/constants.hpp"
 #include "core/presets.hpp"
 #include "optimize/movement.hpp"
 #include "optimize/optimizer.hpp"
@@ -111,7 +112,7 @@ TEST_CASE("the two-submovement bounds keep every posture inside the joint range"
 TEST_CASE("a windowed oscillation matches its closed form and its derivative", "[movement]") {
   WindowedOscillation o{(Eigen::VectorXd(2) << 0.3, -0.2).finished(), 2.0, 0.7, 0.1, 0.8};
   Eigen::VectorXd phi = Eigen::VectorXd::Zero(2), phid = Eigen::VectorXd::Zero(2);
-  const double t = 0.37, u = (t - 0.1) / 0.8, pi = 3.14159265358979323846;
+  const double t = 0.37, u = (t - 0.1) / 0.8;
   o.accumulate(t, phi, phid);
   const double w = std::pow(std::sin(pi * u), 2);
   REQUIRE(phi[0] == Approx(0.3 * w * std::sin(2 * pi * 2.0 * (t - 0.1) + 0.7)).epsilon(1e-14));

@@ -20,6 +20,7 @@
 #include "dynamics/momentum.hpp"
 #include "dynamics/rnea.hpp"
 #include "numeric_helpers.hpp"
+#include "tests/fitted_model.hpp"
 
 using namespace whip;
 
@@ -39,7 +40,7 @@ WhipSpec tapered(int nodes, bool spatial) {
 }
 
 WhipSpec fitted(bool spatial) {
-  WhipSpec w = WhipSpec::uniform(25, 0.072, 0.012, 0.242, 0.092);
+  WhipSpec w = whip::test::fitted_spec(25);
   w.spatial = spatial;
   w.node_radius = spatial ? default_spatial_node_radius : 0.0;
   return w;

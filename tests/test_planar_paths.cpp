@@ -13,6 +13,7 @@
 #include "dynamics/aba.hpp"
 #include "dynamics/crba.hpp"
 #include "numeric_helpers.hpp"
+#include "tests/fitted_model.hpp"
 
 using namespace whip;
 
@@ -43,7 +44,7 @@ TEST_CASE("Spatial whip started in the x-z plane moves like the planar whip", "[
   for (double radius : {0.0, 0.012}) {
     for (ArmKind arm : {ArmKind::none, ArmKind::planar}) {
       const int nodes = 10;
-      WhipSpec w = WhipSpec::uniform(nodes, 0.072, 0.012, 0.242, 0.092);
+      WhipSpec w = whip::test::fitted_spec(nodes);
       w.node_radius = radius;
       const Model planar = build_model(w, arm);
       w.spatial = true;

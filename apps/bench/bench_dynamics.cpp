@@ -9,6 +9,7 @@
 
 #include "apps/bench/baseline.hpp"
 #include "core/builders.hpp"
+#include "core/presets.hpp"
 #include "core/model_builder.hpp"
 #include "dynamics/aba.hpp"
 #include "dynamics/crba.hpp"
@@ -33,7 +34,8 @@ struct Fixture {
     }
   }
   static Model make(int nodes, bool spatial, bool one_general) {
-    WhipSpec w = WhipSpec::uniform(nodes, 0.072, 0.012, 0.242, 0.092);
+    WhipSpec w = preset("fitted").whip;  // the fitted whip's node, `nodes` times
+    for (auto* v : {&w.length, &w.mass, &w.stiffness, &w.damping}) v->assign(static_cast<std::size_t>(nodes), v->front());
     w.spatial = spatial;
     w.node_radius = spatial ? default_spatial_node_radius : 0.0;
     const Model m = build_model(w, spatial ? ArmKind::spatial : ArmKind::planar);

@@ -1,0 +1,84 @@
+// `whip optimize`: find the movement that brings the whip tip to the target
+// (thesis §7.3), with NLopt, optionally polished by a local method from the best
+// distinct global points (--polish); the study is apps/studies/task_study.hpp.
+// Every evaluation is appended to DIR/evaluations.csv with its phase and
+// flushed as it completes; a live progress line goes to stderr.
+#include <memory>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "apps/cli/commands.hpp"
+#include "apps/cli/list_parse.hpp"
+#include "apps/cli/optimize_report.hpp"
+#include "apps/cli/progress.hpp"
+#include "apps/cli/task_options.hpp"
+
+namespace whip::cli {
+namespace {
+
+struct OptimizeCliOptions {
+  TaskCliOptions task;
+  studies::TaskOptimizationOptions study;
+  std::string x0;  // start point (default: the midpoint of the bounds)
+  bool json = false;
+  bool quiet = false;
+};
+
+const FlagNames& optimize_flag_names() {
+  static const FlagNames names = [] {
+    FlagNames n = {{"start point", "--x0"}, {"polish", "--polish"}};
+    for (const auto& f : task_flag_names()) n.push_back(f);
+    return n;
+  }();
+  return names;
+}
+
+void run_optimize(OptimizeCliOptions o) {
+  const ResolvedTask r = resolve_task(o.task);
+  const WhipTask& task = *r.task;
+  if (!o.x0.empty())
+    o.study.x0 = parse_vector(o.x0, "--x0", task.parameter_count(), fmt::format("{}", fmt::join(task.parameter_names(), ",")));
+  if (!o.study.polish.algorithm.empty() && o.study.polish.evaluations == 0)
+    throw InputError("--polish: expected --polish-evals N as well (the local evaluation budget)");
+  ProgressLine progress("evaluation", o.study.budget(), !o.quiet, 50);
+  const studies::TaskOptimization opt = with_flags(optimize_flag_names(), [&] {
+    return studies::optimize_task(task, o.study, [&](int k, double best) {
+      progress.update(k, fmt::format("best L {:.5f} m", best));
+    });
+  });
+  progress.finish();
+  if (o.json)
+    print_optimization_json(task, o.study, opt);
+  else
+    print_optimization_text(r, o.study, opt);
+}
+
+}  // namespace
+
+void register_optimize(CLI::App& app) {
+  auto o = std::make_shared<OptimizeCliOptions>();
+  CLI::App* sub = app.add_subcommand("optimize", "Optimise the arm movement that brings the whip tip to the target");
+  add_task_options(*sub, o->task);
+  OptimizerOptions& opt = o->study.optimizer;
+  PolishOptions& polish = o->study.polish;
+  sub->add_option("--algorithm", opt.algorithm,
+                  "direct-l (default, GN_DIRECT_L), direct, direct-l-rand, esch, ags, isres, crs2, nelder-mead, sbplx, "
+                  "bobyqa");
+  sub->add_option("--evals", opt.max_evaluations, "Evaluation budget (default 600)");
+  sub->add_option("--seed", opt.seed, "Seed of the stochastic algorithms (default 0)");
+  sub->add_option("--x0", o->x0, "Start point (default: the midpoint of the bounds)")->type_name("LIST");
+  sub->add_option("--polish", polish.algorithm,
+                  "After the global run, polish with a local method: bobyqa, sbplx or nelder-mead");
+  sub->add_option("--polish-evals", polish.evaluations, "Local evaluation budget, split over the starts");
+  sub->add_option("--polish-starts", polish.starts,
+                  "Polish from the K best distinct global points (default 1; distinct: some coordinate differs by "
+                  "more than 5% of its bound's width)");
+  sub->add_option("--out", o->study.out_dir, "Directory for evaluations.csv and best.json")->type_name("DIR");
+  sub->add_flag("--quiet", o->quiet, "No progress line");
+  sub->add_flag("--json", o->json, "Print one JSON object {L_star, params, evaluations, wall_s, algorithm, ...}");
+  sub->callback([o] { run_optimize(*o); });
+}
+
+}  // namespace whip::cli

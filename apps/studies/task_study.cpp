@@ -1,0 +1,205 @@
+#include "apps/studies/task_study.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <optional>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <nlohmann/json.hpp>
+
+#include "apps/studies/evaluation_log.hpp"
+#include "core/error.hpp"
+#include "core/output_file.hpp"
+#include "optimize/task_settings.hpp"
+#include "dynamics/kinematics.hpp"
+#include "optimize/task_objective.hpp"
+
+namespace whip::studies {
+namespace {
+
+// The trajectory CSV of evaluate_task.
+class TrajectoryCsv {
+ public:
+  TrajectoryCsv(const std::string& path, const WhipTask& task)
+      : out_(path), model_(&task.model()), data_(task.model()), target_(task.options().target) {
+    const Model& model = task.model();
+    out_ << csv_provenance_line(make_provenance(task_settings_text(task)));
+    const int arm = model.summary.arm_dof;
+    out_ << "t";
+    for (int j = 0; j < arm; ++j) out_ << ",theta_" << j + 1;
+    for (int j = 0; j < arm; ++j) out_ << ",phi_" << j + 1;
+    for (int j = 0; j < arm; ++j) out_ << ",tau_" << j + 1;
+    out_ << ",elbow_x,elbow_y,elbow_z,hand_x,hand_y,hand_z";
+    for (int k = 0; k < model.summary.whip_nodes; ++k) out_ << fmt::format(",node{0}_x,node{0}_y,node{0}_z", k + 1);
+    out_ << ",tip_x,tip_y,tip_z,target_x,target_y,target_z";
+    for (int i = 0; i < model.nv; ++i) out_ << ",q_" << i + 1;
+    out_ << "\n";
+  }
+  void write(const TaskSample& s) {
+    const Model& m = *model_;
+    const int arm = m.summary.arm_dof;
+    forward_kinematics(m, data_, s.q);
+    out_ << fmt::format("{:.6f}", s.t);
+    for (int j = 0; j < arm; ++j) out_ << fmt::format(",{:.12g}", s.q[j]);
+    for (int j = 0; j < arm; ++j) out_ << fmt::format(",{:.12g}", s.phi[j]);
+    for (int j = 0; j < arm; ++j) out_ << fmt::format(",{:.12g}", s.tau[j]);
+    const int fore = m.summary.arm_bodies[1];
+    point(data_.world_position[fore]);  // the elbow joint
+    point(body_point(data_, fore, m.summary.hand_offset));
+    for (int body : m.summary.node_bodies) point(body_point(data_, body, m.inertia[body].com));
+    point(tip_position(m, data_));
+    point(target_);
+    for (int i = 0; i < m.nv; ++i) out_ << fmt::format(",{:.17g}", s.q[i]);
+    out_ << "\n";
+  }
+  void commit() { out_.commit(); }
+
+ private:
+  void point(const Vec3& p) { out_ << fmt::format(",{:.12g},{:.12g},{:.12g}", p.x(), p.y(), p.z()); }
+
+  OutputFile out_;
+  const Model* model_;
+  Data data_;
+  Vec3 target_;
+};
+
+// The start point within the bounds (empty stays empty: the midpoint).
+void check_start(const MovementSpace& space, const Eigen::VectorXd& x0) {
+  if (x0.size() == 0) return;
+  if (x0.size() != space.size())
+    throw InputError(fmt::format("start point has {} values: expected {} ({})", x0.size(), space.size(),
+                                 fmt::join(space.names, ",")));
+  for (Eigen::Index i = 0; i < x0.size(); ++i)
+    if (x0[i] < space.lower[i] || x0[i] > space.upper[i])
+      throw InputError(fmt::format("start point: {} = {} lies outside its bounds [{}, {}]",
+                                   space.names[static_cast<std::size_t>(i)], x0[i], space.lower[i], space.upper[i]));
+}
+
+// The upper corner is the longest movement the bounds allow (every family's end grows with its durations).
+void check_duration(const WhipTask& task) {
+  const MovementSpace& space = task.space();
+  const double longest = space.end_time(space.upper, task.options().activation_time);
+  if (space.family != MovementFamily::single && longest > task.options().duration)
+    throw InputError(fmt::format("duration {} s: the {} movement's bounds allow movements that end at {} s: expected "
+                                 "a duration >= {}",
+                                 task.options().duration, to_string(space.family), longest, longest));
+}
+
+nlohmann::json best_json(const TaskOptimization& r, const std::vector<std::string>& names, const char* movement) {
+  const Eigen::VectorXd& p = r.result.best_params;
+  return {{"L_star", r.result.best_value},
+          {"L_star_continuous", r.best.L_star_continuous},
+          {"params", std::vector<double>(p.data(), p.data() + p.size())},
+          {"names", names},
+          {"movement", movement},
+          {"evaluations", r.result.evaluations()},
+          {"provenance", to_json(r.provenance)}};
+}
+
+}  // namespace
+
+ModelConfig preset_task_model(const std::string& name, TaskKind kind) {
+  ModelConfig c = preset(name);
+  c.description = fmt::format("preset '{}': {}", name, c.description);
+  c.arm = kind == TaskKind::planar ? ArmKind::planar : ArmKind::spatial;
+  if (kind == TaskKind::spatial && !c.whip.spatial) {
+    c.whip.spatial = true;
+    if (c.whip.node_radius == 0.0) c.whip.node_radius = default_spatial_node_radius;
+  }
+  c.whip.validate();
+  return c;
+}
+
+ModelConfig fitted_task_model(TaskKind kind) { return preset_task_model("fitted", kind); }
+
+ImpedanceGains task_gains(TaskKind kind) {
+  return kind == TaskKind::planar ? ImpedanceGains::planar() : ImpedanceGains::spatial();
+}
+
+TaskSetup make_task(const TaskSetupOptions& o) {
+  TaskSetup r;
+  r.model_description = o.model.description;
+  r.model = std::make_unique<Model>(o.model.build());
+  if (!(o.duration > 0.0) || !std::isfinite(o.duration))
+    throw InputError(fmt::format("duration {}: expected a finite time > 0", o.duration));
+  if (!(o.activation_time >= 0.0) || !std::isfinite(o.activation_time))
+    throw InputError(fmt::format("activation time {}: expected a finite time >= 0", o.activation_time));
+  TaskOptions to;
+  to.duration = o.duration;
+  to.activation_time = o.activation_time;
+  to.integrator = o.integrator;
+  to.movement = o.movement;
+  to.gains = task_gains(o.kind);
+  if (o.target)
+    to.target = *o.target;
+  else  // a model file's target (MJCF), else the task's
+    to.target = o.model.target ? *o.model.target : default_target(*r.model, o.kind, o.target_index);
+  r.task = std::make_unique<WhipTask>(*r.model, o.kind, to);
+  return r;
+}
+
+TaskSetup make_preset_task(TaskSetupOptions base, TaskKind kind, const std::string& preset, int target_index) {
+  base.kind = kind;
+  base.model = preset_task_model(preset, kind);
+  base.target.reset();
+  base.target_index = target_index;
+  return make_task(base);
+}
+
+TaskRun evaluate_task(const WhipTask& task, const Eigen::VectorXd& params, const std::string& trajectory_csv,
+                      double trajectory_rate) {
+  std::unique_ptr<TrajectoryCsv> csv;
+  TaskSampleFn sample;
+  int every = 1;
+  if (!trajectory_csv.empty()) {
+    if (!(trajectory_rate > 0.0)) throw InputError(fmt::format("trajectory rate {}: expected > 0", trajectory_rate));
+    csv = std::make_unique<TrajectoryCsv>(trajectory_csv, task);
+    every = std::max(1, static_cast<int>(std::lround(1.0 / (trajectory_rate * task.options().integrator.dt))));
+    sample = [&csv](const TaskSample& s) { csv->write(s); };
+  }
+  const auto start = std::chrono::steady_clock::now();
+  TaskRun run;
+  run.evaluation = task.evaluate(params, sample, every);
+  run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (csv && run.evaluation.ok) csv->commit();
+  return run;
+}
+
+int TaskOptimizationOptions::budget() const {
+  return optimizer.max_evaluations + (polish.algorithm.empty() ? 0 : polish.evaluations);
+}
+
+TaskOptimization optimize_task(const WhipTask& task, const TaskOptimizationOptions& o,
+                               const std::function<void(int, double)>& progress) {
+  o.optimizer.validate();
+  if (!o.polish.algorithm.empty() && o.polish.evaluations == 0)
+    throw InputError("polish: expected a local evaluation budget as well");
+  o.polish.validate();
+  const MovementSpace& space = task.space();
+  check_duration(task);
+  check_start(space, o.x0);
+  TaskOptimization r;
+  r.provenance = make_provenance(optimization_settings_text(task, o.optimizer));
+  std::optional<EvaluationLogWriter> log;
+  if (!o.out_dir.empty()) log.emplace(o.out_dir, space.names, r.provenance);
+  double best = failed_evaluation_penalty;
+  const EvaluationCallback on_evaluation = [&](const EvaluationRecord& rec) {
+    if (!rec.ok) ++r.failed;
+    best = std::min(best, rec.value);
+    if (log) log->append(rec);
+    if (progress) progress(rec.index, best);
+  };
+  r.result = minimize_and_polish(task_objective(task), space.lower, space.upper, o.x0, o.optimizer, o.polish,
+                                 on_evaluation);
+  r.best = task.evaluate(r.result.best_params);
+  if (log) {
+    log->commit();
+    write_file(std::filesystem::path(o.out_dir) / "best.json",
+               best_json(r, space.names, to_string(space.family)).dump(2) + "\n");
+  }
+  return r;
+}
+
+}  // namespace whip::studies
