@@ -127,6 +127,16 @@ class Writer {
   std::ostringstream out_;
 };
 
+// MuJoCo has no joint whose configuration is a unit link direction (nq = 3,
+// nv = 2, core/direction_node.hpp): such models are not exported, so neither
+// the MJCF export nor the MuJoCo bridge takes them.
+void check_exportable(const Model& model) {
+  if (model.direction_nodes > 0)
+    throw InputError(fmt::format("the model has {} direction node(s) (node joint direction), which MJCF has no joint "
+                                 "for: expected a model of hinges (node joint hinge2) for MJCF and MuJoCo",
+                                 model.direction_nodes));
+}
+
 }  // namespace
 
 void MjcfOptions::validate() const {
@@ -147,6 +157,7 @@ bool mjcf_inertia_is_placeholder(const Model& model, int body, int k) {
 }
 
 std::vector<MjcfBody> mjcf_bodies(const Model& model) {
+  check_exportable(model);
   const auto children = children_of(model);
   const auto merges_into_child = [&](int b) {  // b is massless with one child at its own origin
     const auto& c = children[static_cast<std::size_t>(b)];
@@ -179,6 +190,7 @@ std::vector<MjcfBody> mjcf_bodies(const Model& model) {
 }
 
 std::string write_mjcf(const Model& model, const MjcfOptions& options) {
+  check_exportable(model);
   options.validate();
   return Writer(model, options).document();
 }

@@ -97,7 +97,12 @@ ModelConfig parse_model_json(const std::string& text, const std::string& source)
     c.whip.mass = per_node(w, "mass", n, source, true, 0.0);
     c.whip.stiffness = per_node(w, "stiffness", n, source, false, 0.0);
     c.whip.damping = per_node(w, "damping", n, source, false, 0.0);
-    c.whip.spatial = typed_value(w, "whip.", "spatial", false, "true or false", source);
+    const std::string joint = typed_value(w, "whip.", "node_joint", std::string("hinge2"), "\"hinge2\" or \"direction\"", source);
+    if (joint != "hinge2" && joint != "direction")
+      throw InputError(fmt::format("{}: whip.node_joint = \"{}\": expected \"hinge2\" or \"direction\"", source, joint));
+    c.whip.node_joint = parse_node_joint(joint);
+    // A direction node is spatial: "spatial" defaults to true with it.
+    c.whip.spatial = typed_value(w, "whip.", "spatial", c.whip.node_joint == NodeJoint::direction, "true or false", source);
     c.whip.node_radius = typed_value(w, "whip.", "node_radius", c.whip.spatial ? default_spatial_node_radius : 0.0,
                                      "a number", source);
     c.arm = parse_arm_kind(typed_value(j, "", "arm", std::string("none"), "\"none\", \"planar\" or \"spatial\"", source));

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "core/direction_node.hpp"
+#include "core/error.hpp"
 #include "dynamics/checks.hpp"
 
 namespace whip {
@@ -66,6 +69,20 @@ std::vector<std::string> configuration_names(const Model& model) {
     }
   }
   return names;
+}
+
+void check_configuration(const Model& model, const VectorRef& q, const char* what) {
+  if (q.size() != model.nq)
+    throw InputError(fmt::format("{} has {} numbers: expected nq = {}", what, q.size(), model.nq));
+  for (int i = 0; i < model.nv; ++i) {
+    if (!is_direction_first(model, i)) continue;
+    const int iq = model.joint[i].iq;
+    const double norm = q.segment<3>(iq).norm();
+    if (!(std::abs(norm - 1.0) <= 1e-9))
+      throw InputError(fmt::format("{}: the direction of '{}' (entries {} to {}) has norm {:.12g}: expected a unit "
+                                   "vector (d_x, d_y, d_z)",
+                                   what, model.joint_names[i], iq + 1, iq + 3, norm));
+  }
 }
 
 double direction_norm_error(const Model& model, const VectorRef& q) {

@@ -26,6 +26,10 @@ void configuration_rate(const Model& model, const VectorRef& q, const VectorRef&
 // Puts each direction back on the unit sphere (after a step in R^3).
 void normalize_configuration(const Model& model, Eigen::Ref<Eigen::VectorXd> q);
 
+// Throws InputError unless q has nq finite numbers and every direction is a
+// unit vector to 1e-9 (`what` names q in the message).
+void check_configuration(const Model& model, const VectorRef& q, const char* what);
+
 // The largest |1 - |d|| over the direction nodes (0 without any).
 double direction_norm_error(const Model& model, const VectorRef& q);
 

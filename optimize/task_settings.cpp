@@ -18,9 +18,27 @@ std::string matrix_text(const Eigen::MatrixXd& m) {
 }  // namespace
 
 std::string model_settings_text(const Model& model) {
-  MjcfOptions o;
-  o.visual_geoms = false;
-  return write_mjcf(model, o);
+  if (model.direction_nodes == 0) {
+    MjcfOptions o;
+    o.visual_geoms = false;
+    return write_mjcf(model, o);
+  }
+  // MJCF has no direction node (core/mjcf.cpp): the tree itself, every number in full.
+  const auto v3 = [](const Vec3& v) { return fmt::format("{:.17g} {:.17g} {:.17g}", v.x(), v.y(), v.z()); };
+  std::string s = "model tree\n";
+  for (int i = 0; i < model.nv; ++i) {
+    const Inertia& I = model.inertia[i];
+    const char* type = model.joint_type[i] == JointType::hinge ? "hinge"
+                       : model.joint_type[i] == JointType::direction_first ? "direction_first"
+                                                                          : "direction_second";
+    s += fmt::format("body '{}' {} parent {} origin {} axis {} mass {:.17g} com {} inertia {} {} k {:.17g} b {:.17g}\n",
+                     model.joint_names[i], type, model.parent[i], v3(model.joint_origin[i]), v3(model.axis[i]), I.mass,
+                     v3(I.com), v3(I.inertia_com.diagonal()),
+                     v3(Vec3(I.inertia_com(0, 1), I.inertia_com(0, 2), I.inertia_com(1, 2))), model.stiffness[i],
+                     model.damping[i]);
+  }
+  s += fmt::format("gravity {}\ntip {} {}\n", v3(model.gravity), model.tip_body, v3(model.tip_offset));
+  return s;
 }
 
 std::string task_settings_text(const WhipTask& task) {

@@ -10,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "dynamics/aba.hpp"
+#include "dynamics/configuration.hpp"
 
 namespace whip {
 namespace {
@@ -90,12 +91,14 @@ double aba_ns_per_dof(const Model& model, int repeats, long calls) {
   Data data(model);
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-0.5, 0.5);
-  Eigen::VectorXd q(model.nv), qd(model.nv), tau(model.nv);
+  Eigen::VectorXd dq(model.nv), qd(model.nv), tau(model.nv);
   for (int i = 0; i < model.nv; ++i) {
-    q[i] = u(rng);
+    dq[i] = u(rng);
     qd[i] = u(rng);
     tau[i] = 0.1 * u(rng);
   }
+  Eigen::VectorXd q = neutral_configuration(model);  // the random angles (or turns of a direction) from rest
+  integrate_configuration(model, q, dq, 1.0);
   std::vector<double> ns;
   double sink = 0.0;
   for (int r = 0; r <= repeats; ++r) {  // round 0 warms up

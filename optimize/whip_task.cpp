@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "dynamics/configuration.hpp"
 #include "dynamics/kinematics.hpp"
 
 namespace whip {
@@ -95,7 +96,7 @@ bool WhipTask::try_initial_state(const Eigen::VectorXd& phi_i, Eigen::VectorXd& 
   const Model& m = *model_;
   const int arm = arm_dof_of(kind_);
   const int handle = m.summary.first_whip_joint;
-  q0 = Eigen::VectorXd::Zero(m.nv);
+  q0 = neutral_configuration(m);
   q0.head(arm) = phi_i;
   if (kind_ == TaskKind::planar) {
     q0[handle] = -(phi_i[0] + phi_i[1]);  // handle link straight down in the world
@@ -106,6 +107,15 @@ bool WhipTask::try_initial_state(const Eigen::VectorXd& phi_i, Eigen::VectorXd& 
   Mat3 R = Mat3::Identity();
   for (int j = m.summary.arm_bodies[1]; j >= 0; j = m.parent[j]) R = axis_rotation(m.axis[j], q0[j]) * R;
   const Vec3 d = R.transpose() * Vec3(0.0, 0.0, -1.0);
+  if (m.summary.direction_nodes) {  // the handle's d is that direction; every later node continues it (d = a)
+    if (1.0 - d.z() <= Model::singular_direction) {
+      why = "phi_i points the forearm straight up, so the straight-down handle is at the direction node's "
+            "singular state (theta = pi): expected an initial posture away from it";
+      return false;
+    }
+    q0.segment<3>(m.joint[handle].iq) = d;
+    return true;
+  }
   const double cos_b = std::hypot(d.y(), d.z());
   if (cos_b < 1e-9) {
     why = fmt::format("phi_i puts the straight-down handle at the two-hinge singularity (beta = {:+.6f}): "
@@ -177,7 +187,7 @@ TaskEvaluation WhipTask::evaluate(const Eigen::VectorXd& params, const TaskSampl
   inputs.breakpoints = controller.trajectory().breakpoints();  // single: {t0, t0 + D}
   auto integrator = make_integrator(m, std::move(inputs), options_.integrator);
 
-  Eigen::VectorXd q0, qd0 = Eigen::VectorXd::Zero(m.nv);
+  Eigen::VectorXd q0, qd0 = Eigen::VectorXd::Zero(m.nv);  // q0: size nq
   if (!try_initial_state(phi_i, q0, result.message)) {
     result.ok = false;
     return result;
@@ -189,6 +199,9 @@ TaskEvaluation WhipTask::evaluate(const Eigen::VectorXd& params, const TaskSampl
   const Vec3& target = options_.target;
   // The tip moves at most sum_j reach_j |dq_j| between states, so a step whose
   // distance provably exceeds L* skips the exact tip (same result, less trig).
+  // That bound holds for joint angles only: with direction nodes (nq != nv)
+  // every step's tip is computed.
+  const bool can_skip = m.nq == m.nv;
   Eigen::VectorXd q_exact = integrator->q();
   double distance_exact = 0.0;
   // States k-2..k+2 around the step minimum, for L_star_continuous.
@@ -209,7 +222,7 @@ TaskEvaluation WhipTask::evaluate(const Eigen::VectorXd& params, const TaskSampl
   };
   auto consider = [&](long k) {
     const VectorRef q = integrator->q();
-    if (k > 0) {
+    if (k > 0 && can_skip) {
       const double moved = reach_.dot((q - q_exact).cwiseAbs());
       if (distance_exact - moved > result.L_star * (1.0 + 1e-12) + 1e-12) return;
     }

@@ -32,6 +32,7 @@ if(TARGET whip)
                    --mujoco ${WHIP_GOLDEN_MUJOCO})
   set_tests_properties(golden_outputs PROPERTIES TIMEOUT 600)
   add_test(NAME cli_spatial_task COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_spatial_task.sh $<TARGET_FILE:whip>)
+  add_test(NAME cli_direction COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_direction.sh $<TARGET_FILE:whip>)
   add_test(NAME cli_movement COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_movement.sh $<TARGET_FILE:whip>)
   # The results table (docs/results.md) reproduces from data/movements/best_known.json to 1e-9 m.
   add_test(NAME cli_results_reproduce COMMAND whip results --check --tolerance 1e-9)

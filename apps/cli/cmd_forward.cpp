@@ -11,6 +11,7 @@
 #include "apps/cli/list_parse.hpp"
 #include "apps/cli/model_options.hpp"
 #include "core/data.hpp"
+#include "dynamics/configuration.hpp"
 #include "dynamics/aba.hpp"
 
 namespace whip::cli {
@@ -24,7 +25,8 @@ struct ForwardOptions {
 
 void run_forward(const ForwardOptions& o) {
   const Model model = resolve_model(o.model).build();
-  const Eigen::VectorXd q = parse_vector(o.q, "--q", model.nv);
+  const Eigen::VectorXd q = parse_vector(o.q, "--q", model.nq);
+  check_configuration(model, q, "--q");
   const Eigen::VectorXd qd = parse_vector(o.qd, "--qd", model.nv);
   const Eigen::VectorXd tau = o.tau.empty() ? Eigen::VectorXd::Zero(model.nv) : parse_vector(o.tau, "--tau", model.nv);
 
@@ -57,7 +59,8 @@ void register_forward(CLI::App& app) {
   auto o = std::make_shared<ForwardOptions>();
   CLI::App* sub = app.add_subcommand("forward", "Forward dynamics: joint accelerations qdd from q, qd and tau (ABA)");
   add_model_options(*sub, o->model);
-  sub->add_option("--q", o->q, "Joint angles, LIST of DOF numbers [rad] (relative angles)")
+  sub->add_option("--q", o->q,
+                  "Configuration, LIST of nq numbers: joint angles [rad] (relative), and d_x, d_y, d_z per direction node")
       ->type_name("LIST")
       ->required();
   sub->add_option("--qd", o->qd, "Joint velocities, LIST of DOF numbers [rad/s]")->type_name("LIST")->required();

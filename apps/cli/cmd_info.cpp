@@ -45,9 +45,12 @@ void run_info(const InfoOptions& o) {
                                 {"damping", per_node_json(w.damping)},
                                 {"node_radius", w.node_radius},
                                 {"spatial", w.spatial}};
+    if (w.spatial) whip_json["node_joint"] = to_string(w.node_joint);
     nlohmann::json j = {
         {"description", config.description},
         {"dof", model.nv},
+        {"nq", model.nq},
+        {"node_joint", s.spatial_whip ? to_string(w.node_joint) : "hinge"},
         {"nodes", s.whip_nodes},
         {"spatial", s.spatial_whip},
         {"arm", to_string(config.arm)},
@@ -65,10 +68,13 @@ void run_info(const InfoOptions& o) {
   }
   const auto row = [](const char* key, const std::string& value) { fmt::print("{:<13}{}\n", key, value); };
   row("model", config.description);
-  row("DOF", fmt::format("{}", model.nv));
+  row("DOF", fmt::format("{}", model.nv) + (model.nq != model.nv ? fmt::format(" (nq = {})", model.nq) : ""));
   row("arm", fmt::format("{} ({} DOF)", to_string(config.arm), s.arm_dof));
   row("nodes", fmt::format("{}", s.whip_nodes));
   row("whip", fmt::format("{} ({} DOF per node)", s.spatial_whip ? "spatial" : "planar", s.spatial_whip ? 2 : 1));
+  if (s.spatial_whip)
+    row("node joint", s.direction_nodes ? "direction (unit link direction d, nq = 3 per node)"
+                                        : "hinge2 ((1,0,0) then (0,-1,0))");
   row("node radius", fmt::format("{:.6g} m", s.node_radius));
   row("node length", per_node_text(w.length, "m"));
   row("node mass", per_node_text(w.mass, "kg"));

@@ -17,6 +17,7 @@
 #include "core/error.hpp"
 #include "core/output_file.hpp"
 #include "core/provenance.hpp"
+#include "dynamics/configuration.hpp"
 #include "integrators/simulation.hpp"
 #include "optimize/task_settings.hpp"
 
@@ -40,13 +41,20 @@ struct SimulateOptions {
 // --angle A: the straight chain rotated by A about the fixed pivot in the x-z plane.
 Eigen::VectorXd initial_angles(const SimulateOptions& o, const Model& model) {
   if (o.angle && !o.q.empty()) throw InputError("--angle and --q both given: expected one of them");
-  if (!o.q.empty()) return parse_vector(o.q, "--q", model.nv);
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nv);
+  if (!o.q.empty()) {
+    const Eigen::VectorXd q = parse_vector(o.q, "--q", model.nq);
+    check_configuration(model, q, "--q");
+    return q;
+  }
+  Eigen::VectorXd q = neutral_configuration(model);
   if (!o.angle) return q;
   if (!std::isfinite(*o.angle)) throw InputError(fmt::format("--angle {}: expected a finite number", *o.angle));
   if (model.summary.arm_dof > 0)
     throw InputError("--angle with an arm: expected --q LIST (the arm's and whip's joint angles)");
-  q[model.summary.spatial_whip ? 1 : 0] = *o.angle;  // node 1's (0, -1, 0) hinge
+  if (model.summary.direction_nodes)  // node 1's direction, turned by A towards +x
+    q.segment<3>(model.joint[0].iq) = Vec3(std::sin(*o.angle), 0.0, -std::cos(*o.angle));
+  else
+    q[model.summary.spatial_whip ? 1 : 0] = *o.angle;  // node 1's (0, -1, 0) hinge
   return q;
 }
 
@@ -88,6 +96,7 @@ void run_simulate(const SimulateOptions& o) {
                         {"integrator", to_string(io.kind)},
                         {"dt", io.dt},
                         {"dof", model.nv},
+                        {"nq", model.nq},
                         {"duration", o.duration},
                         {"samples", tr.rows},
                         {"t_end", any ? tr.t(tr.rows - 1) : 0.0},
@@ -121,7 +130,10 @@ void register_simulate(CLI::App& app) {
     add_number_option(*sub, name, out, help);
   };
   number("--angle", o->angle, "Initial state: the straight chain rotated by A [rad] about the pivot (x-z plane)");
-  sub->add_option("--q", o->q, "Initial joint angles, LIST of DOF numbers [rad] (not with --angle)")->type_name("LIST");
+  sub->add_option("--q", o->q,
+                  "Initial configuration, LIST of nq numbers: joint angles [rad], and d_x, d_y, d_z (a unit vector) "
+                  "per direction node (not with --angle)")
+      ->type_name("LIST");
   sub->add_option("--qd", o->qd, "Initial joint velocities, LIST of DOF numbers [rad/s] (default 0)")
       ->type_name("LIST");
   number("--duration", o->duration, "Simulated time T [s]");

@@ -37,6 +37,9 @@ void add_model_options(CLI::App& app, ModelOptions& o) {
   number("--stiffness", o.stiffness, "Joint spring k of every node [N m/rad] (default 0)");
   number("--damping", o.damping, "Joint damper b of every node [N m s/rad] (default 0)");
   app.add_flag("--spatial", o.spatial, "Spatial whip: two hinges per node, (1,0,0) then (0,-1,0)")->group(group);
+  text("--node-joint", o.node_joint, "KIND",
+       "Spatial node: hinge2 (two hinges, default) or direction (the link direction, no gimbal singularity; "
+       "implies --spatial)");
   number("--node-radius", o.node_radius, "Node sphere radius [m] (default 0 planar, 0.012 spatial)");
   text("--arm", o.arm, "KIND",
        "none (fixed pivot, first joint sprung; default), planar, or spatial (implies --spatial)");

@@ -104,7 +104,11 @@ ModelConfig resolve_model(const ModelOptions& o) {
   const ArmKind arm = o.arm ? arm_given : (has_base ? c.arm : ArmKind::none);
   if (arm == ArmKind::planar && o.spatial)
     throw InputError("--arm planar with --spatial: expected --arm spatial for a spatial whip, or no --spatial");
-  const bool spatial = c.whip.spatial || o.spatial || (o.arm && arm == ArmKind::spatial);
+  if (o.node_joint) c.whip.node_joint = parse_node_joint(*o.node_joint);
+  const bool direction = c.whip.node_joint == NodeJoint::direction;
+  if (direction && arm == ArmKind::planar)
+    throw InputError("--node-joint direction with --arm planar: expected a spatial whip (--arm none or spatial)");
+  const bool spatial = c.whip.spatial || o.spatial || (o.arm && arm == ArmKind::spatial) || direction;
   const bool became_spatial = spatial && !c.whip.spatial;
   c.whip.spatial = spatial;
   c.arm = arm;

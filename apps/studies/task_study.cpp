@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "core/output_file.hpp"
 #include "optimize/task_settings.hpp"
+#include "dynamics/configuration.hpp"
 #include "dynamics/kinematics.hpp"
 #include "optimize/task_objective.hpp"
 
@@ -34,7 +35,8 @@ class TrajectoryCsv {
     out_ << ",elbow_x,elbow_y,elbow_z,hand_x,hand_y,hand_z";
     for (int k = 0; k < model.summary.whip_nodes; ++k) out_ << fmt::format(",node{0}_x,node{0}_y,node{0}_z", k + 1);
     out_ << ",tip_x,tip_y,tip_z,target_x,target_y,target_z";
-    for (int i = 0; i < model.nv; ++i) out_ << ",q_" << i + 1;
+    const std::vector<std::string> names = configuration_names(model);  // d<n>_x.. for direction nodes
+    for (int i = 0; i < model.nq; ++i) out_ << ',' << (names[i][0] == 'q' ? fmt::format("q_{}", i + 1) : names[i]);
     out_ << "\n";
   }
   void write(const TaskSample& s) {
@@ -51,7 +53,7 @@ class TrajectoryCsv {
     for (int body : m.summary.node_bodies) point(body_point(data_, body, m.inertia[body].com));
     point(tip_position(m, data_));
     point(target_);
-    for (int i = 0; i < m.nv; ++i) out_ << fmt::format(",{:.17g}", s.q[i]);
+    for (int i = 0; i < m.nq; ++i) out_ << fmt::format(",{:.17g}", s.q[i]);
     out_ << "\n";
   }
   void commit() { out_.commit(); }
