@@ -5,6 +5,7 @@
 namespace whip {
 
 double spring_energy(const Model& model, const VectorRef& q) {
+  if (model.direction_nodes == 0) return 0.5 * (model.stiffness.array() * q.array().square()).sum();
   double e = 0.0;
   for (int i = 0; i < model.nv; ++i) {
     const Joint& j = model.joint[i];

@@ -41,13 +41,9 @@ struct SimulateOptions {
 // --angle A: the straight chain rotated by A about the fixed pivot in the x-z plane.
 Eigen::VectorXd initial_angles(const SimulateOptions& o, const Model& model) {
   if (o.angle && !o.q.empty()) throw InputError("--angle and --q both given: expected one of them");
-  if (!o.q.empty()) {
-    const Eigen::VectorXd q = parse_vector(o.q, "--q", model.nq);
-    check_configuration(model, q, "--q");
-    return q;
-  }
-  Eigen::VectorXd q = neutral_configuration(model);
-  if (!o.angle) return q;
+  Eigen::VectorXd q = o.q.empty() ? neutral_configuration(model) : parse_vector(o.q, "--q", model.nq);
+  if (!o.q.empty()) check_configuration(model, q, "--q");
+  if (!o.q.empty() || !o.angle) return q;
   if (!std::isfinite(*o.angle)) throw InputError(fmt::format("--angle {}: expected a finite number", *o.angle));
   if (model.summary.arm_dof > 0)
     throw InputError("--angle with an arm: expected --q LIST (the arm's and whip's joint angles)");
