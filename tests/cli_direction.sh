@@ -48,6 +48,10 @@ q="0,0,-1,0,0,-1,0,0,-1"
 [ $? -eq 2 ] && [ "$(wc -l <"$dir/err")" -eq 1 ] && grep -q "MJCF has no joint" "$dir/err" ||
   fail "export-mjcf: stderr '$(cat "$dir/err")'"
 [ ! -e "$dir/x.xml" ] || fail "export-mjcf wrote a file"
+# The MuJoCo bridge refuses it too (or, in a build without it, says it is not built): exit 2.
+"$whip" crosscheck $chain --node-joint direction --duration 0.1 2>"$dir/err"
+[ $? -eq 2 ] && grep -q "MJCF has no joint\|MuJoCo support is not built" "$dir/err" ||
+  fail "crosscheck: stderr '$(cat "$dir/err")'"
 "$whip" info $chain --node-joint ball 2>"$dir/err"
 [ $? -eq 2 ] && grep -q "expected hinge2 or direction" "$dir/err" || fail "--node-joint ball: '$(cat "$dir/err")'"
 "$whip" modes $chain --node-joint direction --stiffness 0.2 --json >/dev/null || fail "modes: exit $?"
