@@ -47,7 +47,8 @@ Status aba_passes(const Model& model, Data& data, const VectorRef& q, const Vect
         singular = true;
         return;
       }
-      const double u = tau[i] + J.spring(q.data() + model.joint[i].iq, model.stiffness[i]) - model.damping[i] * qd[i] - J.St(b.p);
+      const double spring = J.spring(q.data() + model.joint[i].iq, model.stiffness[i]);  // -k q for a hinge
+      const double u = tau[i] + spring - model.damping[i] * qd[i] - J.St(b.p);
       data.u[i] = u;
       const int pi = parent[i];
       if (pi < 0) return;

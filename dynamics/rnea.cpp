@@ -37,7 +37,8 @@ void rnea_passes(const Model& model, Data& data, const VectorRef& q, const Vecto
   for (int i = n - 1; i >= 0; --i) {
     Body& b = bodies[i];
     Rep::visit(model, data, i, b, [&](auto& J) WHIP_LAMBDA_INLINE {
-      data.tau[i] = J.St(b.p) - J.spring(q.data() + model.joint[i].iq, model.stiffness[i]) + model.damping[i] * qd[i];
+      const double spring = J.spring(q.data() + model.joint[i].iq, model.stiffness[i]);
+      data.tau[i] = J.St(b.p) - spring + model.damping[i] * qd[i];
       if (parent[i] >= 0) J.force_out(b.p, bodies[parent[i]].p);
     });
   }
