@@ -35,6 +35,7 @@ endif()
 
 include(cmake/WhipWarnings.cmake)
 include(cmake/WhipMujoco.cmake)
+include(cmake/WhipMpi.cmake)
 include(cmake/EmbedJson.cmake)
 
 # ---- the library: whip::whip ------------------------------------------------
@@ -104,6 +105,15 @@ if(WHIP_HAVE_MUJOCO)
   target_compile_definitions(whip_mujoco PUBLIC WHIP_WITH_MUJOCO=1)
   whip_set_warnings(whip_mujoco)
   target_link_libraries(whip PRIVATE whip_mujoco)
+endif()
+
+# ---- the optional MPI engine of whip sweep (apps/mpi) --------------------------
+if(WHIP_HAVE_MPI)
+  add_library(whip_mpi STATIC apps/mpi/mpi_engine.cpp)
+  target_link_libraries(whip_mpi PUBLIC whip::studies PRIVATE MPI::MPI_CXX fmt::fmt)
+  target_compile_definitions(whip_mpi PUBLIC WHIP_WITH_MPI=1)
+  whip_set_warnings(whip_mpi)
+  target_link_libraries(whip PRIVATE whip_mpi)
 endif()
 
 # ---- benchmarks and tests ---------------------------------------------------

@@ -11,25 +11,22 @@ namespace whip {
 
 int hardware_threads() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
 
-void parallel_for(int n, int threads, const std::function<void(int)>& job) {
-  if (n <= 0) return;
+void run_workers(int threads, const JobSource& next, const std::function<void(int, int)>& job) {
   if (threads <= 0) threads = hardware_threads();
-  threads = std::min(threads, n);
   if (threads == 1) {
-    for (int i = 0; i < n; ++i) job(i);
+    for (int i = next(); i >= 0; i = next()) job(0, i);
     return;
   }
-  std::atomic<int> next{0};
   std::atomic<bool> stop{false};
   std::exception_ptr error;
   std::mutex error_mutex;
-  auto worker = [&] {
+  auto worker = [&](int w) {
     for (;;) {
       if (stop.load(std::memory_order_relaxed)) return;
-      const int i = next.fetch_add(1, std::memory_order_relaxed);
-      if (i >= n) return;
       try {
-        job(i);
+        const int i = next();
+        if (i < 0) return;
+        job(w, i);
       } catch (...) {
         const std::lock_guard<std::mutex> lock(error_mutex);
         if (!error) error = std::current_exception();
@@ -39,9 +36,20 @@ void parallel_for(int n, int threads, const std::function<void(int)>& job) {
   };
   std::vector<std::thread> pool;
   pool.reserve(static_cast<std::size_t>(threads));
-  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+  for (int t = 0; t < threads; ++t) pool.emplace_back(worker, t);
   for (auto& th : pool) th.join();
   if (error) std::rethrow_exception(error);
+}
+
+void parallel_for(int n, int threads, const std::function<void(int)>& job) {
+  if (n <= 0) return;
+  if (threads <= 0) threads = hardware_threads();
+  std::atomic<int> counter{0};
+  const JobSource next = [&] {
+    const int i = counter.fetch_add(1, std::memory_order_relaxed);
+    return i < n ? i : -1;
+  };
+  run_workers(std::min(threads, n), next, [&](int, int i) { job(i); });
 }
 
 }  // namespace whip

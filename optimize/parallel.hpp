@@ -1,7 +1,8 @@
 // A small thread pool for independent jobs (the landscape grid, the optimiser
-// comparison): `threads` std::threads take job indices 0..n-1 from a shared
-// counter, so each job runs exactly once, whatever the thread count. Results
-// must go to per-index slots; then they do not depend on the thread count.
+// comparison, the sweep runner): `threads` std::threads take job indices from
+// a shared source, so each job runs exactly once, whatever the thread count.
+// Results must go to per-index slots (or records carrying their index); then
+// they do not depend on the thread count.
 #pragma once
 #include <functional>
 
@@ -10,10 +11,19 @@ namespace whip {
 // The number of hardware threads (at least 1).
 int hardware_threads();
 
+// The next job index, or -1 when none is left; called under no lock, so it
+// must be thread-safe (an atomic counter, or a request to a remote dispatcher).
+using JobSource = std::function<int()>;
+
+// Runs job(worker, i) for every i the source hands out, on `threads` threads
+// (<= 0: hardware_threads()); `worker` is 0..threads-1, the thread's own number
+// (a per-worker output file). The first exception a job throws stops the
+// workers taking further jobs and is rethrown here after all have joined. With
+// threads == 1 it runs on the calling thread.
+void run_workers(int threads, const JobSource& next, const std::function<void(int worker, int job)>& job);
+
 // Runs job(i) for i = 0..n-1 on `threads` threads (<= 0: hardware_threads()),
-// in ascending order of i as threads become free. The first exception a job
-// throws stops the handing out of further jobs and is rethrown here after all
-// threads have joined. With threads == 1 (or n <= 1) it runs on the calling thread.
+// in ascending order of i as threads become free (run_workers over a counter).
 void parallel_for(int n, int threads, const std::function<void(int)>& job);
 
 }  // namespace whip

@@ -32,6 +32,14 @@ if(TARGET whip)
                    --mujoco ${WHIP_GOLDEN_MUJOCO})
   set_tests_properties(golden_outputs PROPERTIES TIMEOUT 600)
   add_test(NAME cli_spatial_task COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_spatial_task.sh $<TARGET_FILE:whip>)
+  # The sweep runner (issue 18): threads 1, 2, 3 give one table; kill -9 and resume; bad specs.
+  add_test(NAME cli_sweep COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep.sh $<TARGET_FILE:whip>
+                                  ${PROJECT_SOURCE_DIR}/data/sweeps/small_landscape.json)
+  if(WHIP_HAVE_MPI)
+    add_test(NAME cli_sweep_mpi COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep_mpi.sh $<TARGET_FILE:whip>
+                                        ${PROJECT_SOURCE_DIR}/data/sweeps/small_landscape.json ${WHIP_MPIEXEC})
+    set_tests_properties(cli_sweep_mpi PROPERTIES LABELS mpi)
+  endif()
   add_test(NAME cli_movement COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_movement.sh $<TARGET_FILE:whip>)
   # The results table (docs/results.md) reproduces from data/movements/best_known.json to 1e-9 m.
   add_test(NAME cli_results_reproduce COMMAND whip results --check --tolerance 1e-9)

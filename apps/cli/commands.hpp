@@ -51,5 +51,6 @@ void register_crosscheck(CLI::App& app);
 void register_bench(CLI::App& app);
 void register_results(CLI::App& app);
 void register_animate(CLI::App& app);
+void register_sweep(CLI::App& app);
 
 }  // namespace whip::cli

@@ -59,6 +59,7 @@ void register_commands(CLI::App& app) {
   register_bench(app);
   register_results(app);
   register_animate(app);
+  register_sweep(app);
 }
 
 }  // namespace

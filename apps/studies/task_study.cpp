@@ -131,7 +131,11 @@ TaskSetup make_task(const TaskSetupOptions& o) {
   to.activation_time = o.activation_time;
   to.integrator = o.integrator;
   to.movement = o.movement;
+  if (!(o.gains_scale > 0.0) || !std::isfinite(o.gains_scale))
+    throw InputError(fmt::format("gains scale {}: expected a finite number > 0", o.gains_scale));
   to.gains = task_gains(o.kind);
+  to.gains.K *= o.gains_scale;
+  to.gains.B *= o.gains_scale;
   if (o.target)
     to.target = *o.target;
   else  // a model file's target (MJCF), else the task's

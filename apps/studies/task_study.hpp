@@ -30,6 +30,7 @@ struct TaskSetupOptions {
   double duration = 3.0;         // T [s]
   double activation_time = 0.1;  // t0 [s]: only gravity compensation acts before it
   MovementFamily movement = MovementFamily::single;  // optimize/movement.hpp
+  double gains_scale = 1.0;      // the arm's impedance K and B scaled together (the impedance-matching study)
 };
 
 // A preset whip (core/presets.hpp) held by the task's arm: planar, or made

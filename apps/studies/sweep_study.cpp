@@ -1,0 +1,162 @@
+#include "apps/studies/sweep_study.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <mutex>
+#include <optional>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "apps/studies/sweep_records.hpp"
+#include "core/error.hpp"
+#include "core/output_file.hpp"
+#include "core/provenance.hpp"
+#include "optimize/parallel.hpp"
+
+namespace whip::studies {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr std::uint64_t kNoiseKey = 0x6e6f697365ULL;  // the noise streams: (seed ^ key, point index)
+
+std::vector<double> as_vector(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+
+// The point's task: the base task with the model and gain parameters applied.
+TaskSetupOptions point_task(const SweepSpec& s, const SweepPlan& plan, const Eigen::VectorXd& values) {
+  TaskSetupOptions t = s.task;
+  WhipSpec& w = t.model.whip;
+  std::optional<double> taper;
+  for (std::size_t j = 0; j < plan.parameters().size(); ++j) {
+    const std::string& name = plan.parameters()[j].name;
+    const double v = values[static_cast<Eigen::Index>(j)];
+    if (name == "gains_scale") t.gains_scale = v;
+    if (name == "stiffness") w.stiffness.assign(w.stiffness.size(), v);
+    if (name == "damping") w.damping.assign(w.damping.size(), v);
+    if (name == "mass") w.mass.assign(w.mass.size(), v);
+    if (name == "taper") taper = v;
+  }
+  if (taper) {  // m_i = m_1 taper^(i / (N - 1)): the tip's mass over the handle's is `taper`
+    const double m1 = w.mass.front();
+    const double n = static_cast<double>(w.mass.size());
+    for (std::size_t i = 0; i < w.mass.size(); ++i)
+      w.mass[i] = m1 * (n > 1 ? std::pow(*taper, static_cast<double>(i) / (n - 1)) : 1.0);
+  }
+  w.validate();
+  return t;
+}
+
+// The point's movement: the base with the swept movement parameters, then the motor noise.
+Eigen::VectorXd point_movement(const SweepSpec& s, const SweepPlan& plan, const WhipTask& task,
+                               const Eigen::VectorXd& values, long index) {
+  Eigen::VectorXd x = s.base;
+  const std::vector<std::string>& names = task.parameter_names();
+  double noise = 0.0;
+  for (std::size_t j = 0; j < plan.parameters().size(); ++j) {
+    const std::string& name = plan.parameters()[j].name;
+    const auto it = std::find(names.begin(), names.end(), name);
+    if (it != names.end()) x[it - names.begin()] = values[static_cast<Eigen::Index>(j)];
+    if (name == "noise") noise = values[static_cast<Eigen::Index>(j)];
+  }
+  if (noise > 0.0) {
+    KeyedRandom r(s.seed ^ kNoiseKey, static_cast<std::uint64_t>(index));
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i].rfind("phi", 0) == 0) x[static_cast<Eigen::Index>(i)] += noise * r.normal();
+  }
+  return x;
+}
+
+void put_evaluation(json& rec, const TaskEvaluation& e) {
+  rec["ok"] = e.ok;
+  rec["L_star"] = e.L_star;
+  rec["t_star"] = e.t_star;
+  rec["L_star_continuous"] = e.L_star_continuous;
+  if (!e.ok) rec["message"] = e.message;
+}
+
+}  // namespace
+
+json run_sweep_point(const SweepSpec& s, const SweepPlan& plan, long index) {
+  const auto start = std::chrono::steady_clock::now();
+  const Eigen::VectorXd values = plan.point(index);
+  json rec = {{"index", index}, {"values", as_vector(values)}};
+  const TaskSetup setup = make_task(point_task(s, plan, values));
+  if (s.point == SweepPointKind::evaluate) {
+    put_evaluation(rec, setup.task->evaluate(point_movement(s, plan, *setup.task, values, index)));
+  } else {
+    TaskOptimizationOptions o;
+    o.optimizer = s.optimizer;
+    const TaskOptimization r = optimize_task(*setup.task, o);
+    put_evaluation(rec, r.best);
+    rec["params"] = as_vector(r.result.best_params);
+    rec["evaluations"] = r.result.evaluations();
+    rec["failed_evaluations"] = r.failed;
+  }
+  rec["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return rec;
+}
+
+void ThreadEngine::run(const std::vector<long>& todo, int threads, const std::function<void(int, long)>& work,
+                       const std::function<void(long)>& handed_out) {
+  std::atomic<long> next{0};
+  std::mutex m;
+  const auto n = static_cast<long>(todo.size());
+  const JobSource source = [&]() -> int {
+    const long k = next.fetch_add(1);
+    if (k >= n) return -1;
+    if (handed_out) {
+      const std::lock_guard<std::mutex> lock(m);
+      handed_out(k + 1);
+    }
+    return static_cast<int>(k);
+  };
+  run_workers(std::max(1, threads), source,
+              [&](int w, int k) { work(w, todo[static_cast<std::size_t>(k)]); });
+}
+
+}  // namespace whip::studies
+
+namespace whip::studies {
+
+SweepSummary run_sweep(const SweepSpec& spec, const SweepRunOptions& o, SweepEngine& engine) {
+  if (o.out_dir.empty()) throw InputError("output folder: expected a folder for the sweep's records");
+  if (o.threads < 0) throw InputError(fmt::format("threads {}: expected >= 1 (or 0 for all cores)", o.threads));
+  const SweepPlan plan(spec.parameters, spec.sample);
+  check_sweep_folder(o.out_dir, spec.canonical, o.resume);  // on every rank, so that all refuse alike
+  engine.barrier();
+  if (engine.rank() == 0) write_sweep_spec(o.out_dir, spec.canonical);
+  engine.barrier();
+  const SweepRecords done = read_sweep_records(o.out_dir, plan.size());
+  engine.barrier();  // every rank has read the folder before any writes to it
+  std::vector<long> todo;
+  for (long i = 0; i < plan.size(); ++i)
+    if (!done.by_index.count(i)) todo.push_back(i);
+  const int attempt = done.last_attempt + 1;
+  const int threads = o.threads == 0 ? hardware_threads() : o.threads;
+  std::vector<std::optional<OutputFile>> shards(static_cast<std::size_t>(std::max(1, threads)));
+  engine.run(
+      todo, threads,
+      [&](int w, long index) {
+        const std::string line = run_sweep_point(spec, plan, index).dump() + "\n";
+        std::optional<OutputFile>& shard = shards[static_cast<std::size_t>(w)];
+        if (!shard) shard.emplace(sweep_shard_path(o.out_dir, engine.rank(), w, attempt), OutputFile::Mode::log);
+        shard->record(line);
+      },
+      [&](long k) {
+        if (o.progress) o.progress(k, static_cast<long>(todo.size()));
+      });
+  for (auto& shard : shards)
+    if (shard) shard->commit();
+  engine.barrier();
+  if (engine.rank() != 0) return {};
+  SweepSummary s = merge_sweep(o.out_dir);
+  s.skipped = static_cast<long>(done.by_index.size());
+  return s;
+}
+
+}  // namespace whip::studies

@@ -1,0 +1,74 @@
+// The sweep runner (docs/sweeps.md): every point of a sweep spec
+// (apps/studies/sweep_spec.hpp) evaluated, or optimised, on an engine that
+// hands the points out dynamically (threads on one machine, or MPI ranks:
+// apps/mpi/), each worker appending complete, flushed records (one JSON object
+// per line, with the point's index) to its own file in DIR/records/. A resumed
+// run skips every index with a complete record; a torn last line is redone.
+// The merge writes DIR/table.csv and DIR/table.json in point order, and
+// DIR/summary.json.
+#pragma once
+#include <exception>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/studies/sweep_spec.hpp"
+
+namespace whip::studies {
+
+// How the points are split. The threaded engine is the default; an MPI engine
+// splits them over ranks (each with its own threads).
+class SweepEngine {
+ public:
+  virtual ~SweepEngine() = default;
+  virtual int rank() const { return 0; }
+  virtual int ranks() const { return 1; }
+  virtual void barrier() {}
+  // After one rank failed alone (the others may wait for it): print its one
+  // line and end every rank with the exit code. Engines of one process never need it.
+  virtual void abort(const std::string& message, int exit_code) { (void)message, (void)exit_code; }
+  // Runs work(worker, index) once for every index of `todo`, handed out one at a
+  // time as workers become free, on `threads` threads per rank. `worker` is
+  // unique within the rank. `handed_out(count)` is called on rank 0 as points go out.
+  virtual void run(const std::vector<long>& todo, int threads, const std::function<void(int, long)>& work,
+                   const std::function<void(long)>& handed_out) = 0;
+};
+
+class ThreadEngine : public SweepEngine {
+ public:
+  void run(const std::vector<long>& todo, int threads, const std::function<void(int, long)>& work,
+           const std::function<void(long)>& handed_out) override;
+};
+
+// One point: its record (index, values, L_star, t_star, L_star_continuous, ok,
+// message when it failed; optimize points also params, evaluations,
+// failed_evaluations; wall_s).
+nlohmann::json run_sweep_point(const SweepSpec& spec, const SweepPlan& plan, long index);
+
+struct SweepRunOptions {
+  std::string out_dir;
+  bool resume = false;  // skip the points with a complete record (otherwise DIR must hold none)
+  int threads = 1;      // per rank; 0: all hardware threads
+  // On rank 0: (points handed out so far in this run, points to run in this run).
+  std::function<void(long done, long total)> progress;
+};
+
+struct SweepSummary {
+  long points = 0, ok = 0, failed = 0;
+  long skipped = 0;  // points with a record before this run (resume)
+  double L_min = 0.0, L_mean = 0.0, L_max = 0.0;
+  long argmin = -1;
+  Eigen::VectorXd argmin_values;
+  double point_seconds = 0.0;  // the sum of the points' wall times
+  nlohmann::json to_json(const std::vector<SweepParameter>& parameters) const;
+};
+
+// Runs the sweep; on rank 0 then merges it (the others return an empty summary).
+SweepSummary run_sweep(const SweepSpec& spec, const SweepRunOptions& options, SweepEngine& engine);
+// The merge of DIR alone (its spec.json and records/): throws InputError when
+// a point has no record.
+SweepSummary merge_sweep(const std::string& out_dir);
+
+}  // namespace whip::studies

@@ -1,0 +1,159 @@
+// The sweep runner (issue 18): its points, its spec's errors, and a run on
+// threads that resumes to the same table.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "apps/studies/sweep_study.hpp"
+#include "core/error.hpp"
+#include "optimize/sweep_sample.hpp"
+
+using namespace whip;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The table without its last (timing) column.
+std::string untimed(const fs::path& p) {
+  std::istringstream in(read(p));
+  std::string out, line;
+  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+
+const char* kSpec = R"({"task": {"task": "planar", "whip": "fitted", "duration": 0.4}, "base": "thesis",
+  "parameters": [{"name": "phi_1f", "from": 1.5, "to": 1.6, "count": 3}, {"name": "D", "from": 0.7, "to": 0.9, "count": 4}]})";
+
+}  // namespace
+
+TEST_CASE("sweep points: the grid's order, the Latin hypercube's strata, seeded samples", "[sweep]") {
+  const SweepPlan grid({{"a", 0.0, 1.0, 3}, {"b", 10.0, 20.0, 2}}, {});
+  REQUIRE(grid.size() == 6);
+  REQUIRE(grid.point(0) == Eigen::Vector2d(0.0, 10.0));
+  REQUIRE(grid.point(1) == Eigen::Vector2d(0.0, 20.0));  // the last parameter varies fastest
+  REQUIRE(grid.point(5) == Eigen::Vector2d(1.0, 20.0));
+  REQUIRE(grid.point(2)[0] == 0.5);
+
+  const SweepPlan lhs({{"a", -1.0, 1.0}, {"b", 0.0, 5.0}}, {SampleKind::latin_hypercube, 50, 9});
+  for (int j = 0; j < 2; ++j) {  // every stratum of every parameter holds exactly one point
+    std::set<long> strata;
+    const SweepParameter& p = lhs.parameters()[static_cast<std::size_t>(j)];
+    for (long i = 0; i < 50; ++i) {
+      const double u = (lhs.point(i)[j] - p.from) / (p.to - p.from);
+      REQUIRE(u >= 0.0);
+      REQUIRE(u < 1.0);
+      strata.insert(static_cast<long>(std::floor(u * 50)));
+    }
+    REQUIRE(strata.size() == 50);
+  }
+  const SweepPlan random({{"a", 2.0, 3.0}}, {SampleKind::random, 1000, 4});
+  const SweepPlan again({{"a", 2.0, 3.0}}, {SampleKind::random, 10, 4});
+  REQUIRE(random.point(7) == again.point(7));  // a point depends on (seed, index), not on the count
+  double mean = 0.0;
+  for (long i = 0; i < 1000; ++i) mean += random.point(i)[0] / 1000.0;
+  REQUIRE(std::abs(mean - 2.5) < 0.03);  // 3.3 standard errors of a uniform's mean (0.0091)
+}
+
+TEST_CASE("keyed random streams: independent of one another, standard normals", "[sweep]") {
+  KeyedRandom a(1, 0), b(1, 1), a2(1, 0);
+  REQUIRE(a.next() == a2.next());
+  REQUIRE(a.next() != b.next());
+  KeyedRandom r(5, 3);
+  double s = 0.0, s2 = 0.0;
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) {
+    const double x = r.normal();
+    s += x;
+    s2 += x * x;
+  }
+  REQUIRE(std::abs(s / n) < 0.03);         // 4.2 standard errors (0.0071)
+  REQUIRE(std::abs(s2 / n - 1.0) < 0.04);  // 4 standard errors of the variance (0.01)
+}
+
+TEST_CASE("a sweep spec's errors name the field", "[sweep]") {
+  const auto error = [](const std::string& json) {
+    try {
+      studies::parse_sweep_spec(json, "spec");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string task = R"("task": {"task": "planar"})";
+  REQUIRE_THAT(error("{" + task + R"(, "parameters": [{"name": "x", "from": 0, "to": 1, "count": 2}]})"),
+               Catch::Contains("field 'parameters[0].name' 'x' is unknown"));
+  REQUIRE_THAT(error("{" + task + R"(, "parameters": [{"name": "D", "from": 1, "to": 0, "count": 2}]})"),
+               Catch::Contains("parameter 'D' range [1, 0]"));
+  REQUIRE_THAT(error("{" + task + R"(, "parameters": [{"name": "D", "from": 0, "to": 1, "count": -1}]})"),
+               Catch::Contains("field 'parameters[0].count' -1"));
+  REQUIRE_THAT(error("{" + task + R"(, "parameters": [{"name": "D", "to": 1, "count": 2}]})"),
+               Catch::Contains("field 'parameters[0].from' is missing"));
+  REQUIRE_THAT(error("{" + task + R"(, "parameters": [{"name": "mass", "from": -1, "to": 1, "count": 2}]})"),
+               Catch::Contains("expected > 0 for mass"));
+  REQUIRE_THAT(error("{" + task + R"(, "point": "optimize", "parameters": [{"name": "D", "from": 0, "to": 1, "count": 2}]})"),
+               Catch::Contains("'D' is unknown"));  // an optimisation searches the movement itself
+  REQUIRE_THAT(error(R"({"parameters": []})"), Catch::Contains("field 'task' is missing"));
+  REQUIRE_THAT(error("{" + task + R"(, "sample": {"kind": "lhs", "count": 0}, "parameters": [{"name": "D", "from": 0, "to": 1}]})"),
+               Catch::Contains("sample count 0"));
+}
+
+TEST_CASE("a sweep on 1 and 3 threads, and one resumed after a torn record, give one table", "[sweep]") {
+  const studies::SweepSpec spec = studies::parse_sweep_spec(kSpec, "spec");
+  const fs::path root = fs::temp_directory_path() / "whip_test_sweep";
+  fs::remove_all(root);
+  studies::ThreadEngine engine;
+  studies::SweepRunOptions o;
+  o.out_dir = (root / "one").string();
+  const studies::SweepSummary one = studies::run_sweep(spec, o, engine);
+  REQUIRE(one.points == 12);
+  REQUIRE(one.ok == 12);
+  o.out_dir = (root / "three").string();
+  o.threads = 3;
+  studies::run_sweep(spec, o, engine);
+  REQUIRE(untimed(root / "one" / "table.csv") == untimed(root / "three" / "table.csv"));
+  // The evaluation of a point is the task's own: the record's L* is WhipTask::evaluate's.
+  const SweepPlan plan(spec.parameters, spec.sample);
+  const nlohmann::json rec = studies::run_sweep_point(spec, plan, 5);
+  REQUIRE(rec["values"][0] == plan.point(5)[0]);
+  const studies::TaskSetup setup = studies::make_task(spec.task);
+  Eigen::VectorXd x = spec.base;  // phi_1i, phi_2i, phi_1f, phi_2f, D
+  x[2] = plan.point(5)[0];
+  x[4] = plan.point(5)[1];
+  REQUIRE(rec["L_star"].get<double>() == setup.task->evaluate(x).L_star);
+
+  // Keep 4 records and a torn fifth, as a kill would leave them.
+  const fs::path shard = root / "three" / "records" / "r0-w0-a1.jsonl";
+  fs::remove_all(root / "three" / "records");
+  fs::remove(root / "three" / "table.csv");
+  fs::create_directories(shard.parent_path());
+  {
+    std::ofstream out(shard);
+    std::istringstream all(read(root / "one" / "records" / "r0-w0-a1.jsonl"));
+    std::string line;
+    for (int i = 0; i < 4 && std::getline(all, line); ++i) out << line << "\n";
+    std::getline(all, line);
+    out << line.substr(0, line.size() / 2);  // torn
+  }
+  REQUIRE_THROWS_WITH(studies::merge_sweep((root / "three").string()), Catch::Contains("8 of 12 points have no record"));
+  o.resume = false;
+  REQUIRE_THROWS_WITH(studies::run_sweep(spec, o, engine), Catch::Contains("expected resume"));
+  o.resume = true;
+  const studies::SweepSummary resumed = studies::run_sweep(spec, o, engine);
+  REQUIRE(resumed.skipped == 4);
+  REQUIRE(resumed.points == 12);
+  REQUIRE(untimed(root / "one" / "table.csv") == untimed(root / "three" / "table.csv"));
+  REQUIRE(resumed.L_min == one.L_min);
+  fs::remove_all(root);
+}
