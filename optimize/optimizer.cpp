@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <exception>
 #include <limits>
 #include <map>
 
@@ -31,12 +32,10 @@ struct Context {
   int count = 0;
   double best = std::numeric_limits<double>::infinity();
   Eigen::VectorXd best_x;
+  std::exception_ptr error;  // thrown by the objective or the callback: rethrown after NLopt stops
 };
 
-double trampoline(unsigned n, const double* x, double* grad, void* data) {
-  (void)grad;  // derivative-free algorithms only
-  auto& ctx = *static_cast<Context*>(data);
-  const Eigen::VectorXd p = Eigen::Map<const Eigen::VectorXd>(x, n);
+double evaluate(Context& ctx, const Eigen::VectorXd& p) {
   const auto start = Clock::now();
   bool ok = true;
   const double value = (*ctx.objective)(p, ok);
@@ -48,6 +47,17 @@ double trampoline(unsigned n, const double* x, double* grad, void* data) {
   }
   if (*ctx.on_evaluation) (*ctx.on_evaluation)(EvaluationRecord{ctx.count, p, value, wall, ok});
   return value;
+}
+
+double trampoline(unsigned n, const double* x, double* grad, void* data) {
+  (void)grad;  // derivative-free algorithms only
+  auto& ctx = *static_cast<Context*>(data);
+  try {
+    return evaluate(ctx, Eigen::Map<const Eigen::VectorXd>(x, n));
+  } catch (...) {  // NLopt would keep only "nlopt failure": keep the error itself, and stop
+    ctx.error = std::current_exception();
+    throw nlopt::forced_stop();
+  }
 }
 
 }  // namespace
@@ -92,7 +102,11 @@ OptimizerResult minimize(const Objective& objective, const Eigen::VectorXd& lowe
     result.stop_reason = r == nlopt::MAXEVAL_REACHED ? "evaluation budget reached" : fmt::format("nlopt code {}", static_cast<int>(r));
   } catch (const nlopt::roundoff_limited&) {
     result.stop_reason = "round-off limited";
+  } catch (const nlopt::forced_stop&) {
+    if (ctx.error) std::rethrow_exception(ctx.error);
+    result.stop_reason = "forced stop";
   } catch (const std::exception& e) {
+    if (ctx.error) std::rethrow_exception(ctx.error);
     if (ctx.count == 0) throw InputError(fmt::format("NLopt {} failed: {}", options.algorithm, e.what()));
     result.stop_reason = fmt::format("stopped: {}", e.what());
   }

@@ -40,6 +40,8 @@ if(TARGET whip)
                                         ${PROJECT_SOURCE_DIR}/data/sweeps/small_landscape.json ${WHIP_MPIEXEC})
     set_tests_properties(cli_sweep_mpi PROPERTIES LABELS mpi)
   endif()
+  # optimize --resume, --force and the folder lock (issue 23).
+  add_test(NAME cli_optimize_resume COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_optimize_resume.sh $<TARGET_FILE:whip>)
   add_test(NAME cli_movement COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_movement.sh $<TARGET_FILE:whip>)
   # The results table (docs/results.md) reproduces from data/movements/best_known.json to 1e-9 m.
   add_test(NAME cli_results_reproduce COMMAND whip results --check --tolerance 1e-9)

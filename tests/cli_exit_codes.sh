@@ -46,7 +46,7 @@ one_error_line "simulate into a full device" "full/sim.csv.*File too large"
   >/dev/null 2>"$err"
 rc=$?
 [ "$rc" -eq 4 ] || fail "optimize into a full device: exit $rc, expected 4; stderr: $(cat "$err")"
-one_error_line "optimize into a full device" "evaluations.csv"
+one_error_line "optimize into a full device" "cannot write .*/opt/"
 [ ! -e "$dir/opt/best.json" ] || fail "optimize into a full device wrote best.json"
 
 # Provenance: the same settings give the same hash, another damping another one.

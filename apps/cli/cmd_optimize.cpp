@@ -3,6 +3,7 @@
 // distinct global points (--polish); the study is apps/studies/task_study.hpp.
 // Every evaluation is appended to DIR/evaluations.csv with its phase and
 // flushed as it completes; a live progress line goes to stderr.
+#include <filesystem>
 #include <memory>
 
 #include <CLI/CLI.hpp>
@@ -40,6 +41,12 @@ void run_optimize(OptimizeCliOptions o) {
   const WhipTask& task = *r.task;
   if (!o.x0.empty())
     o.study.x0 = parse_vector(o.x0, "--x0", task.parameter_count(), fmt::format("{}", fmt::join(task.parameter_names(), ",")));
+  if (!o.study.out_dir.empty() && !o.study.resume && !o.study.force &&
+      std::filesystem::exists(std::filesystem::path(o.study.out_dir) / "evaluations.csv"))
+    throw InputError(fmt::format("--out {}: the folder already holds an evaluation log: expected --resume to continue "
+                                 "it, --force to overwrite it, or another folder",
+                                 o.study.out_dir));
+  if (o.study.resume && o.study.force) throw InputError("--resume with --force: expected at most one of them");
   if (!o.study.polish.algorithm.empty() && o.study.polish.evaluations == 0)
     throw InputError("--polish: expected --polish-evals N as well (the local evaluation budget)");
   ProgressLine progress("evaluation", o.study.budget(), !o.quiet, 50);
@@ -76,6 +83,10 @@ void register_optimize(CLI::App& app) {
                   "Polish from the K best distinct global points (default 1; distinct: some coordinate differs by "
                   "more than 5% of its bound's width)");
   sub->add_option("--out", o->study.out_dir, "Directory for evaluations.csv and best.json")->type_name("DIR");
+  sub->add_flag("--resume", o->study.resume,
+                "Continue the killed or finished run in --out DIR: replay its evaluations.csv (checked point by point), "
+                "simulate only the rest; --evals may be larger");
+  sub->add_flag("--force", o->study.force, "Overwrite the evaluation log in --out DIR instead of refusing");
   sub->add_flag("--quiet", o->quiet, "No progress line");
   sub->add_flag("--json", o->json, "Print one JSON object {L_star, params, evaluations, wall_s, algorithm, ...}");
   sub->callback([o] { run_optimize(*o); });

@@ -44,6 +44,8 @@ void print_optimization_json(const WhipTask& task, const studies::TaskOptimizati
                       {"global_L_star", res.best_value},
                       {"polish", polish_json(o, pr)},
                       {"failed_evaluations", opt.failed},
+                      {"replayed_evaluations", opt.replayed},
+                      {"simulated_evaluations", opt.simulated},
                       {"wall_s", wall},
                       {"seconds_per_evaluation", wall / std::max(1, evaluations)},
                       {"algorithm", res.algorithm},

@@ -56,7 +56,44 @@ void EvaluationLogWriter::append(const EvaluationRecord& rec) {
   out_.record(line + fmt::format(",{:.17g},{:.6f},{},{}\n", rec.value, rec.wall_s, rec.ok ? 1 : 0, rec.phase));
 }
 
+namespace {
+std::filesystem::path rewritten(const std::string& dir, const std::string& kept) {
+  const std::filesystem::path p = std::filesystem::path(dir) / "evaluations.csv";
+  write_file(p, kept);  // whole, by rename: the torn line is gone
+  return p;
+}
+}  // namespace
+
+EvaluationLogWriter::EvaluationLogWriter(const std::string& dir, const std::string& kept)
+    : out_(rewritten(dir, kept), OutputFile::Mode::append_log) {}
+
 void EvaluationLogWriter::commit() { out_.commit(); }
+
+ResumedLog read_log_for_resume(const std::string& dir) {
+  const std::filesystem::path p = std::filesystem::path(dir) / "evaluations.csv";
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw InputError(fmt::format("'{}' cannot be read: expected the log of the run to resume", p.string()));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  ResumedLog r;
+  r.text = ss.str();
+  r.text.erase(r.text.find_last_of('\n') == std::string::npos ? 0 : r.text.find_last_of('\n') + 1);
+  const auto mark = r.text.find("settings=");
+  if (r.text.rfind('#', 0) == 0 && mark != std::string::npos)
+    r.settings_hash = r.text.substr(mark + 9, r.text.find_first_of(" \n", mark) - mark - 9);
+  std::istringstream complete(r.text);
+  std::string line;
+  int lines = 0;
+  while (std::getline(complete, line) && lines < 2) ++lines;
+  if (lines < 2) {  // killed before its header was written: nothing to resume
+    r.text.clear();
+    return r;
+  }
+  complete.clear();
+  complete.seekg(0);
+  r.records = parse_evaluations_csv(complete, fmt::format("'{}'", p.string()));
+  return r;
+}
 
 EvaluationLog parse_evaluations_csv(std::istream& in, const std::string& source) {
   std::string line;

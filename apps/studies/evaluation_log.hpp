@@ -22,6 +22,9 @@ class EvaluationLogWriter {
   // Creates `dir` and writes the provenance and the header; throws InputError
   // naming the path when it cannot be created, IoError when a write fails.
   EvaluationLogWriter(const std::string& dir, const std::vector<std::string>& names, const Provenance& provenance);
+  // Continues a resumed log: `kept` (its complete lines, ResumedLog::text) is
+  // written back whole first, so that a torn last line is gone, then appended to.
+  EvaluationLogWriter(const std::string& dir, const std::string& kept);
   void append(const EvaluationRecord& record);  // one row, flushed
   void commit();                                // flush and close
 
@@ -35,5 +38,15 @@ class EvaluationLogWriter {
 EvaluationLog parse_evaluations_csv(std::istream& in, const std::string& source);
 // `path` is the evaluations.csv, or the directory holding it.
 EvaluationLog read_evaluations_csv(const std::string& path);
+
+// DIR/evaluations.csv of a killed or finished run, for resuming it: its
+// complete records (a torn last line, cut by a kill, is dropped), the text up
+// to its last complete line, and the settings hash of its provenance line.
+struct ResumedLog {
+  EvaluationLog records;
+  std::string text;
+  std::string settings_hash;
+};
+ResumedLog read_log_for_resume(const std::string& dir);
 
 }  // namespace whip::studies

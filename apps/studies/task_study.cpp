@@ -3,7 +3,9 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <optional>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -11,6 +13,7 @@
 
 #include "apps/studies/evaluation_log.hpp"
 #include "core/error.hpp"
+#include "core/folder_lock.hpp"
 #include "core/output_file.hpp"
 #include "optimize/task_settings.hpp"
 #include "dynamics/kinematics.hpp"
@@ -64,6 +67,58 @@ class TrajectoryCsv {
   Data data_;
   Vec3 target_;
 };
+
+std::string polish_settings_text(const PolishOptions& p) {
+  return p.algorithm.empty() ? std::string()
+                             : fmt::format("polish {} evaluations {} starts {} separation {:.17g}\n", p.algorithm,
+                                           p.evaluations, p.starts, p.min_separation);
+}
+
+// The first line where two settings texts differ, for the refusal's message.
+std::string first_difference(const std::string& there, const std::string& here) {
+  std::istringstream a(there), b(here);
+  std::string la, lb;
+  for (int line = 1;; ++line) {
+    const bool ga = static_cast<bool>(std::getline(a, la)), gb = static_cast<bool>(std::getline(b, lb));
+    if (!ga && !gb) return "none";
+    if (!ga || !gb || la != lb)
+      return fmt::format("line {}: '{}' there, '{}' here", line, ga ? la.substr(0, 100) : "(end)",
+                         gb ? lb.substr(0, 100) : "(end)");
+  }
+}
+
+std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The log to continue, when resuming one; refuses to overwrite a log unless forced.
+std::optional<ResumedLog> resumable_log(const TaskOptimizationOptions& o, const std::string& settings,
+                                        const Provenance& provenance) {
+  const std::filesystem::path dir = o.out_dir;
+  if (!std::filesystem::exists(dir / "evaluations.csv")) return std::nullopt;
+  if (o.force) return std::nullopt;
+  if (!o.resume)
+    throw InputError(fmt::format("output folder '{}' already holds an evaluation log: expected resume (continue it), "
+                                 "force (overwrite it) or another folder",
+                                 o.out_dir));
+  ResumedLog log = read_log_for_resume(o.out_dir);
+  if (log.text.empty()) return std::nullopt;  // nothing logged yet: a fresh start
+  if (std::filesystem::exists(dir / "settings.txt")) {
+    const std::string there = read_text(dir / "settings.txt");
+    if (there != settings)
+      throw InputError(fmt::format("output folder '{}' holds the log of other settings ({}): expected the same task, "
+                                   "model, integrator, algorithm, seed and polish",
+                                   o.out_dir, first_difference(there, settings)));
+  } else if (log.settings_hash != provenance.settings_hash) {
+    throw InputError(fmt::format("output folder '{}' holds the log of other settings (hash {}, this run {}): expected "
+                                 "the same task, model, integrator, algorithm and seed",
+                                 o.out_dir, log.settings_hash, provenance.settings_hash));
+  }
+  return log;
+}
 
 // The start point within the bounds (empty stays empty: the midpoint).
 void check_start(const MovementSpace& space, const Eigen::VectorXd& x0) {
@@ -185,17 +240,47 @@ TaskOptimization optimize_task(const WhipTask& task, const TaskOptimizationOptio
   check_duration(task);
   check_start(space, o.x0);
   TaskOptimization r;
+  const std::string settings = optimization_settings_text(task, o.optimizer) + polish_settings_text(o.polish);
   r.provenance = make_provenance(optimization_settings_text(task, o.optimizer));
+  std::optional<FolderLock> lock;
   std::optional<EvaluationLogWriter> log;
-  if (!o.out_dir.empty()) log.emplace(o.out_dir, space.names, r.provenance);
+  EvaluationLog replay;
+  if (!o.out_dir.empty()) {
+    create_output_folder(o.out_dir);
+    lock.emplace(o.out_dir);
+    const std::optional<ResumedLog> resumed = resumable_log(o, settings, r.provenance);
+    if (resumed) {
+      replay = resumed->records;
+      log.emplace(o.out_dir, resumed->text);
+    } else {
+      write_file(std::filesystem::path(o.out_dir) / "settings.txt", settings);
+      log.emplace(o.out_dir, space.names, r.provenance);
+    }
+  }
+  const Objective simulate = task_objective(task);
+  int calls = 0;
+  const Objective objective = [&](const Eigen::VectorXd& x, bool& ok) {
+    const auto k = static_cast<std::size_t>(calls++);
+    if (k >= replay.size()) {
+      ++r.simulated;
+      return simulate(x, ok);
+    }
+    if (replay.params[k].size() != x.size() || (replay.params[k].array() != x.array()).any())
+      throw InputError(fmt::format("resumed evaluation {}: the optimiser asks for other parameters than the log's: "
+                                   "expected the run that wrote it (same settings, same whip build)",
+                                   k + 1));
+    ++r.replayed;
+    ok = replay.ok[k];
+    return replay.values[k];
+  };
   double best = failed_evaluation_penalty;
   const EvaluationCallback on_evaluation = [&](const EvaluationRecord& rec) {
     if (!rec.ok) ++r.failed;
     best = std::min(best, rec.value);
-    if (log) log->append(rec);
+    if (log && static_cast<std::size_t>(rec.index) > replay.size()) log->append(rec);
     if (progress) progress(rec.index, best);
   };
-  r.result = minimize_and_polish(task_objective(task), space.lower, space.upper, o.x0, o.optimizer, o.polish,
+  r.result = minimize_and_polish(objective, space.lower, space.upper, o.x0, o.optimizer, o.polish,
                                  on_evaluation);
   r.best = task.evaluate(r.result.best_params);
   if (log) {

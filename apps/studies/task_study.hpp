@@ -78,6 +78,13 @@ struct TaskOptimizationOptions {
   PolishOptions polish;  // algorithm empty: no polish
   Eigen::VectorXd x0;    // empty: the midpoint of the bounds
   std::string out_dir;   // empty: no files
+  // An out_dir that holds an evaluation log is refused unless one of these is set.
+  // resume: replay the log (the optimisers are deterministic: the k-th point
+  // asked for must equal the k-th logged one, bitwise) and simulate only the
+  // evaluations after it; the budget may be larger than the logged run's.
+  // force: start afresh, overwriting the log.
+  bool resume = false;
+  bool force = false;
   int budget() const;    // the global plus the local evaluation budget
 };
 struct TaskOptimization {
@@ -85,6 +92,8 @@ struct TaskOptimization {
   TaskEvaluation best;    // the task evaluated at result.best_params
   int failed = 0;         // evaluations that failed (penalty failed_evaluation_penalty)
   Provenance provenance;  // of the task and the optimiser's settings
+  int replayed = 0;       // evaluations served from a resumed log
+  int simulated = 0;      // evaluations simulated in this run
 };
 TaskOptimization optimize_task(const WhipTask& task, const TaskOptimizationOptions& options,
                                const std::function<void(int index, double best)>& progress = {});
