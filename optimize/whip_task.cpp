@@ -55,6 +55,17 @@ double full_reach(const Model& model) {
   return model.joint_origin[s.arm_bodies[1]].norm() + s.hand_offset.norm() + s.whip_length;
 }
 
+ImpedanceGains task_gains(TaskKind kind) {
+  return kind == TaskKind::planar ? ImpedanceGains::planar() : ImpedanceGains::spatial();
+}
+
+TaskOptions make_task_options(const Model& model, TaskKind kind, int target_index) {
+  TaskOptions o;
+  o.gains = task_gains(kind);
+  o.target = default_target(model, kind, target_index);
+  return o;
+}
+
 Vec3 default_target(const Model& model, TaskKind kind, int target_index) {
   const double reach = full_reach(model) + 0.01;
   if (kind == TaskKind::planar) return Vec3(reach, 0.0, 0.0);

@@ -71,6 +71,15 @@ struct TaskEvaluation {
   long steps = 0;
 };
 
+// The impedance gains of the task's arm: eq. 7.2 (planar, B = 0.1 K) or eq. 8.2 (spatial, B = 0.05 K).
+ImpedanceGains task_gains(TaskKind kind);
+// Complete options for a task of `kind` on `model` (which carries the kind's
+// arm): the kind's gains, default_target(model, kind, target_index), T = 3 s,
+// t0 = 0.1 s, semi-implicit Euler at h = 1e-4, the single movement. What
+// `TaskOptions{}` lacks (gains of the arm's size, a target) is filled in:
+//   const WhipTask task(model, TaskKind::planar, make_task_options(model, TaskKind::planar));
+TaskOptions make_task_options(const Model& model, TaskKind kind, int target_index = 1);
+
 class WhipTask {
  public:
   // The model must carry an arm of the kind's shape; options.gains of the arm's size.

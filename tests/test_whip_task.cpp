@@ -11,12 +11,7 @@ using namespace whip;
 
 namespace {
 
-TaskOptions planar_options(const Model& model) {
-  TaskOptions o;
-  o.gains = ImpedanceGains::planar();
-  o.target = default_target(model, TaskKind::planar);
-  return o;
-}
+TaskOptions planar_options(const Model& model) { return make_task_options(model, TaskKind::planar); }
 
 Eigen::VectorXd params(std::initializer_list<double> v) {
   Eigen::VectorXd p(static_cast<Eigen::Index>(v.size()));
@@ -33,6 +28,29 @@ TEST_CASE("planar target sits 0.01 m beyond the reach", "[task]") {
   REQUIRE(target.x() == Approx(0.294 + 0.291 + 25 * whip::test::fitted_node().l + 0.01).epsilon(1e-15));
   REQUIRE(target.y() == 0.0);
   REQUIRE(target.z() == 0.0);
+}
+
+TEST_CASE("make_task_options gives complete options for either kind", "[task]") {
+  for (const TaskKind kind : {TaskKind::planar, TaskKind::spatial}) {
+    const bool spatial = kind == TaskKind::spatial;
+    WhipSpec whip = preset("short").whip;
+    whip.spatial = spatial;
+    const Model model = build_model(whip, spatial ? ArmKind::spatial : ArmKind::planar);
+    const TaskOptions o = make_task_options(model, kind, spatial ? 2 : 1);
+    CHECK(o.gains.K.rows() == model.summary.arm_dof);
+    CHECK(o.gains.K.isApprox(task_gains(kind).K));
+    CHECK(o.gains.B.isApprox(task_gains(kind).B));
+    CHECK(o.target.isApprox(default_target(model, kind, spatial ? 2 : 1)));
+    CHECK(o.duration == 3.0);
+    CHECK(o.activation_time == 0.1);
+    // The task accepts them as they are and evaluates the midpoint of its bounds.
+    const WhipTask task(model, kind, o);
+    Eigen::VectorXd lower, upper;
+    task_bounds(kind, lower, upper);
+    CHECK_NOTHROW(task.check_parameters(0.5 * (lower + upper)));
+  }
+  CHECK(task_gains(TaskKind::planar).K.rows() == 2);
+  CHECK(task_gains(TaskKind::spatial).K.rows() == 4);
 }
 
 TEST_CASE("a held posture gives the hand-computed objective and keeps the arm still", "[task]") {

@@ -114,10 +114,6 @@ ModelConfig preset_task_model(const std::string& name, TaskKind kind) {
 
 ModelConfig fitted_task_model(TaskKind kind) { return preset_task_model("fitted", kind); }
 
-ImpedanceGains task_gains(TaskKind kind) {
-  return kind == TaskKind::planar ? ImpedanceGains::planar() : ImpedanceGains::spatial();
-}
-
 TaskSetup make_task(const TaskSetupOptions& o) {
   TaskSetup r;
   r.model_description = o.model.description;
@@ -126,16 +122,17 @@ TaskSetup make_task(const TaskSetupOptions& o) {
     throw InputError(fmt::format("duration {}: expected a finite time > 0", o.duration));
   if (!(o.activation_time >= 0.0) || !std::isfinite(o.activation_time))
     throw InputError(fmt::format("activation time {}: expected a finite time >= 0", o.activation_time));
-  TaskOptions to;
+  // The target index only matters for the default target (as before: an explicit target ignores it).
+  const bool given_target = o.target || o.model.target;
+  TaskOptions to = make_task_options(*r.model, o.kind, given_target ? 1 : o.target_index);
   to.duration = o.duration;
   to.activation_time = o.activation_time;
   to.integrator = o.integrator;
   to.movement = o.movement;
-  to.gains = task_gains(o.kind);
   if (o.target)
     to.target = *o.target;
-  else  // a model file's target (MJCF), else the task's
-    to.target = o.model.target ? *o.model.target : default_target(*r.model, o.kind, o.target_index);
+  else if (o.model.target)  // a model file's target (MJCF)
+    to.target = *o.model.target;
   r.task = std::make_unique<WhipTask>(*r.model, o.kind, to);
   return r;
 }

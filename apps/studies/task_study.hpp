@@ -37,8 +37,6 @@ struct TaskSetupOptions {
 ModelConfig preset_task_model(const std::string& preset, TaskKind kind);
 // The fitted whip (table 6.1) held by the task's arm: the default model.
 ModelConfig fitted_task_model(TaskKind kind);
-// The impedance gains of the task's arm: eq. 7.1 (planar) or eq. 8.2 (spatial).
-ImpedanceGains task_gains(TaskKind kind);
 
 // The model and the task built from the options (the task refers to *model).
 struct TaskSetup {
