@@ -69,7 +69,12 @@ add_library(whip_lib
 add_dependencies(whip_lib whip_build_info)
 add_library(whip::whip ALIAS whip_lib)
 set_target_properties(whip_lib PROPERTIES OUTPUT_NAME whip)
-target_include_directories(whip_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Headers: <whip/dynamics/aba.hpp> from the staged build/include (cmake/WhipPackage.cmake)
+# and the install's P/include; the source root too, for the project's own "core/..." form.
+target_include_directories(whip_lib PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                           $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+                                           $<INSTALL_INTERFACE:include> $<INSTALL_INTERFACE:include/whip>)
+set_target_properties(whip_lib PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME whip)
 target_link_libraries(whip_lib PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE fmt::fmt)  # json: core/provenance.hpp
 target_link_libraries(whip_lib PRIVATE NLopt::nlopt_cxx tinyxml2::tinyxml2)
 find_package(Threads REQUIRED)
@@ -77,7 +82,10 @@ target_link_libraries(whip_lib PUBLIC Threads::Threads)  # the landscape grid an
 target_link_libraries(whip_lib PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense)
 whip_set_warnings(whip_lib)
 if(WHIP_NATIVE)
-  target_compile_options(whip_lib PUBLIC -march=native)
+  # Never passed on to consumers. Eigen's fixed-size types keep one layout on
+  # both sides of the library's interface: alignment capped at 16 bytes.
+  target_compile_options(whip_lib PRIVATE -march=native)
+  target_compile_definitions(whip_lib PUBLIC EIGEN_MAX_ALIGN_BYTES=16)
 endif()
 
 # ---- the studies: whip::studies (each thesis experiment as a library call) ----
@@ -85,15 +93,20 @@ file(GLOB WHIP_STUDY_SOURCES CONFIGURE_DEPENDS apps/studies/*.cpp)
 add_library(whip_studies STATIC ${WHIP_STUDY_SOURCES})
 add_library(whip::studies ALIAS whip_studies)
 target_link_libraries(whip_studies PUBLIC whip::whip PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+set_target_properties(whip_studies PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME studies)
 whip_set_warnings(whip_studies)
+if(WHIP_NATIVE)
+  target_compile_options(whip_studies PRIVATE -march=native)
+endif()
 
 # ---- the executable: whip ---------------------------------------------------
 file(GLOB WHIP_APP_SOURCES CONFIGURE_DEPENDS apps/cli/*.cpp)
 add_executable(whip ${WHIP_APP_SOURCES})
 target_link_libraries(whip PRIVATE whip::studies CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 whip_set_warnings(whip)
-target_compile_definitions(whip PRIVATE
-  WHIP_PLOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/apps/plots")  # --plot runs these scripts
+if(WHIP_NATIVE)
+  target_compile_options(whip PRIVATE -march=native)
+endif()
 
 # ---- the optional MuJoCo 2.2 bridge (crosscheck, MuJoCo columns of bench) ----
 # It may use the studies, never apps/cli.
@@ -104,6 +117,15 @@ if(WHIP_HAVE_MUJOCO)
   target_compile_definitions(whip_mujoco PUBLIC WHIP_WITH_MUJOCO=1)
   whip_set_warnings(whip_mujoco)
   target_link_libraries(whip PRIVATE whip_mujoco)
+endif()
+
+# ---- the package: staged <whip/...> headers, install rules, whipConfig.cmake ----
+include(cmake/WhipPackage.cmake)
+
+# ---- the Python module `whip` (apps/python, pybind11) ------------------------
+option(WHIP_BUILD_PYTHON "Build the Python module whip (Debian pybind11-dev python3-dev python3-numpy)" ON)
+if(WHIP_BUILD_PYTHON)
+  add_subdirectory(apps/python)
 endif()
 
 # ---- benchmarks and tests ---------------------------------------------------

@@ -17,10 +17,6 @@
 #include "core/output_file.hpp"
 #include "core/provenance.hpp"
 
-#ifndef WHIP_PLOTS_DIR
-#define WHIP_PLOTS_DIR "apps/plots"
-#endif
-
 extern char** environ;
 
 namespace whip::cli {
@@ -34,6 +30,21 @@ std::string env_or(const char* name, const std::string& fallback) {
 std::string python_interpreter() {
   const std::string debian = "/usr/bin/python3";
   return env_or("WHIP_PYTHON", access(debian.c_str(), X_OK) == 0 ? debian : "python3");
+}
+
+// The scripts next to the executable: P/bin/whip finds P/share/whip/plots
+// (cmake --install), build/whip finds build/share/whip/plots (CMake links it to
+// apps/plots). Nothing of the build machine's source path is baked in.
+std::filesystem::path plots_dir() {
+  const char* v = std::getenv("WHIP_PLOTS_DIR");
+  if (v && *v) return v;
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return "apps/plots";
+  const std::filesystem::path bin = exe.parent_path();
+  for (const std::filesystem::path& dir : {bin / ".." / "share" / "whip" / "plots", bin / "share" / "whip" / "plots"})
+    if (std::filesystem::is_directory(dir, ec)) return dir.lexically_normal();
+  return bin / ".." / "share" / "whip" / "plots";
 }
 
 }  // namespace
@@ -82,7 +93,7 @@ void write_columns(const std::filesystem::path& path, const std::vector<std::str
 
 void run_plot_script(const std::string& script, const std::vector<std::string>& args) {
   const std::string python = python_interpreter();
-  const std::string path = (std::filesystem::path(env_or("WHIP_PLOTS_DIR", WHIP_PLOTS_DIR)) / script).string();
+  const std::string path = (plots_dir() / script).string();
   std::vector<std::string> words = {python, path};
   words.insert(words.end(), args.begin(), args.end());
   std::vector<char*> argv;

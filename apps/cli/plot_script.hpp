@@ -47,7 +47,8 @@ void write_columns(const std::filesystem::path& path, const std::vector<std::str
 // so that --json output stays one object, its stderr kept. The interpreter is
 // $WHIP_PYTHON, else /usr/bin/python3 when present (Debian's, with
 // python3-matplotlib), else python3 on PATH; the scripts' folder is
-// $WHIP_PLOTS_DIR, else this source tree's apps/plots. Throws PlotError
+// $WHIP_PLOTS_DIR, else ../share/whip/plots next to the executable (an
+// install), else share/whip/plots beside it (the build tree). Throws PlotError
 // (exit 1) when the script cannot run or fails.
 void run_plot_script(const std::string& script, const std::vector<std::string>& args);
 

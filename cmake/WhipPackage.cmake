@@ -1,0 +1,51 @@
+# The installable package (issue 20).
+#
+# Build tree: build/include/whip/<layer> links to each layer's folder, so that
+# `#include <whip/dynamics/aba.hpp>` works for in-project code (examples/,
+# apps/python) as it does for an installed package; build/share/whip/plots links
+# to apps/plots, where build/whip finds its plot scripts.
+#
+# Install (cmake --install build --prefix P):
+#   P/lib/libwhip.a, P/lib/libwhip_studies.a   (position-independent code)
+#   P/include/whip/{core,dynamics,integrators,control,optimize,studies}/*.hpp
+#   P/lib/cmake/whip/whipConfig.cmake, whipConfigVersion.cmake, whipTargets.cmake
+#   P/bin/whip, P/share/whip/plots/*.py, P/share/whip/data/...
+# Until the project's own includes use the <whip/...> form, the installed
+# targets also put P/include/whip on the include path (headers include each
+# other as "core/model.hpp"), and P/include/whip/apps/studies links to studies.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+set(WHIP_LAYERS core dynamics integrators control optimize)
+set(WHIP_STAGED_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/include/whip)
+file(MAKE_DIRECTORY ${WHIP_STAGED_INCLUDE} ${CMAKE_CURRENT_BINARY_DIR}/share/whip)
+foreach(_layer IN LISTS WHIP_LAYERS)
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${_layer} ${WHIP_STAGED_INCLUDE}/${_layer} SYMBOLIC)
+endforeach()
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/apps/studies ${WHIP_STAGED_INCLUDE}/studies SYMBOLIC)
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/apps/plots ${CMAKE_CURRENT_BINARY_DIR}/share/whip/plots SYMBOLIC)
+
+set(WHIP_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/whip)
+install(TARGETS whip_lib whip_studies EXPORT whipTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS whip RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(_layer IN LISTS WHIP_LAYERS)
+  install(DIRECTORY ${_layer}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/whip/${_layer} FILES_MATCHING PATTERN "*.hpp")
+endforeach()
+install(DIRECTORY apps/studies/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/whip/studies FILES_MATCHING PATTERN "*.hpp")
+install(CODE "
+  set(_apps \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_INCLUDEDIR}/whip/apps\")
+  file(MAKE_DIRECTORY \"\${_apps}\")
+  file(CREATE_LINK ../studies \"\${_apps}/studies\" SYMBOLIC)")
+install(DIRECTORY apps/plots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/whip/plots FILES_MATCHING PATTERN "*.py")
+install(DIRECTORY data/presets data/thesis data/movements DESTINATION ${CMAKE_INSTALL_DATADIR}/whip/data)
+
+install(EXPORT whipTargets NAMESPACE whip:: DESTINATION ${WHIP_INSTALL_CMAKEDIR})
+configure_package_config_file(cmake/whipConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/whipConfig.cmake
+                              INSTALL_DESTINATION ${WHIP_INSTALL_CMAKEDIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/whipConfigVersion.cmake
+                                 VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/whipConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/whipConfigVersion.cmake
+        DESTINATION ${WHIP_INSTALL_CMAKEDIR})

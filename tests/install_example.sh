@@ -1,0 +1,40 @@
+#!/bin/sh
+# Installs the build tree to a temporary prefix, then configures, builds and
+# runs examples/ against it with find_package(whip CONFIG REQUIRED), and checks
+# that the installed whip executable, its plot scripts and the Python module
+# are where the package says (ctest install_example).
+#   install_example.sh BUILD_DIR SOURCE_DIR PYTHON PYTHON_INSTALL_DIR
+set -eu
+build=$1 source=$2 python=$3 pydir=$4
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/whip-install.XXXXXX")
+trap 'rm -rf "$tmp"' EXIT
+prefix=$tmp/prefix
+
+cmake --install "$build" --prefix "$prefix" > "$tmp/install.log" || { cat "$tmp/install.log"; exit 1; }
+for f in include/whip/dynamics/aba.hpp include/whip/studies/task_study.hpp lib/cmake/whip/whipConfig.cmake \
+         lib/cmake/whip/whipConfigVersion.cmake bin/whip share/whip/plots/plot_energy.py \
+         share/whip/data/presets/fitted.json; do
+  test -e "$prefix/$f" || { echo "install_example: $prefix/$f is missing"; exit 1; }
+done
+# Nothing of the build machine leaks into the exported targets.
+if grep -n -- "-march=native\|$source" "$prefix"/lib/cmake/whip/whipTargets*.cmake; then
+  echo "install_example: the exported targets name a build-machine flag or the source tree"; exit 1
+fi
+
+cmake -S "$source/examples" -B "$tmp/example" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix" \
+  > "$tmp/configure.log" 2>&1 || { cat "$tmp/configure.log"; exit 1; }
+cmake --build "$tmp/example" > "$tmp/build.log" 2>&1 || { cat "$tmp/build.log"; exit 1; }
+out=$("$tmp/example/whip_example")
+echo "$out"
+echo "$out" | grep -q "^27 DOF" || { echo "install_example: expected 27 DOF"; exit 1; }
+echo "$out" | grep -q "^L\* = 0.015216 m" || { echo "install_example: expected L* = 0.015216 m"; exit 1; }
+
+# The installed executable finds its plot scripts under P/share/whip, not in the source tree.
+"$prefix/bin/whip" --version
+cd "$tmp"
+"$prefix/bin/whip" modes --whip short --plot "$tmp/plots" > /dev/null
+test -s "$tmp/plots/modes.png" || { echo "install_example: whip modes --plot drew nothing"; exit 1; }
+
+# The installed Python module (PYTHON is '-' in a build without it).
+[ "$python" = "-" ] || PYTHONPATH="$prefix/$pydir" "$python" -c "import whip, sys; assert whip.__file__.startswith('$prefix'), whip.__file__; print('python:', whip.__file__)"
+echo "install_example: ok"
