@@ -40,6 +40,26 @@ if(TARGET whip)
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_mjcf_animate.sh $<TARGET_FILE:whip> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 endif()
 
+# The installable package (issue 20): cmake --install to a temporary prefix,
+# then examples/ configured with find_package(whip CONFIG REQUIRED), built and run.
+if(TARGET whip_python)
+  set(WHIP_INSTALL_TEST_PYTHON ${Python_EXECUTABLE} ${WHIP_PYTHON_INSTALL_DIR})
+else()
+  set(WHIP_INSTALL_TEST_PYTHON - -)
+endif()
+add_test(NAME install_example
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install_example.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${WHIP_INSTALL_TEST_PYTHON})
+set_tests_properties(install_example PROPERTIES TIMEOUT 600 LABELS install)
+
+# The Python module's pytest suite (label python): from the build tree, against the C++ CLI.
+if(TARGET whip_python)
+  add_test(NAME python_module
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_module PROPERTIES LABELS python TIMEOUT 600
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;WHIP_EXE=$<TARGET_FILE:whip>")
+endif()
+
 # The exit-code table and result provenance (with the cross-check's verdicts in MuJoCo builds).
 if(TARGET whip)
   if(WHIP_HAVE_MUJOCO)

@@ -1,0 +1,106 @@
+// whip.forward (ABA), inverse (RNEA), mass_matrix (CRBA), energy, tip_position
+// and modes on numpy arrays. Sizes are checked by the passes (ValueError naming
+// the argument: "aba: q has size 3: expected nv = 2").
+#include <optional>
+
+#include <fmt/format.h>
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include "apps/python/module.hpp"
+#include <whip/core/error.hpp>
+#include <whip/dynamics/aba.hpp>
+#include <whip/dynamics/crba.hpp>
+#include <whip/dynamics/energy.hpp>
+#include <whip/dynamics/kinematics.hpp>
+#include <whip/dynamics/linearization.hpp>
+#include <whip/dynamics/rnea.hpp>
+
+namespace whip::python {
+namespace {
+
+using Vector = Eigen::VectorXd;
+
+Vector zeros_if_none(const std::optional<Vector>& v, const Model& model) {
+  return v ? *v : Vector::Zero(model.nv);
+}
+
+Vector forward(PyModel& p, const Vector& q, const Vector& qd, const std::optional<Vector>& tau) {
+  const Vector t = zeros_if_none(tau, p.model);
+  if (aba(p.model, p.data, q, qd, t) != Status::ok) {
+    const int j = p.data.singular_joint;
+    throw NumericalError(fmt::format("forward: singular articulated inertia at joint '{}'",
+                                     j >= 0 ? p.model.joint_names[static_cast<std::size_t>(j)] : "?"));
+  }
+  return p.data.qdd;
+}
+
+py::dict modes(const PyModel& p) {
+  ModalAnalysis modal;
+  {
+    py::gil_scoped_release release;
+    modal = modal_analysis(linearize_engine(p.model));  // LinearizationError is a NumericalError
+  }
+  const auto n = static_cast<Eigen::Index>(modal.modes.size());
+  Vector f(n), decay(n), zeta(n);
+  Eigen::MatrixXd shapes(n, p.model.nv);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Mode& mode = modal.modes[static_cast<std::size_t>(i)];
+    f[i] = mode.frequency_hz;
+    decay[i] = mode.decay_time_s;
+    zeta[i] = mode.damping_ratio;
+    shapes.row(i) = mode.shape.transpose();
+  }
+  py::dict d;
+  d["frequency_hz"] = f;
+  d["decay_time_s"] = decay;  // inf when undamped
+  d["damping_ratio"] = zeta;
+  d["shapes"] = shapes;       // one row per mode, largest entry 1
+  d["real_eigenvalues"] = modal.real_eigenvalues;
+  d["undamped"] = modal.undamped;
+  return d;
+}
+
+}  // namespace
+
+void bind_dynamics(py::module_& m) {
+  m.def("forward", &forward, py::arg("model"), py::arg("q"), py::arg("qd"), py::arg("tau") = py::none(),
+        "Forward dynamics (ABA): qdd = M^-1 (tau - K q - B qd - h(q, qd)); tau defaults to zeros.");
+  m.def(
+      "inverse",
+      [](PyModel& p, const Vector& q, const Vector& qd, const Vector& qdd) -> Vector {
+        return rnea(p.model, p.data, q, qd, qdd);
+      },
+      py::arg("model"), py::arg("q"), py::arg("qd"), py::arg("qdd"),
+      "Inverse dynamics (RNEA): tau = M qdd + h(q, qd) + K q + B qd.");
+  m.def(
+      "mass_matrix", [](PyModel& p, const Vector& q) -> Eigen::MatrixXd { return crba(p.model, p.data, q); },
+      py::arg("model"), py::arg("q"), "The joint-space mass matrix M(q) (CRBA).");
+  m.def(
+      "energy",
+      [](PyModel& p, const Vector& q, const Vector& qd) {
+        const Energy e = whip::energy(p.model, p.data, q, qd);
+        py::dict d;
+        d["kinetic"] = e.kinetic;
+        d["gravity"] = e.gravity;
+        d["spring"] = e.spring;
+        d["total"] = e.total();
+        return d;
+      },
+      py::arg("model"), py::arg("q"), py::arg("qd"),
+      "Energies [J]: kinetic, gravity (sum m g z, z = 0 at the pivot), spring, total.");
+  m.def(
+      "tip_position",
+      [](PyModel& p, const Vector& q) -> Vector {
+        if (q.size() != p.model.nv)
+          throw InputError(fmt::format("tip_position: q has size {}: expected nv = {}", q.size(), p.model.nv));
+        forward_kinematics(p.model, p.data, q);
+        return tip_position(p.model, p.data);
+      },
+      py::arg("model"), py::arg("q"), "The whip tip's position in the world [m].");
+  m.def("modes", &modes, py::arg("model"),
+        "The linear modes about the hanging rest state (ch. 5): frequency_hz, decay_time_s, damping_ratio, "
+        "shapes, real_eigenvalues.");
+}
+
+}  // namespace whip::python

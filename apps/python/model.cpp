@@ -1,0 +1,98 @@
+// whip.Model: from a preset, a model file or parameters.
+#include <optional>
+#include <variant>
+#include <vector>
+
+#include <fmt/format.h>
+#include <pybind11/stl.h>
+
+#include "apps/python/module.hpp"
+#include <whip/core/error.hpp>
+
+namespace whip::python {
+namespace {
+
+// A per-node value: one number for all N nodes, or a list of N.
+using PerNode = std::variant<double, std::vector<double>>;
+
+std::vector<double> per_node(const PerNode& v, int nodes, const char* name) {
+  if (const double* x = std::get_if<double>(&v)) return std::vector<double>(static_cast<std::size_t>(nodes), *x);
+  const auto& list = std::get<std::vector<double>>(v);
+  if (static_cast<int>(list.size()) != nodes)
+    throw InputError(fmt::format("{} has {} values: expected one number or {} (one per node)", name, list.size(),
+                                 nodes));
+  return list;
+}
+
+// The arm and, for a spatial whip, the node spheres (as the CLI's --arm, --spatial, --node-radius).
+ModelConfig with_arm(ModelConfig c, const std::string& arm, bool spatial, std::optional<double> node_radius) {
+  c.arm = parse_arm_kind(arm);
+  if (spatial || c.arm == ArmKind::spatial) {
+    if (!c.whip.spatial && !node_radius && c.whip.node_radius == 0.0) c.whip.node_radius = default_spatial_node_radius;
+    c.whip.spatial = true;
+  }
+  if (node_radius) c.whip.node_radius = *node_radius;
+  c.whip.validate();
+  return c;
+}
+
+ModelConfig from_parameters(int nodes, const PerNode& length, const PerNode& mass, const PerNode& stiffness,
+                            const PerNode& damping) {
+  if (nodes < 1 || nodes > max_whip_nodes)
+    throw InputError(fmt::format("nodes {}: expected 1 <= N <= {}", nodes, max_whip_nodes));
+  ModelConfig c;
+  c.whip.length = per_node(length, nodes, "length");
+  c.whip.mass = per_node(mass, nodes, "mass");
+  c.whip.stiffness = per_node(stiffness, nodes, "stiffness");
+  c.whip.damping = per_node(damping, nodes, "damping");
+  c.description = fmt::format("parameters: N = {}", nodes);
+  return c;
+}
+
+}  // namespace
+
+void bind_model(py::module_& m) {
+  py::class_<PyModel, std::shared_ptr<PyModel>>(m, "Model", R"(An immutable multibody model: a whip on a fixed pivot or in a hand.
+
+Make one with Model.preset, Model.from_file or Model.from_parameters.)")
+      .def_static(
+          "preset",
+          [](const std::string& name, const std::string& arm, bool spatial, std::optional<double> node_radius) {
+            ModelConfig c = preset(name);
+            c.description = fmt::format("preset '{}': {}", name, c.description);
+            return std::make_shared<PyModel>(with_arm(std::move(c), arm, spatial, node_radius));
+          },
+          py::arg("name"), py::arg("arm") = "none", py::arg("spatial") = false, py::arg("node_radius") = py::none(),
+          "A preset whip ('short', 'medium', 'long', 'fitted'); arm 'none' (fixed pivot), 'planar' or 'spatial'.")
+      .def_static(
+          "from_file",
+          [](const std::string& path) { return std::make_shared<PyModel>(load_model_file(path)); }, py::arg("path"),
+          "A JSON model file or an MJCF (.xml) file, as the CLI's --model.")
+      .def_static(
+          "from_parameters",
+          [](int nodes, const PerNode& length, const PerNode& mass, const PerNode& stiffness, const PerNode& damping,
+             const std::string& arm, bool spatial, std::optional<double> node_radius) {
+            return std::make_shared<PyModel>(
+                with_arm(from_parameters(nodes, length, mass, stiffness, damping), arm, spatial, node_radius));
+          },
+          py::arg("nodes"), py::arg("length"), py::arg("mass"), py::arg("stiffness") = 0.0, py::arg("damping") = 0.0,
+          py::arg("arm") = "none", py::arg("spatial") = false, py::arg("node_radius") = py::none(),
+          "An N-node whip: each of length [m], mass [kg], stiffness [N m/rad], damping [N m s/rad] is one number "
+          "or a list of N.")
+      .def_property_readonly("nv", [](const PyModel& p) { return p.model.nv; }, "degrees of freedom")
+      .def_property_readonly("joint_names", [](const PyModel& p) { return p.model.joint_names; })
+      .def_property_readonly("arm_dof", [](const PyModel& p) { return p.model.summary.arm_dof; })
+      .def_property_readonly("whip_nodes", [](const PyModel& p) { return p.model.summary.whip_nodes; })
+      .def_property_readonly("spatial", [](const PyModel& p) { return p.model.summary.spatial_whip; })
+      .def_property_readonly("arm", [](const PyModel& p) { return std::string(to_string(p.config.arm)); })
+      .def_property_readonly("description", [](const PyModel& p) { return p.config.description; })
+      .def_property_readonly("whip_length", [](const PyModel& p) { return p.config.whip.total_length(); })
+      .def_property_readonly("whip_mass", [](const PyModel& p) { return p.config.whip.total_mass(); })
+      .def("__repr__", [](const PyModel& p) {
+        return fmt::format("<whip.Model {} DOF, arm {}, {} nodes: {}>", p.model.nv, to_string(p.config.arm),
+                           p.model.summary.whip_nodes, p.config.description);
+      });
+  m.def("presets", &preset_names, "The preset names.");
+}
+
+}  // namespace whip::python

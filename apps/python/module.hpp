@@ -1,0 +1,36 @@
+// The Python module `whip` (pybind11): what the pieces share.
+#pragma once
+#include <memory>
+#include <string>
+
+#include <pybind11/pybind11.h>
+
+#include <whip/core/data.hpp>
+#include <whip/core/model.hpp>
+#include <whip/core/presets.hpp>
+#include <whip/integrators/integrator.hpp>
+
+namespace whip::python {
+
+namespace py = pybind11;
+
+// A model as Python holds it: the configuration it was built from (what the
+// task needs), the immutable Model and one scratch Data for the short calls
+// (forward, inverse, ...), which keep the GIL and so never share it.
+struct PyModel {
+  explicit PyModel(ModelConfig c) : config(std::move(c)), model(config.build()), data(model) {}
+  ModelConfig config;
+  Model model;
+  Data data;
+};
+
+// "semi-implicit-euler", ... with the step and tolerances; InputError names a bad one.
+IntegratorOptions integrator_options(const std::string& kind, double dt, double rtol, double atol);
+
+void bind_model(py::module_& m);
+void bind_dynamics(py::module_& m);
+void bind_simulate(py::module_& m);
+void bind_task(py::module_& m);
+void bind_studies(py::module_& m);
+
+}  // namespace whip::python

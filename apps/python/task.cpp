@@ -1,0 +1,146 @@
+// whip.Task: the whip-targeting task (thesis ch. 7, 8) through the studies'
+// set-up (apps/studies/task_study.hpp): evaluate, and optimize with a progress
+// callback. Both release the GIL; the callback takes it back for each call.
+#include <exception>
+#include <memory>
+#include <optional>
+
+#include <pybind11/eigen.h>
+#include <pybind11/functional.h>
+#include <pybind11/stl.h>
+
+#include "apps/python/module.hpp"
+#include <whip/optimize/thesis_data.hpp>
+#include <whip/studies/task_study.hpp>
+
+namespace whip::python {
+namespace {
+
+struct PyTask {
+  studies::TaskSetup setup;
+  const WhipTask& task() const { return *setup.task; }
+};
+
+std::shared_ptr<PyTask> make(const std::string& kind_name, const std::shared_ptr<PyModel>& model,
+                             std::optional<Vec3> target, int target_index, double duration, double activation_time,
+                             const std::string& integrator, double dt, const std::string& movement) {
+  studies::TaskSetupOptions o;
+  o.kind = parse_task_kind(kind_name);
+  o.model = model ? model->config : studies::fitted_task_model(o.kind);
+  o.target = target;
+  o.target_index = target_index;
+  o.duration = duration;
+  o.activation_time = activation_time;
+  o.integrator = integrator_options(integrator, dt, 1e-8, 1e-10);
+  o.movement = parse_movement_family(movement);
+  auto t = std::make_shared<PyTask>();
+  t->setup = studies::make_task(o);
+  return t;
+}
+
+py::dict evaluation_dict(const TaskEvaluation& e) {
+  py::dict d;
+  d["ok"] = e.ok;
+  d["message"] = e.message;
+  d["L_star"] = e.L_star;
+  d["t_star"] = e.t_star;
+  d["L_star_continuous"] = e.L_star_continuous;
+  d["t_star_continuous"] = e.t_star_continuous;
+  d["tip_at_min"] = Eigen::VectorXd(e.tip_at_min);
+  d["steps"] = e.steps;
+  return d;
+}
+
+py::dict evaluate(const PyTask& t, const Eigen::VectorXd& params) {
+  t.task().check_parameters(params);
+  TaskEvaluation e;
+  {
+    py::gil_scoped_release release;
+    e = t.task().evaluate(params);
+  }
+  return evaluation_dict(e);
+}
+
+py::dict optimize(const PyTask& t, int evaluations, const std::string& algorithm, unsigned seed,
+                  std::optional<Eigen::VectorXd> x0, const std::string& polish, int polish_evaluations,
+                  const std::string& out_dir, const std::function<void(int, double)>& progress) {
+  studies::TaskOptimizationOptions o;
+  o.optimizer.algorithm = algorithm;
+  o.optimizer.max_evaluations = evaluations;
+  o.optimizer.seed = seed;
+  o.polish.algorithm = polish;
+  o.polish.evaluations = polish.empty() ? 0 : polish_evaluations;
+  if (x0) o.x0 = *x0;
+  o.out_dir = out_dir;
+  // The callback runs with the GIL held; its first exception (KeyboardInterrupt
+  // included) stops further calls and is raised when the optimisation returns.
+  std::exception_ptr callback_error;
+  std::function<void(int, double)> report;
+  if (progress)
+    report = [&](int index, double best) {
+      py::gil_scoped_acquire acquire;
+      if (callback_error) return;
+      try {
+        if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+        progress(index, best);
+      } catch (...) {
+        callback_error = std::current_exception();
+      }
+    };
+  studies::TaskOptimization r;
+  {
+    py::gil_scoped_release release;
+    r = studies::optimize_task(t.task(), o, report);
+  }
+  if (callback_error) std::rethrow_exception(callback_error);
+  py::dict d;
+  d["L_star"] = r.result.best_value;
+  d["params"] = r.result.best_params;
+  d["names"] = t.task().parameter_names();
+  d["evaluations"] = r.result.evaluations();
+  d["failed"] = r.failed;
+  d["best_phase"] = r.result.best_phase;
+  d["wall_s"] = r.result.wall_s();
+  d["best"] = evaluation_dict(r.best);
+  return d;
+}
+
+}  // namespace
+
+void bind_task(py::module_& m) {
+  py::class_<PyTask, std::shared_ptr<PyTask>>(m, "Task", "The whip-targeting task (thesis ch. 7 planar, ch. 8 spatial).")
+      .def(py::init(&make), py::arg("kind") = "planar", py::arg("model") = nullptr, py::arg("target") = py::none(),
+           py::arg("target_index") = 1, py::arg("duration") = 3.0, py::arg("activation_time") = 0.1,
+           py::arg("integrator") = "semi-implicit-euler", py::arg("dt") = 1e-4, py::arg("movement") = "single",
+           "kind 'planar' or 'spatial'; model: a Model with that arm (default: the fitted whip, table 6.1); target "
+           "(x, y, z) [m] (default 0.01 m beyond full reach; spatial: table 8.2's target_index 1, 2, 3); T, t0 [s]; "
+           "movement 'single', 'two' or 'oscillation'.")
+      .def_property_readonly("parameter_names", [](const PyTask& t) { return t.task().parameter_names(); })
+      .def_property_readonly("lower", [](const PyTask& t) { return t.task().space().lower; })
+      .def_property_readonly("upper", [](const PyTask& t) { return t.task().space().upper; })
+      .def_property_readonly("target", [](const PyTask& t) { return Eigen::VectorXd(t.task().options().target); })
+      .def_property_readonly("model_description", [](const PyTask& t) { return t.setup.model_description; })
+      .def("evaluate", &evaluate, py::arg("params"),
+           "One movement: a dict with L_star [m] (closest tip-to-target distance), t_star [s], "
+           "L_star_continuous, tip_at_min, ok, message, steps.")
+      .def("optimize", &optimize, py::arg("evaluations") = 600, py::arg("algorithm") = "direct-l",
+           py::arg("seed") = 0u, py::arg("x0") = py::none(), py::arg("polish") = "", py::arg("polish_evaluations") = 0,
+           py::arg("out_dir") = "", py::arg("progress") = nullptr,
+           "Minimise L* within the movement family's bounds (NLopt). progress(index, best_L) is called after every "
+           "evaluation. With out_dir: evaluations.csv and best.json there. Returns L_star, params, names, "
+           "evaluations, failed, best_phase, wall_s, best (the evaluation at the optimum).");
+  m.def(
+      "thesis_optimum",
+      [](const std::string& task, const std::string& whip, int target) {
+        const ThesisOptimum o = thesis_optimum(task, whip, target);
+        py::dict d;
+        d["params"] = o.params_vector();
+        d["L_star"] = o.L_star;
+        d["table"] = o.table;
+        return d;
+      },
+      py::arg("task") = "planar", py::arg("whip") = "fitted", py::arg("target") = 1,
+      "An optimum the thesis reports (tables 7.3, 7.5, 8.2): params and its L_star.");
+}
+
+}  // namespace whip::python
