@@ -69,10 +69,10 @@ add_library(whip_lib
 add_dependencies(whip_lib whip_build_info)
 add_library(whip::whip ALIAS whip_lib)
 set_target_properties(whip_lib PROPERTIES OUTPUT_NAME whip)
-# Headers: <whip/dynamics/aba.hpp> from the staged build/include (cmake/WhipPackage.cmake)
-# and the install's P/include; the source root too, for the project's own "core/..." form.
+# Headers: the source root for the project's own "core/..." form; the install's
+# P/include for <whip/dynamics/aba.hpp>. In the build tree that form comes from
+# the staged build/include (cmake/WhipPackage.cmake: whip_staged_headers).
 target_include_directories(whip_lib PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-                                           $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
                                            $<INSTALL_INTERFACE:include> $<INSTALL_INTERFACE:include/whip>)
 set_target_properties(whip_lib PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME whip)
 target_link_libraries(whip_lib PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE fmt::fmt)  # json: core/provenance.hpp

@@ -1,9 +1,10 @@
 # The installable package (issue 20).
 #
 # Build tree: build/include/whip/<layer> links to each layer's folder, so that
-# `#include <whip/dynamics/aba.hpp>` works for in-project code (examples/,
-# apps/python) as it does for an installed package; build/share/whip/plots links
-# to apps/plots, where build/whip finds its plot scripts.
+# `#include <whip/dynamics/aba.hpp>` works for in-project code (apps/python,
+# through the whip_staged_headers target) as it does for an installed package;
+# build/share/whip/plots links to apps/plots, where build/whip finds its plot
+# scripts.
 #
 # Install (cmake --install build --prefix P):
 #   P/lib/libwhip.a, P/lib/libwhip_studies.a   (position-independent code)
@@ -24,6 +25,9 @@ foreach(_layer IN LISTS WHIP_LAYERS)
 endforeach()
 file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/apps/studies ${WHIP_STAGED_INCLUDE}/studies SYMBOLIC)
 file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/apps/plots ${CMAKE_CURRENT_BINARY_DIR}/share/whip/plots SYMBOLIC)
+# In-project code written in the installed form links this (apps/python does).
+add_library(whip_staged_headers INTERFACE)
+target_include_directories(whip_staged_headers INTERFACE ${CMAKE_CURRENT_BINARY_DIR}/include)
 
 set(WHIP_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/whip)
 install(TARGETS whip_lib whip_studies EXPORT whipTargets

@@ -48,7 +48,7 @@ else()
   set(WHIP_INSTALL_TEST_PYTHON - -)
 endif()
 add_test(NAME install_example
-         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install_example.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install_example.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                  ${WHIP_INSTALL_TEST_PYTHON})
 set_tests_properties(install_example PROPERTIES TIMEOUT 600 LABELS install)
 

@@ -3,14 +3,14 @@
 # runs examples/ against it with find_package(whip CONFIG REQUIRED), and checks
 # that the installed whip executable, its plot scripts and the Python module
 # are where the package says (ctest install_example).
-#   install_example.sh BUILD_DIR SOURCE_DIR PYTHON PYTHON_INSTALL_DIR
+#   install_example.sh CMAKE BUILD_DIR SOURCE_DIR PYTHON PYTHON_INSTALL_DIR
 set -eu
-build=$1 source=$2 python=$3 pydir=$4
+cmake=$1 build=$2 source=$3 python=$4 pydir=$5
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/whip-install.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
 prefix=$tmp/prefix
 
-cmake --install "$build" --prefix "$prefix" > "$tmp/install.log" || { cat "$tmp/install.log"; exit 1; }
+"$cmake" --install "$build" --prefix "$prefix" > "$tmp/install.log" || { cat "$tmp/install.log"; exit 1; }
 for f in include/whip/dynamics/aba.hpp include/whip/studies/task_study.hpp lib/cmake/whip/whipConfig.cmake \
          lib/cmake/whip/whipConfigVersion.cmake bin/whip share/whip/plots/plot_energy.py \
          share/whip/data/presets/fitted.json; do
@@ -21,9 +21,9 @@ if grep -n -- "-march=native\|$source" "$prefix"/lib/cmake/whip/whipTargets*.cma
   echo "install_example: the exported targets name a build-machine flag or the source tree"; exit 1
 fi
 
-cmake -S "$source/examples" -B "$tmp/example" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix" \
+"$cmake" -S "$source/examples" -B "$tmp/example" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix" \
   > "$tmp/configure.log" 2>&1 || { cat "$tmp/configure.log"; exit 1; }
-cmake --build "$tmp/example" > "$tmp/build.log" 2>&1 || { cat "$tmp/build.log"; exit 1; }
+"$cmake" --build "$tmp/example" > "$tmp/build.log" 2>&1 || { cat "$tmp/build.log"; exit 1; }
 out=$("$tmp/example/whip_example")
 echo "$out"
 echo "$out" | grep -q "^27 DOF" || { echo "install_example: expected 27 DOF"; exit 1; }

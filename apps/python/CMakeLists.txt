@@ -27,7 +27,7 @@ message(STATUS "Python module whip: ${Python_EXECUTABLE} ${Python_VERSION}, pybi
 file(GLOB WHIP_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 pybind11_add_module(whip_python ${WHIP_PYTHON_SOURCES})
 set_target_properties(whip_python PROPERTIES OUTPUT_NAME whip LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
-target_link_libraries(whip_python PRIVATE whip::studies fmt::fmt)
+target_link_libraries(whip_python PRIVATE whip::studies whip_staged_headers fmt::fmt)
 whip_set_warnings(whip_python)
 
 set(WHIP_PYTHON_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/site-packages

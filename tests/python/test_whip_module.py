@@ -232,6 +232,21 @@ def test_energy_study_release_reproduces_the_drift_signs():
     assert five["trend_rel"] > 10 * five["trend_stderr_rel"]
 
 
+def test_identify_recovers_table_6_1_and_its_own_modes():
+    (fit,) = whip.identify(0.45, 29.24, [25], total_length=1.8, total_mass=0.3)
+    assert fit["converged"] and fit["nodes"] == 25
+    # Table 6.1: k = 0.242 N m/rad, b = 0.092 N m s/rad.
+    assert fit["stiffness"] == pytest.approx(0.242, abs=5e-4)
+    assert fit["damping"] == pytest.approx(0.092, abs=5e-4)
+    # The whip built from the fit has that lowest mode (the engine's linearisation, not the fit's matrices).
+    model = whip.Model.from_parameters(25, length=1.8 / 25, mass=0.3 / 25, stiffness=fit["stiffness"],
+                                       damping=fit["damping"])
+    modes = whip.modes(model)
+    lowest = int(np.argmax(modes["decay_time_s"]))
+    assert modes["frequency_hz"][lowest] == pytest.approx(0.45, rel=1e-6)
+    assert modes["decay_time_s"][lowest] == pytest.approx(29.24, rel=1e-6)
+
+
 @pytest.mark.parametrize("call, quantity", [
     (lambda: whip.forward(PENDULUM.model(), np.zeros(3), np.zeros(2)), "q has size 3"),
     (lambda: whip.inverse(PENDULUM.model(), np.zeros(2), np.zeros(2), np.zeros(5)), "qdd has size 5"),
