@@ -43,7 +43,7 @@ endif()
 # The installable package (issue 20): cmake --install to a temporary prefix,
 # then examples/ configured with find_package(whip CONFIG REQUIRED), built and run.
 if(TARGET whip_python)
-  set(WHIP_INSTALL_TEST_PYTHON ${Python_EXECUTABLE} ${WHIP_PYTHON_INSTALL_DIR})
+  set(WHIP_INSTALL_TEST_PYTHON ${WHIP_PYTHON_EXECUTABLE} ${WHIP_PYTHON_INSTALL_DIR})
 else()
   set(WHIP_INSTALL_TEST_PYTHON - -)
 endif()
@@ -55,7 +55,7 @@ set_tests_properties(install_example PROPERTIES TIMEOUT 600 LABELS install)
 # The Python module's pytest suite (label python): from the build tree, against the C++ CLI.
 if(TARGET whip_python)
   add_test(NAME python_module
-           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+           COMMAND ${WHIP_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python_module PROPERTIES LABELS python TIMEOUT 600
                        ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;WHIP_EXE=$<TARGET_FILE:whip>")
 endif()

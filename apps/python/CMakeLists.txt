@@ -22,6 +22,8 @@ foreach(_module numpy pytest)
                         "module and its tests need; or pass -DWHIP_BUILD_PYTHON=OFF")
   endif()
 endforeach()
+# For tests/CMakeLists.txt (FindPython's results are local to this folder).
+set(WHIP_PYTHON_EXECUTABLE ${Python_EXECUTABLE} CACHE INTERNAL "The interpreter the Python module is built for")
 message(STATUS "Python module whip: ${Python_EXECUTABLE} ${Python_VERSION}, pybind11 ${pybind11_VERSION}")
 
 file(GLOB WHIP_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
