@@ -42,22 +42,34 @@ endif()
 
 # The installable package (issue 20): cmake --install to a temporary prefix,
 # then examples/ configured with find_package(whip CONFIG REQUIRED), built and run.
-if(TARGET whip_python)
+# Under the sanitizers the example links the sanitizer runtimes, and the
+# installed module's import is left to python_module (which preloads them).
+if(TARGET whip_python AND NOT WHIP_SANITIZE)
   set(WHIP_INSTALL_TEST_PYTHON ${WHIP_PYTHON_EXECUTABLE} ${WHIP_PYTHON_INSTALL_DIR})
 else()
   set(WHIP_INSTALL_TEST_PYTHON - -)
 endif()
+if(WHIP_SANITIZE)
+  set(WHIP_INSTALL_TEST_LDFLAGS -fsanitize=address,undefined)
+else()
+  set(WHIP_INSTALL_TEST_LDFLAGS "")
+endif()
 add_test(NAME install_example
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install_example.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
-                 ${WHIP_INSTALL_TEST_PYTHON})
+                 ${WHIP_INSTALL_TEST_PYTHON} "${WHIP_INSTALL_TEST_LDFLAGS}")
 set_tests_properties(install_example PROPERTIES TIMEOUT 600 LABELS install)
 
 # The Python module's pytest suite (label python): from the build tree, against the C++ CLI.
 if(TARGET whip_python)
   add_test(NAME python_module
            COMMAND ${WHIP_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
-  set_tests_properties(python_module PROPERTIES LABELS python TIMEOUT 600
-                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;WHIP_EXE=$<TARGET_FILE:whip>")
+  set(WHIP_PYTEST_ENV "PYTHONPATH=${PROJECT_BINARY_DIR}/python;WHIP_EXE=$<TARGET_FILE:whip>")
+  if(WHIP_SANITIZE)  # an instrumented module loads into python only after the sanitizer runtimes
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE _asan OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so OUTPUT_VARIABLE _ubsan OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND WHIP_PYTEST_ENV "LD_PRELOAD=${_asan}:${_ubsan}" "ASAN_OPTIONS=detect_leaks=0:alloc_dealloc_mismatch=0")
+  endif()
+  set_tests_properties(python_module PROPERTIES LABELS python TIMEOUT 600 ENVIRONMENT "${WHIP_PYTEST_ENV}")
 endif()
 
 # The exit-code table and result provenance (with the cross-check's verdicts in MuJoCo builds).

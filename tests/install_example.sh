@@ -3,9 +3,10 @@
 # runs examples/ against it with find_package(whip CONFIG REQUIRED), and checks
 # that the installed whip executable, its plot scripts and the Python module
 # are where the package says (ctest install_example).
-#   install_example.sh CMAKE BUILD_DIR SOURCE_DIR PYTHON PYTHON_INSTALL_DIR
+#   install_example.sh CMAKE BUILD_DIR SOURCE_DIR PYTHON PYTHON_INSTALL_DIR [LDFLAGS]
+# (PYTHON '-': no module to check; LDFLAGS: the example's link flags, e.g. the sanitizers')
 set -eu
-cmake=$1 build=$2 source=$3 python=$4 pydir=$5
+cmake=$1 build=$2 source=$3 python=$4 pydir=$5 ldflags=${6:-}
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/whip-install.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
 prefix=$tmp/prefix
@@ -22,6 +23,7 @@ if grep -n -- "-march=native\|$source" "$prefix"/lib/cmake/whip/whipTargets*.cma
 fi
 
 "$cmake" -S "$source/examples" -B "$tmp/example" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix" \
+  -DCMAKE_EXE_LINKER_FLAGS="$ldflags" \
   > "$tmp/configure.log" 2>&1 || { cat "$tmp/configure.log"; exit 1; }
 "$cmake" --build "$tmp/example" > "$tmp/build.log" 2>&1 || { cat "$tmp/build.log"; exit 1; }
 out=$("$tmp/example/whip_example")
@@ -35,6 +37,6 @@ cd "$tmp"
 "$prefix/bin/whip" modes --whip short --plot "$tmp/plots" > /dev/null
 test -s "$tmp/plots/modes.png" || { echo "install_example: whip modes --plot drew nothing"; exit 1; }
 
-# The installed Python module (PYTHON is '-' in a build without it).
+# The installed Python module.
 [ "$python" = "-" ] || PYTHONPATH="$prefix/$pydir" "$python" -c "import whip, sys; assert whip.__file__.startswith('$prefix'), whip.__file__; print('python:', whip.__file__)"
 echo "install_example: ok"
