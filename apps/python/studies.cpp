@@ -1,11 +1,15 @@
 // The studies (apps/studies) as Python calls, the GIL released while they run.
-// Chapter 4's energy study (figures 4-4, 4-5) and chapter 6's k, b identification (table 6.1).
+// Chapter 4's energy study (figures 4-4, 4-5), chapter 6's k, b identification
+// (table 6.1) and its decay fit (figure 6-5).
+#include <memory>
 #include <optional>
 #include <vector>
 
+#include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
 #include "apps/python/module.hpp"
+#include <whip/studies/decay_study.hpp>
 #include <whip/studies/energy_study.hpp>
 #include <whip/studies/identification.hpp>
 
@@ -80,6 +84,49 @@ py::list identify(double frequency_hz, double decay_time_s, const std::vector<in
   return out;
 }
 
+py::dict damped_sine(const DampedSine& d) {
+  py::dict out;
+  out["amplitude"] = d.amplitude;
+  out["decay_rate"] = d.decay_rate;
+  out["decay_time_s"] = d.decay_time();
+  out["frequency_hz"] = d.frequency_hz;
+  out["phase"] = d.phase;
+  return out;
+}
+
+py::dict decay_study(const std::shared_ptr<PyModel>& model, std::optional<double> tip_offset,
+                     std::optional<double> angle, double duration, double sample_rate, const std::string& integrator,
+                     double dt) {
+  studies::DecayStudyOptions o;
+  o.model = model ? model->config : preset("fitted");
+  o.tip_offset = tip_offset;
+  o.angle = angle;
+  o.experiment.duration = duration;
+  o.experiment.sample_rate = sample_rate;
+  o.integrator = integrator_options(integrator, dt, 1e-8, 1e-10);
+  studies::DecayStudyResult r;
+  {
+    py::gil_scoped_release release;
+    r = studies::run_decay_study(o);
+  }
+  const DecayExperimentResult& e = r.result;
+  py::dict d;
+  d["t"] = e.time;
+  d["tip_x"] = e.tip_x;
+  d["angle"] = r.angle;
+  d["tip_offset"] = r.tip_offset;
+  d["fft_peak_hz"] = e.fft_peak_hz;
+  d["start"] = damped_sine(e.fit.start);
+  d["fit"] = damped_sine(e.fit.fit);
+  d["rms_residual"] = e.fit.rms_residual;
+  d["converged"] = e.fit.converged;
+  d["message"] = e.fit.message;
+  d["linear_frequency_hz"] = e.linear_frequency_hz;
+  d["linear_decay_time_s"] = e.linear_decay_time_s;
+  d["wall_s"] = e.wall_s;
+  return d;
+}
+
 }  // namespace
 
 void bind_studies(py::module_& m) {
@@ -95,6 +142,13 @@ void bind_studies(py::module_& m) {
         py::arg("total_length"), py::arg("total_mass"),
         "Chapter 6's identification (as `whip fit`): a uniform whip's k, b from its lowest mode's frequency [Hz] "
         "and decay time [s], for each N. One dict per N: stiffness, damping, the fitted mode, converged, message.");
+  m.def("decay_study", &decay_study, py::arg("model") = nullptr, py::kw_only(), py::arg("tip_offset") = py::none(),
+        py::arg("angle") = py::none(), py::arg("duration") = 20.0, py::arg("sample_rate") = 500.0,
+        py::arg("integrator") = "semi-implicit-euler", py::arg("dt") = 1e-4,
+        "Figure 6-5 (as `whip decay-fit`): a planar whip on the fixed pivot (default: the fitted whip) released "
+        "with its tip tip_offset m out (default 0.2) or from `angle`; eq. 6.1 fitted to the tip's x(t). Returns t, "
+        "tip_x, fft_peak_hz, start, fit (amplitude, decay_rate, decay_time_s, frequency_hz, phase), rms_residual, "
+        "converged, and the lowest linear mode (linear_frequency_hz, linear_decay_time_s).");
 }
 
 }  // namespace whip::python

@@ -247,6 +247,23 @@ def test_identify_recovers_table_6_1_and_its_own_modes():
     assert modes["decay_time_s"][lowest] == pytest.approx(29.24, rel=1e-6)
 
 
+def test_decay_study_fits_the_lowest_mode():
+    # Figure 6-5 (README: f = 0.44986 Hz, tau = 29.49 s over 20 s, against the linear 0.45001 Hz, 29.17 s).
+    d = whip.decay_study(duration=20.0)
+    assert d["converged"] and d["tip_offset"] == pytest.approx(0.2, rel=1e-12)
+    assert len(d["t"]) == len(d["tip_x"]) == 10001
+    assert d["tip_x"][0] == pytest.approx(0.2, rel=1e-12)
+    assert d["fit"]["frequency_hz"] == pytest.approx(0.44986, abs=5e-5)
+    assert d["fit"]["decay_time_s"] == pytest.approx(29.49, abs=0.05)
+    fitted = whip.modes(whip.Model.preset("fitted"))
+    lowest = int(np.argmax(fitted["decay_time_s"]))
+    assert d["linear_frequency_hz"] == pytest.approx(fitted["frequency_hz"][lowest], rel=1e-9)
+    # The fitted curve follows the record (eq. 6.1: x = C e^(-t/tau) sin(2 pi f t + phi)).
+    f = d["fit"]
+    model_x = f["amplitude"] * np.exp(-f["decay_rate"] * d["t"]) * np.sin(2 * np.pi * f["frequency_hz"] * d["t"] + f["phase"])
+    assert np.sqrt(np.mean((model_x - d["tip_x"]) ** 2)) == pytest.approx(d["rms_residual"], rel=1e-6)
+
+
 @pytest.mark.parametrize("call, quantity", [
     (lambda: whip.forward(PENDULUM.model(), np.zeros(3), np.zeros(2)), "q has size 3"),
     (lambda: whip.inverse(PENDULUM.model(), np.zeros(2), np.zeros(2), np.zeros(5)), "qdd has size 5"),
