@@ -176,17 +176,31 @@ def test_simulate_matches_the_cli(tmp_path):
 
 
 def test_simulate_releases_the_gil():
+    # With a 1 s switch interval no thread hands the GIL over within the 0.1 s
+    # simulation unless the call releases it: the main thread's counter then
+    # moves only while the worker is inside the C++ call if it was released.
+    import sys
     model = whip.Model.preset("fitted")
-    done = []
-    worker = threading.Thread(target=lambda: done.append(whip.simulate(model, np.full(model.nv, 0.1), duration=4.0)))
-    worker.start()
-    spins = 0
-    while worker.is_alive():
-        spins += 1
-    worker.join()
-    assert done and len(done[0]["t"]) == 401
-    # While the simulation held the GIL this thread could not run at all.
-    assert spins > 10000
+    q0 = np.full(model.nv, 0.1)
+    counter, during, done = [0], [], []
+
+    def work():
+        before = counter[0]
+        done.append(whip.simulate(model, q0, duration=3.0))
+        during.append(counter[0] - before)
+
+    interval = sys.getswitchinterval()
+    sys.setswitchinterval(1.0)
+    try:
+        worker = threading.Thread(target=work)
+        worker.start()
+        while worker.is_alive():
+            counter[0] += 1
+        worker.join()
+    finally:
+        sys.setswitchinterval(interval)
+    assert done and len(done[0]["t"]) == 301
+    assert during[0] > 1000
 
 
 def test_evaluate_at_the_fitted_thesis_optimum():
