@@ -215,6 +215,15 @@ def test_evaluate_at_the_fitted_thesis_optimum():
     assert e["L_star_continuous"] <= e["L_star"]
 
 
+@pytest.mark.parametrize("target, L_mujoco", [(1, 0.049918), (3, 0.135904)])
+def test_evaluate_the_spatial_thesis_optima(target, L_mujoco):
+    # Table 8.2's movements on the 54-DOF spatial task; MuJoCo 2.2.2's L* (docs/mujoco-crosscheck.md).
+    task = whip.Task("spatial", target_index=target)
+    assert len(task.parameter_names) == 9
+    e = task.evaluate(whip.thesis_optimum("spatial", "fitted", target)["params"])
+    assert e["ok"] and e["L_star"] == pytest.approx(L_mujoco, abs=1e-6)
+
+
 def test_optimize_reports_progress():
     task = whip.Task("planar", model=whip.Model.preset("short", arm="planar"), duration=1.5)
     seen = []
