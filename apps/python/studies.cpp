@@ -1,6 +1,6 @@
 // The studies (apps/studies) as Python calls, the GIL released while they run.
-// Chapter 4's energy study (figures 4-4, 4-5), chapter 6's k, b identification
-// (table 6.1) and its decay fit (figure 6-5).
+// Chapter 4's energy study (figures 4-4, 4-5), section 5.2.2's spectra (figure
+// 5-2), chapter 6's k, b identification (table 6.1) and its decay fit (figure 6-5).
 #include <memory>
 #include <optional>
 #include <vector>
@@ -9,9 +9,11 @@
 #include <pybind11/stl.h>
 
 #include "apps/python/module.hpp"
+#include <whip/core/error.hpp>
 #include <whip/studies/decay_study.hpp>
 #include <whip/studies/energy_study.hpp>
 #include <whip/studies/identification.hpp>
+#include <whip/studies/spectrum_study.hpp>
 
 namespace whip::python {
 namespace {
@@ -127,6 +129,51 @@ py::dict decay_study(const std::shared_ptr<PyModel>& model, std::optional<double
   return d;
 }
 
+py::object peak(const std::optional<SpectralPeak>& p) {
+  if (!p) return py::none();
+  py::dict d;
+  d["frequency_hz"] = p->frequency_hz;
+  d["bin_frequency_hz"] = p->bin_frequency_hz;
+  d["magnitude"] = p->magnitude;
+  return std::move(d);
+}
+
+py::list spectrum_study(const std::shared_ptr<PyModel>& model, const std::vector<double>& dampings, double duration,
+                        double segment_start, double segment_end, int padded_length, const std::string& integrator,
+                        double dt) {
+  if (!model) throw InputError("model: expected a whip.Model (a planar chain on the fixed pivot)");
+  studies::SpectrumStudyOptions o;
+  o.runs = studies::damping_runs(model->config, dampings, false);
+  o.integrator = integrator_options(integrator, dt, 1e-8, 1e-10);
+  o.experiment.duration = duration;
+  o.experiment.segment_start = segment_start;
+  o.experiment.segment_end = segment_end;
+  o.experiment.padded_length = padded_length;
+  std::vector<studies::SpectrumRun> runs;
+  {
+    py::gil_scoped_release release;
+    runs = studies::run_spectrum_study(o);
+  }
+  py::list out;
+  for (const studies::SpectrumRun& run : runs) {
+    const SpectrumExperimentResult& r = run.result;
+    const Spectrum& sp = r.analysis.spectrum;
+    const Eigen::Index bins = sp.magnitude.size();
+    py::dict d;
+    d["damping"] = run.damping;
+    d["t"] = r.time;
+    d["angle"] = r.angle;  // q_N
+    d["frequency_hz"] = Eigen::VectorXd(Eigen::VectorXd::LinSpaced(bins, 0.0, sp.frequency(bins - 1)));
+    d["magnitude"] = sp.magnitude;  // Hann, zero-padded, single-sided amplitude
+    d["dominant"] = peak(r.analysis.dominant);
+    d["raw"] = peak(r.analysis.raw);
+    d["theory_hz"] = r.theory_hz;
+    d["theory_decay_s"] = r.theory_decay_s;
+    out.append(d);
+  }
+  return out;
+}
+
 }  // namespace
 
 void bind_studies(py::module_& m) {
@@ -142,6 +189,12 @@ void bind_studies(py::module_& m) {
         py::arg("total_length"), py::arg("total_mass"),
         "Chapter 6's identification (as `whip fit`): a uniform whip's k, b from its lowest mode's frequency [Hz] "
         "and decay time [s], for each N. One dict per N: stiffness, damping, the fitted mode, converged, message.");
+  m.def("spectrum_study", &spectrum_study, py::arg("model"), py::arg("dampings") = std::vector<double>{},
+        py::kw_only(), py::arg("duration") = 300.0, py::arg("segment_start") = 20.0, py::arg("segment_end") = 60.0,
+        py::arg("padded_length") = 1 << 20, py::arg("integrator") = "semi-implicit-euler", py::arg("dt") = 1e-4,
+        "Section 5.2.2 (as `whip spectrum`): the planar chain on the fixed pivot excited by eq. 4.1, q_N recorded "
+        "at 500 Hz, the segment Hann-windowed and zero-padded. One dict per damping (none given: the model's own): "
+        "t, angle, frequency_hz, magnitude, dominant and raw peaks, theory_hz (the linear modes).");
   m.def("decay_study", &decay_study, py::arg("model") = nullptr, py::kw_only(), py::arg("tip_offset") = py::none(),
         py::arg("angle") = py::none(), py::arg("duration") = 20.0, py::arg("sample_rate") = 500.0,
         py::arg("integrator") = "semi-implicit-euler", py::arg("dt") = 1e-4,

@@ -270,6 +270,21 @@ def test_identify_recovers_table_6_1_and_its_own_modes():
     assert modes["decay_time_s"][lowest] == pytest.approx(29.24, rel=1e-6)
 
 
+def test_spectrum_study_finds_the_lowest_mode():
+    # README: N = 3, (l, m, k, b) = (0.1, 0.02, 0.05, 0.001): refined peak 1.16822 Hz, theory 1.16823 Hz.
+    model = whip.Model.from_parameters(3, length=0.1, mass=0.02, stiffness=0.05, damping=0.001)
+    (run,) = whip.spectrum_study(model)
+    assert run["damping"] == pytest.approx(0.001)
+    assert run["dominant"]["frequency_hz"] == pytest.approx(1.16822, abs=2e-5)
+    lowest = whip.modes(model)["frequency_hz"][0]
+    assert run["theory_hz"][0] == pytest.approx(lowest, rel=1e-9)
+    assert run["dominant"]["frequency_hz"] == pytest.approx(lowest, abs=1e-4)
+    k = int(np.argmax(run["magnitude"]))
+    assert run["frequency_hz"][k] == pytest.approx(run["dominant"]["bin_frequency_hz"], abs=1e-12)
+    two = whip.spectrum_study(model, [0.0, 0.0005], duration=70.0)
+    assert [r["damping"] for r in two] == [0.0, 0.0005]
+
+
 def test_decay_study_fits_the_lowest_mode():
     # Figure 6-5 (README: f = 0.44986 Hz, tau = 29.49 s over 20 s, against the linear 0.45001 Hz, 29.17 s).
     d = whip.decay_study(duration=20.0)
