@@ -1,5 +1,5 @@
 // The studies (apps/studies) as Python calls, the GIL released while they run.
-// Chapter 4's energy study (figures 4-4, 4-5), section 5.2.2's spectra (figure
+// Chapter 4's energy study (figures 4-4, 4-5) and work-precision study, section 5.2.2's spectra (figure
 // 5-2), chapter 6's k, b identification (table 6.1) and its decay fit (figure 6-5).
 #include <memory>
 #include <optional>
@@ -14,6 +14,7 @@
 #include <whip/studies/energy_study.hpp>
 #include <whip/studies/identification.hpp>
 #include <whip/studies/spectrum_study.hpp>
+#include <whip/studies/work_precision_study.hpp>
 
 namespace whip::python {
 namespace {
@@ -174,6 +175,51 @@ py::list spectrum_study(const std::shared_ptr<PyModel>& model, const std::vector
   return out;
 }
 
+py::dict work_precision_run(const WorkPrecisionRun& r) {
+  py::dict d;
+  d["label"] = r.config.label;
+  d["dt"] = r.config.options.dt;
+  d["rtol"] = r.config.options.rtol;
+  d["ok"] = r.ok;
+  d["message"] = r.message;
+  d["steps"] = r.stats.steps;
+  d["evaluations"] = r.stats.evaluations;
+  d["wall_s"] = r.wall_s;
+  d["max_energy_error_rel"] = r.max_energy_error_rel;
+  d["tip"] = Eigen::VectorXd(r.tip);
+  d["tip_error"] = r.tip_error;
+  return d;
+}
+
+py::dict work_precision_study(int nodes, double duration, const std::vector<std::string>& labels,
+                              const std::vector<double>& dts, const std::vector<double>& rtols, double reference_dt,
+                              double target, int repeats) {
+  studies::WorkPrecisionStudyOptions o;
+  o.c.nodes = nodes;
+  o.c.duration = duration;
+  if (!labels.empty()) o.labels = labels;
+  o.dts = dts;
+  if (!rtols.empty()) o.rtols = rtols;
+  o.reference_dt = reference_dt;
+  o.target = target;
+  o.repeats = repeats;
+  studies::WorkPrecisionStudyResult r;
+  {
+    py::gil_scoped_release release;
+    r = studies::run_work_precision_study(o);
+  }
+  py::list runs;
+  for (const WorkPrecisionRun& run : r.runs) runs.append(work_precision_run(run));
+  py::dict d;
+  d["runs"] = runs;
+  d["reference"] = work_precision_run(r.reference);
+  d["discrepancy"] = r.discrepancy;  // |reference tip - its CVODE Adams cross-check| [m]
+  d["cheapest"] = r.cheapest;        // per label: index into runs reaching the target, or -1
+  d["best"] = r.best;
+  d["baseline"] = r.baseline;
+  return d;
+}
+
 }  // namespace
 
 void bind_studies(py::module_& m) {
@@ -195,6 +241,14 @@ void bind_studies(py::module_& m) {
         "Section 5.2.2 (as `whip spectrum`): the planar chain on the fixed pivot excited by eq. 4.1, q_N recorded "
         "at 500 Hz, the segment Hann-windowed and zero-padded. One dict per damping (none given: the model's own): "
         "t, angle, frequency_hz, magnitude, dominant and raw peaks, theory_hz (the linear modes).");
+  m.def("work_precision_study", &work_precision_study, py::kw_only(), py::arg("nodes") = 10,
+        py::arg("duration") = 3.0, py::arg("labels") = std::vector<std::string>{},
+        py::arg("dts") = std::vector<double>{}, py::arg("rtols") = std::vector<double>{},
+        py::arg("reference_dt") = 1e-5, py::arg("target") = 1e-6, py::arg("repeats") = 3,
+        "The work-precision study (as `whip integrators`): chapter 4's release case (N nodes, T s) by each scheme "
+        "(labels: semi-implicit-euler, symplectic, rk4, cvode-bdf, cvode-adams; default all) at the steps dts "
+        "(default per scheme) or CVODE tolerances rtols, each run's tip error at T against RK4 at reference_dt. "
+        "Returns runs, reference, discrepancy, cheapest (per label, reaching target [m]), best, baseline.");
   m.def("decay_study", &decay_study, py::arg("model") = nullptr, py::kw_only(), py::arg("tip_offset") = py::none(),
         py::arg("angle") = py::none(), py::arg("duration") = 20.0, py::arg("sample_rate") = 500.0,
         py::arg("integrator") = "semi-implicit-euler", py::arg("dt") = 1e-4,

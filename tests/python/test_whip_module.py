@@ -285,6 +285,18 @@ def test_spectrum_study_finds_the_lowest_mode():
     assert [r["damping"] for r in two] == [0.0, 0.0005]
 
 
+def test_work_precision_study_orders():
+    r = whip.work_precision_study(nodes=3, duration=0.5, labels=["semi-implicit-euler", "rk4"], dts=[1e-3, 1e-4],
+                                  reference_dt=5e-5, repeats=1)
+    assert len(r["runs"]) == 4 and r["discrepancy"] < 1e-9
+    euler_coarse, euler_fine, rk4_coarse, _ = r["runs"]
+    assert euler_coarse["label"] == "semi-implicit-euler" and euler_coarse["dt"] == 1e-3
+    # First order: a tenth of the step, about a tenth of the error; RK4 far below.
+    assert euler_coarse["tip_error"] / euler_fine["tip_error"] == pytest.approx(10.0, rel=0.3)
+    assert rk4_coarse["tip_error"] < 1e-3 * euler_coarse["tip_error"]
+    assert r["baseline"] == 1 and r["cheapest"][0] == -1 and r["cheapest"][1] in (2, 3)
+
+
 def test_decay_study_fits_the_lowest_mode():
     # Figure 6-5 (README: f = 0.44986 Hz, tau = 29.49 s over 20 s, against the linear 0.45001 Hz, 29.17 s).
     d = whip.decay_study(duration=20.0)
