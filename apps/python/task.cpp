@@ -11,12 +11,14 @@
 
 #include "apps/python/module.hpp"
 #include <whip/optimize/thesis_data.hpp>
+#include <whip/studies/landscape_study.hpp>
 #include <whip/studies/task_study.hpp>
 
 namespace whip::python {
 namespace {
 
 struct PyTask {
+  studies::TaskSetupOptions options;  // what the studies rebuild the task from
   studies::TaskSetup setup;
   const WhipTask& task() const { return *setup.task; }
 };
@@ -34,6 +36,7 @@ std::shared_ptr<PyTask> make(const std::string& kind_name, const std::shared_ptr
   o.integrator = integrator_options(integrator, dt, 1e-8, 1e-10);
   o.movement = parse_movement_family(movement);
   auto t = std::make_shared<PyTask>();
+  t->options = o;
   t->setup = studies::make_task(o);
   return t;
 }
@@ -105,6 +108,40 @@ py::dict optimize(const PyTask& t, int evaluations, const std::string& algorithm
   return d;
 }
 
+// A slice of the landscape (section 7.5) through `centre` over two parameters.
+py::dict landscape(const PyTask& t, const std::string& param_a, const std::string& param_b,
+                   const Eigen::VectorXd& centre, double half_width, double step, int threads) {
+  studies::LandscapeStudyOptions o;
+  o.task = t.options;
+  o.slice = studies::LandscapeSlice{centre, param_a, param_b, half_width};
+  o.step = step;
+  o.threads = threads;
+  studies::LandscapeStudyResult r;
+  {
+    py::gil_scoped_release release;
+    r = studies::run_landscape_study(o);
+  }
+  const studies::LandscapeRun& run = r.runs.front();
+  const auto na = static_cast<Eigen::Index>(r.grid.a.size()), nb = static_cast<Eigen::Index>(r.grid.b.size());
+  Eigen::MatrixXd L(na, nb), t_star(na, nb);
+  for (Eigen::Index i = 0; i < na; ++i)
+    for (Eigen::Index j = 0; j < nb; ++j) {
+      const auto k = static_cast<std::size_t>(i * nb + j);
+      L(i, j) = run.result.L[k];
+      t_star(i, j) = run.result.t_star[k];
+    }
+  py::dict d;
+  d["a"] = r.grid.a;
+  d["b"] = r.grid.b;
+  d["L"] = L;  // L[i, j] at (a[i], b[j]), the other parameters at the centre
+  d["t_star"] = t_star;
+  d["failed"] = run.result.failed;
+  d["L_min"] = run.L_min;
+  d["argmin"] = run.argmin;
+  d["threads"] = r.threads;
+  return d;
+}
+
 }  // namespace
 
 void bind_task(py::module_& m) {
@@ -129,6 +166,12 @@ void bind_task(py::module_& m) {
            "Minimise L* within the movement family's bounds (NLopt). progress(index, best_L) is called after every "
            "evaluation. With out_dir: evaluations.csv and best.json there. Returns L_star, params, names, "
            "evaluations, failed, best_phase, wall_s, best (the evaluation at the optimum).");
+  m.attr("Task").attr("landscape") = py::cpp_function(
+      &landscape, py::is_method(m.attr("Task")), py::arg("param_a"), py::arg("param_b"), py::arg("centre"),
+      py::arg("half_width") = 0.1, py::arg("step") = 0.01, py::arg("threads") = 0,
+      "A slice of the landscape (section 7.5, as `whip landscape`): L* over param_a x param_b, each centre +- "
+      "half_width in steps, clipped to the bounds, the others at the centre; threads <= 0: all cores. Returns a, "
+      "b, L (len(a) x len(b)), t_star, failed, L_min, argmin.");
   m.def(
       "thesis_optimum",
       [](const std::string& task, const std::string& whip, int target) {

@@ -224,6 +224,18 @@ def test_evaluate_the_spatial_thesis_optima(target, L_mujoco):
     assert e["ok"] and e["L_star"] == pytest.approx(L_mujoco, abs=1e-6)
 
 
+def test_landscape_slice_agrees_with_evaluate():
+    task = whip.Task("planar", model=whip.Model.preset("short", arm="planar"), duration=1.5)
+    centre = whip.thesis_optimum("planar", "short")["params"]
+    r = task.landscape("phi_1f", "D", centre, half_width=0.02, step=0.01, threads=2)
+    assert r["L"].shape == (len(r["a"]), len(r["b"])) == (5, 5) and r["failed"] == 0
+    i, j = 1, 3
+    p = np.array(centre, dtype=float)
+    p[2], p[4] = r["a"][i], r["b"][j]
+    assert r["L"][i, j] == pytest.approx(task.evaluate(p)["L_star"], abs=1e-15)
+    assert r["L_min"] == pytest.approx(r["L"].min(), abs=1e-15)
+
+
 def test_optimize_reports_progress():
     task = whip.Task("planar", model=whip.Model.preset("short", arm="planar"), duration=1.5)
     seen = []
