@@ -1,5 +1,5 @@
 // PYBIND11_MODULE(whip): the error mapping and the pieces (model.cpp,
-// dynamics.cpp, simulate.cpp, task.cpp, studies.cpp).
+// dynamics.cpp, simulate.cpp, task.cpp, studies.cpp, identification.cpp).
 //   whip::InputError     -> ValueError (the message names the quantity)
 //   whip::NumericalError -> whip.NumericalError (a RuntimeError)
 //   whip::IoError        -> OSError
@@ -44,4 +44,5 @@ PYBIND11_MODULE(whip, m) {
   bind_simulate(m);
   bind_task(m);
   bind_studies(m);
+  bind_identification(m);
 }

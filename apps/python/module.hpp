@@ -32,5 +32,6 @@ void bind_dynamics(py::module_& m);
 void bind_simulate(py::module_& m);
 void bind_task(py::module_& m);
 void bind_studies(py::module_& m);
+void bind_identification(py::module_& m);
 
 }  // namespace whip::python
