@@ -171,10 +171,6 @@ ModelConfig preset_task_model(const std::string& name, TaskKind kind) {
 
 ModelConfig fitted_task_model(TaskKind kind) { return preset_task_model("fitted", kind); }
 
-ImpedanceGains task_gains(TaskKind kind) {
-  return kind == TaskKind::planar ? ImpedanceGains::planar() : ImpedanceGains::spatial();
-}
-
 TaskSetup make_task(const TaskSetupOptions& o) {
   TaskSetup r;
   r.model_description = o.model.description;
@@ -183,20 +179,21 @@ TaskSetup make_task(const TaskSetupOptions& o) {
     throw InputError(fmt::format("duration {}: expected a finite time > 0", o.duration));
   if (!(o.activation_time >= 0.0) || !std::isfinite(o.activation_time))
     throw InputError(fmt::format("activation time {}: expected a finite time >= 0", o.activation_time));
-  TaskOptions to;
+  // The target index only matters for the default target (as before: an explicit target ignores it).
+  const bool given_target = o.target || o.model.target;
+  TaskOptions to = make_task_options(*r.model, o.kind, given_target ? 1 : o.target_index);
   to.duration = o.duration;
   to.activation_time = o.activation_time;
   to.integrator = o.integrator;
   to.movement = o.movement;
   if (!(o.gains_scale > 0.0) || !std::isfinite(o.gains_scale))
     throw InputError(fmt::format("gains scale {}: expected a finite number > 0", o.gains_scale));
-  to.gains = task_gains(o.kind);
-  to.gains.K *= o.gains_scale;
+  to.gains.K *= o.gains_scale;  // make_task_options gave the kind's gains
   to.gains.B *= o.gains_scale;
   if (o.target)
     to.target = *o.target;
-  else  // a model file's target (MJCF), else the task's
-    to.target = o.model.target ? *o.model.target : default_target(*r.model, o.kind, o.target_index);
+  else if (o.model.target)  // a model file's target (MJCF)
+    to.target = *o.model.target;
   r.task = std::make_unique<WhipTask>(*r.model, o.kind, to);
   return r;
 }
