@@ -239,8 +239,9 @@ TaskOptimization optimize_task(const WhipTask& task, const TaskOptimizationOptio
   check_duration(task);
   check_start(space, o.x0);
   TaskOptimization r;
-  const std::string settings = optimization_settings_text(task, o.optimizer) + polish_settings_text(o.polish);
-  r.provenance = make_provenance(optimization_settings_text(task, o.optimizer));
+  const std::string optimization = optimization_settings_text(task, o.optimizer);  // the model's MJCF export inside
+  r.provenance = make_provenance(optimization);
+  const std::string settings = optimization + polish_settings_text(o.polish);
   std::optional<FolderLock> lock;
   std::optional<EvaluationLogWriter> log;
   EvaluationLog replay;
