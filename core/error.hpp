@@ -34,6 +34,17 @@ class NumericalError : public Error {
   std::string joint_, cause_;
 };
 
+// A numerical failure as a value, for a run that reports rather than throws
+// (a diverged simulation, an optimiser's failed evaluation): what
+// NumericalError carries. raise() throws it.
+struct NumericalFailure {
+  std::string message;  // names the time and the cause
+  double time = -1.0;   // -1 when not known
+  std::string joint;    // empty when not known
+  std::string cause;    // "singular", "non-finite", "velocity limit", "solver failure", "energy balance", ...
+  [[noreturn]] void raise() const { throw NumericalError(message, time, joint, cause); }
+};
+
 // A failed file operation: the file, the operation ("write", "close", "rename",
 // ...) and the operating system's message ("No space left on device").
 class IoError : public Error {

@@ -77,8 +77,21 @@ void OutputFile::flush() {
 }
 
 void OutputFile::record(std::string_view text) {
-  write(text);
-  flush();
+  if (file_ == nullptr) throw IoError(path_.string(), "write", "the file is already closed");
+  const long before = std::ftell(file_);  // records are flushed whole: the file ends here
+  errno = 0;
+  if (std::fwrite(text.data(), 1, text.size(), file_) == text.size() && std::fflush(file_) == 0) return;
+  const int error = errno ? errno : EIO;
+  if (mode_ != Mode::result && before >= 0) {  // drop the torn record: the log ends with a whole one
+    const int fd = ::dup(::fileno(file_));
+    std::fclose(file_);  // may flush a part of the record once more; truncated away below
+    file_ = nullptr;
+    if (fd >= 0) {
+      if (::ftruncate(fd, before) != 0) { /* the torn line stays; a resume redoes it */ }
+      ::close(fd);
+    }
+  }
+  fail("write", error);
 }
 
 void OutputFile::commit() {

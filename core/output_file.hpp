@@ -33,7 +33,8 @@ class OutputFile {
   ~OutputFile();  // removes an uncommitted result's temporary; closes a log
 
   void write(std::string_view text);
-  // A whole record (a line, the newline included by the caller): written and flushed.
+  // A whole record (a line, the newline included by the caller): written and
+  // flushed. When that fails, a log is cut back to its last whole record.
   void record(std::string_view text);
   void flush();
   // Result: flush, close and rename into place. Log: flush and close. Once only.

@@ -188,10 +188,7 @@ StepStatus Cvode::advance_to(double t_out) {
     realtype t_ret = t_;
     const int flag = CVode(m.mem, target, m.y, &t_ret, CV_NORMAL);
     if (flag < 0) {
-      if (m.singular_joint >= 0)
-        return failure(StepCode::singular, t_ret,
-                       "singular configuration at joint '" +
-                           model().joint_names[static_cast<std::size_t>(m.singular_joint)] + "'");
+      if (m.singular_joint >= 0) return singular_at(t_ret, m.singular_joint);
       return failure(StepCode::solver_failure, t_ret, fmt::format("{} ({})", flag_name(flag), m.error));
     }
     if (flag == CV_ROOT_RETURN) {  // a direction node passed its chart's max angle

@@ -37,10 +37,29 @@ void IntegratorOptions::validate() const {
   positive(dt, "dt");
   positive(rtol, "rtol");
   positive(atol, "atol");
-  positive(max_velocity, "max velocity");
+  divergence.validate();
   if (!std::isfinite(max_step) || max_step < 0.0)
     throw InputError(fmt::format("max step = {}: expected a finite number >= 0", max_step));
   if (max_steps < 1) throw InputError(fmt::format("max steps = {}: expected >= 1", max_steps));
+}
+
+void DivergencePolicy::validate() const {
+  if (!std::isfinite(max_velocity) || max_velocity <= 0.0)
+    throw InputError(fmt::format("max velocity = {}: expected a finite number > 0", max_velocity));
+  if (std::isnan(energy_tolerance)) throw InputError("energy tolerance = nan: expected a number");
+  if (!std::isfinite(balance_interval) || balance_interval < 0.0)
+    throw InputError(fmt::format("energy-balance interval = {}: expected a finite number >= 0", balance_interval));
+}
+
+const char* to_string(StepCode code) {
+  switch (code) {
+    case StepCode::ok: return "ok";
+    case StepCode::singular: return "singular";
+    case StepCode::nonfinite: return "non-finite";
+    case StepCode::velocity_limit: return "velocity limit";
+    case StepCode::solver_failure: return "solver failure";
+  }
+  return "?";
 }
 
 Integrator::Integrator(System system)
@@ -65,22 +84,29 @@ IntegratorStats Integrator::stats() const {
   return s;
 }
 
-StepStatus Integrator::failure(StepCode code, double t, const std::string& what) const {
+StepStatus Integrator::failure(StepCode code, double t, const std::string& what, const std::string& joint) const {
   StepStatus s;
   s.code = code;
   s.time = t;
   s.message = fmt::format("{} at t = {:.6f} s: {}", name(), t, what);
+  s.joint = joint;
   return s;
+}
+
+StepStatus Integrator::singular_at(double t, int joint) const {
+  const std::string& name = model().joint_names[static_cast<std::size_t>(joint)];
+  return failure(StepCode::singular, t, "singular configuration at joint '" + name + "'", name);
 }
 
 StepStatus Integrator::check_state(double t, const VectorRef& q, const VectorRef& qd) const {
   if (!q.allFinite() || !qd.allFinite()) return failure(StepCode::nonfinite, t, "non-finite state");
   Eigen::Index i = 0;
   const double v = qd.cwiseAbs().maxCoeff(&i);
-  if (v > max_velocity_)
+  if (v > max_velocity_) {
+    const std::string& joint = model().joint_names[static_cast<std::size_t>(i)];
     return failure(StepCode::velocity_limit, t,
-                   fmt::format("|qd| = {:.3g} rad/s at joint '{}' exceeds {:.3g}", v,
-                               model().joint_names[static_cast<std::size_t>(i)], max_velocity_));
+                   fmt::format("|qd| = {:.3g} rad/s at joint '{}' exceeds {:.3g}", v, joint, max_velocity_), joint);
+  }
   return {};
 }
 
@@ -133,7 +159,7 @@ std::unique_ptr<Integrator> make_integrator(const Model& model, Inputs inputs, c
     case IntegratorKind::rk4: out = std::make_unique<Rk4>(std::move(system), options.dt); break;
     case IntegratorKind::cvode: out = std::make_unique<Cvode>(std::move(system), options); break;
   }
-  out->set_max_velocity(options.max_velocity);
+  out->set_max_velocity(options.divergence.max_velocity);
   return out;
 }
 

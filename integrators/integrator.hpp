@@ -15,6 +15,18 @@
 
 namespace whip {
 
+// The one divergence policy of every run (integrators/run_loop.hpp applies it):
+//   - a non-finite state, or |qd_i| > max_velocity, after any step;
+//   - the energy balance |r| > energy_tolerance * S (see run_loop.hpp), checked at
+//     the run's outputs at least balance_interval apart, and at its last output.
+// A singular pivot or a failed solve is always a failure.
+struct DivergencePolicy {
+  double max_velocity = 1e6;       // rad/s
+  double energy_tolerance = 0.05;  // <= 0 disables the energy-balance check
+  double balance_interval = 0.01;  // s
+  void validate() const;           // throws InputError naming the value
+};
+
 enum class IntegratorKind { semi_implicit_euler, symplectic, rk4, cvode };
 
 // "semi-implicit-euler", "symplectic", "rk4", "cvode"; throws InputError on others.
@@ -30,20 +42,24 @@ struct IntegratorOptions {
   bool adams = false;             // Adams-Moulton instead of BDF
   double max_step = 0.0;          // 0: unlimited
   long max_steps = 10000000;      // per output interval
-  // All: |qd_i| above this is divergence.
+  // All: when a run diverges (integrators/run_loop.hpp; docs/conventions.md).
   // (Models with direction nodes: the symplectic scheme refuses them, InputError.)
-  double max_velocity = 1e6;
+  DivergencePolicy divergence;
   void validate() const;          // throws InputError naming the value
 };
 
 enum class StepCode { ok, singular, nonfinite, velocity_limit, solver_failure };
 
+// A step's outcome, inside the integrators layer; a run loop turns a failure
+// into the NumericalFailure (core/error.hpp) that other layers see.
 struct StepStatus {
   StepCode code = StepCode::ok;
   double time = 0.0;   // where it failed
   std::string message;  // filled on failure only, names the time
+  std::string joint;    // the joint at fault, when known
   bool ok() const { return code == StepCode::ok; }
 };
+const char* to_string(StepCode code);  // "ok", "singular", "non-finite", "velocity limit", "solver failure"
 
 struct IntegratorStats {
   long steps = 0;
@@ -77,7 +93,9 @@ class Integrator {
   void set_max_velocity(double v) { max_velocity_ = v; }
 
  protected:
-  StepStatus failure(StepCode code, double t, const std::string& what) const;
+  StepStatus failure(StepCode code, double t, const std::string& what, const std::string& joint = {}) const;
+  // A singular pivot at joint index `joint` (ABA's Data::singular_joint).
+  StepStatus singular_at(double t, int joint) const;
   // Non-finite or too fast qd at t: the failure, else ok.
   StepStatus check_state(double t, const VectorRef& q, const VectorRef& qd) const;
   void add_work(double h, double power) { add_work(h, power, std::abs(power)); }

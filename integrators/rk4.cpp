@@ -19,10 +19,7 @@ const Eigen::VectorXd& Rk4::rate(const Eigen::VectorXd& q, const Eigen::VectorXd
 
 StepStatus Rk4::stage(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, Eigen::VectorXd& a,
                       double* power) {
-  if (system_.acceleration(t, q, qd) != Status::ok)
-    return failure(StepCode::singular, t,
-                   "singular configuration at joint '" +
-                       model().joint_names[static_cast<std::size_t>(system_.data().singular_joint)] + "'");
+  if (system_.acceleration(t, q, qd) != Status::ok) return singular_at(t, system_.data().singular_joint);
   a = system_.data().qdd;
   *power = system_.input_power(t, q, qd, system_.tau());
   return {};

@@ -10,10 +10,7 @@ SemiImplicitEuler::SemiImplicitEuler(System system, double h, bool explicit_damp
 
 StepStatus SemiImplicitEuler::do_step(double t, double /*t_next*/, double h) {
   const Status st = system_.acceleration(t, q_, qd_, explicit_damping_ ? nullptr : &armature_);
-  if (st != Status::ok)
-    return failure(StepCode::singular, t,
-                   "singular configuration at joint '" +
-                       model().joint_names[static_cast<std::size_t>(system_.data().singular_joint)] + "'");
+  if (st != Status::ok) return singular_at(t, system_.data().singular_joint);
   add_work(h, system_.input_power(t, q_, qd_, system_.tau()));
   qd_.noalias() += h * system_.data().qdd;
   if (model().direction_nodes > 0)

@@ -10,6 +10,8 @@
 #include "dynamics/configuration.hpp"
 #include "dynamics/energy.hpp"
 #include "dynamics/jacobian.hpp"
+#include "dynamics/kinematics.hpp"
+#include "integrators/run_loop.hpp"
 
 namespace whip {
 
@@ -19,7 +21,6 @@ void SimulationOptions::validate() const {
     throw InputError(fmt::format("duration = {}: expected a finite number >= 0", duration));
   if (!std::isfinite(sample_rate) || sample_rate <= 0.0)
     throw InputError(fmt::format("sample rate = {}: expected a finite number > 0", sample_rate));
-  if (std::isnan(energy_tolerance)) throw InputError("energy tolerance = nan: expected a number");
 }
 
 void write_csv(std::ostream& out, const Trajectory& tr) {
@@ -35,90 +36,66 @@ void write_csv(std::ostream& out, const Trajectory& tr) {
 }
 
 Simulator::Simulator(const Model& model, Inputs inputs, const IntegratorOptions& options)
-    : model_(&model), base_(inputs.base), integrator_(make_integrator(model, std::move(inputs), options)), data_(model) {
-  forward_kinematics(model, data_, neutral_configuration(model));
-  for (int i = 0; i < model.nv; ++i) {
-    const Inertia& I = model.inertia[i];
-    gravity_scale_ += I.mass * model.gravity.norm() * body_point(data_, i, I.com).norm();
+    : model_(&model), base_(inputs.base), integrator_(make_integrator(model, std::move(inputs), options)),
+      policy_(options.divergence) {}
+
+namespace {
+
+// The sampled record: inertial energies (the pivot's velocity and height
+// included) and the tip in the world.
+class TrajectoryRecorder final : public RunObserver {
+ public:
+  TrajectoryRecorder(const Model& model, const BaseMotion* base, Data& data, Trajectory& trajectory)
+      : model_(model), base_(base), data_(data), tr_(trajectory), mass_(total_mass(model)) {}
+  void observe(long /*j*/, const Integrator& integ) override {
+    const double t = integ.time();
+    const Eigen::VectorXd& q = integ.q();
+    const Eigen::VectorXd& qd = integ.qd();
+    const Vec3 pb = base_ ? base_->position(t) : Vec3::Zero();
+    const Vec3 vb = base_ ? base_->velocity(t) : Vec3::Zero();
+    const Energy e = energy(model_, data_, q, qd, vb);  // also the kinematics of the tip below
+    const double gravity = e.gravity - mass_ * model_.gravity.dot(pb);
+    auto row = tr_.samples.row(tr_.rows);
+    row(0) = t;
+    row.segment(1, tr_.nq) = q.transpose();
+    row.segment(1 + tr_.nq, tr_.nv) = qd.transpose();
+    row(tr_.col_kinetic()) = e.kinetic;
+    row(tr_.col_gravity()) = gravity;
+    row(tr_.col_spring()) = e.spring;
+    row(tr_.col_total()) = e.kinetic + gravity + e.spring;
+    row.segment<3>(tr_.col_tip()) = (pb + tip_position(model_, data_)).transpose();
+    ++tr_.rows;
   }
-}
+
+ private:
+  const Model& model_;
+  const BaseMotion* base_;
+  Data& data_;
+  Trajectory& tr_;
+  double mass_;
+};
+
+}  // namespace
 
 SimulationResult Simulator::run(const VectorRef& q0, const VectorRef& qd0, const SimulationOptions& opt) {
   opt.validate();
   const auto start = std::chrono::steady_clock::now();
   const Model& model = *model_;
-  const int n = model.nv;
-  const double period = 1.0 / opt.sample_rate;
-  const long last = static_cast<long>(std::floor(opt.duration * opt.sample_rate + 1e-9));
-  const bool extra = std::abs(static_cast<double>(last) * period - opt.duration) > 1e-9 * std::max(1.0, opt.duration);
-  const double mass = total_mass(model);
+  const OutputGrid grid = OutputGrid::samples(opt.t0, opt.duration, opt.sample_rate);
 
   SimulationResult res;
   Trajectory& tr = res.trajectory;
-  tr.nv = n;
+  tr.nv = model.nv;
   tr.nq = model.nq;
   tr.q_names = configuration_names(model);
-  tr.samples.resize(last + 1 + (extra ? 1 : 0), tr.cols());
-  Integrator& integ = *integrator_;
-  integ.reset(opt.t0, q0, qd0);
-
-  double e0 = 0.0, scale0 = 0.0;
-  auto fail = [&](SimulationStatus status, double t, const std::string& message) {
-    res.status = status;
-    res.failure_time = t;
-    res.message = message;
-  };
-  for (long j = 0; j <= last + (extra ? 1 : 0); ++j) {
-    const double target = j <= last ? opt.t0 + static_cast<double>(j) * period : opt.t0 + opt.duration;
-    const StepStatus s = integ.advance_to(target);
-    if (!s.ok()) {
-      fail(s.code == StepCode::singular         ? SimulationStatus::singular
-           : s.code == StepCode::solver_failure ? SimulationStatus::solver_failure
-                                                : SimulationStatus::diverged,
-           s.time, s.message);
-      break;
-    }
-    const double t = integ.time();
-    const Eigen::VectorXd& q = integ.q();
-    const Eigen::VectorXd& qd = integ.qd();
-    if (!q.allFinite() || !qd.allFinite()) {
-      fail(SimulationStatus::diverged, t, fmt::format("{} at t = {:.6f} s: non-finite state", integ.name(), t));
-      break;
-    }
-    // Energy balance in the pivot's frame.
-    const Energy rel = energy(model, data_, q, qd);
-    if (j == 0) {
-      e0 = rel.total();
-      scale0 = gravity_scale_ + rel.kinetic + rel.spring;
-    }
-    const double r = rel.total() - e0 - integ.work();
-    const double scale = scale0 + integ.work_abs();
-    res.max_balance = std::max(res.max_balance, std::abs(r) / scale);
-    if (opt.energy_tolerance > 0.0 && !(std::abs(r) <= opt.energy_tolerance * scale)) {
-      fail(SimulationStatus::diverged, t,
-           fmt::format("{} diverged at t = {:.6f} s: energy balance violated, |E - E0 - W| = {:.3g} J exceeds {} x "
-                       "energy scale {:.3g} J",
-                       integ.name(), t, std::abs(r), opt.energy_tolerance, scale));
-      break;
-    }
-    // The inertial record.
-    const Vec3 pb = base_ ? base_->position(t) : Vec3::Zero();
-    const Vec3 vb = base_ ? base_->velocity(t) : Vec3::Zero();
-    const Energy e = base_ ? energy(model, data_, q, qd, vb) : rel;
-    const double gravity = e.gravity - mass * model.gravity.dot(pb);
-    auto row = tr.samples.row(tr.rows);
-    row(0) = t;
-    row.segment(1, tr.nq) = q.transpose();
-    row.segment(1 + tr.nq, n) = qd.transpose();
-    row(tr.col_kinetic()) = e.kinetic;
-    row(tr.col_gravity()) = gravity;
-    row(tr.col_spring()) = e.spring;
-    row(tr.col_total()) = e.kinetic + gravity + e.spring;
-    row.segment<3>(tr.col_tip()) = (pb + tip_position(model, data_)).transpose();
-    ++tr.rows;
-  }
+  tr.samples.resize(grid.count(), tr.cols());
+  RunLoop loop(*integrator_, policy_);
+  TrajectoryRecorder recorder(model, base_.get(), loop.data(), tr);
+  const RunReport report = whip::run(loop, q0, qd0, grid, recorder);
+  if (!report.ok) res.failure = report.failure;
+  res.max_balance = report.max_balance;
   tr.samples.conservativeResize(tr.rows, tr.cols());
-  res.stats = integ.stats();
+  res.stats = integrator_->stats();
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return res;
 }

@@ -1,26 +1,17 @@
 // The simulator: advances any model under its inputs with a chosen integrator
-// and records samples at a requested rate. Divergence stops the run with an
-// error status and a message naming the time; a failed sample is never
-// recorded, so no NaN is ever written. The detector covers
-//   - a non-finite state or |qd_i| > max_velocity (checked every step);
-//   - a singular ABA pivot, a failed Newton or CVODE solve;
-//   - an energy-balance violation, checked at every sample, in the pivot's frame:
-//       r(t) = E_rel(t) - E_rel(0) - int_0^t P dt,  P = tau.qd - qd^T B qd - a_base . P_rel,
-//     where E_rel is the energy with the pivot velocity removed and -a_base . P_rel the
-//     power of the base motion's inertial force (the same balance as the inertial
-//     E = T + V with the pivot force's power; identical whenever the pivot is at rest).
-//     Divergence when |r| > energy_tolerance * S with the energy scale
-//       S = sum_i m_i |g| |c_i(q = 0)| + T(0) + V_spring(0) + int_0^t |P| dt.
-//     A healthy scheme leaves |r|/S far below 1e-2 (its energy error); an unstable one
-//     drives it towards 1 (the explicit-damping ablation dissipates ~1e6 W while its
-//     energy stays finite), so the default 0.05 separates the two.
+// and records samples at a requested rate, through the one checked run loop
+// (run_loop.hpp: its divergence policy is the integrator options' `divergence`).
+// Divergence stops the run with the failure naming the time; a failed sample is
+// never recorded, so no NaN is ever written.
 #pragma once
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "core/error.hpp"
 #include "integrators/integrator.hpp"
 
 namespace whip {
@@ -29,11 +20,8 @@ struct SimulationOptions {
   double t0 = 0.0;
   double duration = 1.0;
   double sample_rate = 50.0;        // Hz; samples at t0 + j / rate, and at t0 + duration
-  double energy_tolerance = 0.05;   // <= 0 disables the energy-balance check
   void validate() const;
 };
-
-enum class SimulationStatus { ok, diverged, singular, solver_failure };
 
 // One row per sample: t, q_1..q_nq, qd_1..qd_nv, kinetic, gravity, spring, total, tip x, y, z
 // (nq = nv for hinge trees; a direction node's q is d_x, d_y, d_z).
@@ -61,14 +49,13 @@ struct Trajectory {
 void write_csv(std::ostream& out, const Trajectory& trajectory);
 
 struct SimulationResult {
-  SimulationStatus status = SimulationStatus::ok;
-  std::string message;  // empty when ok
-  double failure_time = 0.0;
+  std::optional<NumericalFailure> failure;  // why the run stopped early; none when ok
   Trajectory trajectory;
   IntegratorStats stats;
   double wall_s = 0.0;
   double max_balance = 0.0;  // max |r| / S over the samples
-  bool ok() const { return status == SimulationStatus::ok; }
+  bool ok() const { return !failure; }
+  std::string message() const { return failure ? failure->message : std::string(); }  // empty when ok
 };
 
 class Simulator {
@@ -81,8 +68,7 @@ class Simulator {
   const Model* model_;
   std::shared_ptr<const BaseMotion> base_;
   std::unique_ptr<Integrator> integrator_;
-  Data data_;
-  double gravity_scale_ = 0.0;
+  DivergencePolicy policy_;
 };
 
 }  // namespace whip

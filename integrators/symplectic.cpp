@@ -78,11 +78,9 @@ void Symplectic::compensated_add(Eigen::VectorXd& x, const Eigen::VectorXd& dx, 
 }
 
 StepStatus Symplectic::singular(double t) {
-  std::string what = "singular mass matrix in the Newton solve";
   if (system_.acceleration(t, qm_, v_) == Status::singular)  // ABA names the joint
-    what = "singular configuration at joint '" +
-           model().joint_names[static_cast<std::size_t>(system_.data().singular_joint)] + "'";
-  return failure(StepCode::singular, t, what);
+    return singular_at(t, system_.data().singular_joint);
+  return failure(StepCode::singular, t, "singular mass matrix in the Newton solve");
 }
 
 StepStatus Symplectic::do_step(double t, double /*t_next*/, double h) {

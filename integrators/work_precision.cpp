@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "dynamics/energy.hpp"
 #include "dynamics/kinematics.hpp"
+#include "integrators/run_loop.hpp"
 #include "integrators/simulation.hpp"
 
 namespace whip {
@@ -62,16 +63,16 @@ WorkPrecisionRun run_work_precision(const Model& model, const WorkPrecisionCase&
   Data data(model);
   for (int r = 0; r < std::max(1, repeats) && (r == 0 || spent < 1.0); ++r) {
     auto integrator = make_integrator(model, Inputs{}, config.options);
+    RunLoop loop(*integrator, config.options.divergence);
     const auto start = std::chrono::steady_clock::now();
-    integrator->reset(0.0, q0, qd0);
-    const StepStatus s = integrator->advance_to(c.duration);
+    const bool ok = loop.start(0.0, q0, qd0) && loop.advance_to(c.duration, true);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     spent += wall;
     ++run.repeats;
     run.wall_s = std::min(run.wall_s, wall);
-    if (!s.ok()) {
+    if (!ok) {
       run.ok = false;
-      run.message = s.message;
+      run.message = loop.failure().message;
       run.stats = integrator->stats();
       return run;
     }
@@ -90,7 +91,7 @@ WorkPrecisionRun run_work_precision(const Model& model, const WorkPrecisionCase&
   const SimulationResult res = sim.run(q0, qd0, so);
   if (!res.ok()) {
     run.ok = false;
-    run.message = res.message;
+    run.message = res.failure->message;
     return run;
   }
   const Trajectory& tr = res.trajectory;

@@ -48,9 +48,9 @@ std::string task_settings_text(const WhipTask& task) {
   s += fmt::format("task {}\nt0 {}\nT {}\ntarget {} {} {}\nK {}\nB {}\n", to_string(task.kind()), o.activation_time,
                    o.duration, o.target.x(), o.target.y(), o.target.z(), matrix_text(o.gains.K), matrix_text(o.gains.B));
   s += fmt::format("integrator {} dt {} explicit_damping {} rtol {} atol {} adams {} max_step {} max_steps {} "
-                   "max_velocity {}\n",
+                   "max_velocity {} energy_tolerance {} balance_interval {}\n",
                    to_string(i.kind), i.dt, i.explicit_damping, i.rtol, i.atol, i.adams, i.max_step, i.max_steps,
-                   i.max_velocity);
+                   i.divergence.max_velocity, i.divergence.energy_tolerance, i.divergence.balance_interval);
   if (task.space().family != MovementFamily::single) s += fmt::format("movement {}\n", to_string(task.space().family));
   return s;
 }

@@ -27,36 +27,23 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-TaskSetup make_task_setup(const WhipTask& task, const Eigen::VectorXd& params) {
-  TaskSetup s;
-  s.controller = std::make_unique<ImpedanceController>(task.controller(params));
-  ImpedanceController* c = s.controller.get();
-  s.inputs.torque = [c](double t, const VectorRef& q, const VectorRef& qd, Eigen::Ref<Eigen::VectorXd> tau) {
-    (*c)(t, q, qd, tau);
-  };
-  const int arm = task.model().summary.arm_dof;
-  const double t0 = task.options().activation_time;
-  s.inputs.breakpoints = {t0, t0 + params[2 * arm]};
-  task.initial_state(params.head(arm), s.q0);
-  return s;
-}
-
 IntegratorRun::IntegratorRun(const Model& model, Inputs inputs, const IntegratorOptions& options, Eigen::VectorXd q0)
-    : integrator_(make_integrator(model, std::move(inputs), options)), q0_(std::move(q0)), h_(options.dt) {
+    : integrator_(make_integrator(model, std::move(inputs), options)),
+      loop_(*integrator_, options.divergence),
+      q0_(std::move(q0)),
+      h_(options.dt) {
   if (!integrator_->fixed_step()) throw InputError("timing needs a fixed-step integrator: expected not cvode");
   restart();
 }
 
 void IntegratorRun::restart() {
-  integrator_->reset(0.0, q0_, Eigen::VectorXd::Zero(q0_.size()));
+  if (!loop_.start(0.0, q0_, Eigen::VectorXd::Zero(integrator_->model().nv))) loop_.failure().raise();
   k_ = 0;
 }
 
 void IntegratorRun::run(long steps) {
-  for (long i = 0; i < steps; ++i) {
-    const StepStatus s = integrator_->advance_to(static_cast<double>(++k_) * h_);
-    if (!s.ok()) throw std::runtime_error(s.message);
-  }
+  for (long i = 0; i < steps; ++i)
+    if (!loop_.advance_to(static_cast<double>(++k_) * h_)) loop_.failure().raise();
 }
 
 std::vector<double> time_alternately(const std::vector<Stepper*>& steppers, int rounds, long steps, long horizon) {

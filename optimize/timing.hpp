@@ -8,6 +8,7 @@
 
 #include "control/impedance.hpp"
 #include "integrators/integrator.hpp"
+#include "integrators/run_loop.hpp"
 #include "optimize/whip_task.hpp"
 
 namespace whip {
@@ -20,24 +21,19 @@ class Stepper {
   virtual void run(long steps) = 0;   // that many whole steps (inputs, dynamics, update)
 };
 
-// The whip task's inputs at `params` (what WhipTask::evaluate applies) and its initial state.
-struct TaskSetup {
-  std::unique_ptr<ImpedanceController> controller;  // inputs.torque calls it
-  Inputs inputs;
-  Eigen::VectorXd q0;
-};
-TaskSetup make_task_setup(const WhipTask& task, const Eigen::VectorXd& params);
-
-// Our engine: make_integrator(model, inputs, options) from (q0, 0).
+// Our engine: make_integrator(model, inputs, options) from (q0, 0), through the
+// one checked run loop (integrators/run_loop.hpp) with options.divergence, as
+// every run is. The task's inputs: WhipTask::inputs.
 class IntegratorRun final : public Stepper {
  public:
   IntegratorRun(const Model& model, Inputs inputs, const IntegratorOptions& options, Eigen::VectorXd q0);
   void restart() override;
-  void run(long steps) override;  // a failed step throws std::runtime_error with its message
+  void run(long steps) override;  // a failure throws NumericalError
   Integrator& integrator() { return *integrator_; }
 
  private:
   std::unique_ptr<Integrator> integrator_;
+  RunLoop loop_;
   Eigen::VectorXd q0_;
   double h_;
   long k_ = 0;

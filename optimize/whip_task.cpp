@@ -145,134 +145,65 @@ ImpedanceController WhipTask::controller(const Eigen::VectorXd& params) const {
   return ImpedanceController(*model_, options_.gains, space_.trajectory(params, t0), t0);
 }
 
-void WhipTask::continuous_minimum(TaskEvaluation& result, const std::array<Eigen::VectorXd, 5>& around, long k_min,
-                                  long captured_after) const {
-  // around[j] is the state of step k_min - 2 + j: valid for a step >= 0 and,
-  // after the minimum, once captured. Between two steps the tip follows the
-  // Lagrange cubic through the four steps around the interval.
-  const Model& m = *model_;
-  const double h = options_.integrator.dt;
-  auto valid = [&](int j) { return k_min - 2 + j >= 0 && (j <= 2 || j - 2 <= captured_after); };
-  std::array<Vec3, 5> tip;
-  for (int j = 0; j < 5; ++j)
-    if (valid(j)) tip[static_cast<std::size_t>(j)] = point_position(m, around[static_cast<std::size_t>(j)], m.tip_body, m.tip_offset);
-  result.L_star_continuous = result.L_star;
-  result.t_star_continuous = result.t_star;
-  constexpr int samples = 256;
-  for (int a : {0, 1}) {  // points a..a+3; the interval [k_min - 1 + a, k_min + a]
-    if (!valid(a) || !valid(a + 3)) continue;
-    const Vec3 &p0 = tip[static_cast<std::size_t>(a)], &p1 = tip[static_cast<std::size_t>(a + 1)],
-               &p2 = tip[static_cast<std::size_t>(a + 2)], &p3 = tip[static_cast<std::size_t>(a + 3)];
-    for (int i = 1; i < samples; ++i) {
-      const double x = static_cast<double>(i) / samples;  // nodes at -1, 0, 1, 2
-      const double l0 = -x * (x - 1) * (x - 2) / 6, l1 = (x + 1) * (x - 1) * (x - 2) / 2,
-                   l2 = -(x + 1) * x * (x - 2) / 2, l3 = (x + 1) * x * (x - 1) / 6;
-      const double d = (l0 * p0 + l1 * p1 + l2 * p2 + l3 * p3 - options_.target).norm();
-      if (d < result.L_star_continuous) {
-        result.L_star_continuous = d;
-        result.t_star_continuous = (static_cast<double>(k_min - 1 + a) + x) * h;
-      }
-    }
-  }
+TaskInputs WhipTask::inputs(const Eigen::VectorXd& params) const {
+  TaskInputs s = controlled_inputs(params);
+  initial_state(params.head(arm_dof_of(kind_)), s.q0);
+  return s;
+}
+
+TaskInputs WhipTask::controlled_inputs(const Eigen::VectorXd& params) const {
+  TaskInputs s;
+  s.controller = std::make_unique<ImpedanceController>(controller(params));  // checks params
+  ImpedanceController* c = s.controller.get();
+  s.inputs.torque = [c](double t, const VectorRef& q, const VectorRef& qd, Eigen::Ref<Eigen::VectorXd> tau) {
+    (*c)(t, q, qd, tau);
+  };
+  s.inputs.breakpoints = c->trajectory().breakpoints();  // single: {t0, t0 + D}
+  return s;
 }
 
 TaskEvaluation WhipTask::evaluate(const Eigen::VectorXd& params, const TaskSampleFn& sample, int sample_every) const {
-  ImpedanceController controller = this->controller(params);  // checks params
+  TaskInputs in = controlled_inputs(params);  // checks params
+  ImpedanceController& controller = *in.controller;
   const Model& m = *model_;
   const int arm = arm_dof_of(kind_);
-  const Eigen::VectorXd phi_i = params.head(arm);
   TaskEvaluation result;
+  auto infeasible = [&result](const char* cause) {
+    result.ok = false;
+    result.cause = cause;
+    result.failure_time = 0.0;
+    return result;
+  };
   if (space_.family == MovementFamily::oscillation) {  // bounds alone do not keep the posture in range
     const double over = joint_range_violation(controller.trajectory(), space_.joint_lower, space_.joint_upper, 0.0,
                                               options_.duration, 1e-3);
     if (over > 0.0) {
-      result.ok = false;
       result.message = fmt::format("the movement's posture leaves the joint range by {:.6f} rad", over);
-      return result;
+      return infeasible("joint range");
     }
   }
-  Inputs inputs;
-  inputs.torque = [&controller](double t, const VectorRef& q, const VectorRef& qd, Eigen::Ref<Eigen::VectorXd> tau) {
-    controller(t, q, qd, tau);
-  };
-  inputs.breakpoints = controller.trajectory().breakpoints();  // single: {t0, t0 + D}
-  auto integrator = make_integrator(m, std::move(inputs), options_.integrator);
-
-  Eigen::VectorXd q0, qd0 = Eigen::VectorXd::Zero(m.nv);  // q0: size nq
-  if (!try_initial_state(phi_i, q0, result.message)) {
-    result.ok = false;
-    return result;
-  }
-  integrator->reset(0.0, q0, qd0);
+  if (!try_initial_state(params.head(arm), in.q0, result.message)) return infeasible("initial posture");
+  auto integrator = make_integrator(m, std::move(in.inputs), options_.integrator);
+  RunLoop loop(*integrator, options_.integrator.divergence);
 
   const double h = options_.integrator.dt;
   const long steps = std::lround(options_.duration / h);
-  const Vec3& target = options_.target;
-  // The tip moves at most sum_j reach_j |dq_j| between states, so a step whose
-  // distance provably exceeds L* skips the exact tip (same result, less trig).
-  // That bound holds for joint angles only: with direction nodes (nq != nv)
-  // every step's tip is computed.
-  const bool can_skip = m.nq == m.nv;
-  Eigen::VectorXd q_exact = integrator->q();
-  double distance_exact = 0.0;
-  // States k-2..k+2 around the step minimum, for L_star_continuous.
-  std::array<Eigen::VectorXd, 3> ring;  // the last three states, ring[k % 3]
-  for (auto& v : ring) v = integrator->q();
-  std::array<Eigen::VectorXd, 5> around;
-  for (auto& v : around) v = integrator->q();
-  long k_min = 0, captured_after = 0;  // states after k_min captured so far (0..2)
-  auto remember = [&](long k) {
-    ring[static_cast<std::size_t>(k % 3)] = integrator->q();
-    if (k == k_min) {
-      for (long j = 0; j < 3; ++j) around[static_cast<std::size_t>(j)] = ring[static_cast<std::size_t>(std::max(0L, k - 2 + j) % 3)];
-      captured_after = 0;
-    } else if (k > k_min && captured_after < 2) {
-      around[static_cast<std::size_t>(3 + captured_after)] = integrator->q();
-      ++captured_after;
-    }
-  };
-  auto consider = [&](long k) {
-    const VectorRef q = integrator->q();
-    if (k > 0 && can_skip) {
-      const double moved = reach_.dot((q - q_exact).cwiseAbs());
-      if (distance_exact - moved > result.L_star * (1.0 + 1e-12) + 1e-12) return;
-    }
-    const Vec3 tip = point_position(m, q, m.tip_body, m.tip_offset);
-    const double d = (tip - target).norm();
-    q_exact = q;
-    distance_exact = d;
-    if (k == 0 || d < result.L_star) {
-      result.L_star = d;
-      result.t_star = static_cast<double>(k) * h;
-      result.tip_at_min = tip;
-      k_min = k;
-    }
-  };
-  Eigen::VectorXd tau = Eigen::VectorXd::Zero(m.nv);
-  auto record = [&](long k) {
-    if (!sample || k % sample_every != 0) return;
-    const double t = static_cast<double>(k) * h;
-    controller(t, integrator->q(), integrator->qd(), tau);
-    sample(TaskSample{t, integrator->q(), integrator->qd(), controller.phi(), tau});
-  };
-  consider(0);
-  remember(0);
-  record(0);
-  for (long k = 1; k <= steps; ++k) {
-    const StepStatus st = integrator->advance_to(static_cast<double>(k) * h);
-    if (!st.ok()) {
-      result.ok = false;
-      result.message = st.message;
-      result.L_star = failed_evaluation_penalty;
-      result.steps = k;
-      return result;
-    }
-    consider(k);
-    remember(k);
-    record(k);
+  TaskMinimum minimum(m, options_.target, h, reach_, controller, sample, sample_every);
+  const RunReport report =
+      run(loop, in.q0, Eigen::VectorXd::Zero(m.nv), OutputGrid::steps(0.0, h, steps), minimum);
+  if (!report.ok) {
+    result.ok = false;
+    result.message = report.failure.message;
+    result.cause = report.failure.cause;
+    result.failure_time = report.failure.time;
+    result.steps = report.outputs;
+    return result;
   }
   result.steps = steps;
-  continuous_minimum(result, around, k_min, captured_after);
+  result.L_star = minimum.L_star;
+  result.t_star = minimum.t_star;
+  result.tip_at_min = minimum.tip_at_min;
+  minimum.continuous_minimum(result.L_star_continuous, result.t_star_continuous);
   return result;
 }
 

@@ -6,6 +6,7 @@
 #pragma once
 #include <array>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "core/model.hpp"
 #include "integrators/integrator.hpp"
 #include "optimize/movement.hpp"
+#include "optimize/task_minimum.hpp"
 
 namespace whip {
 
@@ -48,18 +50,15 @@ struct TaskOptions {
   MovementFamily movement = MovementFamily::single;
 };
 
-struct TaskSample {
-  double t;
-  const Eigen::VectorXd& q;
-  const Eigen::VectorXd& qd;
-  const Eigen::VectorXd& phi;
-  const Eigen::VectorXd& tau;
-};
-using TaskSampleFn = std::function<void(const TaskSample&)>;
-
+// A task evaluation. A failed one (ok false) scores failed_evaluation_penalty:
+// the run diverged under the divergence policy (integrators/run_loop.hpp), or the
+// movement or its initial posture is infeasible; `cause` and `failure_time` say
+// which and when.
 struct TaskEvaluation {
   bool ok = true;
   std::string message;  // why it failed
+  std::string cause;    // the run's NumericalFailure cause, "initial posture" or "joint range"
+  double failure_time = -1.0;
   double L_star = failed_evaluation_penalty;
   double t_star = 0.0;
   // The closest approach between steps: the cubic through the tip positions of
@@ -69,6 +68,16 @@ struct TaskEvaluation {
   double t_star_continuous = 0.0;
   Vec3 tip_at_min = Vec3::Zero();
   long steps = 0;
+};
+
+// The inputs WhipTask::evaluate applies at `params`: the arm's controller, the
+// torque callback that calls it and the movement's breakpoints; and the initial
+// state. Built in one place, for the evaluation, the timing harness and the
+// MuJoCo comparison.
+struct TaskInputs {
+  std::unique_ptr<ImpedanceController> controller;  // inputs.torque calls it
+  Inputs inputs;
+  Eigen::VectorXd q0;  // size nq; qd0 = 0
 };
 
 // The impedance gains of the task's arm: eq. 7.2 (planar, B = 0.1 K) or eq. 8.2 (spatial, B = 0.05 K).
@@ -98,6 +107,8 @@ class WhipTask {
   void check_parameters(const Eigen::VectorXd& params) const;
   // The arm's controller for `params` (eq. 7.1 / 8.1): what evaluate() applies.
   ImpedanceController controller(const Eigen::VectorXd& params) const;
+  // The controller, inputs and initial state at `params`; InputError at a singular posture.
+  TaskInputs inputs(const Eigen::VectorXd& params) const;
 
   const Model& model() const { return *model_; }
   TaskKind kind() const { return kind_; }
@@ -112,9 +123,8 @@ class WhipTask {
   TaskKind kind_;
   TaskOptions options_;
   MovementSpace space_;
-  void continuous_minimum(TaskEvaluation& result, const std::array<Eigen::VectorXd, 5>& around, long k_min,
-                          long captured_after) const;
   Eigen::VectorXd reach_;  // tip reach per joint (point_reach)
+  TaskInputs controlled_inputs(const Eigen::VectorXd& params) const;  // without q0
 };
 
 }  // namespace whip

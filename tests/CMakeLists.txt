@@ -41,6 +41,10 @@ if(TARGET whip)
                                         ${PROJECT_SOURCE_DIR}/data/sweeps/small_landscape.json ${WHIP_MPIEXEC})
     set_tests_properties(cli_sweep_mpi PROPERTIES LABELS mpi)
   endif()
+  # Every command that writes, on a device that fails writes (issue 13): exit 4, no truncated result.
+  add_test(NAME cli_full_disk COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_full_disk.sh $<TARGET_FILE:whip>
+                                      ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli_full_disk PROPERTIES TIMEOUT 600)
   # optimize --resume, --force and the folder lock (issue 23).
   add_test(NAME cli_optimize_resume COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_optimize_resume.sh $<TARGET_FILE:whip>)
   add_test(NAME cli_movement COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_movement.sh $<TARGET_FILE:whip>)

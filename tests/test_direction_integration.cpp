@@ -29,7 +29,7 @@ SimulationResult run(const Model& model, IntegratorKind kind, double h, const Ei
   so.duration = duration;
   so.sample_rate = rate;
   SimulationResult r = sim.run(q, qd, so);
-  INFO(r.message);
+  INFO(r.message());
   REQUIRE(r.ok());
   return r;
 }
@@ -122,7 +122,7 @@ TEST_CASE("direction chain: CVODE on its re-centred chart follows RK4 through la
   SimulationOptions so;
   so.sample_rate = 100.0;
   const SimulationResult cv = sim.run(q, qd, so);
-  INFO(cv.message);
+  INFO(cv.message());
   REQUIRE(cv.ok());
   const double e = max_tip_difference(rk.trajectory, cv.trajectory);
   CAPTURE(e, cv.stats.chart_recentrings, cv.stats.steps);

@@ -123,9 +123,10 @@ TEST_CASE("every integrator: a singular configuration is an error naming the joi
   SimulationOptions opt;
   opt.duration = 0.1;
   const SimulationResult r = sim.run(q0, Eigen::VectorXd::Zero(model.nv), opt);
-  CAPTURE(s.label, r.message);
-  CHECK(r.status == SimulationStatus::singular);
-  CHECK(r.message.find("t = 0.000000 s") != std::string::npos);
-  CHECK(r.message.find("singular") != std::string::npos);
+  CAPTURE(s.label, r.message());
+  REQUIRE_FALSE(r.ok());
+  CHECK(r.failure->cause == "singular");
+  CHECK(r.message().find("t = 0.000000 s") != std::string::npos);
+  CHECK(r.message().find("singular") != std::string::npos);
   CHECK(r.trajectory.rows == 1);  // only the (valid) initial state
 }

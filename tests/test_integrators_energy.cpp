@@ -73,10 +73,11 @@ TEST_CASE("the explicit-damping ablation on the fitted whip is reported as diver
   IntegratorOptions o = scheme_options(IntegratorKind::semi_implicit_euler, h);
   o.explicit_damping = true;
   const SimulationResult bad = Simulator(model, {}, o).run(q0, qd0, opt);
-  CAPTURE(bad.message, bad.failure_time);
-  CHECK(bad.status == SimulationStatus::diverged);
-  CHECK(bad.message.find("diverged at t = ") != std::string::npos);
-  CHECK(bad.failure_time < 0.1);
+  CAPTURE(bad.message());
+  REQUIRE_FALSE(bad.ok());
+  CHECK(bad.failure->cause == "energy balance");
+  CHECK(bad.message().find("diverged at t = ") != std::string::npos);
+  CHECK(bad.failure->time < 0.1);
   CHECK(bad.trajectory.rows < 1001);
   CHECK(bad.trajectory.samples.allFinite());  // only the samples before the divergence, no NaN
 
@@ -99,8 +100,9 @@ TEST_CASE("a step far too large diverges without recording a NaN", "[integrators
     IntegratorOptions o = scheme_options(kind, 1e-2);
     o.explicit_damping = true;
     const SimulationResult r = Simulator(model, {}, o).run(q0, Eigen::VectorXd::Zero(model.nv), opt);
-    CAPTURE(to_string(kind), r.message);
-    CHECK(r.status == SimulationStatus::diverged);
+    CAPTURE(to_string(kind), r.message());
+    REQUIRE_FALSE(r.ok());
+    CHECK(r.failure->cause != "singular");
     CHECK(r.trajectory.rows < 101);
     CHECK(r.trajectory.samples.allFinite());
   }

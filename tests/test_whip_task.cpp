@@ -92,3 +92,36 @@ TEST_CASE("the thesis's planar optima reproduce (table 7.3, within 0.002 m)", "[
     REQUIRE(std::abs(e.L_star - c.L) <= 0.002);
   }
 }
+
+TEST_CASE("an unstable but bounded task run is a failed evaluation with its time and cause", "[task]") {
+  // The explicit-damping ablation (semi-implicit Euler with the joint dampers
+  // integrated explicitly) on the fitted whip: h max eig(M^-1 B) > 2, outside
+  // explicit Euler's stability interval, yet |qd| stays below the 1e6 rad/s
+  // bound. Only the energy balance of the one run loop catches it (issue 13).
+  const Model model = build_model(preset("fitted").whip, ArmKind::planar);
+  const Eigen::VectorXd p = params({-1.367, 0.015, 1.571, 0.054, 0.810});  // table 7.5's optimum
+  TaskOptions o = planar_options(model);
+  o.integrator.explicit_damping = true;
+
+  // Without the balance check the unstable run is scored as a result: |qd| stays bounded.
+  TaskOptions unchecked = o;
+  unchecked.integrator.divergence.energy_tolerance = 0.0;
+  const TaskEvaluation blind = WhipTask(model, TaskKind::planar, unchecked).evaluate(p);
+  CAPTURE(blind.message, blind.L_star);
+  CHECK(blind.ok);
+
+  const TaskEvaluation e = WhipTask(model, TaskKind::planar, o).evaluate(p);
+  CAPTURE(e.message, e.failure_time, e.steps);
+  REQUIRE_FALSE(e.ok);
+  CHECK(e.cause == "energy balance");
+  CHECK(e.failure_time > 0.0);
+  CHECK(e.failure_time < 3.0);
+  CHECK(e.message.find("energy balance violated") != std::string::npos);
+  CHECK(e.L_star == failed_evaluation_penalty);
+
+  // The same movement with implicit damping (MuJoCo's) passes the same policy.
+  const TaskEvaluation good = WhipTask(model, TaskKind::planar, planar_options(model)).evaluate(p);
+  CAPTURE(good.message);
+  CHECK(good.ok);
+  CHECK(good.L_star == Approx(0.015216).margin(2e-6));
+}

@@ -56,13 +56,14 @@ Eigen::VectorXd initial_angles(const SimulateOptions& o, const Model& model) {
 
 void run_simulate(const SimulateOptions& o) {
   const Model model = resolve_model(o.model).build();
-  const IntegratorOptions io = resolve_integrator(o.integrator);
+  IntegratorOptions io = resolve_integrator(o.integrator);
+  io.divergence.energy_tolerance = o.energy_tolerance;
+  io.validate();
   const Eigen::VectorXd q0 = initial_angles(o, model);
   const Eigen::VectorXd qd0 = o.qd.empty() ? Eigen::VectorXd::Zero(model.nv) : parse_vector(o.qd, "--qd", model.nv);
   SimulationOptions so;
   so.duration = o.duration;
   so.sample_rate = o.sample_rate;
-  so.energy_tolerance = o.energy_tolerance;
   if (!(o.duration > 0.0) || !std::isfinite(o.duration))
     throw InputError(fmt::format("--duration {}: expected a finite number > 0", o.duration));
   so.validate();
@@ -83,10 +84,10 @@ void run_simulate(const SimulateOptions& o) {
   const Trajectory& tr = r.trajectory;
   const bool any = tr.rows > 0;
   const double e0 = any ? tr.total_energy(0) : NAN, e1 = any ? tr.total_energy(tr.rows - 1) : NAN;
-  const char* status = r.ok() ? "ok"
-                       : r.status == SimulationStatus::singular       ? "singular"
-                       : r.status == SimulationStatus::solver_failure ? "solver_failure"
-                                                                      : "diverged";
+  const std::string cause = r.ok() ? "ok" : r.failure->cause;
+  const char* status = cause == "ok" || cause == "singular" ? cause.c_str()
+                       : cause == "solver failure"          ? "solver_failure"
+                                                            : "diverged";
   if (o.json) {
     nlohmann::json j = {{"status", status},
                         {"integrator", to_string(io.kind)},
@@ -105,14 +106,14 @@ void run_simulate(const SimulateOptions& o) {
                         {"wall_s", r.wall_s}};
     if (any) j["tip_end"] = {tr.samples(tr.rows - 1, tr.col_tip()), tr.samples(tr.rows - 1, tr.col_tip() + 1),
                              tr.samples(tr.rows - 1, tr.col_tip() + 2)};
-    if (!r.ok()) j["message"] = r.message;
+    if (!r.ok()) j.update({{"message", r.failure->message}, {"cause", cause}, {"failure_time", r.failure->time}});
     fmt::print("{}\n", j.dump());
   } else if (r.ok()) {
     fmt::print("{} samples to t = {:.6g} s with {} ({} steps, {} evaluations, {:.3f} s)\n", tr.rows,
                tr.t(tr.rows - 1), to_string(io.kind), r.stats.steps, r.stats.evaluations, r.wall_s);
     fmt::print("energy {:.12g} J -> {:.12g} J (relative change {:.3e})\n", e0, e1, (e1 - e0) / std::abs(e0));
   }
-  if (!r.ok()) throw NumericalError(r.message);
+  if (!r.ok()) r.failure->raise();
 }
 
 }  // namespace

@@ -36,7 +36,7 @@ HeadToHead time_all(Stepper& ours, [[maybe_unused]] MakeMujoco mujoco, int round
 }  // namespace
 
 HeadToHead time_task(const WhipTask& task, const Eigen::VectorXd& params, int rounds, long steps) {
-  TaskSetup setup = make_task_setup(task, params);
+  TaskInputs setup = task.inputs(params);
   IntegratorRun ours(task.model(), setup.inputs, task.options().integrator, setup.q0);
   const auto mujoco = [&](bool controlled) -> std::unique_ptr<Stepper> {
 #if WHIP_WITH_MUJOCO

@@ -111,7 +111,7 @@ ReleaseCheck check_release(const Model& model, const Eigen::VectorXd& q0, double
   so.duration = duration;
   so.sample_rate = 1.0 / (h * static_cast<double>(sample_every));
   const SimulationResult r = sim.run(q0, Eigen::VectorXd::Zero(model.nv), so);
-  if (!r.ok()) throw NumericalError(r.message);
+  if (!r.ok()) r.failure->raise();
   const Trajectory& tr = r.trajectory;
 
   // MuJoCo: mj_step's energy and site positions belong to the state before the step.
@@ -182,7 +182,7 @@ TaskCheck check_task(const WhipTask& task, const Eigen::VectorXd& params, const 
   if (!e.ok) throw NumericalError(fmt::format("our run failed: {}", e.message));
 
   // MuJoCo: the same controller and initial state; L* over the states k = 0..steps.
-  TaskSetup setup = make_task_setup(task, params);
+  TaskInputs setup = task.inputs(params);
   MujocoRun run = file ? MujocoRun(MjWhip(*file), h, setup.q0, setup.inputs.torque)
                       : MujocoRun(m, h, setup.q0, setup.inputs.torque, target);
   TaskCheck c;

@@ -42,7 +42,9 @@ py::dict to_dict(const SimulationResult& r) {
 
 py::dict simulate(const PyModel& p, const SimulateArgs& a) {
   const Model& model = p.model;
-  const IntegratorOptions io = integrator_options(a.integrator, a.dt, a.rtol, a.atol);
+  IntegratorOptions io = integrator_options(a.integrator, a.dt, a.rtol, a.atol);
+  io.divergence.energy_tolerance = a.energy_tolerance;
+  io.validate();
   const Eigen::VectorXd q0 = a.q0 ? *a.q0 : Eigen::VectorXd::Zero(model.nv);
   const Eigen::VectorXd qd0 = a.qd0 ? *a.qd0 : Eigen::VectorXd::Zero(model.nv);
   if (q0.size() != model.nv) throw InputError(fmt::format("q0 has size {}: expected nv = {}", q0.size(), model.nv));
@@ -53,7 +55,6 @@ py::dict simulate(const PyModel& p, const SimulateArgs& a) {
   SimulationOptions so;
   so.duration = a.duration;
   so.sample_rate = a.sample_rate;
-  so.energy_tolerance = a.energy_tolerance;
   so.validate();
   Inputs inputs;
   if (a.amplitude) inputs.base = std::make_shared<PivotExcitation>(*a.amplitude, a.start, a.width);
@@ -63,7 +64,7 @@ py::dict simulate(const PyModel& p, const SimulateArgs& a) {
     Simulator sim(model, inputs, io);
     r = sim.run(q0, qd0, so);
   }
-  if (!r.ok()) throw NumericalError(r.message);
+  if (!r.ok()) r.failure->raise();
   return to_dict(r);
 }
 

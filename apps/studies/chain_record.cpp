@@ -30,7 +30,7 @@ SimulationResult simulate_record(const Model& model, Inputs inputs, const Integr
   so.sample_rate = sample_rate;
   Simulator sim(model, std::move(inputs), io);
   SimulationResult r = sim.run(q0, Eigen::VectorXd::Zero(model.nv), so);
-  if (!r.ok()) throw AnalysisError(r.message);
+  if (!r.ok()) throw AnalysisError(r.failure->message);
   return r;
 }
 

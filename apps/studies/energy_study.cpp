@@ -103,10 +103,11 @@ EnergyStudyResult run_energy_study(const EnergyStudyOptions& o, const std::funct
     SimulationOptions so;
     so.duration = T;
     so.sample_rate = kSampleRate;
-    so.energy_tolerance = o.energy_tolerance;
     Eigen::VectorXd q0 = Eigen::VectorXd::Zero(N);
     if (!excite) q0[0] = o.angle.value_or(0.3);
-    Simulator sim(model, inputs, o.integrator);
+    IntegratorOptions io = o.integrator;
+    io.divergence.energy_tolerance = o.energy_tolerance;
+    Simulator sim(model, inputs, io);
     const SimulationResult r = sim.run(q0, Eigen::VectorXd::Zero(N), so);
     EnergyRun s;
     s.nodes = N;
@@ -118,7 +119,7 @@ EnergyStudyResult run_energy_study(const EnergyStudyOptions& o, const std::funct
     const int first = excite ? static_cast<int>(std::lround((t0 + w) * kSampleRate)) : 0;
     if (!r.ok()) {
       s.ok = false;
-      s.message = r.message;
+      s.message = r.failure->message;
     }
     if (r.trajectory.rows > first + 1) summarise(r.trajectory, first, s);
     if (!o.series_dir.empty()) write_series(o.series_dir, to_string(o.method), r.trajectory, N, s.E_rest);

@@ -117,7 +117,7 @@ TEST_CASE("the 1e-12 placeholder inertia alone moves MuJoCo's tip, slightly", "[
   const WhipTask task(model, TaskKind::planar, o);
   Vec3 tip[2];
   for (bool exact : {false, true}) {
-    TaskSetup s = make_task_setup(task, thesis_optimum("planar", "fitted", 1).params_vector());
+    TaskInputs s = task.inputs(thesis_optimum("planar", "fitted", 1).params_vector());
     mujoco::MujocoRun run(model, 1e-4, s.q0, s.inputs.torque, o.target, exact);
     run.run(10001);  // site_xpos is then the state after 10000 steps (t = 1 s)
     tip[exact ? 1 : 0] = run.mj().tip();

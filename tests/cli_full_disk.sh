@@ -1,0 +1,90 @@
+#!/bin/sh
+# Every command that writes, given an output on a device that fails writes
+# (issue 13): exit 4 (I/O failure), exactly one stderr line naming the file and
+# the OS error, and no truncated result file under its final name.
+# A file-size limit (`ulimit -f 1`, 1 KiB) with SIGXFSZ ignored makes writes
+# past 1 KiB fail with EFBIG ("File too large") as a full disk fails them with
+# ENOSPC, for a non-root user too. Logs (evaluations.csv, sweep records) may
+# keep their whole records; they must end with a whole line.
+# Usage: cli_full_disk.sh WHIP SOURCE_DIR
+whip="$1"
+src="$2"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+err="$dir/stderr"
+n=0
+
+limited() {  # limited NAME PATTERN -- command...: exit 4, one error line matching PATTERN
+  name=$1; pattern=$2; shift 3
+  (ulimit -f 1; trap '' XFSZ; exec "$@") >"$dir/stdout" 2>"$err"
+  rc=$?
+  [ "$rc" -eq 4 ] || fail "$name: exit $rc, expected 4; stderr: $(cat "$err")"
+  lines=$(grep -c . "$err")
+  [ "$lines" -eq 1 ] && grep -q "^whip: error: .*$pattern.*File too large" "$err" ||
+    fail "$name: expected one 'whip: error:' line naming '$pattern' and 'File too large', got: $(cat "$err")"
+  n=$((n + 1))
+}
+absent() {  # absent NAME FILE...: no file under these final names, no temporary left
+  name=$1; shift
+  for f in "$@"; do [ ! -e "$f" ] || fail "$name left $f ($(wc -c <"$f") bytes)"; done
+  leftover=$(find "$dir" -name '*.part-*' | head -n 1)
+  [ -z "$leftover" ] || fail "$name left the temporary $leftover"
+}
+whole_lines() {  # whole_lines NAME FILE: a log that ends with a newline (or is empty)
+  [ ! -s "$2" ] || [ "$(tail -c 1 "$2" | od -An -c | tr -d ' ')" = '\n' ] || fail "$1: $2 ends with a torn record"
+}
+
+mkdir -p "$dir/full"
+limited simulate "full/sim.csv" -- "$whip" simulate --whip short --duration 2 --out "$dir/full/sim.csv"
+absent simulate "$dir/full/sim.csv"
+
+limited evaluate "traj.csv" -- "$whip" evaluate --task planar --whip fitted --duration 0.5 \
+  --params=-1.367,0.015,1.571,0.054,0.810 --trajectory "$dir/full/traj.csv"
+absent evaluate "$dir/full/traj.csv"
+
+limited optimize "opt/" -- "$whip" optimize --task planar --whip short --evals 20 --quiet --out "$dir/opt"
+absent optimize "$dir/opt/best.json" "$dir/opt/convergence.png"
+whole_lines optimize "$dir/opt/evaluations.csv"
+
+limited energy "energy/energy_release_N" -- "$whip" energy --method release --node-counts 3 --duration 0.5 \
+  --out "$dir/energy"
+absent energy "$dir/energy/energy_release_N3.csv"
+
+limited integrators "integrators.csv" -- "$whip" integrators --nodes 3 --duration 0.2 --integrators rk4,semi-implicit-euler \
+  --dts 1e-2,5e-3,2e-3,1e-3,5e-4 --repeats 1 --reference-dt 1e-4 --out "$dir/full/integrators.csv"
+absent integrators "$dir/full/integrators.csv"
+
+limited landscape "landscape.csv" -- "$whip" landscape --task planar --whip fitted --duration 0.3 --around thesis \
+  --vary phi_1f,D --half-width 0.05 --step 0.01 --threads 1 --quiet --out "$dir/full/landscape.csv"
+whole_lines landscape "$dir/full/landscape.csv"
+
+limited compare-optimizers "cmp/" -- "$whip" compare-optimizers --task planar --whips short --algorithms direct-l \
+  --evals 40 --seeds 1 --duration 0.5 --threads 1 --quiet --out "$dir/cmp"
+absent compare-optimizers "$dir/cmp/table.md" "$dir/cmp/runs.csv" "$dir/cmp/convergence.csv"
+
+limited export-mjcf "model.xml" -- "$whip" export-mjcf --whip fitted --arm planar --out "$dir/full/model.xml"
+absent export-mjcf "$dir/full/model.xml"
+
+limited sweep "sw/" -- "$whip" sweep "$src/data/sweeps/small_landscape.json" --out "$dir/sw" --quiet
+absent sweep "$dir/sw/table.csv" "$dir/sw/summary.json"
+for f in "$dir"/sw/records*; do [ -e "$f" ] && whole_lines sweep "$f"; done
+
+for cmd in modes spectrum decay-fit; do
+  case $cmd in
+    modes) args="--whip fitted" ;;
+    spectrum) args="--nodes 3 --length 0.1 --mass 0.1 --stiffness 0.05 --damping 0.001 --duration 5" ;;
+    decay-fit) args="--whip fitted --duration 3" ;;
+  esac
+  # shellcheck disable=SC2086
+  limited "$cmd --plot" "$cmd/" -- "$whip" $cmd $args --plot "$dir/$cmd"
+  [ -z "$(find "$dir/$cmd" -name '*.png' 2>/dev/null)" ] || fail "$cmd --plot drew a figure on a full device"
+done
+
+# results --markdown rewrites a file in place: on a full device the old file stays whole.
+cp "$src/docs/results.md" "$dir/results.md"
+limited "results --markdown" "results.md" -- "$whip" results --markdown "$dir/results.md"
+cmp -s "$src/docs/results.md" "$dir/results.md" || fail "results --markdown changed the file it could not write"
+absent "results --markdown"
+
+echo "full-disk: $n commands exit 4 naming the file, with no truncated result file"
