@@ -18,7 +18,8 @@ namespace whip {
 // The one divergence policy of every run (integrators/run_loop.hpp applies it):
 //   - a non-finite state, or |qd_i| > max_velocity, after any step;
 //   - the energy balance |r| > energy_tolerance * S (see run_loop.hpp), checked at
-//     the run's outputs at least balance_interval apart, and at its last output.
+//     every recorded sample, else at outputs at least balance_interval apart, and
+//     at the run's last output.
 // A singular pivot or a failed solve is always a failure.
 struct DivergencePolicy {
   double max_velocity = 1e6;       // rad/s

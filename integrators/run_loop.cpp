@@ -70,12 +70,12 @@ bool RunLoop::fail(const StepStatus& s) {
   return false;
 }
 
-bool RunLoop::advance_to(double t_out, bool last) {
+bool RunLoop::advance_to(double t_out, bool force_check) {
   if (failed_) return false;
   const StepStatus s = integrator_->advance_to(t_out);
   if (!s.ok()) return fail(s);
   const double t = integrator_->time();
-  if (last || t - last_check_ >= policy_.balance_interval * (1.0 - 1e-9)) {
+  if (force_check || t - last_check_ >= policy_.balance_interval * (1.0 - 1e-9)) {
     last_check_ = t;
     return check_balance();
   }
@@ -113,9 +113,10 @@ bool RunLoop::check_balance() {
 RunReport run(RunLoop& loop, const VectorRef& q0, const VectorRef& qd0, const OutputGrid& grid, RunObserver& observer) {
   RunReport report;
   const long n = grid.count();
+  const bool every = observer.records();
   bool ok = loop.start(grid.t0, q0, qd0);
   for (long j = 0; ok && j < n; ++j) {
-    if (j > 0) ok = loop.advance_to(grid.time(j), j == n - 1);
+    if (j > 0) ok = loop.advance_to(grid.time(j), every || j == n - 1);
     if (!ok) break;
     observer.observe(j, loop.integrator());
     ++report.outputs;

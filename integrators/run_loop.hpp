@@ -4,8 +4,9 @@
 // applies the one DivergencePolicy (integrator.hpp; docs/conventions.md):
 //   - after every step, the integrator's own checks: a non-finite state,
 //     |qd_i| > max_velocity, a singular ABA pivot, a failed Newton or CVODE solve;
-//   - at the outputs, at least balance_interval apart, and at the last output,
-//     the energy balance in the pivot's frame:
+//   - the energy balance, at every output of an observer that records
+//     (RunObserver::records), else at outputs at least balance_interval
+//     apart, and always at the last output. It is measured in the pivot's frame:
 //       r(t) = E_rel(t) - E_rel(t0) - int_t0^t P dt,  P = tau.qd - qd^T B qd - a_base . P_rel,
 //     where E_rel is the energy with the pivot velocity removed. The term
 //     -a_base . P_rel is the power of the base motion's inertial force, so the
@@ -45,6 +46,10 @@ class RunObserver {
  public:
   virtual ~RunObserver() = default;
   virtual void observe(long j, const Integrator& state) = 0;
+  // True for an observer that keeps a record of every output (the Simulator's
+  // samples): the balance is then checked at each, so no recorded sample lies
+  // past a violated balance.
+  virtual bool records() const { return false; }
 };
 
 class RunLoop {
@@ -53,8 +58,8 @@ class RunLoop {
   // Resets the integrator to (t0, q0, qd0) and checks the initial state.
   bool start(double t0, const VectorRef& q0, const VectorRef& qd0);
   // Advances to t_out and applies the policy; false once the run has failed.
-  // `last`: the run's last output, where the energy balance is always checked.
-  bool advance_to(double t_out, bool last = false);
+  // `check_balance`: check the energy balance here whatever the interval.
+  bool advance_to(double t_out, bool check_balance = false);
   bool failed() const { return failed_; }
   const NumericalFailure& failure() const { return failure_; }
   double max_balance() const { return max_balance_; }  // max |r| / S over the checks so far

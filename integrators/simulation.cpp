@@ -66,6 +66,7 @@ class TrajectoryRecorder final : public RunObserver {
     row.segment<3>(tr_.col_tip()) = (pb + tip_position(model_, data_)).transpose();
     ++tr_.rows;
   }
+  bool records() const override { return true; }
 
  private:
   const Model& model_;

@@ -17,7 +17,7 @@ n=0
 
 limited() {  # limited NAME PATTERN -- command...: exit 4, one error line matching PATTERN
   name=$1; pattern=$2; shift 3
-  (ulimit -f 1; trap '' XFSZ; exec "$@") >"$dir/stdout" 2>"$err"
+  (ulimit -f 1; trap '' XFSZ; exec "$@") >/dev/null 2>"$err"
   rc=$?
   [ "$rc" -eq 4 ] || fail "$name: exit $rc, expected 4; stderr: $(cat "$err")"
   lines=$(grep -c . "$err")
@@ -55,7 +55,7 @@ limited integrators "integrators.csv" -- "$whip" integrators --nodes 3 --duratio
   --dts 1e-2,5e-3,2e-3,1e-3,5e-4 --repeats 1 --reference-dt 1e-4 --out "$dir/full/integrators.csv"
 absent integrators "$dir/full/integrators.csv"
 
-limited landscape "landscape.csv" -- "$whip" landscape --task planar --whip fitted --duration 0.3 --around thesis \
+limited landscape "landscape.csv" -- "$whip" landscape --task planar --whip fitted --duration 0.3 --around=-1.367,0.015,1.571,0.054,0.810 \
   --vary phi_1f,D --half-width 0.05 --step 0.01 --threads 1 --quiet --out "$dir/full/landscape.csv"
 whole_lines landscape "$dir/full/landscape.csv"
 
@@ -68,23 +68,37 @@ absent export-mjcf "$dir/full/model.xml"
 
 limited sweep "sw/" -- "$whip" sweep "$src/data/sweeps/small_landscape.json" --out "$dir/sw" --quiet
 absent sweep "$dir/sw/table.csv" "$dir/sw/summary.json"
-for f in "$dir"/sw/records*; do [ -e "$f" ] && whole_lines sweep "$f"; done
+for f in $(find "$dir/sw" -type f -name '*.csv'); do whole_lines sweep "$f"; done
 
 for cmd in modes spectrum decay-fit; do
   case $cmd in
     modes) args="--whip fitted" ;;
-    spectrum) args="--nodes 3 --length 0.1 --mass 0.1 --stiffness 0.05 --damping 0.001 --duration 5" ;;
-    decay-fit) args="--whip fitted --duration 3" ;;
+    spectrum) args="--nodes 3 --length 0.1 --mass 0.02 --stiffness 0.05 --damping 0.001 --duration 8 --segment-start 2 --segment-end 8 --pad-to 8192" ;;
+    decay-fit) args="" ;;
   esac
   # shellcheck disable=SC2086
   limited "$cmd --plot" "$cmd/" -- "$whip" $cmd $args --plot "$dir/$cmd"
   [ -z "$(find "$dir/$cmd" -name '*.png' 2>/dev/null)" ] || fail "$cmd --plot drew a figure on a full device"
 done
 
+# animate: the plot script (Pillow) hits the limit; no movie under its final name.
+"$whip" evaluate --task planar --whip fitted --duration 0.3 --params=-1.367,0.015,1.571,0.054,0.810 \
+  --trajectory "$dir/traj.csv" >/dev/null || fail "evaluate --trajectory for animate"
+mkdir -p "$dir/movie"
+limited animate "movie/m.gif" -- "$whip" animate "$dir/traj.csv" --out "$dir/movie/m.gif"
+[ -z "$(ls "$dir/movie")" ] || fail "animate on a full device left $(ls "$dir/movie")"
+
 # results --markdown rewrites a file in place: on a full device the old file stays whole.
 cp "$src/docs/results.md" "$dir/results.md"
 limited "results --markdown" "results.md" -- "$whip" results --markdown "$dir/results.md"
 cmp -s "$src/docs/results.md" "$dir/results.md" || fail "results --markdown changed the file it could not write"
 absent "results --markdown"
+
+# Standard output on a full device (a redirection into a full file system).
+(ulimit -f 1; trap '' XFSZ; exec "$whip" results) >"$dir/stdout" 2>"$err"
+rc=$?
+[ "$rc" -eq 4 ] && [ "$(grep -c . "$err")" -eq 1 ] && grep -q "^whip: error: cannot write standard output: File too large" "$err" ||
+  fail "results > full: exit $rc, expected 4 and one line naming standard output; stderr: $(cat "$err")"
+n=$((n + 1))
 
 echo "full-disk: $n commands exit 4 naming the file, with no truncated result file"

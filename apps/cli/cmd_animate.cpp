@@ -69,7 +69,7 @@ void run_animate(const AnimateOptions& o) {
     args.emplace_back("--frame");
     args.push_back(o.frame);
   }
-  run_plot_script("animate.py", args);
+  run_plot_script("animate.py", args, {o.out, o.frame});
   fmt::print("{}{}\n", o.out, o.frame.empty() ? "" : fmt::format(" and {}", o.frame));
 }
 

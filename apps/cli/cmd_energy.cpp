@@ -102,8 +102,6 @@ void register_energy(CLI::App& app) {
   number("--start", s.start, "excite: t0 [s] (default 1.5)");
   number("--width", s.width, "excite: w [s] (default 0.1)");
   number("--duration", s.duration, "Simulated time [s] (default 60 release, 300 excite)");
-  number("--energy-tolerance", s.energy_tolerance,
-         "Divergence when |E - E0 - work| exceeds this times the energy scale (default 0.05; 0: off)");
   add_integrator_options(*sub, o->integrator);
   sub->add_option("--out", s.series_dir, "Write each energy series as DIR/energy_<method>_N<N>.csv")->type_name("DIR");
   sub->add_flag("--json", o->json, "Print one JSON object {\"runs\": [{\"nodes\", \"E0\", \"drift_rel\", ...}]}");

@@ -85,7 +85,8 @@ void run_evaluate(const EvaluateOptions& o) {
   const studies::TaskRun run = with_flags(task_flag_names(), [&] {
     return studies::evaluate_task(task, params, o.trajectory, o.trajectory_rate);
   });
-  if (!run.evaluation.ok) throw NumericalError(fmt::format("evaluation failed: {}", run.evaluation.message));
+  const TaskEvaluation& e = run.evaluation;
+  if (!e.ok) throw NumericalError(fmt::format("evaluation failed: {}", e.message), e.failure_time, {}, e.cause);
   if (o.json)
     print_json(task, params, run, thesis ? &table : nullptr);
   else

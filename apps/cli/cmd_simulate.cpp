@@ -31,7 +31,6 @@ struct SimulateOptions {
   std::string q, qd;
   double duration = 0.0;
   double sample_rate = 100.0;
-  double energy_tolerance = 0.05;
   std::optional<double> amplitude;
   double start = 1.5, width = 0.1;
   std::string out;
@@ -56,9 +55,7 @@ Eigen::VectorXd initial_angles(const SimulateOptions& o, const Model& model) {
 
 void run_simulate(const SimulateOptions& o) {
   const Model model = resolve_model(o.model).build();
-  IntegratorOptions io = resolve_integrator(o.integrator);
-  io.divergence.energy_tolerance = o.energy_tolerance;
-  io.validate();
+  const IntegratorOptions io = resolve_integrator(o.integrator);
   const Eigen::VectorXd q0 = initial_angles(o, model);
   const Eigen::VectorXd qd0 = o.qd.empty() ? Eigen::VectorXd::Zero(model.nv) : parse_vector(o.qd, "--qd", model.nv);
   SimulationOptions so;
@@ -136,8 +133,6 @@ void register_simulate(CLI::App& app) {
   number("--duration", o->duration, "Simulated time T [s]");
   sub->get_option("--duration")->required();
   number("--sample-rate", o->sample_rate, "Samples per second [Hz] (default 100)");
-  number("--energy-tolerance", o->energy_tolerance,
-         "Divergence when |E - E0 - work| exceeds this times the energy scale (default 0.05; 0: off)");
   number("--amplitude", o->amplitude, "Pivot excitation eq. 4.1: amplitude A [m] (off unless given)");
   number("--start", o->start, "Pivot excitation start t0 [s] (default 1.5)");
   number("--width", o->width, "Pivot excitation duration w [s] (default 0.1)");

@@ -21,6 +21,9 @@ void add_integrator_options(CLI::App& app, IntegratorCliOptions& o) {
   app.add_flag("--explicit-damping", o.explicit_damping,
                "semi-implicit-euler ablation: integrate joint damping explicitly")
       ->group(group);
+  number("--energy-tolerance", o.energy_tolerance,
+         "Divergence when |E - E0 - work| exceeds this times the energy scale (default 0.05; 0: off; "
+         "docs/conventions.md)");
 }
 
 IntegratorOptions resolve_integrator(const IntegratorCliOptions& o, double grid_dt) {
@@ -32,6 +35,7 @@ IntegratorOptions resolve_integrator(const IntegratorCliOptions& o, double grid_
   if (o.atol) io.atol = *o.atol;
   io.adams = o.adams;
   io.explicit_damping = o.explicit_damping;
+  if (o.energy_tolerance) io.divergence.energy_tolerance = *o.energy_tolerance;
   io.validate();
   return io;
 }

@@ -1,6 +1,6 @@
 // The integrator options shared by every `whip` subcommand that simulates:
 //   --integrator semi-implicit-euler|symplectic|rk4|cvode  --dt H  --rtol R  --atol A
-//   [--adams] [--explicit-damping]
+//   [--adams] [--explicit-damping] [--energy-tolerance X]
 // Use in a subcommand:
 //   add_integrator_options(*sub, opts->integrator);           // when registering
 //   const whip::IntegratorOptions io = resolve_integrator(opts->integrator);  // in the callback
@@ -18,7 +18,7 @@ namespace whip::cli {
 
 struct IntegratorCliOptions {
   std::string integrator = "semi-implicit-euler";
-  std::optional<double> dt, rtol, atol;
+  std::optional<double> dt, rtol, atol, energy_tolerance;
   bool adams = false;
   bool explicit_damping = false;
 };

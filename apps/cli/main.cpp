@@ -5,11 +5,14 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include <CLI/CLI.hpp>
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -106,6 +109,10 @@ int main(int argc, char** argv) {
     return fail(exit_io, e.what());
   } catch (const whip::CheckNotMet& e) {
     return fail(exit_not_met, e.what());
+  } catch (const std::system_error& e) {  // fmt::print to a standard output that fails (a full disk); a file system error
+    const bool output = std::string_view(e.what()).rfind("cannot write to file", 0) == 0;
+    return fail(exit_io, output ? fmt::format("cannot write standard output: {}", std::strerror(e.code().value()))
+                                : std::string(e.what()));
   } catch (const std::exception& e) {
     return fail(exit_internal, fmt::format("internal error: {}", e.what()));
   } catch (...) {

@@ -91,38 +91,86 @@ void write_columns(const std::filesystem::path& path, const std::vector<std::str
   f.commit();
 }
 
-void run_plot_script(const std::string& script, const std::vector<std::string>& args) {
-  const std::string python = python_interpreter();
-  const std::string path = (plots_dir() / script).string();
+namespace {
+
+// `python path args...` with stdout to /dev/null and stderr captured; the exit status.
+int spawn_script(const std::string& python, const std::string& path, const std::vector<std::string>& args,
+                 std::string& stderr_text) {
   std::vector<std::string> words = {python, path};
   words.insert(words.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (std::string& w : words) argv.push_back(w.data());
   argv.push_back(nullptr);
-
+  int pipe_fd[2];
+  if (pipe(pipe_fd) != 0) throw PlotError(fmt::format("cannot run the plot script {}: no pipe", path));
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  // The script's stdout (the image's name) is dropped: the command reports the image itself and its
-  // --json output stays one object. Its stderr (a traceback) stays ours.
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_adddup2(&actions, pipe_fd[1], STDERR_FILENO);
+  posix_spawn_file_actions_addclose(&actions, pipe_fd[0]);
   pid_t pid = 0;
   const int err = posix_spawnp(&pid, python.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
+  close(pipe_fd[1]);
+  char buffer[4096];
+  for (ssize_t n; (n = read(pipe_fd[0], buffer, sizeof buffer)) > 0;) stderr_text.append(buffer, static_cast<std::size_t>(n));
+  close(pipe_fd[0]);
   if (err != 0)
     throw PlotError(fmt::format("cannot run the plot script: '{}' did not start ({}); set WHIP_PYTHON to a "
-                                         "python3 with matplotlib",
-                                         python, std::generic_category().message(err)));
+                                "python3 with matplotlib",
+                                python, std::generic_category().message(err)));
   int status = 0;
-  if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw PlotError(fmt::format("plot script {} failed (status {}): expected python3 with matplotlib "
-                                         "(Debian python3-matplotlib; WHIP_PYTHON picks the interpreter)",
-                                         path, WIFEXITED(status) ? WEXITSTATUS(status) : -1));
+  if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status)) return -1;
+  return WEXITSTATUS(status);
+}
+
+std::string last_line(const std::string& text) {
+  std::size_t end = text.find_last_not_of(" \n\r\t");
+  if (end == std::string::npos) return "";
+  const std::size_t begin = text.rfind('\n', end);
+  return text.substr(begin == std::string::npos ? 0 : begin + 1, end + 1 - (begin == std::string::npos ? 0 : begin + 1));
+}
+
+}  // namespace
+
+void run_plot_script(const std::string& script, std::vector<std::string> args, const std::vector<std::string>& outputs) {
+  const std::string python = python_interpreter();
+  const std::string path = (plots_dir() / script).string();
+  std::vector<std::pair<std::filesystem::path, std::filesystem::path>> renames;  // temporary, final
+  for (std::string& a : args)
+    for (const std::string& out : outputs)
+      if (a == out) {
+        const std::filesystem::path final_path(out);
+        std::filesystem::path temporary = final_path.parent_path() / (final_path.stem().string() + ".part-" +
+                                                                      std::to_string(::getpid()) +
+                                                                      final_path.extension().string());
+        renames.emplace_back(temporary, final_path);
+        a = temporary.string();
+      }
+  std::string errors;
+  const int status = spawn_script(python, path, args, errors);
+  std::error_code ec;
+  if (status != 0) {
+    for (const auto& r : renames) std::filesystem::remove(r.first, ec);
+    const std::string why = last_line(errors);
+    std::string targets;
+    for (const auto& r : renames) targets += (targets.empty() ? " drawing '" : "', '") + r.second.string();
+    if (!targets.empty()) targets += "'";
+    throw PlotError(fmt::format("plot script {}{} failed (status {}): {}", path, targets, status,
+                                why.empty() ? "expected python3 with matplotlib (Debian python3-matplotlib; "
+                                              "WHIP_PYTHON picks the interpreter)"
+                                            : why));
+  }
+  for (const auto& r : renames) {
+    std::filesystem::rename(r.first, r.second, ec);
+    if (ec) throw IoError(r.second.string(), "rename into place", ec.message());
+  }
 }
 
 std::string draw_plot(const PlotTarget& target, const PlotKind& kind, const nlohmann::json& data) {
   const std::string path = target.data("_data.json").string();
   write_file(path, data.dump() + '\n');
-  run_plot_script(kind.script, {path, "--out", target.image.string()});
+  run_plot_script(kind.script, {path, "--out", target.image.string()}, {target.image.string()});
   return target.image.string();
 }
 

@@ -44,13 +44,18 @@ void write_columns(const std::filesystem::path& path, const std::vector<std::str
                    const std::vector<const Eigen::VectorXd*>& columns);
 
 // Runs `python apps/plots/<script> args...` and waits; its stdout is dropped,
-// so that --json output stays one object, its stderr kept. The interpreter is
+// so that --json output stays one object. Each argument that names one of
+// `outputs` is replaced by a temporary name beside it (the same extension),
+// renamed into place when the script succeeds and removed when it fails, so
+// no reader sees half an image. A failure's stderr (a traceback) ends in the
+// PlotError's one line: its last line. The interpreter is
 // $WHIP_PYTHON, else /usr/bin/python3 when present (Debian's, with
 // python3-matplotlib), else python3 on PATH; the scripts' folder is
 // $WHIP_PLOTS_DIR, else ../share/whip/plots next to the executable (an
 // install), else share/whip/plots beside it (the build tree). Throws PlotError
-// (exit 1) when the script cannot run or fails.
-void run_plot_script(const std::string& script, const std::vector<std::string>& args);
+// (exit 4) when the script cannot run or fails.
+void run_plot_script(const std::string& script, std::vector<std::string> args,
+                     const std::vector<std::string>& outputs);
 
 // Writes `data` to the target's <stem>_data.json and runs the kind's script on
 // it (script DATA.json --out IMAGE); returns the image's path.

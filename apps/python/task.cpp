@@ -45,6 +45,8 @@ py::dict evaluation_dict(const TaskEvaluation& e) {
   py::dict d;
   d["ok"] = e.ok;
   d["message"] = e.message;
+  d["cause"] = e.cause;  // empty when ok
+  d["failure_time"] = e.failure_time;  // -1 when ok
   d["L_star"] = e.L_star;
   d["t_star"] = e.t_star;
   d["L_star_continuous"] = e.L_star_continuous;
@@ -159,7 +161,7 @@ void bind_task(py::module_& m) {
       .def_property_readonly("model_description", [](const PyTask& t) { return t.setup.model_description; })
       .def("evaluate", &evaluate, py::arg("params"),
            "One movement: a dict with L_star [m] (closest tip-to-target distance), t_star [s], "
-           "L_star_continuous, tip_at_min, ok, message, steps.")
+           "L_star_continuous, tip_at_min, ok, message, cause, failure_time, steps.")
       .def("optimize", &optimize, py::arg("evaluations") = 600, py::arg("algorithm") = "direct-l",
            py::arg("seed") = 0u, py::arg("x0") = py::none(), py::arg("polish") = "", py::arg("polish_evaluations") = 0,
            py::arg("out_dir") = "", py::arg("progress") = nullptr,

@@ -105,9 +105,7 @@ EnergyStudyResult run_energy_study(const EnergyStudyOptions& o, const std::funct
     so.sample_rate = kSampleRate;
     Eigen::VectorXd q0 = Eigen::VectorXd::Zero(N);
     if (!excite) q0[0] = o.angle.value_or(0.3);
-    IntegratorOptions io = o.integrator;
-    io.divergence.energy_tolerance = o.energy_tolerance;
-    Simulator sim(model, inputs, io);
+    Simulator sim(model, inputs, o.integrator);
     const SimulationResult r = sim.run(q0, Eigen::VectorXd::Zero(N), so);
     EnergyRun s;
     s.nodes = N;

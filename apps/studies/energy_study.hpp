@@ -28,7 +28,6 @@ struct EnergyStudyOptions {
   std::vector<int> node_counts;  // N of each run, 1 <= N
   std::optional<double> length, mass, stiffness, damping, angle, amplitude, start, width, duration;
   IntegratorOptions integrator;
-  double energy_tolerance = 0.05;  // divergence when |E - E0 - work| exceeds this times the energy scale (0: off)
   std::string series_dir;          // when set: DIR/energy_<method>_N<N>.csv per run
 };
 

@@ -132,9 +132,8 @@ LandscapeStudyResult run_landscape_study(const LandscapeStudyOptions& o) {
       const LandscapeResult& res = run.result;
       const LandscapeGrid& g = r.grid;
       for (std::size_t k = 0; k < res.L.size(); ++k)
-        *csv << fmt::format("{:g},{:.17g},{:.17g},{:.17g},{:.6f},{}\n", b, g.a[k / g.b.size()], g.b[k % g.b.size()],
-                            res.L[k], res.t_star[k], res.ok[k] ? 1 : 0);
-      csv->flush();
+        csv->record(fmt::format("{:g},{:.17g},{:.17g},{:.17g},{:.6f},{}\n", b, g.a[k / g.b.size()],
+                                g.b[k % g.b.size()], res.L[k], res.t_star[k], res.ok[k] ? 1 : 0));
     }
     r.runs.push_back(std::move(run));
   }

@@ -22,7 +22,11 @@ not compared; its version and settings_hash are.
 
 Outputs a later issue may change on purpose (re-record them with --update in that issue, and say so):
   - issue 13 (one run loop, one error model): simulate, energy, integrators and the task commands
-    may gain keys (a divergence report); the numbers must not move;
+    may gain keys (a divergence report); the numbers must not move. Done: the task's settings
+    text gained the divergence policy (energy_tolerance, balance_interval), so the six task
+    records (evaluate_*, optimize_*) were re-recorded for their settings_hash alone; every
+    number, L* and best point included, is unchanged: no evaluation of these runs fails under
+    the new energy-balance check;
   - issue 15 (direction node): info may gain a node_joint key; hinge2 models keep every value;
   - issue 22 (one CLI vocabulary): renamed options change the recorded command lines; re-record
     with the new spelling and check that the outputs are unchanged.
