@@ -6,12 +6,15 @@ namespace whip {
 
 GravityCompensation::GravityCompensation(const Model& model) {
   const ModelSummary& s = model.summary;
-  if (s.arm_dof == 0 || s.arm_bodies.size() != 2)
-    throw InputError("gravity compensation needs an arm: expected arm = planar or spatial");
-  const int upper = s.arm_bodies[0], fore = s.arm_bodies[1];
-  loads_[0] = {upper, model.inertia[upper].com, model.inertia[upper].mass};
-  loads_[1] = {fore, model.inertia[fore].com, model.inertia[fore].mass};
-  loads_[2] = {fore, s.hand_offset, s.whip_mass};
+  const std::size_t bodies = s.arm_bodies.size();
+  if (s.arm_dof == 0 || bodies < 2 || bodies + 1 > loads_.size())
+    throw InputError("gravity compensation needs an arm: expected arm = planar, planar-wrist or spatial");
+  for (std::size_t k = 0; k < bodies; ++k) {
+    const int b = s.arm_bodies[k];
+    loads_[k] = {b, model.inertia[b].com, model.inertia[b].mass};
+  }
+  loads_[bodies] = {s.arm_bodies.back(), s.hand_offset, s.whip_mass};
+  loads_count_ = bodies + 1;
   arm_dof_ = s.arm_dof;
 }
 
@@ -19,7 +22,8 @@ void GravityCompensation::compute(const Model& model, Data& data, const VectorRe
                                   Eigen::Ref<Eigen::VectorXd> tau_arm) const {
   forward_kinematics_prefix(model, data, q, arm_dof_);
   tau_arm.setZero();
-  for (const Load& load : loads_) {
+  for (std::size_t k = 0; k < loads_count_; ++k) {
+    const Load& load = loads_[k];
     const Vec3 point = body_point(data, load.body, load.local);
     const Vec3 force = -load.mass * model.gravity;
     // J^T f, column j of J = axis_j x (point - o_j) for the joints above the body.

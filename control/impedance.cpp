@@ -1,5 +1,7 @@
 #include "control/impedance.hpp"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "core/error.hpp"
@@ -11,6 +13,17 @@ ImpedanceGains ImpedanceGains::planar() {
   g.K.resize(2, 2);
   g.K << 29.50, 14.30, 14.30, 39.30;  // eq. 7.2
   g.B = 0.1 * g.K;
+  return g;
+}
+
+ImpedanceGains ImpedanceGains::planar_wrist(double k_wrist) {
+  if (!std::isfinite(k_wrist) || k_wrist < 0.0)
+    throw InputError(fmt::format("wrist stiffness {}: expected a finite number >= 0", k_wrist));
+  ImpedanceGains g;
+  g.K = Eigen::MatrixXd::Zero(3, 3);
+  g.K.topLeftCorner(2, 2) = planar().K;
+  g.K(2, 2) = k_wrist;
+  g.B = 0.1 * g.K;  // as eq. 7.2's B = 0.1 K
   return g;
 }
 

@@ -74,6 +74,18 @@ void WhipSpec::validate() const {
     throw InputError("node joint = direction with a planar whip: expected a spatial whip");
 }
 
+void scale_hand(ArmSpec& arm, const HandAnthropometry& h) {
+  const double body_mass = (arm.upper_mass + arm.fore_mass) / (h.upper_arm_mass_fraction + h.forearm_mass_fraction);
+  const double length_ratio = arm.fore_length / h.forearm_length;
+  arm.hand_mass = h.mass_fraction * body_mass;
+  arm.hand_length = length_ratio * h.length;
+  arm.hand_com = h.com_fraction * arm.hand_length;
+  const auto moment = [&](double r) { return arm.hand_mass * (r * arm.hand_length) * (r * arm.hand_length); };
+  arm.hand_inertia = Vec3(moment(h.r_sagittal), moment(h.r_transverse), moment(h.r_longitudinal));
+}
+
+ArmSpec::ArmSpec() { scale_hand(*this); }
+
 void ArmSpec::validate() const {
   check_positive(upper_mass, "upper-arm mass");
   check_positive(upper_length, "upper-arm length");
@@ -84,7 +96,11 @@ void ArmSpec::validate() const {
   for (int k = 0; k < 3; ++k) {
     check_non_negative(upper_inertia[k], "upper-arm principal inertia");
     check_non_negative(fore_inertia[k], "forearm principal inertia");
+    check_non_negative(hand_inertia[k], "hand principal inertia");
   }
+  check_non_negative(hand_mass, "hand mass");
+  check_non_negative(hand_length, "hand length");
+  check_non_negative(hand_com, "hand COM distance");
 }
 
 int add_whip(ModelBuilder& builder, const WhipSpec& whip, int parent, const Vec3& origin, bool handle_free) {
@@ -175,11 +191,24 @@ int add_arm(ModelBuilder& builder, ArmKind kind, const ArmSpec& arm) {
   e.pivot_scale = fore_scale;
   e.name = "elbow";
   const int fore = builder.add_hinge(e);
-  s.arm_dof = builder.size();
   s.arm_mass = arm.upper_mass + arm.fore_mass;
   s.arm_bodies = {upper, fore};
   s.hand_offset = Vec3(0.0, 0.0, -arm.fore_length);
-  return fore;
+  if (kind == ArmKind::planar_wrist) {  // the wrist at the forearm's end; the handle at the hand's
+    HingeSpec w;
+    w.parent = fore;
+    w.origin = s.hand_offset;
+    w.axis = kPlanarAxis;
+    w.body = limb_inertia(arm.hand_mass, arm.hand_com, arm.hand_inertia);
+    const double hand_scale = arm.hand_mass * arm.hand_length * arm.hand_length + arm.hand_inertia.y();
+    w.pivot_scale = hand_scale > 0.0 ? hand_scale : fore_scale;  // a hand with no inertia is singular
+    w.name = "wrist";
+    s.arm_bodies.push_back(builder.add_hinge(w));
+    s.arm_mass += arm.hand_mass;
+    s.hand_offset = Vec3(0.0, 0.0, -arm.hand_length);
+  }
+  s.arm_dof = builder.size();
+  return s.arm_bodies.back();
 }
 
 Model build_model(const WhipSpec& whip, ArmKind arm, const ArmSpec& arm_spec) {
@@ -189,10 +218,12 @@ Model build_model(const WhipSpec& whip, ArmKind arm, const ArmSpec& arm_spec) {
   } else {
     if (arm == ArmKind::spatial && !whip.spatial)
       throw InputError("arm = spatial with a planar whip: expected a spatial whip");
-    if (arm == ArmKind::planar && whip.spatial)
-      throw InputError("arm = planar with a spatial whip: expected a planar whip or arm = spatial");
-    const int fore = add_arm(builder, arm, arm_spec);
-    add_whip(builder, whip, fore, Vec3(0.0, 0.0, -arm_spec.fore_length), true);
+    if (is_planar_arm(arm) && whip.spatial)
+      throw InputError(fmt::format("arm = {} with a spatial whip: expected a planar whip or arm = spatial",
+                                   arm == ArmKind::planar ? "planar" : "planar-wrist"));
+    const int hand = add_arm(builder, arm, arm_spec);
+    const Vec3 handle = builder.summary().hand_offset;
+    add_whip(builder, whip, hand, handle, true);
   }
   return builder.build();
 }

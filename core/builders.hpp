@@ -42,10 +42,42 @@ struct ArmSpec {
   Vec3 upper_inertia = Vec3(0.011917, 0.011937, 0.001325);  // (Ixx, Iyy, Izz), z along the limb
   double fore_mass = 0.869, fore_length = 0.291, fore_com = 0.112;
   Vec3 fore_inertia = Vec3(0.004765, 0.004855, 0.000472);
+  // The hand of the planar-wrist arm (wrist joint to the handle), de Leva's
+  // (1996) male hand scaled to this arm: see HandAnthropometry, docs/wrist.md.
+  double hand_mass, hand_length, hand_com;
+  Vec3 hand_inertia;  // (Ixx, Iyy, Izz) about the COM, z along the hand, y the wrist's planar axis
+  ArmSpec();
   void validate() const;
 };
 
-enum class ArmKind { none, planar, spatial };
+// De Leva (1996), "Adjustments to Zatsiorsky-Seluyanov's segment inertia
+// parameters", J. Biomech. 29(9):1223-1230, table 4, males (also in
+// data/anthropometry/de_leva_1996_hand.json, which a test compares with these).
+// Hand: wrist joint centre (WJC) to the third metacarpale (MET3).
+struct HandAnthropometry {
+  double mass_fraction = 0.0061;       // of body mass
+  double length = 0.0862;              // WJC-MET3 [m]
+  double com_fraction = 0.7900;        // from WJC
+  double r_sagittal = 0.628;           // radii of gyration / length: about the antero-posterior axis,
+  double r_transverse = 0.513;         // the medio-lateral axis (flexion-extension),
+  double r_longitudinal = 0.401;       // the long axis
+  double upper_arm_mass_fraction = 0.0271, forearm_mass_fraction = 0.0162;
+  double forearm_length = 0.2689;      // EJC-WJC [m]
+};
+// The hand scaled to `arm` (table 3.1): body mass M = (upper + fore mass) /
+// (their de Leva fractions), length ratio s = fore_length / de Leva's forearm;
+// m = f M, L = s L_deLeva, COM = c L, I = m (r L)^2 with flexion-extension
+// (r_transverse) about the planar hinge axis y, r_sagittal about x.
+void scale_hand(ArmSpec& arm, const HandAnthropometry& source = HandAnthropometry{});
+
+// planar-wrist: the planar arm and a third planar joint (the wrist) carrying the hand.
+enum class ArmKind { none, planar, spatial, planar_wrist };
+// planar or planar-wrist: the arms in the x-z plane (a planar whip).
+inline bool is_planar_arm(ArmKind kind) { return kind == ArmKind::planar || kind == ArmKind::planar_wrist; }
+// The arm's joints: 0 (none), 2 (planar), 3 (planar-wrist), 4 (spatial).
+inline int arm_dof(ArmKind kind) {
+  return kind == ArmKind::planar ? 2 : kind == ArmKind::planar_wrist ? 3 : kind == ArmKind::spatial ? 4 : 0;
+}
 
 // Spatial whips default to the authors' sphere radius.
 constexpr double default_spatial_node_radius = 0.012;
@@ -53,8 +85,9 @@ constexpr double default_spatial_node_radius = 0.012;
 // Adds the whip below `parent` (at `origin` in its frame). With `handle_free`,
 // the first joint (pair) has k = b = 0. Returns the last node's body.
 int add_whip(ModelBuilder& builder, const WhipSpec& whip, int parent, const Vec3& origin, bool handle_free);
-// Adds the arm at the world origin. Returns the forearm body (the hand is at
-// (0, 0, -fore_length) in its frame).
+// Adds the arm at the world origin. Returns the last arm body: the forearm (the
+// hand is at (0, 0, -fore_length) in its frame) or, planar-wrist, the hand body
+// (the handle at (0, 0, -hand_length)); summary.hand_offset is that point.
 int add_arm(ModelBuilder& builder, ArmKind kind, const ArmSpec& arm);
 
 // Whip from a fixed pivot at the origin (arm none), or hanging from the hand.

@@ -27,8 +27,9 @@ std::vector<std::vector<int>> children_of(const Model& model) {
 
 std::string body_name(const Model& model, int body) {
   const ModelSummary& s = model.summary;
-  if (s.arm_bodies.size() == 2 && body == s.arm_bodies[0]) return "upper_arm";
-  if (s.arm_bodies.size() == 2 && body == s.arm_bodies[1]) return "forearm";
+  const char* arm_names[] = {"upper_arm", "forearm", "hand"};
+  for (std::size_t k = 0; k < s.arm_bodies.size() && k < 3; ++k)
+    if (body == s.arm_bodies[k]) return arm_names[k];
   for (std::size_t k = 0; k < s.node_bodies.size(); ++k)
     if (s.node_bodies[k] == body) return fmt::format("node_{}", k + 1);
   return fmt::format("body_{}", body);

@@ -27,7 +27,7 @@ namespace whip {
 
 // What the model describes, for reports and for the task layers above.
 struct ModelSummary {
-  int arm_dof = 0;           // 0 (fixed pivot), 2 (planar arm) or 4 (spatial arm)
+  int arm_dof = 0;           // 0 (fixed pivot), 2 (planar arm), 3 (planar-wrist arm) or 4 (spatial arm)
   int whip_nodes = 0;        // N
   bool spatial_whip = false; // 2 DOF per node
   int first_whip_joint = 0;  // index of the handle joint
@@ -37,8 +37,8 @@ struct ModelSummary {
   double arm_mass = 0.0;
   double node_radius = 0.0;
   std::vector<int> node_bodies;  // the body carrying each node mass, proximal first
-  std::vector<int> arm_bodies;   // the upper arm and forearm bodies (if any)
-  Vec3 hand_offset = Vec3::Zero();  // the hand (whip attachment) in the forearm frame
+  std::vector<int> arm_bodies;   // the upper arm, forearm (and, planar-wrist, hand) bodies, if any
+  Vec3 hand_offset = Vec3::Zero();  // the whip attachment (handle) in the last arm body's frame
 };
 
 // The closed set of joint kinds (dynamics/joint_traits.hpp holds one traits type each).

@@ -49,6 +49,7 @@ const char* to_string(ArmKind kind) {
   switch (kind) {
     case ArmKind::planar: return "planar";
     case ArmKind::spatial: return "spatial";
+    case ArmKind::planar_wrist: return "planar-wrist";
     default: return "none";
   }
 }
@@ -57,7 +58,8 @@ ArmKind parse_arm_kind(const std::string& name) {
   if (name == "none") return ArmKind::none;
   if (name == "planar") return ArmKind::planar;
   if (name == "spatial") return ArmKind::spatial;
-  throw InputError(fmt::format("arm '{}' is unknown: expected none, planar or spatial", name));
+  if (name == "planar-wrist") return ArmKind::planar_wrist;
+  throw InputError(fmt::format("arm '{}' is unknown: expected none, planar, planar-wrist or spatial", name));
 }
 
 std::vector<std::string> preset_names() {
@@ -105,7 +107,7 @@ ModelConfig parse_model_json(const std::string& text, const std::string& source)
     c.whip.spatial = typed_value(w, "whip.", "spatial", c.whip.node_joint == NodeJoint::direction, "true or false", source);
     c.whip.node_radius = typed_value(w, "whip.", "node_radius", c.whip.spatial ? default_spatial_node_radius : 0.0,
                                      "a number", source);
-    c.arm = parse_arm_kind(typed_value(j, "", "arm", std::string("none"), "\"none\", \"planar\" or \"spatial\"", source));
+    c.arm = parse_arm_kind(typed_value(j, "", "arm", std::string("none"), "\"none\", \"planar\", \"planar-wrist\" or \"spatial\"", source));
     c.description = typed_value(j, "", "description", std::string(), "a string", source);
   } catch (const json::exception& e) {
     throw InputError(fmt::format("{}: {}", source, e.what()));

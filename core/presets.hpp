@@ -31,7 +31,7 @@ std::vector<std::string> preset_names();
 ModelConfig preset(const std::string& name);
 // Model file: {"whip": {"nodes": N, "length": l | [l_1..l_N], "mass": …, "stiffness": …,
 // "damping": …, "node_radius": r, "spatial": bool, "node_joint": "hinge2" | "direction"},
-// "arm": "none" | "planar" | "spatial"}. "node_joint": "direction" makes "spatial" default to true.
+// "arm": "none" | "planar" | "planar-wrist" | "spatial"}. "node_joint": "direction" makes "spatial" default to true.
 ModelConfig parse_model_json(const std::string& text, const std::string& source);
 ModelConfig load_model_file(const std::string& path);
 

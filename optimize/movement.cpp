@@ -46,9 +46,15 @@ std::string movement_data(const std::string& name) {
   throw InputError(fmt::format("movement data '{}' is unknown: expected one of {}", name, fmt::join(known, ", ")));
 }
 
-MovementSpace movement_space(TaskKind kind, MovementFamily family) {
+MovementSpace movement_space(TaskKind kind, MovementFamily family, int arm_dof) {
   static const nlohmann::json doc = nlohmann::json::parse(movement_data("bounds"));
-  const nlohmann::json& task = doc.at(kind == TaskKind::planar ? "planar" : "spatial");
+  const int thesis_arm = kind == TaskKind::planar ? 2 : 4;
+  if (arm_dof != 0 && arm_dof != thesis_arm && !(kind == TaskKind::planar && arm_dof == 3))
+    throw InputError(fmt::format("the {} task has no movements for a {}-DOF arm: expected {}",
+                                 kind == TaskKind::planar ? "planar" : "spatial", arm_dof,
+                                 kind == TaskKind::planar ? "2 or 3" : "4"));
+  const bool wrist = kind == TaskKind::planar && arm_dof == 3;
+  const nlohmann::json& task = doc.at(wrist ? "planar_wrist" : kind == TaskKind::planar ? "planar" : "spatial");
   const nlohmann::json& f = task.at(to_string(family));
   MovementSpace s{kind, family, f.at("names").get<std::vector<std::string>>(), to_vector(f.at("lower")),
                   to_vector(f.at("upper")), to_vector(task.at("joint_range").at("lower")),
@@ -109,6 +115,16 @@ ZeroTorqueTrajectory MovementSpace::trajectory(const Eigen::VectorXd& p, double 
 double MovementSpace::end_time(const Eigen::VectorXd& p, double t0) const {
   const std::vector<double> b = trajectory(p, t0).breakpoints();
   return b.empty() ? t0 : *std::max_element(b.begin(), b.end());
+}
+
+Eigen::VectorXd with_wrist(const Eigen::VectorXd& p, double wrist_i, double wrist_f) {
+  if (p.size() != 5)
+    throw InputError(fmt::format("{} parameters given: expected the planar single movement's 5 "
+                                 "(phi_1i, phi_2i, phi_1f, phi_2f, D)",
+                                 p.size()));
+  Eigen::VectorXd w(7);
+  w << p[0], p[1], wrist_i, p[2], p[3], wrist_f, p[4];
+  return w;
 }
 
 double joint_range_violation(const ZeroTorqueTrajectory& trajectory, const Eigen::VectorXd& lower,

@@ -54,8 +54,15 @@ struct MovementSpace {
   double end_time(const Eigen::VectorXd& params, double t0) const;
 };
 
-// Read from data/movements/bounds.json (embedded at build time).
-MovementSpace movement_space(TaskKind kind, MovementFamily family);
+// Read from data/movements/bounds.json (embedded at build time): its "planar",
+// "spatial" or, for the planar task with a 3-DOF arm (arm_dof 3, the
+// planar-wrist arm), "planar_wrist" section; arm_dof 0 is the kind's thesis arm.
+MovementSpace movement_space(TaskKind kind, MovementFamily family, int arm_dof = 0);
+
+// A planar single movement (phi_1i, phi_2i, phi_1f, phi_2f, D) for the
+// planar-wrist arm: the wrist's phi_3i = wrist_i, phi_3f = wrist_f (default
+// straight), i.e. (phi_1i, phi_2i, wrist_i, phi_1f, phi_2f, wrist_f, D).
+Eigen::VectorXd with_wrist(const Eigen::VectorXd& planar_single, double wrist_i = 0.0, double wrist_f = 0.0);
 
 // The largest excursion of trajectory's posture beyond [lower, upper] over
 // [t_begin, t_end], sampled every `dt` and at both ends (0 when inside).

@@ -16,7 +16,11 @@ namespace whip {
 namespace {
 
 
-int arm_dof_of(TaskKind kind) { return kind == TaskKind::planar ? 2 : 4; }
+// The arm's DOF: `arm_dof` when given (> 0), else the kind's thesis arm (2 planar, 4 spatial).
+int arm_dof_of(TaskKind kind, int arm_dof = 0) {
+  if (arm_dof > 0) return arm_dof;
+  return kind == TaskKind::planar ? 2 : 4;
+}
 
 }  // namespace
 
@@ -28,16 +32,25 @@ TaskKind parse_task_kind(const std::string& name) {
 
 const char* to_string(TaskKind kind) { return kind == TaskKind::planar ? "planar" : "spatial"; }
 
-int task_parameter_count(TaskKind kind) { return 2 * arm_dof_of(kind) + 1; }
+int task_parameter_count(TaskKind kind, int arm_dof) { return 2 * arm_dof_of(kind, arm_dof) + 1; }
 
-std::vector<std::string> task_parameter_names(TaskKind kind) {
-  if (kind == TaskKind::planar) return {"phi_1i", "phi_2i", "phi_1f", "phi_2f", "D"};
-  return {"phi_1i", "phi_2i", "phi_3i", "phi_4i", "phi_1f", "phi_2f", "phi_3f", "phi_4f", "D"};
+std::vector<std::string> task_parameter_names(TaskKind kind, int arm_dof) {
+  const int n = arm_dof_of(kind, arm_dof);
+  std::vector<std::string> names;
+  for (const char* end : {"i", "f"})
+    for (int j = 1; j <= n; ++j) names.push_back(fmt::format("phi_{}{}", j, end));
+  names.emplace_back("D");
+  return names;
 }
 
-void task_bounds(TaskKind kind, Eigen::VectorXd& lower, Eigen::VectorXd& upper) {
-  const double h = pi / 2;
-  if (kind == TaskKind::planar) {  // table 7.2
+void task_bounds(TaskKind kind, Eigen::VectorXd& lower, Eigen::VectorXd& upper, int arm_dof) {
+  const double h = pi / 2, w = wrist_range;
+  if (kind == TaskKind::planar && arm_dof_of(kind, arm_dof) == 3) {  // table 7.2 and the wrist in [-w, w]
+    lower.resize(7);
+    upper.resize(7);
+    lower << -h, 0.0, -w, 0.0, 0.0, -w, 0.4;
+    upper << 0.0, pi, w, pi, pi, w, 1.2;
+  } else if (kind == TaskKind::planar) {  // table 7.2
     lower.resize(5);
     upper.resize(5);
     lower << -h, 0.0, 0.0, 0.0, 0.4;
@@ -52,17 +65,21 @@ void task_bounds(TaskKind kind, Eigen::VectorXd& lower, Eigen::VectorXd& upper) 
 
 double full_reach(const Model& model) {
   const ModelSummary& s = model.summary;
-  if (s.arm_bodies.size() != 2) throw InputError("the whip task needs an arm: expected arm = planar or spatial");
-  return model.joint_origin[s.arm_bodies[1]].norm() + s.hand_offset.norm() + s.whip_length;
+  if (s.arm_bodies.size() < 2)
+    throw InputError("the whip task needs an arm: expected arm = planar, planar-wrist or spatial");
+  double reach = s.hand_offset.norm() + s.whip_length;  // each arm body's joint lies on its parent's limb axis
+  for (int b : s.arm_bodies) reach += model.joint_origin[b].norm();
+  return reach;
 }
 
-ImpedanceGains task_gains(TaskKind kind) {
-  return kind == TaskKind::planar ? ImpedanceGains::planar() : ImpedanceGains::spatial();
+ImpedanceGains task_gains(TaskKind kind, int arm_dof) {
+  if (kind == TaskKind::planar) return arm_dof_of(kind, arm_dof) == 3 ? ImpedanceGains::planar_wrist() : ImpedanceGains::planar();
+  return ImpedanceGains::spatial();
 }
 
 TaskOptions make_task_options(const Model& model, TaskKind kind, int target_index) {
   TaskOptions o;
-  o.gains = task_gains(kind);
+  o.gains = task_gains(kind, model.summary.arm_dof);
   o.target = default_target(model, kind, target_index);
   return o;
 }
@@ -82,12 +99,14 @@ WhipTask::WhipTask(const Model& model, TaskKind kind, TaskOptions options)
     : model_(&model),
       kind_(kind),
       options_(std::move(options)),
-      space_(movement_space(kind, options_.movement)),
+      space_(movement_space(kind, options_.movement, model.summary.arm_dof)),
       reach_(point_reach(model, model.tip_body, model.tip_offset)) {
-  const int arm = arm_dof_of(kind);
-  if (model.summary.arm_dof != arm)
-    throw InputError(fmt::format("the {} task needs a {}-DOF arm: the model has {}", to_string(kind), arm,
-                                 model.summary.arm_dof));
+  const int arm = model.summary.arm_dof;
+  const bool fits = kind == TaskKind::planar ? (arm == 2 || arm == 3) : arm == 4;
+  if (!fits)
+    throw InputError(fmt::format("the {} task needs a {} arm: the model has {} arm DOF", to_string(kind),
+                                 kind == TaskKind::planar ? "2-DOF (planar) or 3-DOF (planar-wrist)" : "4-DOF",
+                                 arm));
   options_.gains.validate(arm);
   options_.integrator.validate();
   if (!(options_.duration > 0.0)) throw InputError(fmt::format("task duration {} must be > 0", options_.duration));
@@ -105,18 +124,18 @@ void WhipTask::initial_state(const Eigen::VectorXd& phi_i, Eigen::VectorXd& q0) 
 
 bool WhipTask::try_initial_state(const Eigen::VectorXd& phi_i, Eigen::VectorXd& q0, std::string& why) const {
   const Model& m = *model_;
-  const int arm = arm_dof_of(kind_);
+  const int arm = m.summary.arm_dof;
   const int handle = m.summary.first_whip_joint;
   q0 = neutral_configuration(m);
   q0.head(arm) = phi_i;
   if (kind_ == TaskKind::planar) {
-    q0[handle] = -(phi_i[0] + phi_i[1]);  // handle link straight down in the world
+    q0[handle] = -phi_i.sum();  // handle link straight down in the world
     return true;
   }
   // Hand rotation R; the node pair's link direction is R Rx(a) R_{-y}(b) (0,0,-1)
   // = R (sin b, cos b sin a, -cos b cos a). Solve it equal to (0, 0, -1).
   Mat3 R = Mat3::Identity();
-  for (int j = m.summary.arm_bodies[1]; j >= 0; j = m.parent[j]) R = axis_rotation(m.axis[j], q0[j]) * R;
+  for (int j = m.summary.arm_bodies.back(); j >= 0; j = m.parent[j]) R = axis_rotation(m.axis[j], q0[j]) * R;
   const Vec3 d = R.transpose() * Vec3(0.0, 0.0, -1.0);
   if (m.summary.direction_nodes) {  // the handle's d is that direction; every later node continues it (d = a)
     if (1.0 - d.z() <= Model::singular_direction) {
@@ -179,7 +198,7 @@ void WhipTask::continuous_minimum(TaskEvaluation& result, const std::array<Eigen
 TaskEvaluation WhipTask::evaluate(const Eigen::VectorXd& params, const TaskSampleFn& sample, int sample_every) const {
   ImpedanceController controller = this->controller(params);  // checks params
   const Model& m = *model_;
-  const int arm = arm_dof_of(kind_);
+  const int arm = m.summary.arm_dof;
   const Eigen::VectorXd phi_i = params.head(arm);
   TaskEvaluation result;
   if (space_.family == MovementFamily::oscillation) {  // bounds alone do not keep the posture in range

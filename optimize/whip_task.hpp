@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 
 #include "control/impedance.hpp"
+#include "core/constants.hpp"
 #include "core/model.hpp"
 #include "integrators/integrator.hpp"
 #include "optimize/movement.hpp"
@@ -21,19 +22,26 @@ namespace whip {
 TaskKind parse_task_kind(const std::string& name);
 const char* to_string(TaskKind kind);
 
-// The single movement's parameters: planar (phi_1i, phi_2i, phi_1f, phi_2f, D);
-// spatial phi_i (4), phi_f (4), D. WhipTask::space() has those of any family.
-int task_parameter_count(TaskKind kind);
-// Table 7.2 (planar) and table 8.1 (spatial).
-void task_bounds(TaskKind kind, Eigen::VectorXd& lower, Eigen::VectorXd& upper);
-std::vector<std::string> task_parameter_names(TaskKind kind);
+// The single movement's parameters: phi_i (one per arm joint), phi_f, D:
+// planar (phi_1i, phi_2i, phi_1f, phi_2f, D), planar-wrist 7, spatial 9.
+// `arm_dof` 0 means the kind's thesis arm (2 planar, 4 spatial); 3 is the
+// planar-wrist arm (planar task). WhipTask::space() has those of any family.
+int task_parameter_count(TaskKind kind, int arm_dof = 0);
+// Table 7.2 (planar), table 7.2 with the wrist's phi_3i, phi_3f in
+// [-wrist_range, wrist_range] (planar-wrist), table 8.1 (spatial).
+void task_bounds(TaskKind kind, Eigen::VectorXd& lower, Eigen::VectorXd& upper, int arm_dof = 0);
+std::vector<std::string> task_parameter_names(TaskKind kind, int arm_dof = 0);
+// The wrist's movement range [rad] either side of straight (docs/wrist.md): within
+// the human wrist's active flexion (about 80 deg) and extension (about 70 deg).
+constexpr double wrist_range = pi / 3;
 
-// Target: (L1 + L2 + whip length + 0.01, 0, 0) planar; spatial index 1, 2, 3 is
-// (R, azimuth, elevation) = (R, 0, 0), (R, 45 deg, 0), (R, 45 deg, 45 deg).
+// Target: (full reach + 0.01, 0, 0) planar; spatial index 1, 2, 3 is
+// (R, azimuth, elevation) = (R, 0, 0), (R, 45 deg, 0), (R, 45 deg, 45 deg), R = full reach + 0.01.
 Vec3 default_target(const Model& model, TaskKind kind, int target_index = 1);
-// Upper arm + forearm (to the hand) + whip length: the farthest the tip can be
-// from the shoulder, the links being rigid. A default target sits 0.01 m
-// beyond it, so L* >= |target| - full_reach = 0.010 m (the physical floor).
+// The arm's limbs (upper arm + forearm, + hand with the wrist) + whip length:
+// the farthest the tip can be from the shoulder, the links being rigid. A
+// default target sits 0.01 m beyond it, so L* >= |target| - full_reach =
+// 0.010 m (the physical floor), for any arm.
 double full_reach(const Model& model);
 
 // Finite objective value given to an evaluation that diverged (see docs).
@@ -71,8 +79,10 @@ struct TaskEvaluation {
   long steps = 0;
 };
 
-// The impedance gains of the task's arm: eq. 7.2 (planar, B = 0.1 K) or eq. 8.2 (spatial, B = 0.05 K).
-ImpedanceGains task_gains(TaskKind kind);
+// The impedance gains of the task's arm: eq. 7.2 (planar, B = 0.1 K), eq. 7.2
+// with the wrist (planar-wrist, arm_dof 3: ImpedanceGains::planar_wrist) or
+// eq. 8.2 (spatial, B = 0.05 K).
+ImpedanceGains task_gains(TaskKind kind, int arm_dof = 0);
 // Complete options for a task of `kind` on `model` (which carries the kind's
 // arm): the kind's gains, default_target(model, kind, target_index), T = 3 s,
 // t0 = 0.1 s, semi-implicit Euler at h = 1e-4, the single movement. What

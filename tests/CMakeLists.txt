@@ -105,6 +105,14 @@ if(WHIP_HAVE_MUJOCO)
   add_test(NAME cli_crosscheck_task
            COMMAND whip crosscheck --task planar --whip short --duration 1 --states 10 --repeats 1 --timing-steps 200 --json)
   set_tests_properties(cli_crosscheck_task PROPERTIES LABELS mujoco)
+  # The planar-wrist arm (docs/wrist.md): the thesis's fitted movement with the wrist held straight, and a
+  # movement that swings the wrist (short whip), the whole task (T = 3 s) under both engines.
+  add_test(NAME cli_crosscheck_wrist
+           COMMAND whip crosscheck --task planar --arm planar-wrist --whip fitted --states 100 --repeats 1 --timing-steps 200 --json)
+  add_test(NAME cli_crosscheck_wrist_moving
+           COMMAND whip crosscheck --task planar --arm planar-wrist --whip short --params=-1.4,1.3,-0.8,1.4,0.1,0.9,0.6
+                   --states 100 --repeats 1 --timing-steps 200 --json)
+  set_tests_properties(cli_crosscheck_wrist cli_crosscheck_wrist_moving PROPERTIES LABELS mujoco)
 else()
   # Without the bridge `whip crosscheck` says so on one line and exits 2.
   add_test(NAME cli_crosscheck_not_built

@@ -27,7 +27,7 @@ struct ExportOptions {
 Vec3 default_export_target(const Model& model, int target_index) {
   const ModelSummary& s = model.summary;
   if (s.arm_dof == 0) return Vec3(s.whip_length + 0.01, 0.0, 0.0);
-  return default_target(model, s.arm_dof == 2 ? TaskKind::planar : TaskKind::spatial, target_index);
+  return default_target(model, s.arm_dof == 4 ? TaskKind::spatial : TaskKind::planar, target_index);
 }
 
 void run_export(const ExportOptions& o) {

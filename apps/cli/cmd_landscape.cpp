@@ -47,7 +47,7 @@ void run_landscape(LandscapeCliOptions o) {
     if (o.json) fmt::print("{}\n", out.dump());
     return;
   }
-  out["grid"] = grid_json(movement_space(kind, s.task.movement).names, grid, o.step, slice, o.json);
+  out["grid"] = grid_json(movement_space(kind, s.task.movement, arm_dof(s.task.model.arm)).names, grid, o.step, slice, o.json);
   s.csv_path = o.out;
   std::unique_ptr<ProgressLine> progress;
   s.progress = [&](double b, std::size_t done, std::size_t total) {

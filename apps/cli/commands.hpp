@@ -48,6 +48,7 @@ void register_spectrum(CLI::App& app);
 void register_decay_fit(CLI::App& app);
 void register_export_mjcf(CLI::App& app);
 void register_crosscheck(CLI::App& app);
+void register_wrist(CLI::App& app);
 void register_bench(CLI::App& app);
 void register_results(CLI::App& app);
 void register_animate(CLI::App& app);

@@ -48,7 +48,10 @@ Eigen::VectorXd crosscheck_params(const CrosscheckOptions& o, const WhipTask& ta
   if (!mo.preset && (mo.model_file || mo.nodes))
     throw InputError("no --params for a model that is not a preset: expected --params (the thesis's optima are per preset)");
   const int target = task.kind() == TaskKind::spatial ? o.task.target_index : 1;
-  return thesis_optimum(to_string(task.kind()), mo.preset.value_or("fitted"), target).params_vector();
+  const Eigen::VectorXd p = thesis_optimum(to_string(task.kind()), mo.preset.value_or("fitted"), target).params_vector();
+  if (task.model().summary.arm_dof == 3 && task.space().family == MovementFamily::single)
+    return with_wrist(p);  // the planar-wrist arm: the thesis's movement, the wrist kept straight
+  return p;
 }
 
 void add_dynamics(nlohmann::json& j, const mujoco::DynamicsCheck& c) {

@@ -32,7 +32,7 @@ void set_statistics_or_slice(const LandscapeCliOptions& o, studies::LandscapeStu
     return;
   }
   studies::LandscapeSlice sl;
-  const MovementSpace space = movement_space(s.task.kind, s.task.movement);
+  const MovementSpace space = movement_space(s.task.kind, s.task.movement, arm_dof(s.task.model.arm));
   if (o.around == "thesis") {
     if (space.family != MovementFamily::single)
       throw InputError("--around thesis: expected --movement single (table 8.2 holds single movements)");

@@ -56,6 +56,7 @@ void register_commands(CLI::App& app) {
   register_decay_fit(app);
   register_export_mjcf(app);
   register_crosscheck(app);
+  register_wrist(app);
   register_bench(app);
   register_results(app);
   register_animate(app);

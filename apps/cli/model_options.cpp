@@ -42,7 +42,8 @@ void add_model_options(CLI::App& app, ModelOptions& o) {
        "implies --spatial)");
   number("--node-radius", o.node_radius, "Node sphere radius [m] (default 0 planar, 0.012 spatial)");
   text("--arm", o.arm, "KIND",
-       "none (fixed pivot, first joint sprung; default), planar, or spatial (implies --spatial)");
+       "none (fixed pivot, first joint sprung; default), planar, planar-wrist (planar + wrist and hand, "
+       "docs/wrist.md), or spatial (implies --spatial)");
 }
 
 }  // namespace whip::cli

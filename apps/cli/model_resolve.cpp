@@ -102,12 +102,14 @@ ModelConfig resolve_model(const ModelOptions& o) {
   if (has_base) apply_overrides(o, c);
   // Arm and spatial whip: --arm overrides the model file's arm; --arm spatial implies --spatial.
   const ArmKind arm = o.arm ? arm_given : (has_base ? c.arm : ArmKind::none);
-  if (arm == ArmKind::planar && o.spatial)
-    throw InputError("--arm planar with --spatial: expected --arm spatial for a spatial whip, or no --spatial");
+  if (is_planar_arm(arm) && o.spatial)
+    throw InputError(fmt::format("--arm {} with --spatial: expected --arm spatial for a spatial whip, or no --spatial",
+                                 to_string(arm)));
   if (o.node_joint) c.whip.node_joint = parse_node_joint(*o.node_joint);
   const bool direction = c.whip.node_joint == NodeJoint::direction;
-  if (direction && arm == ArmKind::planar)
-    throw InputError("--node-joint direction with --arm planar: expected a spatial whip (--arm none or spatial)");
+  if (direction && is_planar_arm(arm))
+    throw InputError(fmt::format("--node-joint direction with --arm {}: expected a spatial whip (--arm none or spatial)",
+                                 to_string(arm)));
   const bool spatial = c.whip.spatial || o.spatial || (o.arm && arm == ArmKind::spatial) || direction;
   const bool became_spatial = spatial && !c.whip.spatial;
   c.whip.spatial = spatial;

@@ -9,7 +9,7 @@
 namespace whip::cli {
 
 void add_task_options(CLI::App& app, TaskCliOptions& o) {
-  app.add_option("--task", o.task, "planar (ch. 7, 2-DOF arm) or spatial (ch. 8, 4-DOF arm)")->group("Task");
+  app.add_option("--task", o.task, "planar (ch. 7, 2-DOF arm; 3-DOF with --arm planar-wrist) or spatial (ch. 8, 4-DOF arm)")->group("Task");
   app.add_option("--target", o.target, "Target X,Y,Z [m] (default: 0.01 m beyond the reach along +x)")
       ->type_name("X,Y,Z")
       ->group("Task");
@@ -41,9 +41,11 @@ ModelConfig resolve_task_model(const TaskCliOptions& o) {
   ModelOptions mo = o.model;
   if (!mo.preset && !mo.model_file && !mo.nodes) mo.preset = "fitted";
   const std::string arm = to_string(kind);
-  if (mo.arm && *mo.arm != arm)
-    throw InputError(fmt::format("--arm {} with --task {}: expected --arm {} (or no --arm)", *mo.arm, arm, arm));
-  mo.arm = arm;
+  const bool wrist = kind == TaskKind::planar && mo.arm && *mo.arm == to_string(ArmKind::planar_wrist);
+  if (mo.arm && *mo.arm != arm && !wrist)
+    throw InputError(fmt::format("--arm {} with --task {}: expected --arm {}{} (or no --arm)", *mo.arm, arm, arm,
+                                 kind == TaskKind::planar ? " or planar-wrist" : ""));
+  if (!wrist) mo.arm = arm;
   return resolve_model(mo);
 }
 

@@ -88,7 +88,7 @@ SampleStatistics statistics_from_ranges(const std::string& ranges) {
 
 LandscapeGrid landscape_grid(const LandscapeStudyOptions& o) {
   const TaskKind kind = o.task.kind;
-  const MovementSpace space = movement_space(kind, o.task.movement);
+  const MovementSpace space = movement_space(kind, o.task.movement, arm_dof(o.task.model.arm));
   const std::vector<std::string>& names = space.names;
   if (o.statistics.has_value() == o.slice.has_value())
     throw InputError("expected exactly one of the statistics (an evaluation log or ranges) and a slice");
@@ -115,7 +115,7 @@ LandscapeStudyResult run_landscape_study(const LandscapeStudyOptions& o) {
   for (double b : o.dampings)
     if (!(b >= 0.0)) throw InputError(fmt::format("damping {}: expected a damping >= 0", b));
   LandscapeStudyResult r;
-  r.names = movement_space(o.task.kind, o.task.movement).names;
+  r.names = movement_space(o.task.kind, o.task.movement, arm_dof(o.task.model.arm)).names;
   r.grid = landscape_grid(o);
   r.threads = o.threads == 0 ? hardware_threads() : o.threads;
   const std::string& name_a = r.names[static_cast<std::size_t>(r.grid.axis_a)];

@@ -35,7 +35,9 @@ class TrajectoryCsv {
     for (int j = 0; j < arm; ++j) out_ << ",theta_" << j + 1;
     for (int j = 0; j < arm; ++j) out_ << ",phi_" << j + 1;
     for (int j = 0; j < arm; ++j) out_ << ",tau_" << j + 1;
-    out_ << ",elbow_x,elbow_y,elbow_z,hand_x,hand_y,hand_z";
+    out_ << ",elbow_x,elbow_y,elbow_z";
+    if (model.summary.arm_bodies.size() == 3) out_ << ",wrist_x,wrist_y,wrist_z";
+    out_ << ",hand_x,hand_y,hand_z";
     for (int k = 0; k < model.summary.whip_nodes; ++k) out_ << fmt::format(",node{0}_x,node{0}_y,node{0}_z", k + 1);
     out_ << ",tip_x,tip_y,tip_z,target_x,target_y,target_z";
     const std::vector<std::string> names = configuration_names(model);  // d<n>_x.. for direction nodes
@@ -50,9 +52,10 @@ class TrajectoryCsv {
     for (int j = 0; j < arm; ++j) out_ << fmt::format(",{:.12g}", s.q[j]);
     for (int j = 0; j < arm; ++j) out_ << fmt::format(",{:.12g}", s.phi[j]);
     for (int j = 0; j < arm; ++j) out_ << fmt::format(",{:.12g}", s.tau[j]);
-    const int fore = m.summary.arm_bodies[1];
-    point(data_.world_position[fore]);  // the elbow joint
-    point(body_point(data_, fore, m.summary.hand_offset));
+    const std::vector<int>& arm_bodies = m.summary.arm_bodies;
+    point(data_.world_position[arm_bodies[1]]);  // the elbow joint
+    if (arm_bodies.size() == 3) point(data_.world_position[arm_bodies[2]]);  // the wrist joint
+    point(body_point(data_, arm_bodies.back(), m.summary.hand_offset));  // the handle
     for (int body : m.summary.node_bodies) point(body_point(data_, body, m.inertia[body].com));
     point(tip_position(m, data_));
     point(target_);
