@@ -153,3 +153,40 @@ TEST_CASE("welded_hand of a zero hand is table 3.1's arm", "[wrist]") {
   CHECK(w.fore_com == thesis.fore_com);
   CHECK(w.fore_inertia == thesis.fore_inertia);
 }
+
+TEST_CASE("the locked-wrist limit: L* tends to the welded-hand 2-joint arm's as k_w rises", "[wrist]") {
+  // The thesis's fitted optimum (table 7.3), the wrist straight; k_w within the
+  // step's bound (docs/wrist.md: 188 N m/rad at h = 1e-4).
+  studies::TaskSetupOptions base;
+  const Eigen::VectorXd p = thesis_optimum("planar", "fitted", 1).params_vector();
+  const studies::LockedWrist r = studies::locked_wrist(base, "fitted", ArmSpec{}, {1.21, 12.1, 121}, p);
+  REQUIRE(r.rows.size() == 3);
+  double last = 1e9;
+  for (const auto& row : r.rows) {
+    REQUIRE(row.ok);
+    const double gap = std::abs(row.L_star - r.L_star_welded);
+    CHECK(gap < last / 5);  // about 1/k: 2.8e-2, 2.5e-3, 2.1e-4 m
+    last = gap;
+  }
+  CHECK(last < 1e-3);
+  CHECK(r.rows.back().max_wrist_angle < 0.01);
+}
+
+TEST_CASE("a hand of zero length and mass: the 2-joint arm's L* (0.015216) in the limits", "[wrist]") {
+  // The hand keeps its rotational inertia (with none the wrist is singular). A
+  // free wrist (k_w = 0) then spins a massless flywheel on the free handle's
+  // point, which moves nothing: exactly the 2-joint arm. A stiff wrist welds
+  // the flywheel to the forearm: the welded arm, which differs by that inertia.
+  studies::TaskSetupOptions base;
+  const Eigen::VectorXd p = thesis_optimum("planar", "fitted", 1).params_vector();
+  ArmSpec arm;
+  arm.hand_mass = arm.hand_length = arm.hand_com = 0.0;
+  const Model two = build_model(preset("fitted").whip, ArmKind::planar);
+  const double L2 = WhipTask(two, TaskKind::planar, make_task_options(two, TaskKind::planar)).evaluate(p).L_star;
+  CHECK(L2 == Approx(0.015216).margin(5e-7));
+  const studies::LockedWrist r = studies::locked_wrist(base, "fitted", arm, {0.0, 1.21, 12.1, 121}, p);
+  CHECK(std::abs(r.rows[0].L_star - L2) < 1e-9);
+  for (std::size_t k = 2; k < r.rows.size(); ++k)
+    CHECK(std::abs(r.rows[k].L_star - r.L_star_welded) < std::abs(r.rows[k - 1].L_star - r.L_star_welded));
+  CHECK(std::abs(r.L_star_welded - L2) < 1e-4);  // the hand's 0.00079 kg m^2 on the forearm
+}

@@ -1,5 +1,5 @@
-// `whip wrist`: the planar-wrist arm (docs/wrist.md). With --params, the
-// joints' shares of the handle's speed at t* of that movement; with --locked,
+// `whip wrist`: the planar-wrist arm (docs/wrist.md). With --params, the arm
+// joints' shares of the handle's speed at t* of that movement (any arm); with --locked,
 // the locked-wrist limit (L* at a planar movement, the wrist straight, as the
 // wrist stiffness rises) against the 2-joint arm with the hand welded on.
 #include <memory>
@@ -29,7 +29,6 @@ struct WristOptions {
 
 void run_share(const WristOptions& o) {
   const ResolvedTask r = resolve_task(o.task);
-  if (r.model->summary.arm_dof != 3) throw InputError("the hand-speed shares need --arm planar-wrist");
   const Eigen::VectorXd p = parse_vector(o.params, "--params", r.task->parameter_count(), "the movement's parameters");
   const studies::HandSpeedShare s = studies::hand_speed_share(*r.task, p);
   const nlohmann::json j = {{"L_star", s.evaluation.L_star}, {"t_star", s.evaluation.t_star},
@@ -43,9 +42,9 @@ void run_share(const WristOptions& o) {
   }
   fmt::print("L* = {:.6f} m at t* = {:.4f} s; handle speed {:.4f} m/s\n", s.evaluation.L_star, s.evaluation.t_star,
              s.hand_speed);
-  const char* names[] = {"shoulder", "elbow", "wrist"};
+  const std::vector<std::string>& names = r.model->joint_names;
   for (std::size_t k = 0; k < s.share.size(); ++k)
-    fmt::print("{:<9} share {:+.4f}  |v_j| {:.4f} m/s  q {:+.4f} rad  qd {:+.4f} rad/s\n", names[k], s.share[k],
+    fmt::print("{:<12} share {:+.4f}  |v_j| {:.4f} m/s  q {:+.4f} rad  qd {:+.4f} rad/s\n", names[k], s.share[k],
                s.joint_speed[k], s.q_arm[static_cast<Eigen::Index>(k)], s.qd_arm[static_cast<Eigen::Index>(k)]);
 }
 
