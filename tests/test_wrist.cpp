@@ -190,3 +190,23 @@ TEST_CASE("a hand of zero length and mass: the 2-joint arm's L* (0.015216) in th
     CHECK(std::abs(r.rows[k].L_star - r.L_star_welded) < std::abs(r.rows[k - 1].L_star - r.L_star_welded));
   CHECK(std::abs(r.L_star_welded - L2) < 1e-4);  // the hand's 0.00079 kg m^2 on the forearm
 }
+
+TEST_CASE("the wrist arm's families: two with Delta2 = 0 and oscillation with A = 0 are single", "[wrist]") {
+  const Model m = build_model(preset("short").whip, ArmKind::planar_wrist);
+  Eigen::VectorXd single(7), two(12), osc(12);
+  single << -1.4, 1.3, 0.0, 1.4, 0.1, -0.6, 0.6;
+  two << -1.4, 1.3, 0.0, 1.4, 0.1, -0.6, 1.4, 0.1, -0.6, 0.6, 0.5, 0.3;
+  osc << -1.4, 1.3, 0.0, 1.4, 0.1, -0.6, 0.6, 0.0, 0.0, 0.0, 2.0, 0.0;
+  double L[3];
+  int i = 0;
+  for (const MovementFamily f : {MovementFamily::single, MovementFamily::two, MovementFamily::oscillation}) {
+    TaskOptions o = make_task_options(m, TaskKind::planar);
+    o.movement = f;
+    const WhipTask task(m, TaskKind::planar, o);
+    const TaskEvaluation e = task.evaluate(i == 0 ? single : i == 1 ? two : osc);
+    REQUIRE(e.ok);
+    L[i++] = e.L_star;
+  }
+  CHECK(L[1] == L[0]);
+  CHECK(L[2] == L[0]);
+}
