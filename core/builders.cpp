@@ -10,11 +10,14 @@ namespace {
 
 const Vec3 kPlanarAxis(0.0, -1.0, 0.0);
 
+// Model values are bounded by the size budget (max_model_value), so that derived constants stay finite.
 void check_positive(double x, const std::string& what) {
-  if (!std::isfinite(x) || x <= 0.0) throw InputError(fmt::format("{} = {}: expected a finite number > 0", what, x));
+  if (!std::isfinite(x) || x <= 0.0 || x > max_model_value)
+    throw InputError(fmt::format("{} = {}: expected a finite number 0 < x <= {:g}", what, x, max_model_value));
 }
 void check_non_negative(double x, const std::string& what) {
-  if (!std::isfinite(x) || x < 0.0) throw InputError(fmt::format("{} = {}: expected a finite number >= 0", what, x));
+  if (!std::isfinite(x) || x < 0.0 || x > max_model_value)
+    throw InputError(fmt::format("{} = {}: expected a finite number 0 <= x <= {:g}", what, x, max_model_value));
 }
 
 Inertia node_inertia(double mass, double length, double radius) {

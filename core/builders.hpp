@@ -5,12 +5,9 @@
 
 #include "core/model.hpp"
 #include "core/model_builder.hpp"
+#include "core/size_budget.hpp"  // max_whip_nodes
 
 namespace whip {
-
-// The largest whip the model builders, the model-file parser and the CLI
-// accept: one limit for all of them (protects against runaway allocations).
-constexpr int max_whip_nodes = 100000;
 
 // How a spatial node is jointed: two hinges, (1, 0, 0) then (0, -1, 0)
 // (MuJoCo's and the thesis's model; singular when the link lies along the

@@ -1,8 +1,11 @@
 #include "core/data.hpp"
 
+#include "core/size_budget.hpp"
+
 namespace whip {
 
 Data::Data(const Model& model) : nv(model.nv) {
+  check_memory(model.nv, model.nv, sizeof(double), "the mass matrix (CRBA)");  // the largest array: checked first
   const auto n = static_cast<std::size_t>(model.nv);
   X.resize(n);
   world_rotation.assign(n, Mat3::Identity());

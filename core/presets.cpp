@@ -8,6 +8,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "core/size_budget.hpp"
+
 namespace whip {
 namespace {
 
@@ -86,13 +88,7 @@ ModelConfig parse_model_json(const std::string& text, const std::string& source)
   try {
     if (!w.contains("nodes") || !w.at("nodes").is_number_integer())
       throw InputError(fmt::format("{}: whip.nodes is missing or not an integer", source));
-    const json& nodes = w.at("nodes");
-    const bool in_range = nodes.is_number_unsigned() ? nodes.get<std::uint64_t>() <= std::uint64_t{max_whip_nodes}
-                                                     : nodes.get<std::int64_t>() <= max_whip_nodes;
-    if (!in_range || nodes.get<std::int64_t>() < 1)
-      throw InputError(fmt::format("{}: whip.nodes = {}: expected an integer 1 <= N <= {}", source, nodes.dump(),
-                                   max_whip_nodes));
-    const int n = nodes.get<int>();
+    const int n = checked_node_count(w.at("nodes").dump(), fmt::format("{}: whip.nodes =", source));
     c.whip.length = per_node(w, "length", n, source, true, 0.0);
     c.whip.mass = per_node(w, "mass", n, source, true, 0.0);
     c.whip.stiffness = per_node(w, "stiffness", n, source, false, 0.0);

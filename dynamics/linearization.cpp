@@ -10,8 +10,10 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/size_budget.hpp"
 #include "dynamics/aba.hpp"
 #include "dynamics/configuration.hpp"
 #include "dynamics/crba.hpp"
@@ -38,6 +40,14 @@ Eigen::VectorXd normalised_shape(const Eigen::VectorXcd& v) {
 }
 
 }  // namespace
+
+void check_dense_size(Eigen::Index n) {
+  if (n > max_dense_dof)
+    throw InputError(fmt::format("the linearisation has {} DOF: expected at most {} for its dense eigen-decomposition "
+                                 "(O(n^3) time; the size budget)",
+                                 n, max_dense_dof));
+  check_memory(2 * n, 2 * n, sizeof(double), "the state matrix");
+}
 
 Eigen::MatrixXd relative_to_absolute(int n) {
   return Eigen::MatrixXd::Ones(n, n).triangularView<Eigen::Lower>();
@@ -88,6 +98,7 @@ ChainMatrices relative_chain_matrices(const WhipSpec& whip, double gravity) {
 }
 
 Linearization linearize_analytic(const WhipSpec& whip, double gravity) {
+  check_dense_size(whip.nodes());
   const ChainMatrices c = relative_chain_matrices(whip, gravity);
   Linearization lin;
   lin.M = c.M;
@@ -103,6 +114,7 @@ Linearization linearize_analytic(const WhipSpec& whip, double gravity) {
 Linearization linearize_engine(const Model& model, const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0,
                                const Eigen::VectorXd& tau0, const LinearizeOptions& options) {
   const int n = model.nv;
+  check_dense_size(n);
   if (q0.size() != model.nq || qd0.size() != n || tau0.size() != n)
     throw InputError("linearisation point has the wrong size for a model with nq = " + std::to_string(model.nq) +
                      ", nv = " + std::to_string(n));
@@ -165,6 +177,7 @@ Eigen::MatrixXd state_matrix(const Linearization& lin) {
 
 ModalAnalysis modal_analysis(const Linearization& lin) {
   const Eigen::Index n = lin.M.rows();
+  check_dense_size(n);
   ModalAnalysis out;
   const double scale = std::sqrt(lin.stiffness.cwiseAbs().maxCoeff() * lin.M.cwiseAbs().maxCoeff());
   const double bmax = lin.damping.size() ? lin.damping.cwiseAbs().maxCoeff() : 0.0;

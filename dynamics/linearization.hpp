@@ -62,6 +62,12 @@ struct Linearization {
   Eigen::MatrixXd dqdd_dqd;   // = -M^-1 B
 };
 
+// The size budget of the dense linearisation and its modes (core/size_budget.hpp):
+// n x n matrices and a dense eigen-decomposition of the 2n x 2n state matrix,
+// O(n^3) time. Throws InputError unless n <= max_dense_dof and the state matrix
+// fits the memory budget. The linearisations below check it first.
+void check_dense_size(Eigen::Index n);
+
 // From relative_chain_matrices (fixed-pivot planar chain).
 Linearization linearize_analytic(const WhipSpec& whip, double gravity = 9.81);
 

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/size_budget.hpp"
 #include "dynamics/configuration.hpp"
 #include "integrators/cvode.hpp"
 #include "integrators/rk4.hpp"
@@ -135,6 +136,17 @@ std::unique_ptr<Integrator> make_integrator(const Model& model, Inputs inputs, c
   }
   out->set_max_velocity(options.max_velocity);
   return out;
+}
+
+std::int64_t checked_step_count(double duration, double h) {
+  const std::int64_t steps = checked_intervals(duration, h, "steps (duration / dt)", max_run_steps);
+  if (steps == 0 && duration > 0.0)
+    throw InputError(fmt::format("dt = {:g} is longer than the duration {:g}: expected dt <= duration", h, duration));
+  return steps;
+}
+
+void check_step_budget(const Integrator& integrator, double duration) {
+  if (const auto* fixed = dynamic_cast<const FixedStepIntegrator*>(&integrator)) checked_step_count(duration, fixed->h());
 }
 
 }  // namespace whip

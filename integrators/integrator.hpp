@@ -5,6 +5,7 @@
 // Along the way it accumulates W = int P dt and int |P| dt of the input power
 // P (System::input_power), for the simulator's energy-balance check.
 #pragma once
+#include <cstdint>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -124,5 +125,12 @@ class FixedStepIntegrator : public Integrator {
 };
 
 std::unique_ptr<Integrator> make_integrator(const Model& model, Inputs inputs, const IntegratorOptions& options);
+
+// The size budget of a run (core/size_budget.hpp), checked before it starts:
+// the number of steps of h in `duration`, at most max_run_steps, and at least
+// one when duration > 0 (h > duration is refused). Throws InputError naming both.
+std::int64_t checked_step_count(double duration, double h);
+// checked_step_count for a fixed-step integrator (CVODE chooses its own steps).
+void check_step_budget(const Integrator& integrator, double duration);
 
 }  // namespace whip

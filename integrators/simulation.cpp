@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/size_budget.hpp"
 #include "dynamics/configuration.hpp"
 #include "dynamics/energy.hpp"
 #include "dynamics/jacobian.hpp"
@@ -45,6 +46,9 @@ Simulator::Simulator(const Model& model, Inputs inputs, const IntegratorOptions&
 
 SimulationResult Simulator::run(const VectorRef& q0, const VectorRef& qd0, const SimulationOptions& opt) {
   opt.validate();
+  check_step_budget(*integrator_, opt.duration);  // the size budget (core/size_budget.hpp), before any allocation
+  check_memory(checked_intervals(opt.duration, 1.0 / opt.sample_rate, "samples (duration / sample period)", max_samples) + 2,
+               8 + model_->nq + model_->nv, sizeof(double), "the trajectory");
   const auto start = std::chrono::steady_clock::now();
   const Model& model = *model_;
   const int n = model.nv;

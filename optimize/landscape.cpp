@@ -14,6 +14,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
+#include "core/size_budget.hpp"
 #include "optimize/parallel.hpp"
 #include "optimize/thesis_data.hpp"
 
@@ -117,6 +119,21 @@ Eigen::VectorXd LandscapeGrid::point(std::size_t i) const {
   return p;
 }
 
+namespace {
+
+// The size budget of a grid: at most max_grid_points evaluations, its results within the memory budget.
+LandscapeGrid checked_grid(LandscapeGrid g) {
+  const std::int64_t points = checked_product(static_cast<std::int64_t>(g.a.size()), static_cast<std::int64_t>(g.b.size()),
+                                              "landscape grid points");
+  if (points > max_grid_points)
+    throw InputError(fmt::format("landscape grid points = {} x {} = {}: expected at most {} (the size budget)",
+                                 g.a.size(), g.b.size(), points, max_grid_points));
+  check_memory(points, 3, sizeof(double), "the landscape's results");
+  return g;
+}
+
+}  // namespace
+
 LandscapeGrid make_landscape_grid(const SampleStatistics& stats, double step) {
   const auto n = static_cast<int>(stats.parameters.size());
   if (n < 2) throw InputError("the landscape needs at least 2 parameters");
@@ -134,7 +151,7 @@ LandscapeGrid make_landscape_grid(const SampleStatistics& stats, double step) {
   const auto& pb = stats.parameters[static_cast<std::size_t>(g.axis_b)];
   g.a = grid_axis(pa.min, pa.max, step);
   g.b = grid_axis(pb.min, pb.max, step);
-  return g;
+  return checked_grid(std::move(g));
 }
 
 LandscapeGrid make_slice_grid(const Eigen::VectorXd& centre, int axis_a, int axis_b, double half_width, double step,
@@ -157,34 +174,49 @@ LandscapeGrid make_slice_grid(const Eigen::VectorXd& centre, int axis_a, int axi
   g.base = centre;
   g.a = axis(axis_a);
   g.b = axis(axis_b);
-  return g;
+  return checked_grid(std::move(g));
 }
 
 LandscapeResult evaluate_landscape(const WhipTask& task, const LandscapeGrid& grid, int threads,
-                                   const std::function<void(std::size_t done)>& progress) {
+                                   const std::function<void(std::size_t done)>& progress,
+                                   const LandscapeStream& stream) {
   if (grid.base.size() != task.parameter_count())
     throw InputError(fmt::format("the landscape has {} parameters: the {} task's {} movement expects {}",
                                  grid.base.size(), to_string(task.kind()), to_string(task.space().family),
                                  task.parameter_count()));
   const std::size_t n = grid.size();
+  const std::size_t known = std::min(n, stream.known.L.size());
   LandscapeResult r;
   r.L.assign(n, failed_evaluation_penalty);
   r.t_star.assign(n, 0.0);
   r.ok.assign(n, 0);
+  std::copy_n(stream.known.L.begin(), known, r.L.begin());
+  std::copy_n(stream.known.t_star.begin(), known, r.t_star.begin());
+  std::copy_n(stream.known.ok.begin(), known, r.ok.begin());
   std::mutex progress_mutex;
-  std::size_t done = 0;
+  std::size_t done = known;
   const auto start = std::chrono::steady_clock::now();
-  parallel_for(static_cast<int>(n), threads, [&](int i) {
-    const auto k = static_cast<std::size_t>(i);
-    const TaskEvaluation e = task.evaluate(grid.point(k));
-    r.L[k] = e.L_star;
-    r.t_star[k] = e.t_star;
-    r.ok[k] = e.ok ? 1 : 0;
-    if (progress) {
-      const std::lock_guard<std::mutex> lock(progress_mutex);
-      progress(++done);
-    }
-  });
+  const InterruptPolling polling;  // SIGINT / SIGTERM: the points not started are skipped, then Interrupted
+  const std::size_t chunk = stream.row ? std::size_t{64} * static_cast<std::size_t>(std::max(1, threads)) : n;
+  for (std::size_t first = known; first < n && !interrupt_requested(); first += chunk) {
+    const std::size_t count = std::min(chunk, n - first);
+    std::vector<char> evaluated(count, 0);
+    parallel_for(static_cast<int>(count), threads, [&](int i) {
+      if (interrupt_requested()) return;
+      const std::size_t k = first + static_cast<std::size_t>(i);
+      const TaskEvaluation e = task.evaluate(grid.point(k));
+      r.L[k] = e.L_star;
+      r.t_star[k] = e.t_star;
+      r.ok[k] = e.ok ? 1 : 0;
+      evaluated[static_cast<std::size_t>(i)] = 1;
+      if (progress) {
+        const std::lock_guard<std::mutex> lock(progress_mutex);
+        progress(++done);
+      }
+    });
+    for (std::size_t i = 0; i < count && evaluated[i] && stream.row; ++i) stream.row(first + i, r);  // in grid order
+  }
+  throw_if_interrupted(fmt::format("the landscape stopped after {} of {} points", done, n));
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (std::size_t k = 0; k < n; ++k) {
     if (!r.ok[k]) ++r.failed;

@@ -83,10 +83,20 @@ struct LandscapeResult {
   std::size_t argmin = 0;  // the grid point of the smallest L
 };
 
+// A landscape continued or streamed: the first `known.L.size()` points are
+// taken from `known` (a resumed CSV), not evaluated; `row(k)` is called for
+// each evaluated point in grid order, in chunks (a row-ordered log).
+struct LandscapeStream {
+  LandscapeResult known;
+  std::function<void(std::size_t k, const LandscapeResult& r)> row;
+};
+
 // Evaluates every grid point on `threads` threads (<= 0: all cores). The
 // values do not depend on the thread count. `progress(done)` is called, under
-// a lock, after each point.
+// a lock, after each point. SIGINT / SIGTERM (core/interrupt.hpp): the points
+// not started are skipped, the chunk's rows written, then Interrupted is thrown.
 LandscapeResult evaluate_landscape(const WhipTask& task, const LandscapeGrid& grid, int threads,
-                                   const std::function<void(std::size_t done)>& progress = {});
+                                   const std::function<void(std::size_t done)>& progress = {},
+                                   const LandscapeStream& stream = {});
 
 }  // namespace whip

@@ -91,6 +91,7 @@ WhipTask::WhipTask(const Model& model, TaskKind kind, TaskOptions options)
   options_.gains.validate(arm);
   options_.integrator.validate();
   if (!(options_.duration > 0.0)) throw InputError(fmt::format("task duration {} must be > 0", options_.duration));
+  checked_step_count(options_.duration, options_.integrator.dt);  // the size budget, before any run
   if (!options_.target.allFinite()) throw InputError("target holds a non-finite value: expected finite coordinates");
 }
 

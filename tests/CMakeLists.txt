@@ -43,6 +43,21 @@ if(TARGET whip)
   endif()
   # optimize --resume, --force and the folder lock (issue 23).
   add_test(NAME cli_optimize_resume COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_optimize_resume.sh $<TARGET_FILE:whip>)
+  # The acceptance run: 600 evaluations of the fitted planar task, kill -9 at ~30 %, resumed (label slow).
+  add_test(NAME cli_optimize_resume_600 COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_optimize_resume.sh $<TARGET_FILE:whip> 600)
+  set_tests_properties(cli_optimize_resume_600 PROPERTIES TIMEOUT 900 LABELS slow)
+  # Bad input everywhere (issue 23): >= 60 cases, exit code, one error line naming the value, no output left.
+  add_test(NAME cli_bad_input COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.py $<TARGET_FILE:whip>)
+  set_tests_properties(cli_bad_input PROPERTIES TIMEOUT 600)
+  # SIGINT / SIGTERM stop optimize, landscape and sweep cleanly (issue 23).
+  add_test(NAME cli_interrupt COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_interrupt.sh $<TARGET_FILE:whip>
+                                      ${PROJECT_SOURCE_DIR}/data/sweeps/small_landscape.json)
+  set_tests_properties(cli_interrupt PROPERTIES TIMEOUT 600)
+  add_test(NAME cli_landscape_resume COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_landscape_resume.sh $<TARGET_FILE:whip>)
+  set_tests_properties(cli_landscape_resume PROPERTIES TIMEOUT 600)
+  # Determinism (issue 23): same bytes across two runs and 1, 2, 3 threads, timings apart.
+  add_test(NAME cli_determinism COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_determinism.sh $<TARGET_FILE:whip>)
+  set_tests_properties(cli_determinism PROPERTIES TIMEOUT 600)
   add_test(NAME cli_movement COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_movement.sh $<TARGET_FILE:whip>)
   # The results table (docs/results.md) reproduces from data/movements/best_known.json to 1e-9 m.
   add_test(NAME cli_results_reproduce COMMAND whip results --check --tolerance 1e-9)
@@ -101,9 +116,9 @@ if(WHIP_HAVE_MUJOCO)
   whip_set_warnings(whip_mujoco_tests)
   target_compile_definitions(whip_mujoco_tests PRIVATE WHIP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   catch_discover_tests(whip_mujoco_tests PROPERTIES LABELS mujoco ${WHIP_CATCH_ENV})
-  # Its exit code is the verdict (qacc and M <= 1e-9, tip at 1 s <= 1e-6 m): 0 met, 5 NOT met.
-  add_test(NAME cli_crosscheck_task
-           COMMAND whip crosscheck --task planar --whip short --duration 1 --states 10 --repeats 1 --timing-steps 200 --json)
+  # Its exit code is the verdict (qacc and M <= 1e-9, tip at 1 s <= 1e-6 m): 0 met, 5 NOT met;
+  # the script checks the exit code and the bounds in its JSON.
+  add_test(NAME cli_crosscheck_task COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_crosscheck_task.sh $<TARGET_FILE:whip>)
   set_tests_properties(cli_crosscheck_task PROPERTIES LABELS mujoco)
 else()
   # Without the bridge `whip crosscheck` says so on one line and exits 2.

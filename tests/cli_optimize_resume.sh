@@ -3,9 +3,13 @@
 # the best.json of an uninterrupted run, simulating only what was not logged;
 # --evals may grow on resume; a folder with a log is refused without --resume
 # or --force; a folder in use is refused by its lock; other settings are refused
-# naming the setting. Usage: cli_optimize_resume.sh WHIP
+# naming the setting. Usage: cli_optimize_resume.sh WHIP [EVALS]: the run has
+# EVALS evaluations (default 120; the acceptance run of issue 23 is 600) and is
+# killed at about 30 % of them.
 set -u
 whip=$1
+evals=${2:-120}
+grown=$((evals + 30))
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
@@ -19,11 +23,11 @@ sys.exit(0 if a==b else 1)' "$1" "$2"
 }
 field() { python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))[sys.argv[2]])' "$1" "$2"; }
 
-run --evals 120 --out "$dir/full" >/dev/null || fail "uninterrupted run: exit $?"
+run --evals $evals --out "$dir/full" >/dev/null || fail "uninterrupted run: exit $?"
 
-"$whip" optimize --task planar --whip fitted --quiet --evals 120 --out "$dir/killed" >/dev/null 2>&1 &
+"$whip" optimize --task planar --whip fitted --quiet --evals $evals --out "$dir/killed" >/dev/null 2>&1 &
 pid=$!  # whip itself, not a subshell: kill -9 must reach it
-while [ "$(cat "$dir/killed/evaluations.csv" 2>/dev/null | wc -l)" -lt 42 ]; do
+while [ "$(cat "$dir/killed/evaluations.csv" 2>/dev/null | wc -l)" -lt $((evals * 3 / 10 + 2)) ]; do
   kill -0 $pid 2>/dev/null || fail "the run ended before it could be killed"
   sleep 0.05
 done
@@ -31,26 +35,26 @@ kill -9 $pid
 wait $pid 2>/dev/null
 logged=$(($(wc -l <"$dir/killed/evaluations.csv") - 2))
 [ -e "$dir/killed/best.json" ] && fail "the killed run wrote best.json"
-run --evals 120 --out "$dir/killed" >/dev/null 2>"$dir/err"
+run --evals $evals --out "$dir/killed" >/dev/null 2>"$dir/err"
 [ $? -eq 2 ] && grep -q "expected --resume to continue it, --force to overwrite it" "$dir/err" ||
   fail "a second run without --resume: '$(cat "$dir/err")'"
-run --evals 120 --out "$dir/killed" --resume --json >"$dir/resumed.json" || fail "--resume: exit $?"
+run --evals $evals --out "$dir/killed" --resume --json >"$dir/resumed.json" || fail "--resume: exit $?"
 same_best "$dir/full/best.json" "$dir/killed/best.json" || fail "killed and resumed: best.json differs from the uninterrupted run's"
 replayed=$(field "$dir/resumed.json" replayed_evaluations)
 simulated=$(field "$dir/resumed.json" simulated_evaluations)
-[ "$replayed" -ge "$logged" ] && [ $((replayed + simulated)) -eq 120 ] ||
+[ "$replayed" -ge "$logged" ] && [ $((replayed + simulated)) -eq $evals ] ||
   fail "replayed $replayed, simulated $simulated, logged $logged: expected the logged ones replayed, the rest simulated"
-echo "ok: killed after $logged logged evaluations; resumed: $replayed replayed, $simulated simulated; the same best.json"
+echo "ok: $evals evaluations, killed after $logged logged; resumed: $replayed replayed, $simulated simulated; the same best.json"
 
 # A larger budget on resume continues the run: the same as a fresh run of that budget.
-run --evals 150 --out "$dir/more" >/dev/null || fail "150 evaluations: exit $?"
-run --evals 150 --out "$dir/full" --resume --json >"$dir/grown.json" || fail "--resume --evals 150: exit $?"
-same_best "$dir/more/best.json" "$dir/full/best.json" || fail "--evals grown on resume: best.json differs from a fresh 150-evaluation run's"
-[ "$(field "$dir/grown.json" simulated_evaluations)" -eq 30 ] || fail "--evals 150 on a 120-evaluation log: expected 30 simulated"
-echo "ok: --evals 120 -> 150 on resume: 30 simulated, the best.json of a fresh 150-evaluation run"
+run --evals $grown --out "$dir/more" >/dev/null || fail "$grown evaluations: exit $?"
+run --evals $grown --out "$dir/full" --resume --json >"$dir/grown.json" || fail "--resume --evals $grown: exit $?"
+same_best "$dir/more/best.json" "$dir/full/best.json" || fail "--evals grown on resume: best.json differs from a fresh $grown-evaluation run's"
+[ "$(field "$dir/grown.json" simulated_evaluations)" -eq 30 ] || fail "--evals $grown on a $evals-evaluation log: expected 30 simulated"
+echo "ok: --evals $evals -> $grown on resume: 30 simulated, the best.json of a fresh $grown-evaluation run"
 
 # Other settings, a live lock, --force.
-run --evals 120 --algorithm sbplx --out "$dir/killed" --resume >/dev/null 2>"$dir/err"
+run --evals $evals --algorithm sbplx --out "$dir/killed" --resume >/dev/null 2>"$dir/err"
 [ $? -eq 2 ] && grep -q "holds the log of other settings (line .*sbplx" "$dir/err" || fail "other algorithm: '$(cat "$dir/err")'"
 sleep 30 &
 holder=$!

@@ -142,6 +142,10 @@ TEST_CASE("fixed-step integrators allocate nothing per step", "[alloc][integrato
   Inputs inputs;
   inputs.torque = [controller](double t, const VectorRef& q, const VectorRef& qd, Eigen::Ref<Eigen::VectorXd> tau) {
     (*controller)(t, q, qd, tau);
+#ifdef WHIP_PLANT_ALLOCATION  // issue 23: a temporary in the step proves this test fails (docs in the commit)
+    const Eigen::VectorXd planted = q + qd;
+    tau[0] += 0.0 * planted[0];
+#endif
   };
   for (IntegratorKind kind : {IntegratorKind::semi_implicit_euler, IntegratorKind::rk4, IntegratorKind::symplectic}) {
     IntegratorOptions options;

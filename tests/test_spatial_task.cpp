@@ -216,11 +216,11 @@ TEST_CASE("a posture that puts the straight-down handle at beta = +-pi/2 is repo
   }
 }
 
-TEST_CASE("with r = 0 the target-1 optimum passes the handle singularity accurately or reports it", "[task][spatial][singularity][slow]") {
+TEST_CASE("with r = 0 the target-1 optimum passes the handle singularity accurately", "[task][spatial][singularity][slow]") {
   // Table 8.2's T1 movement brings node 1's y hinge (beta) to within ~2e-4 rad
   // of pi/2 at t ~ 1.61 s (1.7e-4 at 1.6095 s measured), where with point masses the x hinge's articulated
-  // inertia nearly vanishes. The run must either complete accurately or stop
-  // with the singular joint named; never return garbage.
+  // inertia nearly vanishes. The run completes accurately (a singularity
+  // report, exit 3, would now fail this test).
   const Model point = fitted(ArmKind::spatial, 0.0), sphere = fitted(ArmKind::spatial, 0.012);
   const ThesisOptimum t1 = thesis_spatial_optimum(1);
   const WhipTask task(point, TaskKind::spatial, options(point, TaskKind::spatial, ImpedanceGains::spatial(), 3.0));
@@ -243,12 +243,11 @@ TEST_CASE("with r = 0 the target-1 optimum passes the handle singularity accurat
   CAPTURE(closest, t_closest, e.ok, e.message, e.L_star);
   REQUIRE(closest < 5e-4);
   REQUIRE(std::abs(t_closest - 1.61) < 0.05);
-  if (!e.ok) {
-    REQUIRE_THAT(e.message, Catch::Contains("singular") && Catch::Contains("node 1 x"));
-    REQUIRE(e.L_star == failed_evaluation_penalty);
-    return;
-  }
-  // Completed: (1) at the closest state ABA agrees with the CRBA solve to the
+  // Today's behaviour (issue 23): the run completes, L* = 0.049868 (regression
+  // lock of this program's output; the independent evidence is (1) and (2)).
+  REQUIRE(e.ok);
+  REQUIRE(std::abs(e.L_star - 0.04987) < 5e-5);
+  // (1) at the closest state ABA agrees with the CRBA solve to the
   // backward-stability bound 10 n eps cond(M) (as tests/test_singularity.cpp;
   // cond 1.3e12 there, relative error 1.2e-5 against a bound of 0.16);
   Data data(point);

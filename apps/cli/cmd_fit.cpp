@@ -14,6 +14,7 @@
 #include "apps/cli/list_parse.hpp"
 #include "apps/studies/identification.hpp"
 #include "core/error.hpp"
+#include "core/size_budget.hpp"
 
 namespace whip::cli {
 namespace {
@@ -49,7 +50,7 @@ nlohmann::json result_json(int nodes, const ModalFitResult& r) {
 std::vector<int> node_counts(const FitOptions& o) {
   if (o.sweep.empty()) {
     if (o.nodes.empty()) throw InputError("--nodes (or --sweep-nodes A:B) is required");
-    return {parse_integer(o.nodes, "--nodes")};
+    return {checked_node_count(o.nodes, "--nodes")};
   }
   if (!o.nodes.empty()) throw InputError("give either --nodes or --sweep-nodes, not both");
   const auto colon = o.sweep.find(':');

@@ -49,6 +49,7 @@ void run_landscape(LandscapeCliOptions o) {
   }
   out["grid"] = grid_json(movement_space(kind, s.task.movement).names, grid, o.step, slice, o.json);
   s.csv_path = o.out;
+  s.resume = o.resume;
   std::unique_ptr<ProgressLine> progress;
   s.progress = [&](double b, std::size_t done, std::size_t total) {
     if (!progress) progress = std::make_unique<ProgressLine>(fmt::format("landscape b = {:g}: point", b), static_cast<long>(total),
@@ -99,6 +100,7 @@ void register_landscape(CLI::App& app) {
       ->type_name("FILE.csv");
   sub->add_flag("--stats-only", o->stats_only, "Print the statistics only; no grid");
   sub->add_flag("--quiet", o->quiet, "No progress line");
+  sub->add_flag("--resume", o->resume, "Continue the --out CSV of a killed run: its complete rows are kept");
   sub->add_flag("--json", o->json, "Print one JSON object {statistics, grid, runs, threads, csv}");
   sub->callback([o] { run_landscape(*o); });
 }

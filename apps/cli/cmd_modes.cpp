@@ -99,6 +99,7 @@ void run_modes(const ModesOptions& o) {
   if (source == "analytic" && !chain)
     throw InputError("--source analytic needs a planar whip on a fixed pivot (--arm none, no --spatial): "
                      "use --source engine");
+  check_dense_size(config.whip.nodes());  // the size budget, before a large model is built (>= 1 DOF a node)
   const int dof = config.build().nv;
   const std::vector<studies::DampingRun> runs = damping_runs(config, o.dampings, o.plot.has_value());
   std::vector<ModalAnalysis> modal;
@@ -130,8 +131,7 @@ void run_modes(const ModesOptions& o) {
 
 void register_modes(CLI::App& app) {
   auto o = std::make_shared<ModesOptions>();
-  CLI::App* sub =
-      app.add_subcommand("modes", "Linear modes about the hanging rest state (thesis ch. 5, appendix A)");
+  CLI::App* sub = app.add_subcommand("modes", "Linear modes about the hanging rest state (thesis ch. 5, appendix A)");
   add_model_options(*sub, o->model);
   sub->add_option("--source", o->source,
                   "analytic: appendix A matrices (fixed-pivot planar whip); engine: central differences of ABA "

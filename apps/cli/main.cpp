@@ -1,6 +1,8 @@
 // The `whip` command line: creates the App, registers the subcommands and maps
 // the library's errors (core/error.hpp) to the exit codes of
 // apps/cli/exit_codes.hpp, here and nowhere else.
+#include <unistd.h>
+
 #include <csignal>
 
 #include <algorithm>
@@ -16,6 +18,7 @@
 #include "apps/cli/commands.hpp"
 #include "apps/cli/exit_codes.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "core/provenance.hpp"
 
 namespace {
@@ -26,6 +29,22 @@ int fail(int code, std::string message) {
     if (c == '\n' || c == '\r') c = ' ';
   fmt::print(stderr, "whip: error: {}\n", message);
   return code;
+}
+
+// SIGINT, SIGTERM: a run that polls (optimize, landscape, sweep) is asked to
+// stop cleanly (core/interrupt.hpp); a second signal, or one during a run
+// that does not poll, exits at once with 128 + the signal.
+extern "C" void on_interrupt(int signal) {
+  if (!whip::interrupt_polled() || whip::interrupt_requested()) _exit(128 + signal);
+  whip::request_interrupt(signal);
+}
+
+void install_interrupt_handlers() {
+  struct sigaction action = {};
+  action.sa_handler = on_interrupt;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
 }
 
 // The optional parts this binary was built with.
@@ -70,6 +89,7 @@ int main(int argc, char** argv) {
   // A file-size limit (ulimit -f) makes a write fail with EFBIG, reported as an
   // I/O error, instead of killing the process.
   std::signal(SIGXFSZ, SIG_IGN);
+  install_interrupt_handlers();
   try {
     CLI::App app{"whip: a human arm holding a whip, modelled as a chain of point-mass pendula"};
     app.set_version_flag("--version", version_text());
@@ -85,6 +105,10 @@ int main(int argc, char** argv) {
       return fail(exit_bad_input,
                   fmt::format("no command given: expected one of {} (run 'whip --help')", fmt::join(commands, ", ")));
     const std::string first = argv[1];
+    if (!first.empty() && first[0] == '-' && first != "-h" && first != "--help" && first != "--version")
+      return fail(exit_bad_input, fmt::format("option '{}' is unknown before a command: expected a command ({}), "
+                                              "--help or --version",
+                                              first, fmt::join(commands, ", ")));
     if (first.empty() || first[0] != '-') {
       if (std::find(commands.begin(), commands.end(), first) == commands.end())
         return fail(exit_bad_input, fmt::format("command '{}' is unknown: expected one of {} (run 'whip --help')",
@@ -98,6 +122,8 @@ int main(int argc, char** argv) {
       return fail(exit_bad_input, std::string(e.what()) + " (run 'whip --help')");
     }
     return exit_ok;
+  } catch (const whip::Interrupted& e) {
+    return fail(128 + e.signal(), e.what());
   } catch (const whip::InputError& e) {
     return fail(exit_bad_input, e.what());
   } catch (const whip::NumericalError& e) {

@@ -5,6 +5,7 @@
 
 #include "apps/cli/list_parse.hpp"
 #include "apps/cli/number_option.hpp"
+#include "core/size_budget.hpp"
 
 namespace whip::cli {
 
@@ -29,7 +30,7 @@ void add_model_options(CLI::App& app, ModelOptions& o) {
       ->group(group);
   app.add_flag("--strict", o.strict, "MJCF: contacts in the file are an error, not a warning")->group(group);
   app.add_option_function<std::string>(
-         "--nodes", [&o](const std::string& v) { o.nodes = parse_integer(v, "--nodes"); }, "Number of whip nodes N")
+         "--nodes", [&o](const std::string& v) { o.nodes = checked_node_count(v, "--nodes"); }, "Number of whip nodes N")
       ->type_name("N")
       ->group(group);
   number("--length", o.length, "Link length l of every node [m]");

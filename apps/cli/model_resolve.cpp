@@ -32,8 +32,6 @@ void resize_keeping_first(std::vector<double>& per_node, int nodes) {
 
 void check_options(const ModelOptions& o) {
   if (o.preset && o.model_file) throw InputError("--whip and --model both given: expected at most one of them");
-  if (o.nodes && (*o.nodes < 1 || *o.nodes > max_nodes))
-    throw InputError(fmt::format("--nodes {}: expected an integer 1 <= N <= {}", *o.nodes, max_nodes));
   check_value(o.length, "--length", false);
   check_value(o.mass, "--mass", false);
   check_value(o.stiffness, "--stiffness", true);

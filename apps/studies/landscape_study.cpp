@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <optional>
 #include <sstream>
 
@@ -32,15 +33,67 @@ ModelConfig with_damping(ModelConfig c, double b) {
   return c;
 }
 
-void open_csv(std::optional<OutputFile>& csv, const std::string& path, const std::string& a, const std::string& b) {
+// The CSV's header line.
+std::string csv_header(const std::string& a, const std::string& b) { return fmt::format("damping,{},{},L,t_star,ok\n", a, b); }
+
+// Opens the CSV; resumed: its complete lines are written back (a torn last line,
+// cut by a kill, is dropped) and its rows returned, to be kept.
+std::vector<std::string> open_csv(std::optional<OutputFile>& csv, const std::string& path, const std::string& header,
+                                  bool resume) {
   const std::filesystem::path p = path;
   if (p.has_parent_path()) create_output_folder(p.parent_path());
+  std::vector<std::string> rows;
+  std::string kept;
+  if (resume && std::filesystem::exists(p)) {
+    std::ifstream in(p, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    kept = text.substr(0, text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1);
+    std::istringstream lines(kept);
+    bool header_seen = false;
+    for (std::string line; std::getline(lines, line);) {
+      if (line.empty() || line[0] == '#') continue;
+      if (!header_seen && line + "\n" != header)
+        throw InputError(fmt::format("'{}' has the header '{}': expected '{}' to resume it", path, line,
+                                     header.substr(0, header.size() - 1)));
+      if (header_seen) rows.push_back(line);
+      header_seen = true;
+    }
+  }
   csv.emplace(p, OutputFile::Mode::log);
-  csv->record(csv_provenance_line(make_provenance(command_line())) +
-              fmt::format("damping,{},{},L,t_star,ok\n", a, b));
+  if (kept.empty())
+    csv->record(csv_provenance_line(make_provenance(command_line())) + header);
+  else
+    csv->record(kept);
+  return rows;
 }
 
-LandscapeRun run_one(const LandscapeStudyOptions& o, const LandscapeGrid& grid, int threads, double b, bool sweep) {
+std::string csv_row(double b, const LandscapeGrid& g, std::size_t k, const LandscapeResult& r) {
+  return fmt::format("{:g},{:.17g},{:.17g},{:.17g},{:.6f},{}\n", b, g.a[k / g.b.size()], g.b[k % g.b.size()], r.L[k],
+                     r.t_star[k], r.ok[k] ? 1 : 0);
+}
+
+// The kept rows of damping block `block` (rows block * n ...), checked against the grid's points.
+LandscapeResult known_rows(const std::vector<std::string>& rows, std::size_t block, double b, const LandscapeGrid& g) {
+  LandscapeResult known;
+  const std::size_t n = g.size();
+  for (std::size_t k = 0; k < n && block * n + k < rows.size(); ++k) {
+    const std::string& line = rows[block * n + k];
+    const std::string point = fmt::format("{:g},{:.17g},{:.17g},", b, g.a[k / g.b.size()], g.b[k % g.b.size()]);
+    std::istringstream fields(line.substr(std::min(line.size(), point.size())));
+    std::string L, t, ok;
+    const bool read = std::getline(fields, L, ',') && std::getline(fields, t, ',') && std::getline(fields, ok);
+    if (line.compare(0, point.size(), point) != 0 || !read || (ok != "0" && ok != "1"))
+      throw InputError(fmt::format("resumed landscape row {} '{}': expected the point '{}' of this grid, then L, t_star, ok",
+                                   block * n + k + 1, line, point));
+    known.L.push_back(std::stod(L));
+    known.t_star.push_back(std::stod(t));
+    known.ok.push_back(ok == "1" ? 1 : 0);
+  }
+  return known;
+}
+
+LandscapeRun run_one(const LandscapeStudyOptions& o, const LandscapeGrid& grid, int threads, double b, bool sweep,
+                     const LandscapeStream& stream) {
   TaskSetupOptions to = o.task;
   if (sweep) to.model = o.model_for_damping ? o.model_for_damping(b) : with_damping(o.task.model, b);
   const TaskSetup setup = make_task(to);
@@ -49,7 +102,7 @@ LandscapeRun run_one(const LandscapeStudyOptions& o, const LandscapeGrid& grid, 
   run.model = setup.model_description;
   run.result = evaluate_landscape(*setup.task, grid, threads, [&](std::size_t done) {
     if (o.progress) o.progress(b, done, grid.size());
-  });
+  }, stream);
   const LandscapeResult& res = run.result;
   double sum = 0.0;
   for (std::size_t k = 0; k < res.L.size(); ++k) {
@@ -121,22 +174,18 @@ LandscapeStudyResult run_landscape_study(const LandscapeStudyOptions& o) {
   const std::string& name_a = r.names[static_cast<std::size_t>(r.grid.axis_a)];
   const std::string& name_b = r.names[static_cast<std::size_t>(r.grid.axis_b)];
   std::optional<OutputFile> csv;
-  if (!o.csv_path.empty()) open_csv(csv, o.csv_path, name_a, name_b);
+  std::vector<std::string> kept;
+  if (!o.csv_path.empty()) kept = open_csv(csv, o.csv_path, csv_header(name_a, name_b), o.resume);
   const bool sweep = !o.dampings.empty();
   const std::vector<double> dampings =
       sweep ? o.dampings
             : std::vector<double>{o.task.model.whip.damping.empty() ? 0.0 : o.task.model.whip.damping.back()};
-  for (double b : dampings) {
-    LandscapeRun run = run_one(o, r.grid, r.threads, b, sweep);
-    if (csv) {
-      const LandscapeResult& res = run.result;
-      const LandscapeGrid& g = r.grid;
-      for (std::size_t k = 0; k < res.L.size(); ++k)
-        *csv << fmt::format("{:g},{:.17g},{:.17g},{:.17g},{:.6f},{}\n", b, g.a[k / g.b.size()], g.b[k % g.b.size()],
-                            res.L[k], res.t_star[k], res.ok[k] ? 1 : 0);
-      csv->flush();
-    }
-    r.runs.push_back(std::move(run));
+  for (std::size_t j = 0; j < dampings.size(); ++j) {
+    const double b = dampings[j];
+    LandscapeStream stream;
+    stream.known = known_rows(kept, j, b, r.grid);
+    if (csv) stream.row = [&](std::size_t k, const LandscapeResult& res) { csv->record(csv_row(b, r.grid, k, res)); };
+    r.runs.push_back(run_one(o, r.grid, r.threads, b, sweep, stream));
   }
   if (csv) csv->commit();
   return r;

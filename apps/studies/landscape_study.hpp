@@ -44,7 +44,8 @@ struct LandscapeStudyOptions {
   // The model for damping b (default: every node's damping set to b). The CLI
   // passes its own, so that the model description names its option.
   std::function<ModelConfig(double b)> model_for_damping;
-  std::string csv_path;                       // when set: damping,<param_a>,<param_b>,L,t_star,ok, flushed per grid
+  std::string csv_path;                       // when set: damping,<param_a>,<param_b>,L,t_star,ok, flushed per chunk
+  bool resume = false;                        // continue csv_path: its complete rows are kept, not evaluated again
   std::function<void(double b, std::size_t done, std::size_t total)> progress;  // under a lock, after each point
 };
 

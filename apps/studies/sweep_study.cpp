@@ -13,6 +13,7 @@
 
 #include "apps/studies/sweep_records.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "core/output_file.hpp"
 #include "core/provenance.hpp"
 #include "optimize/parallel.hpp"
@@ -139,9 +140,11 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepRunOptions& o, SweepEng
   const int attempt = done.last_attempt + 1;
   const int threads = o.threads == 0 ? hardware_threads() : o.threads;
   std::vector<std::optional<OutputFile>> shards(static_cast<std::size_t>(std::max(1, threads)));
+  const InterruptPolling polling;  // SIGINT / SIGTERM: the points not started are skipped; the records are kept
   engine.run(
       todo, threads,
       [&](int w, long index) {
+        if (interrupt_requested()) return;
         const std::string line = run_sweep_point(spec, plan, index).dump() + "\n";
         std::optional<OutputFile>& shard = shards[static_cast<std::size_t>(w)];
         if (!shard) shard.emplace(sweep_shard_path(o.out_dir, engine.rank(), w, attempt), OutputFile::Mode::log);
@@ -152,6 +155,7 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepRunOptions& o, SweepEng
       });
   for (auto& shard : shards)
     if (shard) shard->commit();
+  throw_if_interrupted(fmt::format("the sweep stopped; its records are kept in '{}' (resume it)", o.out_dir));
   engine.barrier();
   if (engine.rank() != 0) return {};
   SweepSummary s = merge_sweep(o.out_dir);

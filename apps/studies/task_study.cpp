@@ -13,6 +13,7 @@
 
 #include "apps/studies/evaluation_log.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "core/folder_lock.hpp"
 #include "core/output_file.hpp"
 #include "optimize/task_settings.hpp"
@@ -155,6 +156,19 @@ nlohmann::json best_json(const TaskOptimization& r, const std::vector<std::strin
           {"provenance", to_json(r.provenance)}};
 }
 
+// The best point so far of an interrupted optimisation, marked partial.
+nlohmann::json partial_best_json(const Eigen::VectorXd& p, double value, int evaluations,
+                                 const std::vector<std::string>& names, const char* movement, const Provenance& prov) {
+  return {{"partial", true},
+          {"L_star", value},
+          {"L_star_continuous", nullptr},
+          {"params", std::vector<double>(p.data(), p.data() + p.size())},
+          {"names", names},
+          {"movement", movement},
+          {"evaluations", evaluations},
+          {"provenance", to_json(prov)}};
+}
+
 }  // namespace
 
 ModelConfig preset_task_model(const std::string& name, TaskKind kind) {
@@ -258,8 +272,10 @@ TaskOptimization optimize_task(const WhipTask& task, const TaskOptimizationOptio
     }
   }
   const Objective simulate = task_objective(task);
+  const InterruptPolling polling;  // SIGINT / SIGTERM: stop before the next evaluation
   int calls = 0;
   const Objective objective = [&](const Eigen::VectorXd& x, bool& ok) {
+    throw_if_interrupted("the optimisation stopped");
     const auto k = static_cast<std::size_t>(calls++);
     if (k >= replay.size()) {
       ++r.simulated;
@@ -274,14 +290,29 @@ TaskOptimization optimize_task(const WhipTask& task, const TaskOptimizationOptio
     return replay.values[k];
   };
   double best = failed_evaluation_penalty;
+  Eigen::VectorXd best_params = o.x0;
+  int logged = 0;
   const EvaluationCallback on_evaluation = [&](const EvaluationRecord& rec) {
     if (!rec.ok) ++r.failed;
+    if (rec.value < best || logged == 0) best_params = rec.params;
     best = std::min(best, rec.value);
+    logged = rec.index;
     if (log && static_cast<std::size_t>(rec.index) > replay.size()) log->append(rec);
     if (progress) progress(rec.index, best);
   };
-  r.result = minimize_and_polish(objective, space.lower, space.upper, o.x0, o.optimizer, o.polish,
-                                 on_evaluation);
+  try {
+    r.result = minimize_and_polish(objective, space.lower, space.upper, o.x0, o.optimizer, o.polish, on_evaluation);
+  } catch (const Interrupted& e) {  // the log is flushed line by line; best.json marked partial
+    if (!log) throw;
+    log->commit();
+    write_file(std::filesystem::path(o.out_dir) / "best.json",
+               partial_best_json(best_params, best, logged, space.names, to_string(space.family), r.provenance).dump(2) +
+                   "\n");
+    throw Interrupted(fmt::format("{}: {} evaluations kept in '{}' (resume with the same command and its resume "
+                                  "option), best.json partial",
+                                  e.what(), logged, o.out_dir),
+                      e.signal());
+  }
   r.best = task.evaluate(r.result.best_params);
   if (log) {
     log->commit();
