@@ -32,5 +32,5 @@ cmp -s "$dir/a" "$dir/b" || fail "killed at $kept of $total rows and resumed: th
 echo "ok: killed at $kept of $total rows (kill -9), torn line added, resumed: the same CSV"
 "$whip" landscape --task planar --whip fitted --duration 1.6 --around=-1.367,0.015,1.571,0.054,0.810 --vary phi_1f,D \
   --half-width 0.03 --step 0.005 --threads 2 --quiet --resume --out "$dir/killed.csv" >/dev/null 2>"$dir/err"
-[ $? -eq 2 ] && grep -q "resumed landscape row 1 " "$dir/err" || fail "another grid on resume: '$(cat "$dir/err")'"
+[ $? -eq 2 ] && grep -q "resumed landscape row [0-9]* .*expected the point" "$dir/err" || fail "another grid on resume: '$(cat "$dir/err")'"
 echo "ok: a CSV of another grid is refused on resume"
