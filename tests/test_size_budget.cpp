@@ -40,7 +40,7 @@ TEST_CASE("steps and samples are counted with overflow checks", "[budget]") {
   REQUIRE(checked_step_count(1.0, 1e-4) == 10000);
   REQUIRE(checked_step_count(0.0, 1e-4) == 0);
   REQUIRE_THAT(message_of([] { checked_step_count(1.0, 1e-300); }),
-               Catch::Contains("steps (duration / dt)") && Catch::Contains("1e+09"));
+               Catch::Contains("steps (duration / dt)") && Catch::Contains("at most 1000000000"));
   REQUIRE_THAT(message_of([] { checked_step_count(1e308, 1e-4); }), Catch::Contains("1e+308"));
   REQUIRE_THAT(message_of([] { checked_step_count(0.1, 1.0); }), Catch::Contains("expected dt <= duration"));
   REQUIRE_THAT(message_of([] { checked_intervals(1.0, 1e-308, "samples", max_samples); }),
