@@ -1,5 +1,5 @@
 // Appendix C: several NLopt algorithms on the same problems, the stochastic
-// ones over several seeds, the independent runs in parallel threads. NLopt's
+// ones over several seeds, each run independent of the others. NLopt's
 // random state is thread-local (Debian's libnlopt_cxx), and minimize() seeds
 // it in the thread that runs, so each run's result depends only on its job,
 // not on the thread count or the order the runs happen to finish in.
@@ -33,11 +33,12 @@ struct ComparisonRun {
   int failed = 0;
 };
 
-// Runs every job with `max_evaluations` on `threads` threads (<= 0: all
-// cores); runs[i] belongs to jobs[i]. `on_evaluation` (job index, record) is
-// called under a lock after each evaluation of any job.
-std::vector<ComparisonRun> run_comparison(const std::vector<ComparisonJob>& jobs, int max_evaluations, int threads,
-                                          const std::function<void(int, const EvaluationRecord&)>& on_evaluation = {});
+// Checks the jobs (algorithm, budget, objective): throws InputError naming the job.
+void check_comparison_jobs(const std::vector<ComparisonJob>& jobs, int max_evaluations);
+// One job's run with `max_evaluations`; `on_evaluation` is called after each
+// evaluation (apps/studies/optimizer_comparison.hpp runs the jobs on the point runner).
+ComparisonRun run_comparison_job(const ComparisonJob& job, int max_evaluations,
+                                 const std::function<void(const EvaluationRecord&)>& on_evaluation = {});
 
 // best_so_far[k] = min(values[0..k]).
 std::vector<double> best_so_far(const std::vector<double>& values);

@@ -1,11 +1,8 @@
 #include "optimize/landscape.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <cmath>
 #include <fstream>
-#include <mutex>
 #include <numeric>
 #include <sstream>
 
@@ -14,9 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
-#include "core/interrupt.hpp"
 #include "core/size_budget.hpp"
-#include "optimize/parallel.hpp"
 #include "optimize/thesis_data.hpp"
 
 namespace whip {
@@ -175,54 +170,6 @@ LandscapeGrid make_slice_grid(const Eigen::VectorXd& centre, int axis_a, int axi
   g.a = axis(axis_a);
   g.b = axis(axis_b);
   return checked_grid(std::move(g));
-}
-
-LandscapeResult evaluate_landscape(const WhipTask& task, const LandscapeGrid& grid, int threads,
-                                   const std::function<void(std::size_t done)>& progress,
-                                   const LandscapeStream& stream) {
-  if (grid.base.size() != task.parameter_count())
-    throw InputError(fmt::format("the landscape has {} parameters: the {} task's {} movement expects {}",
-                                 grid.base.size(), to_string(task.kind()), to_string(task.space().family),
-                                 task.parameter_count()));
-  const std::size_t n = grid.size();
-  const std::size_t known = std::min(n, stream.known.L.size());
-  LandscapeResult r;
-  r.L.assign(n, failed_evaluation_penalty);
-  r.t_star.assign(n, 0.0);
-  r.ok.assign(n, 0);
-  std::copy_n(stream.known.L.begin(), known, r.L.begin());
-  std::copy_n(stream.known.t_star.begin(), known, r.t_star.begin());
-  std::copy_n(stream.known.ok.begin(), known, r.ok.begin());
-  std::mutex progress_mutex;
-  std::size_t done = known;
-  const auto start = std::chrono::steady_clock::now();
-  const InterruptPolling polling;  // SIGINT / SIGTERM: the points not started are skipped, then Interrupted
-  const std::size_t chunk = stream.row ? std::size_t{64} * static_cast<std::size_t>(std::max(1, threads)) : n;
-  for (std::size_t first = known; first < n && !interrupt_requested(); first += chunk) {
-    const std::size_t count = std::min(chunk, n - first);
-    std::vector<char> evaluated(count, 0);
-    parallel_for(static_cast<int>(count), threads, [&](int i) {
-      if (interrupt_requested()) return;
-      const std::size_t k = first + static_cast<std::size_t>(i);
-      const TaskEvaluation e = task.evaluate(grid.point(k));
-      r.L[k] = e.L_star;
-      r.t_star[k] = e.t_star;
-      r.ok[k] = e.ok ? 1 : 0;
-      evaluated[static_cast<std::size_t>(i)] = 1;
-      if (progress) {
-        const std::lock_guard<std::mutex> lock(progress_mutex);
-        progress(++done);
-      }
-    });
-    for (std::size_t i = 0; i < count && evaluated[i] && stream.row; ++i) stream.row(first + i, r);  // in grid order
-  }
-  throw_if_interrupted(fmt::format("the landscape stopped after {} of {} points", done, n));
-  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  for (std::size_t k = 0; k < n; ++k) {
-    if (!r.ok[k]) ++r.failed;
-    if (r.L[k] < r.L[r.argmin]) r.argmin = k;
-  }
-  return r;
 }
 
 }  // namespace whip

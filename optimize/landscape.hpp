@@ -4,7 +4,6 @@
 // mean (figures 7-12, 7-13).
 #pragma once
 #include <cstddef>
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -74,6 +73,8 @@ LandscapeGrid make_landscape_grid(const SampleStatistics& stats, double step = 0
 LandscapeGrid make_slice_grid(const Eigen::VectorXd& centre, int axis_a, int axis_b, double half_width, double step,
                               const Eigen::VectorXd& lower, const Eigen::VectorXd& upper);
 
+// L* at every grid point (apps/studies/landscape_study.hpp evaluates them on
+// the point runner).
 struct LandscapeResult {
   std::vector<double> L;       // per grid point (failed_evaluation_penalty when it failed)
   std::vector<double> t_star;  // per grid point
@@ -82,21 +83,5 @@ struct LandscapeResult {
   double wall_s = 0.0;
   std::size_t argmin = 0;  // the grid point of the smallest L
 };
-
-// A landscape continued or streamed: the first `known.L.size()` points are
-// taken from `known` (a resumed CSV), not evaluated; `row(k)` is called for
-// each evaluated point in grid order, in chunks (a row-ordered log).
-struct LandscapeStream {
-  LandscapeResult known;
-  std::function<void(std::size_t k, const LandscapeResult& r)> row;
-};
-
-// Evaluates every grid point on `threads` threads (<= 0: all cores). The
-// values do not depend on the thread count. `progress(done)` is called, under
-// a lock, after each point. SIGINT / SIGTERM (core/interrupt.hpp): the points
-// not started are skipped, the chunk's rows written, then Interrupted is thrown.
-LandscapeResult evaluate_landscape(const WhipTask& task, const LandscapeGrid& grid, int threads,
-                                   const std::function<void(std::size_t done)>& progress = {},
-                                   const LandscapeStream& stream = {});
 
 }  // namespace whip

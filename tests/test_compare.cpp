@@ -1,10 +1,11 @@
-// The optimiser comparison (appendix C): independent runs on a thread pool give
+// The optimiser comparison (appendix C): independent runs on the point runner give
 // the same results as one after another, with NLopt's thread-local random state.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 
 #include "core/error.hpp"
+#include "apps/studies/optimizer_comparison.hpp"
 #include "optimize/compare.hpp"
 
 using namespace whip;
@@ -28,8 +29,8 @@ std::vector<ComparisonJob> jobs() {
 TEST_CASE("comparison runs are the same on 1 and 2 threads", "[compare]") {
   const auto js = jobs();
   int seen = 0;
-  const auto one = run_comparison(js, 120, 1, [&](int, const EvaluationRecord&) { ++seen; });
-  const auto two = run_comparison(js, 120, 2);
+  const auto one = studies::run_comparison(js, 120, 1, [&](int, const EvaluationRecord&) { ++seen; });
+  const auto two = studies::run_comparison(js, 120, 2);
   REQUIRE(seen == static_cast<int>(js.size()) * 120);
   REQUIRE(one.size() == js.size());
   for (std::size_t i = 0; i < js.size(); ++i) {
@@ -61,5 +62,5 @@ TEST_CASE("best-so-far and mean ± sd summaries", "[compare]") {
 TEST_CASE("a comparison with an unknown algorithm is refused", "[compare]") {
   auto js = jobs();
   js[0].algorithm = "simplex-magic";
-  REQUIRE_THROWS_AS(run_comparison(js, 10, 1), InputError);
+  REQUIRE_THROWS_AS(studies::run_comparison(js, 10, 1), InputError);
 }

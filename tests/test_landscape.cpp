@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "core/presets.hpp"
 #include "apps/studies/evaluation_log.hpp"
+#include "apps/studies/landscape_study.hpp"
 #include "optimize/landscape.hpp"
 #include "optimize/parallel.hpp"
 #include "optimize/thesis_data.hpp"
@@ -154,8 +155,8 @@ TEST_CASE("the landscape grid is bit-identical on 1 and 2 threads", "[landscape]
   g.base.resize(5);
   g.base << -1.3185, 1.6798, 1.5672, 0.0267, 0.6751;
   std::size_t calls = 0;
-  const LandscapeResult one = evaluate_landscape(task, g, 1, [&](std::size_t done) { calls = done; });
-  const LandscapeResult two = evaluate_landscape(task, g, 2);
+  const LandscapeResult one = studies::evaluate_landscape(task, g, 1, [&](std::size_t done) { calls = done; });
+  const LandscapeResult two = studies::evaluate_landscape(task, g, 2);
   REQUIRE(calls == 9);
   REQUIRE(one.failed == 0);
   REQUIRE(one.L == two.L);  // exact equality: bit-identical

@@ -5,6 +5,9 @@
 // (ch. 4's bounded N = 1 and drifting N >= 5, table 6.1's k and b, table 7.5's
 // optimum), the linear modes, or a closed relation between the outputs.
 #include <catch2/catch.hpp>
+#include <unistd.h>
+
+#include <string>
 
 #include <algorithm>
 #include <cmath>
@@ -32,7 +35,7 @@ using namespace whip;
 namespace {
 
 std::filesystem::path scratch_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("whip_test_studies_" + name);
+  const auto dir = std::filesystem::temp_directory_path() / ("whip_test_studies_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   return dir;
 }

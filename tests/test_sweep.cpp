@@ -1,6 +1,9 @@
 // The sweep runner (issue 18): its points, its spec's errors, and a run on
 // threads that resumes to the same table.
 #include <catch2/catch.hpp>
+#include <unistd.h>
+
+#include <string>
 
 #include <algorithm>
 #include <cmath>
@@ -111,7 +114,7 @@ TEST_CASE("a sweep spec's errors name the field", "[sweep]") {
 
 TEST_CASE("a sweep on 1 and 3 threads, and one resumed after a torn record, give one table", "[sweep]") {
   const studies::SweepSpec spec = studies::parse_sweep_spec(kSpec, "spec");
-  const fs::path root = fs::temp_directory_path() / "whip_test_sweep";
+  const fs::path root = fs::temp_directory_path() / ("whip_test_sweep_" + std::to_string(::getpid()));
   fs::remove_all(root);
   studies::ThreadEngine engine;
   studies::SweepRunOptions o;

@@ -17,6 +17,24 @@
 
 namespace whip::studies {
 
+// A landscape continued or streamed: the first `known.L.size()` points are
+// taken from `known` (a resumed CSV), not evaluated; `row(k)` is called for
+// each evaluated point in grid order, as soon as every point before it is done
+// (a row-ordered log).
+struct LandscapeStream {
+  LandscapeResult known;
+  std::function<void(std::size_t k, const LandscapeResult& r)> row;
+};
+
+// Evaluates every grid point on the point runner (point_runner.hpp), on
+// `threads` threads (<= 0: all cores). The values do not depend on the thread
+// count. `progress(done)` is called, under a lock, after each point. SIGINT /
+// SIGTERM: the points not started are skipped, the rows done in order are
+// written, then Interrupted is thrown.
+LandscapeResult evaluate_landscape(const WhipTask& task, const LandscapeGrid& grid, int threads,
+                                   const std::function<void(std::size_t done)>& progress = {},
+                                   const LandscapeStream& stream = {});
+
 // Figure 7-13's sweep (the thesis does not give its values): 0.005, 0.001, 0.0005, 0.0001.
 const std::vector<double>& default_damping_sweep();
 

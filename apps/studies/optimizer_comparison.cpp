@@ -1,13 +1,16 @@
 #include "apps/studies/optimizer_comparison.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
+#include "apps/studies/point_runner.hpp"
 #include "core/error.hpp"
 #include "core/output_file.hpp"
 #include "core/provenance.hpp"
@@ -56,6 +59,31 @@ std::vector<ComparisonJob> make_jobs(const ComparisonStudyOptions& o, const std:
 }
 
 }  // namespace
+
+std::vector<ComparisonRun> run_comparison(const std::vector<ComparisonJob>& jobs, int max_evaluations, int threads,
+                                          const std::function<void(int, const EvaluationRecord&)>& on_evaluation) {
+  check_comparison_jobs(jobs, max_evaluations);
+  PointRunOptions run;  // the costliest jobs first (a shorter makespan); the results stay in job order
+  for (std::size_t i = 0; i < jobs.size(); ++i) run.todo.push_back(static_cast<long>(i));
+  std::stable_sort(run.todo.begin(), run.todo.end(), [&](long a, long b) {
+    return jobs[static_cast<std::size_t>(a)].cost > jobs[static_cast<std::size_t>(b)].cost;
+  });
+  run.threads = threads <= 0 ? hardware_threads() : threads;
+  run.poll_interrupts = false;  // a whole optimisation per point: SIGINT exits at once, as before
+  std::vector<ComparisonRun> runs(jobs.size());
+  std::mutex callback_mutex;
+  ThreadEngine engine;
+  run_points(run, engine, [&](long index) {
+    const auto i = static_cast<std::size_t>(index);
+    runs[i] = run_comparison_job(jobs[i], max_evaluations, [&](const EvaluationRecord& rec) {
+      if (!on_evaluation) return;
+      const std::lock_guard<std::mutex> lock(callback_mutex);
+      on_evaluation(static_cast<int>(index), rec);
+    });
+    return nlohmann::json{{"index", index}, {"best", runs[i].result.best_value}};  // the run itself is in runs[i]
+  });
+  return runs;
+}
 
 std::string comparison_cell(const ValueSummary& s, bool stochastic) {
   if (s.n == 0) return "-";

@@ -2,7 +2,7 @@
 // algorithms with the same evaluation budget on the planar task for several
 // whips, the stochastic algorithms over several seeds, summarised as mean +-
 // sd per (whip, algorithm) beside the thesis's table C.1. The independent runs
-// go to a thread pool; each run's result depends only on its (whip,
+// go to the point runner; each run's result depends only on its (whip,
 // algorithm, seed).
 #pragma once
 #include <functional>
@@ -42,6 +42,13 @@ struct ComparisonStudyResult {
   int threads = 1;
   double wall_s = 0.0;
 };
+
+// Runs every job with `max_evaluations` on the point runner (point_runner.hpp),
+// the costliest first, on `threads` threads (<= 0: all cores); runs[i] belongs
+// to jobs[i]. `on_evaluation` (job index, record) is called under a lock after
+// each evaluation of any job.
+std::vector<ComparisonRun> run_comparison(const std::vector<ComparisonJob>& jobs, int max_evaluations, int threads,
+                                          const std::function<void(int, const EvaluationRecord&)>& on_evaluation = {});
 
 // Throws InputError for bad options (naming the quantity).
 ComparisonStudyResult run_comparison_study(const ComparisonStudyOptions& options);

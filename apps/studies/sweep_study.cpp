@@ -102,28 +102,6 @@ json run_sweep_point(const SweepSpec& s, const SweepPlan& plan, long index) {
   return rec;
 }
 
-void ThreadEngine::run(const std::vector<long>& todo, int threads, const std::function<void(int, long)>& work,
-                       const std::function<void(long)>& handed_out) {
-  std::atomic<long> next{0};
-  std::mutex m;
-  const auto n = static_cast<long>(todo.size());
-  const JobSource source = [&]() -> int {
-    const long k = next.fetch_add(1);
-    if (k >= n) return -1;
-    if (handed_out) {
-      const std::lock_guard<std::mutex> lock(m);
-      handed_out(k + 1);
-    }
-    return static_cast<int>(k);
-  };
-  run_workers(std::max(1, threads), source,
-              [&](int w, int k) { work(w, todo[static_cast<std::size_t>(k)]); });
-}
-
-}  // namespace whip::studies
-
-namespace whip::studies {
-
 SweepSummary run_sweep(const SweepSpec& spec, const SweepRunOptions& o, SweepEngine& engine) {
   if (o.out_dir.empty()) throw InputError("output folder: expected a folder for the sweep's records");
   if (o.threads < 0) throw InputError(fmt::format("threads {}: expected >= 1 (or 0 for all cores)", o.threads));
@@ -137,24 +115,13 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepRunOptions& o, SweepEng
   std::vector<long> todo;
   for (long i = 0; i < plan.size(); ++i)
     if (!done.by_index.count(i)) todo.push_back(i);
-  const int attempt = done.last_attempt + 1;
-  const int threads = o.threads == 0 ? hardware_threads() : o.threads;
-  std::vector<std::optional<OutputFile>> shards(static_cast<std::size_t>(std::max(1, threads)));
-  const InterruptPolling polling;  // SIGINT / SIGTERM: the points not started are skipped; the records are kept
-  engine.run(
-      todo, threads,
-      [&](int w, long index) {
-        if (interrupt_requested()) return;
-        const std::string line = run_sweep_point(spec, plan, index).dump() + "\n";
-        std::optional<OutputFile>& shard = shards[static_cast<std::size_t>(w)];
-        if (!shard) shard.emplace(sweep_shard_path(o.out_dir, engine.rank(), w, attempt), OutputFile::Mode::log);
-        shard->record(line);
-      },
-      [&](long k) {
-        if (o.progress) o.progress(k, static_cast<long>(todo.size()));
-      });
-  for (auto& shard : shards)
-    if (shard) shard->commit();
+  PointRunOptions run;
+  run.todo = std::move(todo);
+  run.threads = o.threads == 0 ? hardware_threads() : o.threads;
+  run.shard_dir = o.out_dir;
+  run.attempt = done.last_attempt + 1;
+  run.progress = o.progress;
+  run_points(run, engine, [&](long index) { return run_sweep_point(spec, plan, index); });
   throw_if_interrupted(fmt::format("the sweep stopped; its records are kept in '{}' (resume it)", o.out_dir));
   engine.barrier();
   if (engine.rank() != 0) return {};

@@ -7,40 +7,16 @@
 // The merge writes DIR/table.csv and DIR/table.json in point order, and
 // DIR/summary.json.
 #pragma once
-#include <exception>
 #include <functional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "apps/studies/point_runner.hpp"
 #include "apps/studies/sweep_spec.hpp"
 
 namespace whip::studies {
-
-// How the points are split. The threaded engine is the default; an MPI engine
-// splits them over ranks (each with its own threads).
-class SweepEngine {
- public:
-  virtual ~SweepEngine() = default;
-  virtual int rank() const { return 0; }
-  virtual int ranks() const { return 1; }
-  virtual void barrier() {}
-  // After one rank failed alone (the others may wait for it): print its one
-  // line and end every rank with the exit code. Engines of one process never need it.
-  virtual void abort(const std::string& message, int exit_code) { (void)message, (void)exit_code; }
-  // Runs work(worker, index) once for every index of `todo`, handed out one at a
-  // time as workers become free, on `threads` threads per rank. `worker` is
-  // unique within the rank. `handed_out(count)` is called on rank 0 as points go out.
-  virtual void run(const std::vector<long>& todo, int threads, const std::function<void(int, long)>& work,
-                   const std::function<void(long)>& handed_out) = 0;
-};
-
-class ThreadEngine : public SweepEngine {
- public:
-  void run(const std::vector<long>& todo, int threads, const std::function<void(int, long)>& work,
-           const std::function<void(long)>& handed_out) override;
-};
 
 // One point: its record (index, values, L_star, t_star, L_star_continuous, ok,
 // message when it failed; optimize points also params, evaluations,
