@@ -160,22 +160,24 @@ if(WHIP_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# ---- the libFuzzer target (clang only; scripts/fuzz.sh) ----------------------
-# The model-file parser with the core sources it needs, all instrumented.
-option(WHIP_BUILD_FUZZER "Build the libFuzzer target whip_fuzz_model_json (needs clang)" OFF)
+# ---- the libFuzzer targets (clang only; scripts/fuzz.sh) ---------------------
+# The model-file parsers with the core sources they need, all instrumented:
+# the core is compiled once (an object library) for both targets. It may share
+# a build folder with WHIP_SANITIZE (scripts/test-sanitizers.sh builds both).
+option(WHIP_BUILD_FUZZER "Build the libFuzzer targets whip_fuzz_model_json and _mjcf (needs clang)" OFF)
 if(WHIP_BUILD_FUZZER)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "WHIP_BUILD_FUZZER needs clang (CXX=clang++), not ${CMAKE_CXX_COMPILER_ID}")
   endif()
+  add_library(whip_fuzz_core OBJECT ${WHIP_CORE_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_presets.cpp
+              ${WHIP_BUILD_INFO})
+  add_dependencies(whip_fuzz_core whip_build_info)
+  target_include_directories(whip_fuzz_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(whip_fuzz_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt tinyxml2::tinyxml2)
+  target_compile_options(whip_fuzz_core PUBLIC -g -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
   foreach(_format json mjcf)
-    add_executable(whip_fuzz_model_${_format} tests/fuzz/fuzz_model_${_format}.cpp ${WHIP_CORE_SOURCES}
-                   ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_presets.cpp ${WHIP_BUILD_INFO})
-    add_dependencies(whip_fuzz_model_${_format} whip_build_info)
-    target_include_directories(whip_fuzz_model_${_format} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    target_link_libraries(whip_fuzz_model_${_format} PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt
-                          tinyxml2::tinyxml2)
-    target_compile_options(whip_fuzz_model_${_format} PRIVATE -g -fsanitize=fuzzer,address,undefined
-                           -fno-sanitize-recover=all)
+    add_executable(whip_fuzz_model_${_format} tests/fuzz/fuzz_model_${_format}.cpp)
+    target_link_libraries(whip_fuzz_model_${_format} PRIVATE whip_fuzz_core)
     target_link_options(whip_fuzz_model_${_format} PRIVATE -fsanitize=fuzzer,address,undefined)
   endforeach()
 endif()

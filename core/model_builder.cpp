@@ -54,8 +54,11 @@ int ModelBuilder::add_hinge(const HingeSpec& spec) {
   fields_.pivot_scale.push_back(spec.pivot_scale);
   fields_.joint_names.push_back(who);
   const int n = fields_.nv + 1;
-  fields_.stiffness.conservativeResize(n);
-  fields_.damping.conservativeResize(n);
+  if (fields_.stiffness.size() < n) {  // geometric growth: a resize per joint copies O(N^2) for N joints
+    const Eigen::Index capacity = std::max<Eigen::Index>(n, 2 * fields_.stiffness.size());
+    fields_.stiffness.conservativeResize(capacity);
+    fields_.damping.conservativeResize(capacity);
+  }
   fields_.stiffness[n - 1] = spec.stiffness;
   fields_.damping[n - 1] = spec.damping;
   fields_.nv = n;
@@ -92,6 +95,8 @@ void ModelBuilder::set_tip(int body, const Vec3& offset) {
 Model ModelBuilder::build() const {
   if (fields_.nv < 1) throw InputError("model has no joints: expected at least one");
   ModelFields m = fields_;
+  m.stiffness.conservativeResize(m.nv);  // the growth's spare capacity
+  m.damping.conservativeResize(m.nv);
   if (m.tip_body < 0) {
     m.tip_body = m.nv - 1;
     m.tip_offset = m.inertia.back().com;

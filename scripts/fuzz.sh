@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fuzzes the JSON model-file parser with libFuzzer for WHIP_FUZZ_SECONDS
+# Fuzzes the JSON and MJCF model-file parsers with libFuzzer for WHIP_FUZZ_SECONDS
 # (default 60) seconds, starting from tests/fuzz/corpus, in its own build
 # folder (build-fuzz, clang with address and undefined-behaviour sanitizers).
 # A crash fails the script and prints the crashing input in base64, to be added
@@ -10,11 +10,16 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 build_dir="${WHIP_FUZZ_BUILD_DIR:-build-fuzz}"
 seconds="${WHIP_FUZZ_SECONDS:-60}"
-CXX=clang++ cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWHIP_BUILD_FUZZER=ON \
-  -DWHIP_BUILD_TESTS=OFF -DWHIP_BUILD_BENCH=OFF -DWHIP_WITH_MUJOCO=OFF > "$build_dir.configure.log" 2>&1 || {
-  cat "$build_dir.configure.log" >&2
-  exit 1
-}
+# A folder that scripts/test-sanitizers.sh configured (WHIP_BUILD_FUZZER=ON) is
+# reused as it is; any other is configured for the fuzzers alone.
+if ! grep -qs '^WHIP_BUILD_FUZZER:BOOL=ON' "$build_dir/CMakeCache.txt"; then
+  CC=clang CXX=clang++ cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWHIP_BUILD_FUZZER=ON \
+    -DWHIP_BUILD_TESTS=OFF -DWHIP_BUILD_BENCH=OFF -DWHIP_BUILD_PYTHON=OFF -DWHIP_WITH_MUJOCO=OFF \
+    > "$build_dir.configure.log" 2>&1 || {
+    cat "$build_dir.configure.log" >&2
+    exit 1
+  }
+fi
 cmake --build "$build_dir" -j"${WHIP_JOBS:-$(nproc)}" --target whip_fuzz_model_json whip_fuzz_model_mjcf
 
 work=$(mktemp -d)

@@ -1,9 +1,14 @@
 #!/usr/bin/env bash
 # Builds whip with AddressSanitizer and UndefinedBehaviorSanitizer
 # (-fsanitize=address,undefined -fno-sanitize-recover=all) in its own build
-# folder (build-asan) and runs the whole ctest suite there, less the cases
-# labelled `slow` (too slow under the sanitizers for CI's budget; the Release
-# run covers them).
+# folder (build-asan), and runs the whole ctest suite there (the bad-input
+# script cli_bad_input is one of its tests), less the cases labelled `slow`
+# (the 600-evaluation resume: too slow under the sanitizers for CI's budget;
+# the Release run covers it). .ci/run runs it after the Release tests.
+#   - The compiler is clang, at -O1 with line tables: it builds this project
+#     about twice as fast as gcc under the sanitizers, which keeps .ci/run
+#     inside its 45 minutes on 2 cores. The same folder builds the libFuzzer
+#     targets (scripts/fuzz.sh then only runs them).
 #   - LeakSanitizer suppressions for third-party leaks: scripts/lsan.supp, each
 #     with its reason. The project's own leaks are fixed, not suppressed.
 #   - Catch2 v2's test-registry teardown frees with a mismatched deallocator
@@ -12,20 +17,34 @@
 #     WHIP_SANITIZE is on), every other test runs with the full checks.
 #   - The allocation-counting test replaces malloc, which ASan owns: it is off
 #     in this build (it says so) and runs in the plain build.
+#   - The Python module is not built here: an instrumented extension module
+#     needs the sanitizer runtime preloaded into python, and clang links that
+#     runtime statically into executables. Its pytest suite runs in the Release
+#     build (label python).
+# Environment: WHIP_ASAN_BUILD_DIR (default build-asan), WHIP_JOBS (default nproc).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 build_dir="${WHIP_ASAN_BUILD_DIR:-build-asan}"
+jobs="${WHIP_JOBS:-$(nproc)}"
+read -r -a extra <<< "${WHIP_CMAKE_ARGS:-}"
 mkdir -p "$build_dir"
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWHIP_SANITIZE=ON -DWHIP_BUILD_BENCH=OFF \
-  ${WHIP_CMAKE_ARGS:-} > "$build_dir/configure.log" 2>&1 || {
+start=$SECONDS
+CC=clang CXX=clang++ cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG" \
+  -DWHIP_SANITIZE=ON -DWHIP_BUILD_FUZZER=ON -DWHIP_BUILD_BENCH=OFF -DWHIP_BUILD_PYTHON=OFF \
+  "${extra[@]}" > "$build_dir/configure.log" 2>&1 || {
   cat "$build_dir/configure.log" >&2
   exit 1
 }
+grep -E '^(-- MuJoCo|CMake Warning|-- .*not (built|used|found))' "$build_dir/configure.log" || true
 # The build runs the Catch2 binaries to list their tests (catch_discover_tests):
 # that listing is Catch2's too, so it gets the same option.
-ASAN_OPTIONS=alloc_dealloc_mismatch=0 cmake --build "$build_dir" -j"${WHIP_JOBS:-$(nproc)}"
+ASAN_OPTIONS=alloc_dealloc_mismatch=0 cmake --build "$build_dir" -j"$jobs"
+echo "sanitizers: built in $((SECONDS - start)) s"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-ctest --test-dir "$build_dir" --output-on-failure -LE slow
+tests_start=$SECONDS
+ctest --test-dir "$build_dir" --output-on-failure -j"$jobs" -LE slow
+echo "sanitizers: the suite (less label slow) ran in $((SECONDS - tests_start)) s; $((SECONDS - start)) s in all"

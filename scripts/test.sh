@@ -6,4 +6,4 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 ./scripts/install-deps.sh
 ./scripts/build.sh
-ctest --test-dir "${WHIP_BUILD_DIR:-build}" --output-on-failure
+ctest --test-dir "${WHIP_BUILD_DIR:-build}" --output-on-failure -j"${WHIP_JOBS:-$(nproc)}"
