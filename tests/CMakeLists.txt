@@ -65,6 +65,12 @@ if(TARGET whip)
   add_test(NAME cli_movement COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_movement.sh $<TARGET_FILE:whip>)
   # The results table (docs/results.md) reproduces from data/movements/best_known.json to 1e-9 m.
   add_test(NAME cli_results_reproduce COMMAND whip results --check --tolerance 1e-9)
+  # The equal-budget comparison (docs/results.md) reproduces from data/movements/equal_budget.json to 1e-9 m,
+  # and its scripts (results-runs.sh: same search per family, resume; results-equal-budget.py) on a tiny budget.
+  add_test(NAME cli_results_equal_budget COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/results-equal-budget.py
+                                                 --check --whip $<TARGET_FILE:whip>)
+  add_test(NAME cli_results_runs COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_results_runs.sh ${PROJECT_SOURCE_DIR}
+                                         ${PROJECT_BINARY_DIR})
   # MJCF import and `whip animate` (python3-matplotlib, python3-pil; ffmpeg optional).
   add_test(NAME cli_mjcf_animate
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_mjcf_animate.sh $<TARGET_FILE:whip> ${CMAKE_CURRENT_SOURCE_DIR}/data)
