@@ -71,6 +71,9 @@ if(TARGET whip)
                                                  --check --whip $<TARGET_FILE:whip>)
   add_test(NAME cli_results_runs COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_results_runs.sh ${PROJECT_SOURCE_DIR}
                                          ${PROJECT_BINARY_DIR})
+  # The plot scripts of docs/results.md's figures on a trajectory CSV (python3-matplotlib).
+  add_test(NAME plot_submovements COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/plot_submovements.sh $<TARGET_FILE:whip>
+                                          ${PROJECT_SOURCE_DIR})
   # MJCF import and `whip animate` (python3-matplotlib, python3-pil; ffmpeg optional).
   add_test(NAME cli_mjcf_animate
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_mjcf_animate.sh $<TARGET_FILE:whip> ${CMAKE_CURRENT_SOURCE_DIR}/data)

@@ -47,7 +47,8 @@ def main():
     phi_i, phi_m, phi_f = x[:n], x[n:2 * n], x[2 * n:3 * n]
     d1, b2, d2 = x[3 * n], x[3 * n + 1] * x[3 * n], x[3 * n] * (1 - x[3 * n + 1]) + x[3 * n + 2]
     end = a.end if a.end is not None else a.t0 + max(d1, b2 + d2) + 0.3
-    rows = list(csv.DictReader(open(a.csv)))
+    with open(a.csv) as f:  # lines starting with '#' (the provenance) are skipped, as in whip_trajectory.py
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
     t = [float(r["t"]) for r in rows if float(r["t"]) <= end]
     fig, ax = plt.subplots(2, n, figsize=(4.2 * n, 6.0), squeeze=False, sharex=True)
     for j in range(n):
