@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Copy the best points of out/results/*/run.json (scripts/results-runs.sh) into
+"""Copy the best points of out/results-equal/*/run.json (scripts/results-runs.sh) and
+out/results/*/run.json (scripts/results-polish.sh) into
 data/movements/best_known.json, keeping for each task x movement family the
 lower L* of the stored and the new one, and record its L* at h/2
 (whip evaluate --dt 5e-5). Usage: scripts/results-collect.py [RUN_DIR ...]"""
@@ -45,7 +46,8 @@ def evaluate(e, dt=None):
 def main():
     doc = json.load(open(DATA))
     best = {(r["task"], r["whip"], r["target"], r["movement"]): r for r in doc["results"]}
-    dirs = sys.argv[1:] or sorted(glob.glob(os.path.join(ROOT, "out", "results", "*")))
+    dirs = sys.argv[1:] or sorted(glob.glob(os.path.join(ROOT, "out", "results-equal", "*")) +
+                                glob.glob(os.path.join(ROOT, "out", "results", "*")))
     for d in dirs:
         path = os.path.join(d, "run.json")
         if not os.path.exists(path):
