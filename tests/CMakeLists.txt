@@ -53,6 +53,9 @@ if(TARGET whip)
   # Bad input everywhere (issue 23): >= 60 cases, exit code, one error line naming the value, no output left.
   add_test(NAME cli_bad_input COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.py $<TARGET_FILE:whip>)
   set_tests_properties(cli_bad_input PROPERTIES TIMEOUT 600)
+  # One CLI vocabulary (issue 22): --help, --json, --quiet on every command; shared options alike everywhere.
+  add_test(NAME cli_vocabulary COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_vocabulary.py $<TARGET_FILE:whip>)
+  set_tests_properties(cli_vocabulary PROPERTIES TIMEOUT 300)
   # SIGINT / SIGTERM stop optimize, landscape and sweep cleanly (issue 23).
   add_test(NAME cli_interrupt COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_interrupt.sh $<TARGET_FILE:whip>
                                       ${PROJECT_SOURCE_DIR}/data/sweeps/small_landscape.json)

@@ -172,7 +172,7 @@ case("landscape nothing to vary", ["landscape", "--task", "planar", "--whip", "f
 case("landscape threads 0", ["landscape", "--task", "planar", "--whip", "fitted", "--ranges", "thesis", "--threads",
                              "-1", "--out", "l.csv"], "-1", outputs=["l.csv"])
 case("landscape damping list with a non-number", ["landscape", "--task", "planar", "--whip", "fitted", "--ranges", "thesis",
-                                      "--damping-values", "0.1,x", "--out", "l.csv"], "--damping-values",
+                                      "--dampings", "0.1,x", "--out", "l.csv"], "--dampings",
      outputs=["l.csv"])
 case("energy unknown method", ["energy", "--method", "drop", "--node-counts", "2"], "drop")
 case("energy node count 0", ["energy", "--method", "release", "--node-counts", "0"], "--node-counts")
@@ -182,7 +182,7 @@ case("energy duration 1e308", ["energy", "--method", "release", "--node-counts",
 case("integrators unknown integrator", ["integrators", "--integrators", "euler"], "euler")
 case("integrators dts not a number", ["integrators", "--dts", "1e-3,abc"], "abc")
 case("modes unknown source", ["modes", *SHORT, "--source", "guess"], "guess")
-case("fit sweep-nodes reversed", ["fit", "--frequency", "2", "--decay-time", "3", "--total-length", "1", "--total-mass", "0.1", "--sweep-nodes", "5:2"], "5:2")
+case("fit node-counts reversed", ["fit", "--frequency", "2", "--decay-time", "3", "--total-length", "1", "--total-mass", "0.1", "--node-counts", "5:2"], "5:2")
 case("fit nodes 0", ["fit", "--frequency", "2", "--decay-time", "3", "--total-length", "1", "--total-mass", "0.1", "--nodes", "0"], "--nodes")
 case("spectrum duration 1e308", ["spectrum", *SHORT, "--duration", "1e308"], "1e+308", budget=True)
 case("decay-fit sample rate 1e308", ["decay-fit", *SHORT, "--sample-rate", "1e308"], "1e+308", budget=True)

@@ -13,8 +13,10 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "apps/cli/commands.hpp"
+#include "apps/cli/output_flags.hpp"
 #include "apps/cli/plot_script.hpp"
 #include "core/error.hpp"
 
@@ -25,6 +27,8 @@ struct AnimateOptions {
   std::string trajectory, out, frame;
   double slow = 1.0;
   int fps = 25;
+  bool json = false;
+  bool quiet = false;
 };
 
 bool on_path(const std::string& program) {
@@ -70,7 +74,14 @@ void run_animate(const AnimateOptions& o) {
     args.push_back(o.frame);
   }
   run_plot_script("animate.py", args, {o.out, o.frame});
-  fmt::print("{}{}\n", o.out, o.frame.empty() ? "" : fmt::format(" and {}", o.frame));
+  if (o.json)
+    fmt::print("{}\n", nlohmann::json{{"out", o.out},
+                                      {"frame", o.frame.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.frame)},
+                                      {"slow", o.slow},
+                                      {"fps", o.fps}}
+                           .dump());
+  else
+    fmt::print("{}{}\n", o.out, o.frame.empty() ? "" : fmt::format(" and {}", o.frame));
 }
 
 }  // namespace
@@ -84,6 +95,8 @@ void register_animate(CLI::App& app) {
   sub->add_option("--slow", o->slow, "Slow-motion factor X: the movie lasts X times the simulated time (default 1)");
   sub->add_option("--fps", o->fps, "Frames per second (default 25): the movie has round(X T fps) frames");
   sub->add_option("--frame", o->frame, "Also write the frame at the tip's closest approach here")->type_name("FILE.png");
+  add_json_flag(*sub, o->json, "{out, frame, slow, fps}");
+  add_quiet_flag(*sub, o->quiet);
   sub->callback([o] { run_animate(*o); });
 }
 

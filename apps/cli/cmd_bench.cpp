@@ -12,6 +12,8 @@
 #include "apps/cli/head_to_head.hpp"
 #include "apps/cli/list_parse.hpp"
 #include "apps/cli/machine.hpp"
+#include "apps/cli/output_flags.hpp"
+#include "apps/cli/progress.hpp"
 #include "apps/cli/task_options.hpp"
 #include "core/builders.hpp"
 #include "core/error.hpp"
@@ -28,11 +30,12 @@ struct BenchOptions {
   long aba_calls = 5000;
   std::string nodes = "5,10,25,50,100";
   bool json = false;
+  bool quiet = false;
 };
 
 nlohmann::json number_or_null(const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(nullptr); }
 
-nlohmann::json step_rows(const BenchOptions& o) {
+nlohmann::json step_rows(const BenchOptions& o, ProgressLine& progress, long& done) {
   nlohmann::json rows = nlohmann::json::array();
   for (const char* kind : {"planar", "spatial"}) {
     const ResolvedTask r = resolve_preset_task(TaskCliOptions{}, kind, "fitted", 1);
@@ -44,17 +47,15 @@ nlohmann::json step_rows(const BenchOptions& o) {
                     {"step_us_mujoco", number_or_null(h.us_mujoco)},
                     {"step_us_mj_step_alone", number_or_null(h.us_mj_step)},
                     {"speedup", number_or_null(h.speedup())}});
+    progress.update(++done, fmt::format("{} step timed", kind));
   }
   return rows;
 }
 
-nlohmann::json aba_rows(const BenchOptions& o) {
+nlohmann::json aba_rows(const BenchOptions& o, const std::vector<int>& counts, ProgressLine& progress, long& done) {
   nlohmann::json rows = nlohmann::json::array();
   const WhipSpec fitted = preset("fitted").whip;
-  for (double v : parse_list(o.nodes, "--nodes-list")) {
-    if (v != std::floor(v) || v < 1 || v > 10000)
-      throw InputError(fmt::format("--nodes-list item {}: expected an integer 1 <= N <= 10000", v));
-    const int n = static_cast<int>(v);
+  for (const int n : counts) {
     nlohmann::json row = {{"nodes", n}};
     for (bool spatial : {false, true}) {
       WhipSpec w = fitted;  // the fitted whip's node, n times
@@ -68,6 +69,7 @@ nlohmann::json aba_rows(const BenchOptions& o) {
       row[spatial ? "spatial_ns_per_dof" : "planar_ns_per_dof"] = aba_ns_per_dof(model, o.repeats, calls);
     }
     rows.push_back(row);
+    progress.update(++done, fmt::format("ABA N = {} timed", n));
   }
   return rows;
 }
@@ -80,7 +82,13 @@ void run_bench(const BenchOptions& o) {
   if (o.repeats < 1) throw InputError(fmt::format("--repeats {}: expected >= 1", o.repeats));
   if (o.steps < 1) throw InputError(fmt::format("--steps {}: expected >= 1", o.steps));
   if (o.aba_calls < 1) throw InputError(fmt::format("--aba-calls {}: expected >= 1", o.aba_calls));
-  const nlohmann::json steps = step_rows(o), aba = aba_rows(o);
+  const std::vector<int> counts = parse_node_counts(o.nodes, "--node-counts", 10000);
+  ProgressLine progress("bench: row", 2 + static_cast<long>(counts.size()), !o.quiet);
+  long done = 0;
+  progress.update(0);
+  const nlohmann::json steps = step_rows(o, progress, done);
+  const nlohmann::json aba = aba_rows(o, counts, progress, done);
+  progress.finish();
   if (o.json) {
     fmt::print("{}\n", nlohmann::json{{"machine", cpu_model()}, {"build", build_summary()}, {"repeats", o.repeats},
                                       {"steps", o.steps}, {"controlled_step", steps}, {"aba", aba}}
@@ -111,8 +119,11 @@ void register_bench(CLI::App& app) {
   sub->add_option("--repeats", o->repeats, "Timing rounds, engines alternating; the median is reported (default 31)");
   sub->add_option("--steps", o->steps, "Controlled steps per round; rounds go on along the 3 s task (default 1000)");
   sub->add_option("--aba-calls", o->aba_calls, "ABA calls per round at N = 25, scaled by 25/N (default 5000)");
-  sub->add_option("--nodes-list", o->nodes, "Whip node counts for the ABA table (default 5,10,25,50,100)")->type_name("LIST");
-  sub->add_flag("--json", o->json, "Print one JSON object");
+  sub->add_option("--node-counts", o->nodes, "Whip node counts N for the ABA table, LIST of N or A:B (default 5,10,25,50,100)")
+      ->type_name("LIST");
+  sub->add_option("--nodes-list", o->nodes)->group("");  // deprecated spelling of --node-counts, hidden
+  add_json_flag(*sub, o->json, "{machine, build, steps, aba, ...}");
+  add_quiet_flag(*sub, o->quiet);
   sub->callback([o] { run_bench(*o); });
 }
 

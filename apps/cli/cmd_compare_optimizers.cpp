@@ -9,6 +9,7 @@
 
 #include "apps/cli/commands.hpp"
 #include "apps/cli/compare_report.hpp"
+#include "apps/cli/output_flags.hpp"
 #include "apps/cli/progress.hpp"
 #include "apps/cli/task_options.hpp"
 #include "core/error.hpp"
@@ -36,9 +37,9 @@ void run_compare(CompareCliOptions o) {
     to.model.preset = whip;
     return resolve_task_model(to);
   };
-  ProgressLine progress("compare-optimizers: evaluation", 1, !o.quiet, 1000);
+  ProgressLine progress("compare-optimizers: evaluation", 1, !o.quiet);
   s.progress = [&](long done, long total, int runs_done, int runs) {
-    if (done == 1) progress = ProgressLine("compare-optimizers: evaluation", total, !o.quiet, 1000);
+    if (done == 1) progress = ProgressLine("compare-optimizers: evaluation", total, !o.quiet);
     progress.update(done, fmt::format("({}/{} runs done)", runs_done, runs));
   };
   const FlagNames flags = {{"the whip list", "--whips"}, {"the algorithm list", "--algorithms"},
@@ -75,8 +76,8 @@ void register_compare_optimizers(CLI::App& app) {
   sub->add_option("--first-seed", s.first_seed, "First seed; the runs use first .. first + seeds - 1 (default 0)");
   sub->add_option("--threads", s.threads, "Worker threads, one run each (default 0: all cores)");
   sub->add_option("--out", o->out_dir, "Directory for convergence.csv, runs.csv and table.md")->type_name("DIR");
-  sub->add_flag("--quiet", o->quiet, "No progress line");
-  sub->add_flag("--json", o->json, "Print one JSON object {table, runs, wall_s, ...}");
+  add_json_flag(*sub, o->json, "{table, runs, wall_s, ...}");
+  add_quiet_flag(*sub, o->quiet);
   sub->callback([o] { run_compare(*o); });
 }
 

@@ -7,6 +7,7 @@
 
 #include "apps/cli/commands.hpp"
 #include "apps/cli/crosscheck_cli.hpp"
+#include "apps/cli/output_flags.hpp"
 #include "core/error.hpp"
 
 namespace whip::cli {
@@ -33,7 +34,8 @@ void register_crosscheck(CLI::App& app) {
   sub->add_option("--tip-tolerance", o->tip_tolerance, "Verdict: largest tip difference at 1 s [m] (default 1e-6)")
       ->group(g);
   sub->add_flag("--suite", o->suite, "Every acceptance case (models, release study, thesis optima, timing)")->group(g);
-  sub->add_flag("--json", o->json, "Print one JSON object")->group(g);
+  add_json_flag(*sub, o->json, "{verdict, sections, ...}");
+  add_quiet_flag(*sub, o->quiet);
   sub->callback([o, task, duration] {
     o->task_given = task->count() > 0;
     o->duration_given = duration->count() > 0;

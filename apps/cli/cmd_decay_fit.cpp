@@ -10,13 +10,14 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/cli/commands.hpp"
-#include "apps/cli/flag_names.hpp"
 #include "apps/cli/damped_sine_json.hpp"
+#include "apps/cli/flag_names.hpp"
 #include "apps/cli/integrator_options.hpp"
 #include "apps/cli/list_parse.hpp"
 #include "apps/cli/model_options.hpp"
-#include "apps/cli/plot_script.hpp"
 #include "apps/cli/number_option.hpp"
+#include "apps/cli/output_flags.hpp"
+#include "apps/cli/plot_script.hpp"
 #include "apps/studies/decay_study.hpp"
 #include "core/error.hpp"
 
@@ -32,6 +33,7 @@ struct DecayFitCliOptions {
   std::optional<double> angle, tip_offset;
   std::optional<std::string> plot;
   bool json = false;
+  bool quiet = false;
 };
 
 ModelConfig decay_model(ModelOptions m) {  // the fitted whip unless the options describe another
@@ -137,9 +139,8 @@ void register_decay_fit(CLI::App& app) {
       ->type_name("N")
       ->group("Experiment");
   add_plot_option(*sub, o->plot, "figure 6-5 (tip x, fit, envelope)", kDecayPlot);
-  sub->add_flag("--json", o->json,
-                "Print one JSON object {frequency_hz, decay_time_s, amplitude, phase, linear: {frequency_hz, "
-                "decay_time_s}, damped_sine_fit, ...}");
+  add_json_flag(*sub, o->json, "{frequency_hz, decay_time_s, amplitude, phase, linear: {frequency_hz, decay_time_s}, damped_sine_fit, ...}");
+  add_quiet_flag(*sub, o->quiet);
   sub->footer("Default model: --whip fitted (table 6.1). The whip is a planar chain on a fixed pivot (--arm none). "
               "Exit 3 when the run diverges or the fit does not converge.");
   sub->callback([o] { run_decay_fit(*o); });

@@ -9,12 +9,15 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "apps/cli/chain_options.hpp"
 #include "apps/cli/commands.hpp"
 #include "apps/cli/flag_names.hpp"
 #include "apps/cli/integrator_options.hpp"
 #include "apps/cli/list_parse.hpp"
 #include "apps/cli/model_options.hpp"
 #include "apps/cli/number_option.hpp"
+#include "apps/cli/output_flags.hpp"
+#include "apps/cli/progress.hpp"
 #include "apps/studies/energy_study.hpp"
 #include "core/error.hpp"
 
@@ -23,20 +26,13 @@ namespace {
 
 struct EnergyOptions {
   std::string method, node_counts;
+  ModelOptions model;
   studies::EnergyStudyOptions study;
   IntegratorCliOptions integrator;
   bool json = false;
+  bool quiet = false;
 };
 
-std::vector<int> node_counts(const std::string& list) {
-  std::vector<int> counts;
-  for (double v : parse_list(list, "--node-counts")) {
-    if (v != std::floor(v) || v < 1 || v > max_nodes)
-      throw InputError(fmt::format("--node-counts item {}: expected an integer 1 <= N <= {}", v, max_nodes));
-    counts.push_back(static_cast<int>(v));
-  }
-  return counts;
-}
 
 void print_run(const studies::EnergyRun& s) {
   fmt::print("N = {:3d}: E0 {:.9f} J  drift_rel {:+.3e}  dynamic {:+.3e}  max_dev_rel {:.3e}  trend_rel {:+.3e} "
@@ -72,14 +68,32 @@ void run_energy(EnergyOptions o) {
   if (excite && s.angle) throw InputError("--angle with --method excite: expected it only for release");
   if (!excite && (s.amplitude || s.start || s.width))
     throw InputError("--amplitude/--start/--width with --method release: expected them only for excite");
-  s.node_counts = node_counts(o.node_counts);
+  const ChainValues chain = chain_values(o.model, "energy");
+  s.length = chain.length;
+  s.mass = chain.mass;
+  s.stiffness = chain.stiffness;
+  s.damping = chain.damping;
+  if (!o.node_counts.empty())
+    s.node_counts = parse_node_counts(o.node_counts, "--node-counts", max_nodes);
+  else if (chain.nodes)
+    s.node_counts = {*chain.nodes};
+  else
+    throw InputError("--node-counts LIST is required (or --nodes N, --whip NAME or --model FILE for one N)");
+  if (!o.node_counts.empty() && o.model.nodes)
+    throw InputError("--nodes with --node-counts: expected one of them (--node-counts gives every N)");
   s.integrator = resolve_integrator(o.integrator);
   const FlagNames flags = {{"duration", "--duration"}, {"pulse start", "--start"}, {"output directory", "--out"}};
+  ProgressLine progress("energy: run", static_cast<long>(s.node_counts.size()), !o.quiet);
+  progress.update(0);
+  long done = 0;
   const studies::EnergyStudyResult r = with_flags(flags, [&] {
     return studies::run_energy_study(s, [&](const studies::EnergyRun& run) {
+      progress.clear();
       if (!o.json) print_run(run);
+      progress.update(++done, fmt::format("N = {} done", run.nodes));
     });
   });
+  progress.finish();
   if (o.json) print_json(r);
   if (!r.all_ok()) throw NumericalError("a run diverged (see its message above)");
 }
@@ -91,12 +105,10 @@ void register_energy(CLI::App& app) {
   studies::EnergyStudyOptions& s = o->study;
   CLI::App* sub = app.add_subcommand("energy", "Chapter 4's energy-drift study of a lossless chain, for several N");
   sub->add_option("--method", o->method, "release (method 1) or excite (method 2, eq. 4.1)")->required();
-  sub->add_option("--node-counts", o->node_counts, "Node counts N, LIST of integers")->type_name("LIST")->required();
+  sub->add_option("--node-counts", o->node_counts, "Node counts N, one run each: LIST of N or A:B (e.g. 1,5,10 or 1:20)")
+      ->type_name("LIST");
   const auto number = [&](const char* name, auto& out, const char* help) { add_number_option(*sub, name, out, help); };
-  number("--length", s.length, "Link length l [m] (default 0.1)");
-  number("--mass", s.mass, "Node mass m [kg] (default 0.1 release, 0.02 excite)");
-  number("--stiffness", s.stiffness, "Joint spring k [N m/rad] (default 0 release, 0.05 excite)");
-  number("--damping", s.damping, "Joint damper b [N m s/rad] (default 0)");
+  add_model_options(*sub, o->model);
   number("--angle", s.angle, "release: initial angle of the straight chain [rad] (default 0.3)");
   number("--amplitude", s.amplitude, "excite: A [m] (default 0.02)");
   number("--start", s.start, "excite: t0 [s] (default 1.5)");
@@ -104,7 +116,10 @@ void register_energy(CLI::App& app) {
   number("--duration", s.duration, "Simulated time [s] (default 60 release, 300 excite)");
   add_integrator_options(*sub, o->integrator);
   sub->add_option("--out", s.series_dir, "Write each energy series as DIR/energy_<method>_N<N>.csv")->type_name("DIR");
-  sub->add_flag("--json", o->json, "Print one JSON object {\"runs\": [{\"nodes\", \"E0\", \"drift_rel\", ...}]}");
+  add_json_flag(*sub, o->json, "{method, integrator, runs: [{nodes, E0, drift_rel, ...}]}");
+  add_quiet_flag(*sub, o->quiet);
+  sub->footer("The chain: a uniform planar whip on a fixed pivot; --whip/--model take node 1's l, m, k, b of a uniform "
+              "whip. Defaults: l 0.1 m, m 0.1 kg (excite 0.02), k 0 (excite 0.05), b 0.");
   sub->callback([o] { run_energy(*o); });
 }
 

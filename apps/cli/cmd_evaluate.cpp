@@ -10,6 +10,7 @@
 
 #include "apps/cli/commands.hpp"
 #include "apps/cli/list_parse.hpp"
+#include "apps/cli/output_flags.hpp"
 #include "apps/cli/task_options.hpp"
 #include "core/error.hpp"
 #include "core/provenance.hpp"
@@ -25,6 +26,7 @@ struct EvaluateOptions {
   std::string trajectory;
   double trajectory_rate = 100.0;
   bool json = false;
+  bool quiet = false;
 };
 
 void print_json(const WhipTask& task, const Eigen::VectorXd& params, const studies::TaskRun& run,
@@ -107,7 +109,8 @@ void register_evaluate(CLI::App& app) {
       ->required();
   sub->add_option("--trajectory", o->trajectory, "Write the trajectory CSV here")->type_name("FILE.csv");
   sub->add_option("--trajectory-rate", o->trajectory_rate, "Trajectory sample rate [Hz] (default 100)");
-  sub->add_flag("--json", o->json, "Print one JSON object {L_star, t_star, tip_at_min, ...}");
+  add_json_flag(*sub, o->json, "{L_star, t_star, tip_at_min, ...}");
+  add_quiet_flag(*sub, o->quiet);
   sub->callback([o] { run_evaluate(*o); });
 }
 

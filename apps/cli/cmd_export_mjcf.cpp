@@ -3,13 +3,15 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "apps/cli/commands.hpp"
 #include "apps/cli/list_parse.hpp"
 #include "apps/cli/model_options.hpp"
+#include "apps/cli/output_flags.hpp"
 #include "core/error.hpp"
-#include "core/output_file.hpp"
 #include "core/mjcf.hpp"
+#include "core/output_file.hpp"
 #include "optimize/whip_task.hpp"
 
 namespace whip::cli {
@@ -21,6 +23,8 @@ struct ExportOptions {
   std::optional<double> dt;
   int target_index = 1;
   bool no_geoms = false;
+  bool json = false;
+  bool quiet = false;
 };
 
 // The task's target with an arm; 0.01 m beyond the straight whip along +x on a fixed pivot.
@@ -41,11 +45,19 @@ void run_export(const ExportOptions& o) {
   mo.target = o.target.empty() ? default_export_target(model, o.target_index)
                                : Vec3(parse_vector(o.target, "--target", 3, "X,Y,Z"));
   const std::string xml = write_mjcf(model, mo);
-  if (o.out.empty()) {
+  if (!o.out.empty()) write_file(o.out, xml);
+  if (o.json) {
+    nlohmann::json j = {{"description", config.description},
+                        {"dof", model.nv},
+                        {"target", {mo.target->x(), mo.target->y(), mo.target->z()}},
+                        {"timestep", mo.timestep},
+                        {"out", o.out.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.out)},
+                        {"bytes", xml.size()}};
+    if (o.out.empty()) j["xml"] = xml;
+    fmt::print("{}\n", j.dump());
+  } else if (o.out.empty()) {
     fmt::print("{}", xml);
-    return;
   }
-  write_file(o.out, xml);
 }
 
 }  // namespace
@@ -62,6 +74,8 @@ void register_export_mjcf(CLI::App& app) {
       ->type_name("X,Y,Z");
   sub->add_option("--target-index", o->target_index, "Spatial target 1, 2 or 3 (table 8.2) for the default target");
   sub->add_flag("--no-geoms", o->no_geoms, "Leave out the visual capsules and spheres (sites only)");
+  add_json_flag(*sub, o->json, "{description, dof, target, timestep, out, bytes} (and xml without --out)");
+  add_quiet_flag(*sub, o->quiet);
   sub->callback([o] { run_export(*o); });
 }
 

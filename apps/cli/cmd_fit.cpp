@@ -12,6 +12,7 @@
 #include "apps/cli/commands.hpp"
 #include "apps/cli/flag_names.hpp"
 #include "apps/cli/list_parse.hpp"
+#include "apps/cli/output_flags.hpp"
 #include "apps/studies/identification.hpp"
 #include "core/error.hpp"
 #include "core/size_budget.hpp"
@@ -22,6 +23,7 @@ namespace {
 struct FitOptions {
   std::string frequency, decay_time, total_length, total_mass, nodes, sweep;
   bool json = false;
+  bool quiet = false;
 };
 
 nlohmann::json result_json(int nodes, const ModalFitResult& r) {
@@ -49,18 +51,11 @@ nlohmann::json result_json(int nodes, const ModalFitResult& r) {
 
 std::vector<int> node_counts(const FitOptions& o) {
   if (o.sweep.empty()) {
-    if (o.nodes.empty()) throw InputError("--nodes (or --sweep-nodes A:B) is required");
+    if (o.nodes.empty()) throw InputError("--nodes N (or --node-counts LIST) is required");
     return {checked_node_count(o.nodes, "--nodes")};
   }
-  if (!o.nodes.empty()) throw InputError("give either --nodes or --sweep-nodes, not both");
-  const auto colon = o.sweep.find(':');
-  if (colon == std::string::npos) throw InputError("--sweep-nodes '" + o.sweep + "' is not A:B (e.g. 1:50)");
-  const int a = parse_integer(o.sweep.substr(0, colon), "--sweep-nodes start");
-  const int b = parse_integer(o.sweep.substr(colon + 1), "--sweep-nodes end");
-  if (a < 1 || b < a || b > 2000) throw InputError("--sweep-nodes '" + o.sweep + "': expected 1 <= A <= B <= 2000");
-  std::vector<int> counts;
-  for (int n = a; n <= b; ++n) counts.push_back(n);
-  return counts;
+  if (!o.nodes.empty()) throw InputError("--nodes with --node-counts: expected one of them, not both");
+  return parse_node_counts(o.sweep, "--node-counts", 2000);
 }
 
 void print_text(const std::vector<studies::Identification>& results, bool sweep) {
@@ -123,13 +118,14 @@ void register_fit(CLI::App& app) {
       "fit", "Identify a uniform whip's stiffness k and damping b from its lowest mode (thesis ch. 6, table 6.1)");
   sub->add_option("--frequency", o->frequency, "Measured frequency F of the lowest mode [Hz]")->type_name("F");
   sub->add_option("--decay-time", o->decay_time, "Measured decay time tau of the lowest mode [s]")->type_name("TAU");
-  sub->add_option("--nodes", o->nodes, "Number of nodes N (m = M/N, l = L/N)")->type_name("N");
+  sub->add_option("--nodes", o->nodes, "Number of whip nodes N (m = M/N, l = L/N)")->type_name("N");
   sub->add_option("--total-length", o->total_length, "Whip length L [m]")->type_name("L");
   sub->add_option("--total-mass", o->total_mass, "Whip mass M [kg]")->type_name("M");
-  sub->add_option("--sweep-nodes", o->sweep, "Fit every N in A..B instead of one --nodes")->type_name("A:B");
-  sub->add_flag("--json", o->json,
-                "Print JSON {stiffness, damping, frequency_hz, decay_time_s, converged, ...} ({\"sweep\": [...]} with "
-                "--sweep-nodes)");
+  sub->add_option("--node-counts", o->sweep, "Fit every N in LIST (items N or A:B, e.g. 1:50) instead of one --nodes")
+      ->type_name("LIST");
+  sub->add_option("--sweep-nodes", o->sweep)->group("");  // deprecated spelling of --node-counts, hidden
+  add_json_flag(*sub, o->json, "{stiffness, damping, frequency_hz, decay_time_s, converged, ...} ({sweep: [...]} with --node-counts)");
+  add_quiet_flag(*sub, o->quiet);
   sub->footer("Exit 3 when no positive (k, b) exists (F not above the k = 0 frequency) or the fit does not converge.");
   sub->callback([o] { run_fit(*o); });
 }

@@ -10,9 +10,10 @@
 #include "apps/cli/commands.hpp"
 #include "apps/cli/list_parse.hpp"
 #include "apps/cli/model_options.hpp"
+#include "apps/cli/output_flags.hpp"
 #include "core/data.hpp"
-#include "dynamics/configuration.hpp"
 #include "dynamics/aba.hpp"
+#include "dynamics/configuration.hpp"
 
 namespace whip::cli {
 namespace {
@@ -21,6 +22,7 @@ struct ForwardOptions {
   ModelOptions model;
   std::string q, qd, tau;
   bool json = false;
+  bool quiet = false;
 };
 
 void run_forward(const ForwardOptions& o) {
@@ -65,7 +67,8 @@ void register_forward(CLI::App& app) {
       ->required();
   sub->add_option("--qd", o->qd, "Joint velocities, LIST of DOF numbers [rad/s]")->type_name("LIST")->required();
   sub->add_option("--tau", o->tau, "Applied joint torques, LIST of DOF numbers [N m] (default 0)")->type_name("LIST");
-  sub->add_flag("--json", o->json, "Print one JSON object {\"dof\", \"joints\", \"qdd\"}");
+  add_json_flag(*sub, o->json, "{dof, joints, qdd}");
+  add_quiet_flag(*sub, o->quiet);
   sub->callback([o] { run_forward(*o); });
 }
 

@@ -9,6 +9,7 @@
 
 #include "apps/cli/commands.hpp"
 #include "apps/cli/model_options.hpp"
+#include "apps/cli/output_flags.hpp"
 
 namespace whip::cli {
 namespace {
@@ -16,6 +17,7 @@ namespace {
 struct InfoOptions {
   ModelOptions model;
   bool json = false;
+  bool quiet = false;
 };
 
 // A per-node vector as the model file writes it: one number when uniform.
@@ -92,7 +94,8 @@ void register_info(CLI::App& app) {
   auto o = std::make_shared<InfoOptions>();
   CLI::App* sub = app.add_subcommand("info", "Describe a model: DOF, nodes, masses and lengths");
   add_model_options(*sub, o->model);
-  sub->add_flag("--json", o->json, "Print one JSON object instead of a table");
+  add_json_flag(*sub, o->json, "{dof, nodes, model, ...}");
+  add_quiet_flag(*sub, o->quiet);
   sub->callback([o] { run_info(*o); });
 }
 

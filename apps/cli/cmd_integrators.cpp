@@ -11,12 +11,15 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "apps/cli/chain_options.hpp"
 #include "apps/cli/commands.hpp"
 #include "apps/cli/flag_names.hpp"
 #include "apps/cli/integrators_report.hpp"
 #include "apps/cli/list_parse.hpp"
 #include "apps/cli/model_options.hpp"
 #include "apps/cli/number_option.hpp"
+#include "apps/cli/output_flags.hpp"
+#include "apps/cli/progress.hpp"
 #include "core/error.hpp"
 
 namespace whip::cli {
@@ -27,7 +30,9 @@ struct IntegratorsOptions {
   std::string labels = "semi-implicit-euler,symplectic,rk4,cvode-bdf,cvode-adams";
   std::string dts, rtols;
   std::string out;
+  ModelOptions model;
   bool json = false;
+  bool quiet = false;
 };
 
 std::vector<std::string> split(const std::string& text) {
@@ -43,23 +48,51 @@ const FlagNames& flags() {
   static const FlagNames f = {{"nodes", "--nodes"},          {"angle", "--angle"},
                               {"duration", "--duration"},    {"sample rate", "--sample-rate"},
                               {"repeats", "--repeats"},      {"atol ratio", "--atol-ratio"},
-                              {"target", "--target"},        {"the integrator list", "--integrators"},
+                              {"target", "--tip-accuracy"},        {"the integrator list", "--integrators"},
                               {"integrator", "--integrators item"}, {"reference step", "--reference-dt"},
                               {"step", "--dts item"},        {"output file", "--out"}};
   return f;
 }
 
+// The runs the study makes: the reference pair, then every configuration.
+long run_count(const studies::WorkPrecisionStudyOptions& s) {
+  long n = 2;
+  for (const std::string& l : s.labels)
+    n += static_cast<long>(l.rfind("cvode", 0) == 0 ? s.rtols.size()
+                                                     : (s.dts.empty() ? studies::default_work_precision_steps(l) : s.dts).size());
+  return n;
+}
+
 void run_integrators(IntegratorsOptions o) {
   studies::WorkPrecisionStudyOptions& s = o.study;
+  const ChainValues chain = chain_values(o.model, "integrators");
+  if (chain.nodes) s.c.nodes = *chain.nodes;
+  if (chain.length) s.c.length = *chain.length;
+  if (chain.mass) s.c.mass = *chain.mass;
+  if (chain.stiffness) s.c.stiffness = *chain.stiffness;
+  if (chain.damping) s.c.damping = *chain.damping;
   if (s.c.nodes > max_nodes) throw InputError(fmt::format("--nodes {}: expected at most {}", s.c.nodes, max_nodes));
   s.labels = split(o.labels);
   if (!o.dts.empty()) s.dts = parse_list(o.dts, "--dts");
   if (!o.rtols.empty()) s.rtols = parse_list(o.rtols, "--rtols");
+  ProgressLine progress("integrators: run", run_count(s), !o.quiet);
+  progress.update(0);
+  long done = 0;
   const studies::WorkPrecisionStudyResult r = with_flags(flags(), [&] {
     return studies::run_work_precision_study(
-        s, [&](const WorkPrecisionRun& run) { if (!o.json) print_work_precision_row(run); },
-        [&](const studies::WorkPrecisionStudyResult& ref) { if (!o.json) print_work_precision_header(s, ref); });
+        s,
+        [&](const WorkPrecisionRun& run) {
+          progress.clear();
+          if (!o.json) print_work_precision_row(run);
+          progress.update(++done, run.config.label);
+        },
+        [&](const studies::WorkPrecisionStudyResult& ref) {
+          progress.clear();
+          if (!o.json) print_work_precision_header(s, ref);
+          progress.update(done += 2, "reference");
+        });
   });
+  progress.finish();
   if (!o.out.empty()) with_flags(flags(), [&] { studies::write_work_precision_csv(o.out, r.runs); });
   if (o.json)
     print_work_precision_json(s, r);
@@ -76,11 +109,7 @@ void register_integrators(CLI::App& app) {
       "integrators", "Work-precision study: every integrator on the release case (N = 10, T = 3 s by default)");
   const auto number = [&](const char* name, double& out, const char* help) { add_number_option(*sub, name, out, help); };
   const auto integer = [&](const char* name, int& out, const char* help) { add_integer_option(*sub, name, out, help); };
-  integer("--nodes", s.c.nodes, "Chain nodes N (default 10)");
-  number("--length", s.c.length, "Link length l [m] (default 0.1)");
-  number("--mass", s.c.mass, "Node mass m [kg] (default 0.1)");
-  number("--stiffness", s.c.stiffness, "Joint spring k [N m/rad] (default 0)");
-  number("--damping", s.c.damping, "Joint damper b [N m s/rad] (default 0)");
+  add_model_options(*sub, o->model);
   number("--angle", s.c.angle, "Initial angle of the straight chain [rad] (default 0.3)");
   number("--duration", s.c.duration, "Simulated time T [s] (default 3)");
   number("--sample-rate", s.c.sample_rate, "Energy samples per second [Hz] (default 100)");
@@ -93,11 +122,14 @@ void register_integrators(CLI::App& app) {
   number("--atol-ratio", s.atol_ratio, "CVODE atol = this x rtol (default 1e-2)");
   number("--reference-dt", s.reference_dt, "The reference: RK4 at this step [s] (default 1e-5)");
   number("--reference-rtol", s.reference_rtol, "Its cross-check: CVODE Adams at this rtol (default 1e-13)");
-  number("--target", s.target, "Tip accuracy [m] for the summary (default 1e-6)");
+  number("--tip-accuracy", s.target, "Tip accuracy [m] the summary asks of each scheme (default 1e-6)");
   number("--baseline-dt", s.baseline_dt, "The semi-implicit Euler step compared against (default 1e-4)");
   integer("--repeats", s.repeats, "Timed runs per configuration, best taken (default 3, fewer past 1 s)");
   sub->add_option("--out", o->out, "Write one CSV row per run to FILE")->type_name("FILE.csv");
-  sub->add_flag("--json", o->json, "Print one JSON object {case, reference, runs, cheapest, baseline, best}");
+  add_json_flag(*sub, o->json, "{case, reference, runs, cheapest, baseline, best}");
+  add_quiet_flag(*sub, o->quiet);
+  sub->footer("The chain: a uniform planar whip on a fixed pivot; --whip/--model take node 1's l, m, k, b of a uniform "
+              "whip. Defaults: N 10, l 0.1 m, m 0.1 kg, k 0, b 0.");
   sub->callback([o] { run_integrators(*o); });
 }
 

@@ -12,6 +12,7 @@
 #include "apps/cli/commands.hpp"
 #include "apps/cli/landscape_options.hpp"
 #include "apps/cli/landscape_report.hpp"
+#include "apps/cli/output_flags.hpp"
 #include "apps/cli/progress.hpp"
 #include "apps/cli/task_options.hpp"
 #include "core/error.hpp"
@@ -53,7 +54,7 @@ void run_landscape(LandscapeCliOptions o) {
   std::unique_ptr<ProgressLine> progress;
   s.progress = [&](double b, std::size_t done, std::size_t total) {
     if (!progress) progress = std::make_unique<ProgressLine>(fmt::format("landscape b = {:g}: point", b), static_cast<long>(total),
-                                              !o.quiet, 500);
+                                                             !o.quiet);
     progress->update(static_cast<long>(done));
     if (done == total) progress.reset();
   };
@@ -92,16 +93,17 @@ void register_landscape(CLI::App& app) {
   sub->add_option("--threshold", o->threshold, "Keep the evaluations with L below this [m] (default 0.05)");
   sub->add_option("--step", o->step, "Grid step [rad or s] (default 0.01: 41 x 82 points with table 7.4)");
   sub->add_option("--threads", o->threads, "Worker threads (default 0: all cores)");
-  sub->add_option("--damping-values", o->damping_values,
-                  "Re-run the grid for each whip damping b in LIST (figure 7-13), e.g. 0.005,0.001,0.0005,0.0001")
+  sub->add_option("--dampings", o->damping_values,
+                  "Run for each joint damping b in LIST (every node; figure 7-13), e.g. 0.005,0.001,0.0005,0.0001")
       ->type_name("LIST");
-  sub->add_flag("--damping-sweep", o->damping_sweep, "Same as --damping-values 0.005,0.001,0.0005,0.0001");
+  sub->add_option("--damping-values", o->damping_values)->group("");  // deprecated spelling of --dampings, hidden
+  sub->add_flag("--damping-sweep", o->damping_sweep, "Same as --dampings 0.005,0.001,0.0005,0.0001");
   sub->add_option("--out", o->out, "Write the grid CSV: damping,<param_a>,<param_b>,L,t_star,ok")
       ->type_name("FILE.csv");
   sub->add_flag("--stats-only", o->stats_only, "Print the statistics only; no grid");
-  sub->add_flag("--quiet", o->quiet, "No progress line");
   sub->add_flag("--resume", o->resume, "Continue the --out CSV of a killed run: its complete rows are kept");
-  sub->add_flag("--json", o->json, "Print one JSON object {statistics, grid, runs, threads, csv}");
+  add_json_flag(*sub, o->json, "{statistics, grid, runs, threads, csv}");
+  add_quiet_flag(*sub, o->quiet);
   sub->callback([o] { run_landscape(*o); });
 }
 

@@ -14,6 +14,7 @@
 #include "apps/cli/commands.hpp"
 #include "apps/cli/damping_runs.hpp"
 #include "apps/cli/model_options.hpp"
+#include "apps/cli/output_flags.hpp"
 #include "apps/cli/plot_script.hpp"
 #include "core/error.hpp"
 #include "dynamics/linearization.hpp"
@@ -28,7 +29,7 @@ struct ModesOptions {
   std::string source = "auto";
   std::string dampings;
   std::optional<std::string> plot;
-  bool json = false;
+  bool json = false, quiet = false;
   bool shapes = false;
 };
 
@@ -140,9 +141,8 @@ void register_modes(CLI::App& app) {
   sub->add_flag("--shapes", o->shapes, "Also print each mode shape (relative joint angles, largest entry 1)");
   add_dampings_option(*sub, o->dampings);
   add_plot_option(*sub, o->plot, "the pole map (figure 5-1, one marker per b) and the mode shapes", kModesPlot);
-  sub->add_flag("--json", o->json,
-                "Print one JSON object {\"modes\":[{frequency_hz, decay_time_s (null when undamped), damping_ratio, "
-                "eigenvalue [re, im], shape}], \"real_eigenvalues\"} ({\"runs\": [...]} with --dampings)");
+  add_json_flag(*sub, o->json, "{modes: [{frequency_hz, decay_time_s (null when undamped), damping_ratio, eigenvalue [re, im], shape}], real_eigenvalues} ({runs: [...]} with --dampings)");
+  add_quiet_flag(*sub, o->quiet);
   sub->callback([o] { run_modes(*o); });
 }
 

@@ -13,6 +13,7 @@
 #include "apps/cli/commands.hpp"
 #include "apps/cli/list_parse.hpp"
 #include "apps/cli/optimize_report.hpp"
+#include "apps/cli/output_flags.hpp"
 #include "apps/cli/progress.hpp"
 #include "apps/cli/task_options.hpp"
 
@@ -49,7 +50,7 @@ void run_optimize(OptimizeCliOptions o) {
   if (o.study.resume && o.study.force) throw InputError("--resume with --force: expected at most one of them");
   if (!o.study.polish.algorithm.empty() && o.study.polish.evaluations == 0)
     throw InputError("--polish: expected --polish-evals N as well (the local evaluation budget)");
-  ProgressLine progress("evaluation", o.study.budget(), !o.quiet, 50);
+  ProgressLine progress("evaluation", o.study.budget(), !o.quiet);
   const studies::TaskOptimization opt = with_flags(optimize_flag_names(), [&] {
     return studies::optimize_task(task, o.study, [&](int k, double best) {
       progress.update(k, fmt::format("best L {:.5f} m", best));
@@ -87,8 +88,8 @@ void register_optimize(CLI::App& app) {
                 "Continue the killed or finished run in --out DIR: replay its evaluations.csv (checked point by point), "
                 "simulate only the rest; --evals may be larger");
   sub->add_flag("--force", o->study.force, "Overwrite the evaluation log in --out DIR instead of refusing");
-  sub->add_flag("--quiet", o->quiet, "No progress line");
-  sub->add_flag("--json", o->json, "Print one JSON object {L_star, params, evaluations, wall_s, algorithm, ...}");
+  add_json_flag(*sub, o->json, "{L_star, params, evaluations, wall_s, algorithm, ...}");
+  add_quiet_flag(*sub, o->quiet);
   sub->callback([o] { run_optimize(*o); });
 }
 

@@ -15,6 +15,7 @@
 
 #include "apps/cli/commands.hpp"
 #include "apps/cli/flag_names.hpp"
+#include "apps/cli/output_flags.hpp"
 #include "apps/studies/results_table.hpp"
 #include "core/error.hpp"
 
@@ -26,6 +27,7 @@ struct ResultsOptions {
   bool check = false;
   bool half_step = false;
   bool json = false;
+  bool quiet = false;
   double tolerance = 1e-9;
 };
 
@@ -81,7 +83,8 @@ void register_results(CLI::App& app) {
   sub->add_flag("--check", o->check, "Exit 5 (NOT met) when a rerun L* differs from data/movements/best_known.json");
   sub->add_option("--tolerance", o->tolerance, "Tolerance of --check [m] (default 1e-9)");
   sub->add_flag("--half-step", o->half_step, "Also rerun each movement at h / 2 (the step sensitivity of L*)");
-  sub->add_flag("--json", o->json, "Print one JSON object {results: [...], mismatches}");
+  add_json_flag(*sub, o->json, "{results: [...], mismatches}");
+  add_quiet_flag(*sub, o->quiet);
   sub->callback([o] { run_results(*o); });
 }
 

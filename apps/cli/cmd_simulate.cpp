@@ -14,6 +14,7 @@
 #include "apps/cli/list_parse.hpp"
 #include "apps/cli/model_options.hpp"
 #include "apps/cli/number_option.hpp"
+#include "apps/cli/output_flags.hpp"
 #include "core/error.hpp"
 #include "core/output_file.hpp"
 #include "core/provenance.hpp"
@@ -35,6 +36,7 @@ struct SimulateOptions {
   double start = 1.5, width = 0.1;
   std::string out;
   bool json = false;
+  bool quiet = false;
 };
 
 // --angle A: the straight chain rotated by A about the fixed pivot in the x-z plane.
@@ -137,7 +139,8 @@ void register_simulate(CLI::App& app) {
   number("--start", o->start, "Pivot excitation start t0 [s] (default 1.5)");
   number("--width", o->width, "Pivot excitation duration w [s] (default 0.1)");
   sub->add_option("--out", o->out, "Write the samples as CSV to FILE")->type_name("FILE.csv");
-  sub->add_flag("--json", o->json, "Print one JSON object (status, E0, E_end, drift_rel, steps, wall_s, ...)");
+  add_json_flag(*sub, o->json, "{status, E0, E_end, drift_rel, steps, wall_s, ...}");
+  add_quiet_flag(*sub, o->quiet);
   sub->callback([o] { run_simulate(*o); });
 }
 

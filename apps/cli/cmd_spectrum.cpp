@@ -19,6 +19,8 @@
 #include "apps/cli/list_parse.hpp"
 #include "apps/cli/model_options.hpp"
 #include "apps/cli/number_option.hpp"
+#include "apps/cli/output_flags.hpp"
+#include "apps/cli/progress.hpp"
 #include "apps/cli/spectrum_report.hpp"
 #include "core/error.hpp"
 
@@ -32,6 +34,7 @@ struct SpectrumCliOptions {
   std::string dampings;
   std::optional<std::string> plot;
   bool json = false;
+  bool quiet = false;
 };
 
 void run_spectrum(const SpectrumCliOptions& o) {
@@ -42,8 +45,19 @@ void run_spectrum(const SpectrumCliOptions& o) {
   s.runs = damping_runs(config, o.dampings, o.plot.has_value());
   const IntegratorOptions& io = s.integrator;
   const SpectrumExperimentOptions& e = s.experiment;
-  const std::vector<studies::SpectrumRun> runs =
-      with_flags({{"step", "--dt"}, {"sample rate", "--sample-rate"}}, [&] { return studies::run_spectrum_study(s); });
+  // One study call per damping, for the progress line (the runs are independent).
+  std::vector<studies::SpectrumRun> runs;
+  ProgressLine progress("spectrum: run", static_cast<long>(s.runs.size()), !o.quiet);
+  progress.update(0);
+  for (const studies::DampingRun& d : s.runs) {
+    studies::SpectrumStudyOptions one = s;
+    one.runs = {d};
+    runs.push_back(with_flags({{"step", "--dt"}, {"sample rate", "--sample-rate"}},
+                              [&] { return studies::run_spectrum_study(one); })
+                       .front());
+    progress.update(static_cast<long>(runs.size()), fmt::format("b = {:g} done", d.damping));
+  }
+  progress.finish();
   const double segment_s = e.segment_samples() / e.sample_rate;
   nlohmann::json j = {{"description", config.description},
                       {"integrator", to_string(io.kind)},
@@ -104,9 +118,8 @@ void register_spectrum(CLI::App& app) {
       ->group("Experiment");
   add_dampings_option(*sub, o->dampings);
   add_plot_option(*sub, o->plot, "figure 5-2 (record and spectrum per b)", spectrum_plot_kind());
-  sub->add_flag("--json", o->json,
-                "Print one JSON object {segment, raw_bin_width_hz, ..., \"runs\": [{damping, dominant_hz, "
-                "lowest_theory_hz, raw_bin_hz, modes, ...}]}");
+  add_json_flag(*sub, o->json, "{segment, raw_bin_width_hz, ..., runs: [{damping, dominant_hz, lowest_theory_hz, raw_bin_hz, modes, ...}]}");
+  add_quiet_flag(*sub, o->quiet);
   sub->footer("The whip is a planar chain on a fixed pivot (--arm none). Exit 3 when a run diverges.");
   sub->callback([o] { run_spectrum(*o); });
 }

@@ -10,6 +10,7 @@
 
 #include "apps/cli/commands.hpp"
 #include "apps/cli/flag_names.hpp"
+#include "apps/cli/output_flags.hpp"
 #include "apps/cli/progress.hpp"
 #include "apps/studies/sweep_study.hpp"
 #if WHIP_WITH_MPI
@@ -78,7 +79,7 @@ void run_sweep_command(SweepCliOptions o) {
   std::unique_ptr<ProgressLine> progress;
   if (engine->rank() == 0 && !o.quiet)
     o.run.progress = [&](long done, long total) {
-      if (!progress) progress = std::make_unique<ProgressLine>("point", total, true, 100);
+      if (!progress) progress = std::make_unique<ProgressLine>("sweep: point", total, true);
       progress->update(done);
     };
   studies::SweepSummary s;
@@ -103,8 +104,8 @@ void register_sweep(CLI::App& app) {
   sub->add_option("--threads", o->run.threads, "Worker threads per process (default 1; 0: all cores)");
   sub->add_flag("--resume", o->run.resume, "Skip the points with a complete record in DIR");
   sub->add_option("--merge", o->merge, "Only merge DIR's records into its table")->type_name("DIR");
-  sub->add_flag("--quiet", o->quiet, "No progress line");
-  sub->add_flag("--json", o->json, "Print the summary as one JSON object");
+  add_json_flag(*sub, o->json, "{points, done, failed, best, ...} (the summary)");
+  add_quiet_flag(*sub, o->quiet);
   sub->callback([o] { run_sweep_command(*o); });
 }
 

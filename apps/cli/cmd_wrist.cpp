@@ -10,6 +10,7 @@
 
 #include "apps/cli/commands.hpp"
 #include "apps/cli/list_parse.hpp"
+#include "apps/cli/output_flags.hpp"
 #include "apps/cli/task_options.hpp"
 #include "apps/studies/wrist_study.hpp"
 #include "optimize/thesis_data.hpp"
@@ -25,6 +26,7 @@ struct WristOptions {
   bool zero_hand = false;
   double inertia_scale = 1.0;
   bool json = false;
+  bool quiet = false;
 };
 
 void run_share(const WristOptions& o) {
@@ -61,7 +63,7 @@ void run_locked(const WristOptions& o) {
   arm.hand_inertia *= o.inertia_scale;
   const Eigen::VectorXd p = o.params.empty() ? thesis_optimum("planar", preset, 1).params_vector()
                                              : parse_vector(o.params, "--params", 5, "the planar single movement's 5");
-  const std::vector<double> ks = parse_list(o.stiffness, "--stiffness-list");
+  const std::vector<double> ks = parse_list(o.stiffness, "--wrist-stiffnesses");
   const studies::LockedWrist r = studies::locked_wrist(base, preset, arm, ks, p);
   nlohmann::json rows = nlohmann::json::array();
   for (const auto& row : r.rows)
@@ -97,13 +99,16 @@ void register_wrist(CLI::App& app) {
       ->type_name("LIST")
       ->group(g);
   sub->add_flag("--locked", o->locked, "The locked-wrist limit table instead of the shares")->group(g);
-  sub->add_option("--stiffness-list", o->stiffness, "--locked: wrist stiffnesses [N m/rad] (default 0,1.21,12.1,121)")
+  sub->add_option("--wrist-stiffnesses", o->stiffness,
+                  "--locked: one row for each wrist stiffness in LIST [N m/rad] (default 0,1.21,12.1,121)")
       ->type_name("LIST")
       ->group(g);
+  sub->add_option("--stiffness-list", o->stiffness)->group("");  // deprecated spelling of --wrist-stiffnesses, hidden
   sub->add_flag("--zero-hand", o->zero_hand, "--locked: a hand of zero length and mass (its inertia kept)")->group(g);
   sub->add_option("--hand-inertia-scale", o->inertia_scale, "--locked: the hand's inertia about its COM times this")
       ->group(g);
-  sub->add_flag("--json", o->json, "Print one JSON object")->group(g);
+  add_json_flag(*sub, o->json, "{L_star, t_star, shares, ...} ({L_star_welded, rows} with --locked)");
+  add_quiet_flag(*sub, o->quiet);
   sub->callback([o] {
     if (o->locked)
       run_locked(*o);

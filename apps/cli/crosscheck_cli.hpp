@@ -23,6 +23,7 @@ struct CrosscheckOptions {
   double tip_tolerance = 1e-6;  // tip difference bound at 1 s [m]
   bool suite = false;
   bool json = false;
+  bool quiet = false;
 };
 
 void run_crosscheck(const CrosscheckOptions& options);  // one model or one task

@@ -12,9 +12,10 @@
 #include "apps/cli/crosscheck_common.hpp"
 #include "apps/cli/crosscheck_sections.hpp"
 #include "apps/cli/machine.hpp"
-#include "core/error.hpp"
+#include "apps/cli/progress.hpp"
 #include "apps/mujoco/mj_whip.hpp"
 #include "core/builders.hpp"
+#include "core/error.hpp"
 #include "optimize/thesis_data.hpp"
 
 namespace whip::cli {
@@ -81,10 +82,22 @@ void run_crosscheck_suite(const CrosscheckOptions& o) {
   nlohmann::json j = {{"machine", cpu_model()}, {"build", build_summary()}, {"mujoco_version", mujoco::version()}};
   bool dyn = true, rel = true, task = true, speed = o.timing;
   double worst = 0.0;
-  j["dynamics"] = dynamics_section(o, dyn);
-  j["release"] = release_section(o, h, rel);
-  j["tasks"] = task_section(o, task);
-  if (o.timing) j["timing"] = timing_section(o, speed, worst);
+  ProgressLine progress("crosscheck --suite: section", o.timing ? 4 : 3, !o.quiet);
+  long done = 0;
+  const auto section = [&](const char* key, const char* name, auto run) {
+    progress.clear();  // redraw now, and never in the middle of the section's text
+    progress.update(done, fmt::format("{} running", name));
+    if (!o.json) progress.clear();
+    j[key] = run();
+    ++done;
+  };
+  section("dynamics", "dynamics", [&] { return dynamics_section(o, dyn); });
+  section("release", "release study", [&] { return release_section(o, h, rel); });
+  section("tasks", "thesis optima", [&] { return task_section(o, task); });
+  if (o.timing) section("timing", "timing", [&] { return timing_section(o, speed, worst); });
+  progress.clear();
+  progress.update(done);
+  progress.finish();
   j["acceptance"] = {{"dynamics_1e-9", dyn},
                      {"release_energy_1e-8", rel},
                      {"task_tip_1e-6_L_star_1e-5", task},

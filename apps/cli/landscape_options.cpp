@@ -11,7 +11,7 @@
 namespace whip::cli {
 
 const FlagNames& landscape_flag_names() {
-  static const FlagNames f = {{"threads", "--threads"}, {"damping", "--damping-values item"},
+  static const FlagNames f = {{"threads", "--threads"}, {"damping", "--dampings item"},
                               {"slice parameter", "--vary parameter"}, {"slice parameters", "--vary"},
                               {"ranges", "--ranges"}, {"output file", "--out"}, {"threshold", "--threshold"}};
   return f;
@@ -56,11 +56,11 @@ void set_statistics_or_slice(const LandscapeCliOptions& o, studies::LandscapeStu
 
 std::vector<double> landscape_dampings(const LandscapeCliOptions& o) {
   if (!o.damping_values.empty() && o.damping_sweep)
-    throw InputError("--damping-values and --damping-sweep both given: expected at most one of them");
+    throw InputError("--dampings and --damping-sweep both given: expected at most one of them");
   std::vector<double> d = o.damping_sweep ? studies::default_damping_sweep() : std::vector<double>{};
-  if (!o.damping_values.empty()) d = parse_list(o.damping_values, "--damping-values");
+  if (!o.damping_values.empty()) d = parse_list(o.damping_values, "--dampings");
   if (!d.empty() && o.task.model.damping)
-    throw InputError("--damping with --damping-values or --damping-sweep: expected only one way to set the damping");
+    throw InputError("--damping with --dampings or --damping-sweep: expected only one way to set the damping");
   return d;
 }
 

@@ -22,7 +22,7 @@ struct LandscapeCliOptions {
 const FlagNames& landscape_flag_names();
 // --from / --ranges (the statistics) or --around / --vary (a slice) into `study`.
 void set_statistics_or_slice(const LandscapeCliOptions& options, studies::LandscapeStudyOptions& study);
-// --damping-values or --damping-sweep (empty: the whip's own damping).
+// --dampings or --damping-sweep (empty: the whip's own damping).
 std::vector<double> landscape_dampings(const LandscapeCliOptions& options);
 
 }  // namespace whip::cli

@@ -60,6 +60,28 @@ std::vector<double> parse_list(const std::string& text, const std::string& what)
   return out;
 }
 
+std::vector<int> parse_node_counts(const std::string& text, const std::string& what, int max) {
+  if (trim(text).empty()) throw InputError(fmt::format("{} is empty: expected a comma-separated list of node counts", what));
+  std::vector<int> out;
+  std::size_t start = 0;
+  for (int index = 1;; ++index) {
+    const std::size_t comma = text.find(',', start);
+    const std::string item = trim(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    const std::size_t colon = item.find(':');
+    int a = 0, b = 0;
+    const bool ok = colon == std::string::npos
+                        ? parse_item(item, a) && (b = a, true)
+                        : parse_item(item.substr(0, colon), a) && parse_item(item.substr(colon + 1), b);
+    if (!ok || a < 1 || b < a || b > max)
+      throw InputError(fmt::format("{} item {} '{}': expected an integer N or a range A:B with 1 <= A <= B <= {}", what,
+                                   index, item, max));
+    for (int n = a; n <= b; ++n) out.push_back(n);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
 Eigen::VectorXd parse_vector(const std::string& text, const std::string& what, int expected,
                              const std::string& expected_meaning) {
   const std::vector<double> values = parse_list(text, what);

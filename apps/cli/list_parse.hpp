@@ -18,6 +18,11 @@ double parse_number(const std::string& text, const std::string& what);
 // One integer, e.g. the value of --nodes.
 int parse_integer(const std::string& text, const std::string& what);
 
+// A list of whip node counts, the value of --node-counts everywhere: comma-separated
+// items, each an integer N or a range A:B (every N from A to B), 1 <= N <= `max`.
+// Throws whip::InputError naming the bad item ("--node-counts item 2 '5:2': expected ...").
+std::vector<int> parse_node_counts(const std::string& text, const std::string& what, int max);
+
 // parse_list() plus a length check: throws whip::InputError
 // "--q has 3 values: expected 10 (the model's DOF)" unless it has `expected` items.
 Eigen::VectorXd parse_vector(const std::string& text, const std::string& what, int expected,

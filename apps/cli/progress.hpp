@@ -1,7 +1,10 @@
-// A live progress line on stderr for the long-running subcommands
-// (landscape, compare-optimizers): "<what> k/N  <extra>  X/s  ETA Y s".
-// On a terminal it redraws one line; otherwise it prints a line every
-// `every` items and at the end. Not thread-safe: call it under a lock.
+// The one live progress line of the long-running subcommands (energy,
+// integrators, spectrum, crosscheck --suite, bench, optimize, landscape,
+// compare-optimizers, sweep): "<what> k/N  <extra>  X/s  ETA Y s" on stderr.
+// The rule, the same for every command: shown only when stderr is a terminal,
+// and never with --quiet (`enabled` false); it redraws one line in place, at
+// most 10 times a second, and ends it with one newline. A log file gets none.
+// A failed write to stderr is ignored. Not thread-safe: call it under a lock.
 #pragma once
 #include <chrono>
 #include <string>
@@ -10,15 +13,18 @@ namespace whip::cli {
 
 class ProgressLine {
  public:
-  ProgressLine(std::string what, long total, bool enabled, long every = 200);
+  ProgressLine(std::string what, long total, bool enabled);
   void update(long done, const std::string& extra = {});
+  // Ends the line (one newline) if it is drawn.
   void finish();
+  // Erases the drawn line, before other output on the terminal; the next update() redraws it.
+  void clear();
 
  private:
   using Clock = std::chrono::steady_clock;
   std::string what_;
-  long total_, every_;
-  bool enabled_, tty_;
+  long total_;
+  bool enabled_;
   bool open_line_ = false;
   Clock::time_point start_ = Clock::now(), last_draw_{};
 };

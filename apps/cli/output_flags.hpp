@@ -1,0 +1,20 @@
+// --json and --quiet: on every `whip` command, with one meaning each.
+//   --json   print one JSON object on standard output instead of the text
+//   --quiet  no progress line (apps/cli/progress.hpp) and no notes on standard
+//            error; errors and warnings are still printed there
+// Use in a subcommand: add_json_flag(*sub, o->json, "{L_star, t_star, ...}"); add_quiet_flag(*sub, o->quiet);
+#pragma once
+#include <string>
+
+namespace CLI {
+class App;
+class Option;
+}  // namespace CLI
+
+namespace whip::cli {
+
+// "Print one JSON object <shape> instead of the text".
+CLI::Option* add_json_flag(CLI::App& app, bool& json, const std::string& shape);
+CLI::Option* add_quiet_flag(CLI::App& app, bool& quiet);
+
+}  // namespace whip::cli
