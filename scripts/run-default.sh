@@ -16,8 +16,12 @@ python=/usr/bin/python3
 
 "$whip" optimize --task planar --whip fitted --algorithm direct-l --evals 600 --out "$out"
 params=$("$python" -c 'import json,sys; print(",".join(repr(x) for x in json.load(open(sys.argv[1]))["params"]))' "$out/best.json")
-"$whip" evaluate --task planar --whip fitted --params="$params" --trajectory "$out/trajectory.csv" --trajectory-rate 200
-"$python" apps/plots/plot_convergence.py "$out" --out "$out/convergence.png"
-"$python" apps/plots/plot_timelapse.py "$out/trajectory.csv" --out "$out/timelapse.png"
+"$whip" evaluate --task planar --whip fitted --params="$params" --trajectory "$out/trajectory.csv" --trajectory-rate 200 \
+  --json > "$out/evaluate.json"
+"$python" -c 'import json,sys; r=json.load(open(sys.argv[1])); print(f"L* = {r[\"L_star\"]:.6f} m at t* = {r[\"t_star\"]:.4f} s")' "$out/evaluate.json"
+# The convergence on a log L axis (0.045 -> 0.016 m is the improvement that matters), titled with task and whip;
+# the time-lapse titled with the exact L* and t* of evaluate.json (not the 200 Hz samples').
+"$python" apps/plots/plot_convergence.py "$out" --log --out "$out/convergence.png"
+"$python" apps/plots/plot_timelapse.py "$out/trajectory.csv" --result "$out/evaluate.json" --out "$out/timelapse.png"
 "$whip" animate "$out/trajectory.csv" --out "$out/movie.gif"
-echo "results in $out: evaluations.csv, best.json, trajectory.csv, convergence.png, timelapse.png, movie.gif"
+echo "results in $out: evaluations.csv, best.json, evaluate.json, trajectory.csv, convergence.png, timelapse.png, movie.gif"

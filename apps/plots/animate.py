@@ -1,9 +1,9 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Animation of the arm and the whip from a trajectory CSV (`whip animate`).
 
     whip evaluate --task planar --whip fitted --params=-1.367,0.015,1.571,0.054,0.810 \\
         --trajectory out/anim/trajectory.csv --trajectory-rate 200
-    python3 apps/plots/animate.py out/anim/trajectory.csv --out out/anim/movie.gif
+    /usr/bin/python3 apps/plots/animate.py out/anim/trajectory.csv --out out/anim/movie.gif
 
 Draws the arm (shoulder, elbow, hand), the whip's nodes, the target (a red cross)
 and the tip's recent path, fading, at real time or slowed by --slow X. The movie

@@ -1,15 +1,16 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Convergence plots: thesis figure 7-10 (and 7-11, 7-15) from `whip optimize --out DIR`,
 figures C-1 to C-3 from `whip compare-optimizers --out DIR`.
 
     whip optimize --task planar --whip short --evals 600 --out out/short
-    python3 apps/plots/plot_convergence.py out/short out/medium out/long --out convergence.png
+    /usr/bin/python3 apps/plots/plot_convergence.py out/short out/medium out/long --log --out out/convergence.png
 
     whip compare-optimizers --out out/compare
-    python3 apps/plots/plot_convergence.py out/compare --out compare.png [--from-eval 400] [--raw]
+    /usr/bin/python3 apps/plots/plot_convergence.py out/compare --out out/compare.png [--from-eval 400] [--raw]
 
 Each argument is an evaluations.csv, a convergence.csv, or a directory holding one.
-evaluations.csv: one panel per run, L per evaluation (dots) and the best so far (line);
+evaluations.csv: one panel per run, L per evaluation (dots) and the best so far (line),
+titled with the task, the whip and the algorithm of the run (from the best.json beside it);
 --threshold 0.05 shades L < 0.05 m as figure 7-11 does. convergence.csv: one panel per
 whip, one colour per algorithm: the best L so far, the mean over the seeds as a line
 and their min..max as a band (--raw: each run's L per evaluation instead;
@@ -18,7 +19,9 @@ Needs python3-matplotlib (Debian; where pyenv shadows it, run /usr/bin/python3).
 """
 import argparse
 import csv
+import json
 import os
+import re
 from collections import OrderedDict, defaultdict
 
 import matplotlib
@@ -26,6 +29,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib.ticker import FormatStrFormatter, LogLocator, NullFormatter  # noqa: E402
+from whip_trajectory import run_description  # noqa: E402
 
 
 def resolve(path):
@@ -43,6 +48,27 @@ def read_rows(path):
         return list(csv.DictReader(line for line in f if not line.startswith("#")))
 
 
+def log_axis(ax):
+    """A log L axis labelled at 1, 2 and 5 times each power of ten (plain numbers, not 10^k)."""
+    ax.set_yscale("log")
+    ax.yaxis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
+    ax.yaxis.set_major_formatter(FormatStrFormatter("%g"))
+    ax.yaxis.set_minor_formatter(NullFormatter())
+
+
+def run_title(path):
+    """'planar task, fitted whip: direct-l, 600 evaluations' from the best.json beside an evaluations.csv."""
+    best = os.path.join(os.path.dirname(os.path.abspath(path)), "best.json")
+    if not os.path.exists(best):
+        return None
+    with open(best) as f:
+        result = json.load(f)
+    m = re.search(r"--algorithm[ =](\S+)", result.get("provenance", {}).get("command", ""))
+    polish = re.search(r"--polish[ =](\S+)", result.get("provenance", {}).get("command", ""))
+    algorithm = (m.group(1) if m else "direct-l") + (f" + {polish.group(1)}" if polish else "")
+    return f"{run_description(result)}: {algorithm}, {result.get('evaluations', '?')} evaluations"
+
+
 def plot_evaluations(ax, path, label, args):
     rows = read_rows(path)
     k = np.array([int(r["index"]) for r in rows])
@@ -58,7 +84,7 @@ def plot_evaluations(ax, path, label, args):
     ax.set_title(label)
     ax.set_ylabel("L [m]")
     if args.log:
-        ax.set_yscale("log")
+        log_axis(ax)
     elif args.ymax:
         ax.set_ylim(0, args.ymax)
     ax.legend(loc="upper center", fontsize=8)
@@ -96,7 +122,7 @@ def plot_comparison(path, args):
         ax.set_title(f"{whip} whip")
         ax.set_ylabel("L [m]" if args.raw else "best L so far [m]")
         if args.log:
-            ax.set_yscale("log")
+            log_axis(ax)
         elif args.ymax:
             ax.set_ylim(0, args.ymax)
         ax.legend(fontsize=8)
@@ -126,13 +152,15 @@ def main():
             raise SystemExit("give one convergence.csv at a time")
         fig = plot_comparison(paths[0], args)
     else:
-        labels = args.labels.split(",") if args.labels else [os.path.basename(os.path.dirname(os.path.abspath(x))) for x in paths]
+        labels = args.labels.split(",") if args.labels else [
+            run_title(x) or os.path.basename(os.path.dirname(os.path.abspath(x))) for x in paths]
         fig, axes = plt.subplots(len(paths), 1, figsize=(8, 3.0 * len(paths)), squeeze=False, sharex=True)
         for ax, path, label in zip(axes[:, 0], paths, labels):
             plot_evaluations(ax, path, label, args)
             ax.grid(alpha=0.3)
         axes[-1, 0].set_xlabel("evaluation")
     fig.tight_layout()
+    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)  # out/... need not exist
     fig.savefig(args.out, dpi=args.dpi)
     print(f"wrote {args.out}")
 

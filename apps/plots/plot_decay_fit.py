@@ -1,14 +1,15 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Figure 6-5 from `whip decay-fit --plot`: the tip's x(t) of the released
 whip, the eq. 6.1 fit c(t) = C e^(-t/tau) sin(2 pi f t + phi) and its envelope
 +-C e^(-t/tau).
 
     whip decay-fit --plot out/decay-fit
-    python3 apps/plots/plot_decay_fit.py out/decay-fit/decay_fit_data.json --out out/decay-fit/decay_fit.png
+    /usr/bin/python3 apps/plots/plot_decay_fit.py out/decay-fit/decay_fit_data.json --out out/decay-fit/decay_fit.png
 
 Needs python3-matplotlib (Debian; where pyenv shadows it, run /usr/bin/python3).
 """
 import argparse
+import os
 import csv
 import json
 import math
@@ -48,6 +49,7 @@ def main():
     ax.grid(alpha=0.3)
     fig.suptitle(d["description"], fontsize=9)
     fig.tight_layout()
+    os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)  # out/... need not exist
     fig.savefig(a.out, dpi=120)
     print(a.out)
 

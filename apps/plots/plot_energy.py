@@ -1,8 +1,8 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Figures in the manner of thesis figures 4-3, 4-4 and 4-5 from `whip energy --out DIR`.
 
     whip energy --method release --node-counts 1,5,10,15,20 --out out/release
-    python3 apps/plots/plot_energy.py out/release --out release.png
+    /usr/bin/python3 apps/plots/plot_energy.py out/release --out release.png
 
 One curve per N: the total energy E(t) minus E0, relative to the chain's dynamic
 energy |E0 - E_rest| (|E0| itself is dominated by the gravity datum at the pivot);
@@ -55,6 +55,7 @@ def main():
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
     fig.tight_layout()
+    os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)  # out/... need not exist
     fig.savefig(a.out, dpi=150)
     print(a.out)
 

@@ -1,11 +1,11 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """The L* landscape: thesis figures 7-12 and 7-13, from `whip landscape --out FILE.csv`.
 
     whip landscape --whip short --ranges thesis --out out/landscape_short.csv
-    python3 apps/plots/plot_landscape.py out/landscape_short.csv --out landscape.png
+    /usr/bin/python3 apps/plots/plot_landscape.py out/landscape_short.csv --out landscape.png
 
     whip landscape --whip short --ranges thesis --damping-sweep --out out/landscape_sweep.csv
-    python3 apps/plots/plot_landscape.py out/landscape_sweep.csv --out landscape_sweep.png
+    /usr/bin/python3 apps/plots/plot_landscape.py out/landscape_sweep.csv --out landscape_sweep.png
 
 The CSV has the columns damping,<param_a>,<param_b>,L,t_star,ok. One row of
 panels per damping value: a 3-D surface of L* over the two parameters and a
@@ -17,6 +17,7 @@ matplotlib azimuth 44.3242 - 90. Failed evaluations (ok = 0) are left blank.
 Needs python3-matplotlib (Debian; where pyenv shadows it, run /usr/bin/python3).
 """
 import argparse
+import os
 import csv
 from collections import OrderedDict
 
@@ -103,6 +104,7 @@ def main():
             if args.style == "map":
                 ax.set_title(label, fontsize=8)
     fig.tight_layout()
+    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)  # out/... need not exist
     fig.savefig(args.out, dpi=args.dpi)
     print(f"wrote {args.out}: {len(grids)} damping value(s), {name_a} x {name_b}")
 

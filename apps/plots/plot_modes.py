@@ -1,8 +1,8 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Pole map (thesis figure 5-1) and mode shapes from `whip modes --plot`.
 
     whip modes --nodes 3 --length 0.1 --mass 0.02 --stiffness 0.05 --dampings 0,0.0005,0.001 --plot out/modes
-    python3 apps/plots/plot_modes.py out/modes/modes_data.json --out out/modes/modes.png
+    /usr/bin/python3 apps/plots/plot_modes.py out/modes/modes_data.json --out out/modes/modes.png
 
 Left: the eigenvalues of the state matrix A (eq. 5.1) in the complex plane, one
 marker per damping b, with circles |lambda| = omega of the first run's modes
@@ -13,6 +13,7 @@ chain's small sideways displacement from hanging.
 Needs python3-matplotlib (Debian; where pyenv shadows it, run /usr/bin/python3).
 """
 import argparse
+import os
 import json
 import math
 
@@ -91,6 +92,7 @@ def main():
     mode_shapes(right, d["lengths"], d["runs"][-1], a.shapes)
     fig.suptitle(d.get("description", ""), fontsize=9)
     fig.tight_layout()
+    os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)  # out/... need not exist
     fig.savefig(a.out, dpi=120)
     print(a.out)
 

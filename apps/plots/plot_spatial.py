@@ -1,10 +1,10 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """The spatial whip task's motion: thesis figures 8-4 to 8-6, from a trajectory CSV.
 
     whip evaluate --task spatial --target-index 1 --params thesis \\
         --trajectory out/spatial_t1.csv --trajectory-rate 200
-    python3 apps/plots/plot_spatial.py out/spatial_t1.csv --target-index 1 --out motion.png
-    python3 apps/plots/plot_spatial.py out/spatial_t1.csv --target-index 1 --arm-paths --out paths.png
+    /usr/bin/python3 apps/plots/plot_spatial.py out/spatial_t1.csv --target-index 1 --out motion.png
+    /usr/bin/python3 apps/plots/plot_spatial.py out/spatial_t1.csv --target-index 1 --arm-paths --out paths.png
 
 Four panels: a 3-D view (camera at --view AZIMUTH,ELEVATION, default the
 thesis's 44.353,7.4481 deg) and the xz, xy and yz projections. Default: the arm
@@ -19,6 +19,7 @@ targets, computed from the CSV's arm and whip lengths).
 Needs python3-matplotlib (Debian; where pyenv shadows it, run /usr/bin/python3).
 """
 import argparse
+import os
 
 import matplotlib
 
@@ -123,6 +124,7 @@ def main():
     fig.suptitle(args.title or f"{args.trajectory}: {what}; sampled L* = {L_sampled:.4f} m at t* = {t[k_star]:.3f} s",
                  fontsize=10)
     fig.tight_layout()
+    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)  # out/... need not exist
     fig.savefig(args.out, dpi=args.dpi)
     print(f"wrote {args.out}: {what}; sampled L* {L_sampled:.4f} m at {t[k_star]:.3f} s")
 

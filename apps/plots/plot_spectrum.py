@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Figure 5-2 from `whip spectrum --plot`: per damping b (one column each) the
 N-th relative joint angle over the whole record (the analysed segment shaded)
 and the power spectrum of the segment: the Hann-windowed, zero-padded
@@ -6,11 +6,12 @@ spectrum as a line, the raw unpadded 1/T bins as dots, the linear modes'
 frequencies as dotted lines.
 
     whip spectrum --nodes 3 --length 0.1 --mass 0.02 --stiffness 0.05 --dampings 0,0.0005,0.001 --plot out/spectrum
-    python3 apps/plots/plot_spectrum.py out/spectrum/spectrum_data.json --out out/spectrum/spectrum.png
+    /usr/bin/python3 apps/plots/plot_spectrum.py out/spectrum/spectrum_data.json --out out/spectrum/spectrum.png
 
 Needs python3-matplotlib (Debian; where pyenv shadows it, run /usr/bin/python3).
 """
 import argparse
+import os
 import csv
 import json
 
@@ -67,6 +68,7 @@ def main():
         bottom.grid(alpha=0.3)
     fig.suptitle(f"{d['description']}: eq. 4.1 excitation, {d['integrator']} h = {d['dt']:g} s", fontsize=9)
     fig.tight_layout()
+    os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)  # out/... need not exist
     fig.savefig(a.out, dpi=120)
     print(a.out)
 

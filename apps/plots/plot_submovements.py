@@ -1,10 +1,10 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """The joint-space zero-torque trajectory of a `two` movement with both
 submovements dashed, as in thesis figure 2-2 (eq. 2.2, m = 2).
 
     whip evaluate --task planar --whip long --movement two --params=P \\
         --trajectory out/long_two.csv --trajectory-rate 500
-    python3 apps/plots/plot_submovements.py out/long_two.csv --params=P --out two.png
+    /usr/bin/python3 apps/plots/plot_submovements.py out/long_two.csv --params=P --out two.png
 
 Top row: phi_j(t) per joint (solid, from the CSV's phi_j columns) and each
 submovement's contribution phi_ji + Delta_kj s_k(t) (dashed). Bottom row: the
@@ -14,6 +14,7 @@ D1, b2_frac, D2_extra; --t0 the movement start (default 0.1 s).
 Needs python3-matplotlib (Debian; where pyenv shadows it, run /usr/bin/python3).
 """
 import argparse
+import os
 import csv
 
 import matplotlib
@@ -72,6 +73,7 @@ def main():
     if a.title:
         fig.suptitle(a.title)
     fig.tight_layout()
+    os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)  # out/... need not exist
     fig.savefig(a.out, dpi=120)
 
 

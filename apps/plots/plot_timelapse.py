@@ -1,9 +1,13 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Time-lapse of the arm and the whip: thesis figures 7-9 and 7-14, from a trajectory CSV.
 
     whip evaluate --task planar --whip short --params=-1.312,1.670,1.565,0.000,0.667 \\
         --trajectory out/short_traj.csv --trajectory-rate 200
-    python3 apps/plots/plot_timelapse.py out/short_traj.csv --out timelapse.png
+    /usr/bin/python3 apps/plots/plot_timelapse.py out/short_traj.csv --out out/timelapse.png
+
+With --result (the JSON `whip evaluate --json` printed, or a best.json) the title names the
+task and the whip and gives the exact L* and t* of that result; without it, the L* sampled
+from the CSV (at its --trajectory-rate) is shown and said to be sampled.
 
 The CSV has the columns t, theta_j, phi_j, tau_j, elbow_{x,y,z}, hand_{x,y,z},
 node{k}_{x,y,z}, tip_{x,y,z} (`whip evaluate --trajectory`; apps/plots/whip_trajectory.py
@@ -11,19 +15,23 @@ reads it). The arm is drawn from the elbow and hand columns (or, with
 --upper/--fore, rebuilt from theta_j), planar (2 joints) or spatial (4 joints,
 shown projected on --plane; apps/plots/plot_spatial.py draws the 3-D views). Snapshots
 run from --start (default t0 = 0.1 s) to --end (default: the time of the tip's
-closest approach to the target, t*), --count of them, light to dark; the one at
-t* is red. The target (default 0.01 m beyond the reach along +x, as the task
-puts it) is a cross; the tip's path a dotted line. --strip draws one small
+closest approach to the target, t*), --count of them, light to dark by time (the
+colour bar); the one at t* is red. The target (default: the result's, else 0.01 m
+beyond the reach along +x, as the task puts it) is a cross; the tip's path a dotted line. --strip draws one small
 panel per snapshot instead of one overlay.
 Needs python3-matplotlib (Debian; where pyenv shadows it, run /usr/bin/python3).
 """
 import argparse
+import os
 
 import matplotlib
+import numpy as np
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-from whip_trajectory import Trajectory, closest_approach, snapshot_indices, target_point  # noqa: E402
+from matplotlib.colors import LinearSegmentedColormap, Normalize  # noqa: E402
+from whip_trajectory import (Trajectory, closest_approach, load_result, run_description,  # noqa: E402
+                             snapshot_indices, target_point)
 
 PLANES = {"xz": (0, 2), "xy": (0, 1), "yz": (1, 2)}
 
@@ -41,12 +49,16 @@ def main():
     p.add_argument("--fore", type=float, help="forearm length [m] (default: the CSV's elbow and hand columns)")
     p.add_argument("--plane", choices=sorted(PLANES), default="xz", help="projection plane (default xz)")
     p.add_argument("--strip", action="store_true", help="one panel per snapshot")
-    p.add_argument("--title", default=None)
+    p.add_argument("--result", help="JSON of `whip evaluate --json` (or best.json): the title's task, whip, L* and t*")
+    p.add_argument("--title", default=None, help="title (default: from --result, else the sampled L*)")
     p.add_argument("--dpi", type=int, default=120)
     args = p.parse_args()
 
     traj = Trajectory(args.trajectory, args.upper, args.fore)
     t, tip = traj.t, traj.tip
+    result = load_result(args.result) if args.result else None
+    if result and not args.target and not args.target_index and "target" in result:
+        args.target = ",".join(repr(x) for x in result["target"])
     target = target_point(traj, args.target, args.target_index)
     k_star, L_sampled = closest_approach(traj, target)
     end = args.end if args.end is not None else t[k_star]
@@ -61,14 +73,22 @@ def main():
         ax.plot(chain[-1, i], chain[-1, j], ".", color=colour, ms=5, alpha=alpha)
 
     def decorate(ax):
-        ax.plot(target[i], target[j], "x", color="k", ms=9, mew=2)
+        ax.plot(target[i], target[j], "x", color="k", ms=9, mew=2, label="target")
         ax.set_aspect("equal")
         ax.set_xlabel(f"{labels[i]} [m]")
         ax.set_ylabel(f"{labels[j]} [m]")
         ax.grid(alpha=0.3)
 
-    cmap = plt.get_cmap("Blues")
-    title = args.title or f"{args.trajectory}: L* = {L_sampled:.4f} m at t* = {t[k_star]:.3f} s (sampled)"
+    # Light to dark by time: the colour bar's scale (the upper 70 % of Blues, so the first snapshot shows).
+    cmap = LinearSegmentedColormap.from_list("snapshots", plt.get_cmap("Blues")(np.linspace(0.3, 1.0, 256)))
+    norm = Normalize(t[ks[0]], t[ks[-1]] if t[ks[-1]] > t[ks[0]] else t[ks[0]] + 1e-9)
+    rate = (len(t) - 1) / (t[-1] - t[0]) if len(t) > 1 and t[-1] > t[0] else 0.0
+    if args.title:
+        title = args.title
+    elif result:
+        title = (f"{run_description(result)}: L* = {result['L_star']:.6f} m at t* = {result['t_star']:.4f} s")
+    else:
+        title = f"time-lapse: L* = {L_sampled:.4f} m at t* = {t[k_star]:.3f} s (sampled at {rate:.0f} Hz)"
     if args.strip:
         n = len(ks)
         cols = min(n, 5)
@@ -84,15 +104,17 @@ def main():
         fig.suptitle(title, fontsize=10)
     else:
         fig, ax = plt.subplots(figsize=(8, 6))
-        for n_, k in enumerate(ks):
-            shade = 0.3 + 0.7 * (n_ + 1) / len(ks)
-            draw(ax, k, "tab:red" if k == k_star else cmap(shade), alpha=0.9)
+        for k in ks:
+            draw(ax, k, "tab:red" if k == k_star else cmap(norm(t[k])), alpha=0.9)
         ax.plot(tip[:, i], tip[:, j], ":", color="0.5", lw=0.8, label="tip path")
-        ax.plot([], [], "-", color="tab:red", label=f"t* = {t[k_star]:.3f} s")
+        ax.plot([], [], "-", color="tab:red", label=f"closest approach, t* = {t[k_star]:.3f} s")
         decorate(ax)
         ax.legend(loc="lower left", fontsize=8)
+        bar = fig.colorbar(plt.cm.ScalarMappable(norm=norm, cmap=cmap), ax=ax, shrink=0.8, pad=0.02)
+        bar.set_label("snapshot time t [s]")
         ax.set_title(title, fontsize=10)
     fig.tight_layout()
+    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)  # out/... need not exist
     fig.savefig(args.out, dpi=args.dpi)
     print(f"wrote {args.out}: {len(ks)} snapshots from {t[ks[0]]:.3f} to {t[ks[-1]]:.3f} s; "
           f"sampled L* {L_sampled:.4f} m at {t[k_star]:.3f} s")

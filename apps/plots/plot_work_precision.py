@@ -1,8 +1,8 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Work-precision diagram from `whip integrators --out FILE.csv`.
 
     whip integrators --out wp.csv
-    python3 apps/plots/plot_work_precision.py wp.csv --out work_precision.png
+    /usr/bin/python3 apps/plots/plot_work_precision.py wp.csv --out work_precision.png
 
 Three panels, one curve per integrator (points: step sizes h, or CVODE
 tolerances): the tip-position error at T against the wall time, the same
@@ -14,6 +14,7 @@ reference's accuracy are drawn at --floor (default 1e-13 m).
 Needs python3-matplotlib (Debian; where pyenv shadows it, run /usr/bin/python3).
 """
 import argparse
+import os
 import csv
 from collections import OrderedDict
 
@@ -77,6 +78,7 @@ def main():
     axes[0].legend(fontsize=8)
     fig.suptitle(a.title)
     fig.tight_layout()
+    os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)  # out/... need not exist
     fig.savefig(a.out, dpi=150)
     print(a.out)
 

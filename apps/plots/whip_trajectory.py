@@ -5,7 +5,10 @@ tip_{x,y,z}, target_{x,y,z}, q_1..q_n (every joint angle). Lines starting with '
 too: the arm is then rebuilt from theta_j with table 3.1's segment lengths.
 """
 import csv
+import json
 import math
+import os
+import re
 
 import numpy as np
 
@@ -102,3 +105,29 @@ def closest_approach(traj, target):
 def snapshot_indices(t, start, end, count, always=()):
     times = np.linspace(start, end, max(1, count))
     return sorted(set(int(np.argmin(np.abs(t - x))) for x in times) | set(always))
+
+
+def run_description(result):
+    """'planar task, fitted whip' from a `whip evaluate --json` output or a best.json (its
+    provenance command line names --task, --whip or --model, --arm; the defaults are the
+    planar task and the fitted whip)."""
+    command = result.get("provenance", {}).get("command", "")
+    def option(name):
+        m = re.search(rf"--{name}[ =](\S+)", command)
+        return m.group(1) if m else None
+    task = result.get("task") or option("task") or "planar"
+    model = option("model")
+    whip = f"model {os.path.basename(model)}" if model else f"{option('whip') or 'fitted'} whip"
+    arm = option("arm")
+    extra = f", {arm} arm" if arm and arm != task else ""
+    movement = result.get("movement")
+    family = f", {movement} movement" if movement and movement != "single" else ""
+    return f"{task} task, {whip}{extra}{family}"
+
+
+def load_result(path):
+    """The JSON object of `whip evaluate --json` (or best.json), or of a folder's best.json."""
+    if os.path.isdir(path):
+        path = os.path.join(path, "best.json")
+    with open(path) as f:
+        return json.load(f)
