@@ -25,6 +25,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.ticker import MaxNLocator  # noqa: E402
 import numpy as np  # noqa: E402
 
 # Axis labels: phi_<j><i|f> (planar j = 1, 2; spatial j = 1..4) and D.
@@ -79,7 +80,7 @@ def main():
         BB, AA = np.meshgrid(B, A)
         k = np.nanargmin(Z)
         ka, kb = np.unravel_index(k, Z.shape)
-        label = (f"b = {b} N m s/rad: {Z.shape[0]} x {Z.shape[1]} = {Z.size} points, "
+        label = (f"b = {b} N m s/rad: {Z.shape[0]} x {Z.shape[1]} = {Z.size} points\n"
                  f"min L* {Z[ka, kb]:.4f} m at ({A[ka]:.3f}, {B[kb]:.3f})")
         c = r * per + 1
         if args.style in ("surface", "both"):
@@ -89,16 +90,20 @@ def main():
             ax.set_xlabel(PRETTY.get(name_a, name_a))
             ax.set_ylabel(PRETTY.get(name_b, name_b))
             ax.set_zlabel(r"$L^*$ [m]")
+            for axis in (ax.xaxis, ax.yaxis, ax.zaxis):  # four small ticks per axis: the labels collided
+                axis.set_major_locator(MaxNLocator(4))
+                axis.set_tick_params(labelsize=7, pad=1)
             ax.set_zlim(zmin, zmax)
             ax.view_init(elev=el, azim=az)
             ax.set_title(label, fontsize=8)
             c += 1
         if args.style in ("map", "both"):
             ax = fig.add_subplot(rows, cols, c)
-            im = ax.pcolormesh(B, A, Z, shading="nearest", cmap="viridis", vmin=zmin, vmax=zmax)
-            ax.plot(B[kb], A[ka], "r*", ms=12, label=f"grid minimum {Z[ka, kb]:.4f} m")
-            ax.set_xlabel(PRETTY.get(name_b, name_b))
-            ax.set_ylabel(PRETTY.get(name_a, name_a))
+            # The same axes as the surface: the first parameter across, the second up.
+            im = ax.pcolormesh(A, B, Z.T, shading="nearest", cmap="viridis", vmin=zmin, vmax=zmax)
+            ax.plot(A[ka], B[kb], "r*", ms=12, label=f"grid minimum {Z[ka, kb]:.4f} m")
+            ax.set_xlabel(PRETTY.get(name_a, name_a))
+            ax.set_ylabel(PRETTY.get(name_b, name_b))
             ax.legend(fontsize=8, loc="upper right")
             fig.colorbar(im, ax=ax, label=r"$L^*$ [m]")
             if args.style == "map":

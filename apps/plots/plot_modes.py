@@ -34,8 +34,14 @@ def lateral_profile(lengths, shape):
     return x, z
 
 
-def pole_map(ax, runs):
+def pole_map(ax, runs, zoom=None):
+    """The eigenvalues of every run; with zoom = K, only the disc of the K-th lowest mode (the
+    lowest modes of a long whip are a blob at the origin of the full map)."""
     markers = "oxs^vD+*"
+    if zoom:
+        reach = 1.25 * math.hypot(*runs[0]["modes"][zoom - 1]["eigenvalue"])
+        runs = [dict(r, modes=[m for m in r["modes"] if math.hypot(*m["eigenvalue"]) <= reach],
+                     real_eigenvalues=[x for x in r["real_eigenvalues"] if abs(x) <= reach]) for r in runs]
     complex_re = [m["eigenvalue"][0] for r in runs for m in r["modes"]]
     left = min(complex_re + [0.0])
     width = max(abs(left), 1e-9)
@@ -51,7 +57,7 @@ def pole_map(ax, runs):
     for k, m in enumerate(runs[0]["modes"], start=1):
         w = math.hypot(*m["eigenvalue"])
         ax.add_patch(plt.Circle((0, 0), w, fill=False, ls=":", lw=0.7, color="0.5"))
-        if len(runs[0]["modes"]) <= 10:
+        if len(runs[0]["modes"]) <= 10 or (zoom and k <= zoom):
             ax.annotate(str(k), (-w * math.sin(0.35), w * math.cos(0.35)), color="0.4", fontsize=8)
     radius = max([math.hypot(*m["eigenvalue"]) for r in runs for m in r["modes"]] + [1e-9])
     ax.set_xlim(min(-1.1 * radius, 1.1 * (left - 0.5 * width)), 0.2 * radius)  # stable: the left half plane
@@ -59,7 +65,7 @@ def pole_map(ax, runs):
     ax.axvline(0, color="0.7", lw=0.6)
     ax.set_xlabel("Re(lambda) [1/s]")
     ax.set_ylabel("Im(lambda) [rad/s]")
-    ax.set_title("eigenvalues of A (figure 5-1)")
+    ax.set_title(f"the {zoom} lowest modes, enlarged" if zoom else "eigenvalues of A (figure 5-1)")
     ax.legend(fontsize=8, loc="lower left")
     ax.grid(alpha=0.3)
 
@@ -87,8 +93,12 @@ def main():
     a = p.parse_args()
     with open(a.data) as f:
         d = json.load(f)
-    fig, (left, right) = plt.subplots(1, 2, figsize=(12, 5.5))
+    many = len(d["runs"][0]["modes"]) > 8
+    fig, axes = plt.subplots(1, 3 if many else 2, figsize=(17 if many else 12, 5.5))
+    left, right = axes[0], axes[-1]
     pole_map(left, d["runs"])
+    if many:
+        pole_map(axes[1], d["runs"], zoom=5)
     mode_shapes(right, d["lengths"], d["runs"][-1], a.shapes)
     fig.suptitle(d.get("description", ""), fontsize=9)
     fig.tight_layout()

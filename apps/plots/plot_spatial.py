@@ -27,7 +27,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from whip_trajectory import Trajectory, closest_approach, snapshot_indices, target_point  # noqa: E402
+from matplotlib.ticker import MaxNLocator  # noqa: E402
+from whip_trajectory import (Trajectory, closest_approach, load_result, run_description,  # noqa: E402
+                             snapshot_indices, target_point)
 
 PLANES = [("xz", 0, 2), ("xy", 0, 1), ("yz", 1, 2)]
 
@@ -48,9 +50,12 @@ def panels(view):
     fig = plt.figure(figsize=(11, 10))
     ax3 = fig.add_subplot(2, 2, 1, projection="3d")
     ax3.view_init(elev=view[1], azim=view[0])
-    ax3.set_xlabel("x [m]")
-    ax3.set_ylabel("y [m]")
-    ax3.set_zlabel("z [m]")
+    # Four ticks per 3-D axis, small, and the labels pushed clear of them (they collided).
+    for axis, name in ((ax3.xaxis, "x"), (ax3.yaxis, "y"), (ax3.zaxis, "z")):
+        axis.set_major_locator(MaxNLocator(4))
+        axis.set_tick_params(labelsize=7, pad=1)
+        axis.set_label_text(f"{name} [m]")
+        axis.labelpad = 6
     ax3.set_title(f"3-D view (azimuth {view[0]:g}, elevation {view[1]:g} deg)", fontsize=9)
     flat = []
     for n, (name, i, j) in enumerate(PLANES):
@@ -82,7 +87,8 @@ def main():
     p.add_argument("--count", type=int, default=12, help="number of snapshots (default 12)")
     p.add_argument("--view", default="44.353,7.4481", help="3-D camera AZIMUTH,ELEVATION [deg]")
     p.add_argument("--arm-paths", action="store_true", help="figures 8-7 to 8-9: elbow and hand paths")
-    p.add_argument("--title", default=None)
+    p.add_argument("--result", help="JSON of `whip evaluate --json` (or best.json): the title's exact L* and t*")
+    p.add_argument("--title", default=None, help="title (default: task, target and L*; never a file path)")
     p.add_argument("--dpi", type=int, default=110)
     args = p.parse_args()
 
@@ -121,8 +127,14 @@ def main():
         what = f"{len(ks)} snapshots {t[ks[0]]:.2f} to {t[ks[-1]]:.2f} s"
     same_limits(ax3, flat, np.vstack(extent))
     flat[0][0].legend(loc="lower left", fontsize=8)
-    fig.suptitle(args.title or f"{args.trajectory}: {what}; sampled L* = {L_sampled:.4f} m at t* = {t[k_star]:.3f} s",
-                 fontsize=10)
+    rate = (len(t) - 1) / (t[-1] - t[0]) if len(t) > 1 and t[-1] > t[0] else 0.0
+    if args.result:
+        r = load_result(args.result)
+        best = f"{run_description(r)}: L* = {r['L_star']:.6f} m at t* = {r['t_star']:.4f} s"
+    else:
+        best = (f"spatial task, target {args.target_index or 1}: L* = {L_sampled:.4f} m at t* = {t[k_star]:.3f} s "
+                f"(sampled at {rate:.0f} Hz)")
+    fig.suptitle(args.title or f"{best}\n{what}", fontsize=10)
     fig.tight_layout()
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)  # out/... need not exist
     fig.savefig(args.out, dpi=args.dpi)

@@ -36,10 +36,12 @@ def main():
         d = json.load(f)
     runs = d["runs"]
     seg = d["segment"]
-    fig, axes = plt.subplots(2, len(runs), figsize=(4.8 * len(runs), 7), squeeze=False)
+    # Three rows: the whole signal (the kick sets its scale), the analysed segment on its own scale
+    # (hidden behind the kick in the first row), and its spectrum.
+    fig, axes = plt.subplots(3, len(runs), figsize=(4.8 * len(runs), 10), squeeze=False)
     for i, r in enumerate(runs):
         t, q = columns(r["files"]["series"])
-        top, bottom = axes[0][i], axes[1][i]
+        top, middle, bottom = axes[0][i], axes[1][i], axes[2][i]
         top.plot(t, q, lw=0.4)
         top.axvspan(seg[0], seg[1], color="orange", alpha=0.15, label=f"segment {seg[0]:g}-{seg[1]:g} s")
         top.set_xlabel("time [s]")
@@ -47,6 +49,12 @@ def main():
         top.set_title(f"b = {r['damping']:g} N m s/rad")
         top.legend(fontsize=8, loc="upper right")
         top.grid(alpha=0.3)
+        inside = [(x, y) for x, y in zip(t, q) if seg[0] <= x <= seg[1]]
+        middle.plot([x for x, _ in inside], [y for _, y in inside], lw=0.5, color="tab:orange")
+        middle.set_xlabel("time [s]")
+        middle.set_ylabel(f"{d['signal'].split()[0]} [rad]")
+        middle.set_title(f"the analysed segment {seg[0]:g}-{seg[1]:g} s, enlarged", fontsize=9)
+        middle.grid(alpha=0.3)
 
         f, amp = columns(r["files"]["spectrum"])
         fr, ampr = columns(r["files"]["raw"])

@@ -1,0 +1,163 @@
+#!/usr/bin/env bash
+# Regenerates the committed figures under docs/figures with exactly the options
+# that made them (issue 22). The data goes to out/make-figures/ (git-ignored);
+# only the PNGs are written into docs/figures.
+#
+#   scripts/make-figures.sh               every group (about an hour on 2 cores: the 300 s
+#                                         energy runs, the damping-sweep landscape, 3 x 600 + 36 000
+#                                         optimiser evaluations)
+#   scripts/make-figures.sh GROUP...      only these groups
+#   scripts/make-figures.sh --list        the groups, their figures and rough cost
+#
+# Assumes a built binary (WHIP_BUILD_DIR, default build). Threads: WHIP_THREADS (default 2).
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+whip="${WHIP_BUILD_DIR:-build}/whip"
+py=/usr/bin/python3
+plots=apps/plots
+fig=docs/figures
+data=out/make-figures
+threads="${WHIP_THREADS:-2}"
+mkdir -p "$data" "$fig"
+
+params_of() {  # the best point of an optimisation folder, for --params=
+  "$py" -c 'import json,sys; print(",".join(repr(x) for x in json.load(open(sys.argv[1]))["params"]))' "$1/best.json"
+}
+
+# ---- groups: one function each; the comment line is --list's text ----
+
+group_energy() {  # energy_release_*, energy_excite_*: chapter 4 (about 15 min)
+  local release=(--method release --node-counts 1,5,10,15,20 --quiet --json)
+  "$whip" energy "${release[@]}" --integrator semi-implicit-euler --dt 1e-4 --out "$data/release_euler_1e-4" >/dev/null
+  "$whip" energy "${release[@]}" --integrator semi-implicit-euler --dt 1e-3 --out "$data/release_euler_1e-3" >/dev/null
+  "$whip" energy "${release[@]}" --integrator symplectic --dt 1e-4 --out "$data/release_sym_1e-4" >/dev/null
+  "$whip" energy "${release[@]}" --integrator symplectic --dt 1e-4 --duration 300 --out "$data/release_sym_1e-4_300" >/dev/null
+  for i in semi-implicit-euler rk4 symplectic; do
+    "$whip" energy --method excite --node-counts 1,3,5,10,15,20 --integrator $i --dt 1e-4 --quiet --json \
+      --out "$data/excite_$i" >/dev/null
+  done
+  "$whip" energy --method excite --node-counts 1,3,5,10,15,20 --integrator cvode --rtol 1e-10 --atol 1e-12 --quiet \
+    --json --out "$data/excite_cvode" >/dev/null
+  "$py" $plots/plot_energy.py "$data/release_euler_1e-4" --out $fig/energy_release_euler_1e-4.png --title "release, semi-implicit Euler, h = 1e-4 (cf. figure 4-4)"
+  "$py" $plots/plot_energy.py "$data/release_euler_1e-3" --out $fig/energy_release_euler_1e-3.png --title "release, semi-implicit Euler, h = 1e-3"
+  "$py" $plots/plot_energy.py "$data/release_sym_1e-4" --panels --out $fig/energy_release_symplectic_1e-4.png --title "release, symplectic, h = 1e-4, 60 s"
+  "$py" $plots/plot_energy.py "$data/release_sym_1e-4_300" --panels --out $fig/energy_release_symplectic_1e-4_300s.png --title "release, symplectic, h = 1e-4, 300 s"
+  "$py" $plots/plot_energy.py "$data/excite_semi-implicit-euler" --from-time 1.6 --out $fig/energy_excite_euler.png --title "excite (eq. 4.1), semi-implicit Euler, h = 1e-4, 300 s (cf. figure 4-5)"
+  "$py" $plots/plot_energy.py "$data/excite_symplectic" --panels --from-time 1.6 --out $fig/energy_excite_symplectic.png --title "excite (eq. 4.1), symplectic, h = 1e-4, 300 s"
+  "$py" $plots/plot_energy.py "$data/excite_rk4" --from-time 1.6 --out $fig/energy_excite_rk4.png --title "excite (eq. 4.1), RK4, h = 1e-4, 300 s"
+  "$py" $plots/plot_energy.py "$data/excite_cvode" --from-time 1.6 --out $fig/energy_excite_cvode.png --title "excite (eq. 4.1), CVODE BDF rtol 1e-10 atol 1e-12, 300 s"
+}
+
+group_work_precision() {  # work_precision: every integrator, N = 10 release (about 30 s)
+  "$whip" integrators --quiet --json --out "$data/work_precision.csv" >/dev/null
+  "$py" $plots/plot_work_precision.py "$data/work_precision.csv" --out $fig/work_precision.png
+}
+
+group_modes() {  # modes_3node, modes_fitted: pole maps and mode shapes (seconds)
+  "$whip" modes --nodes 3 --length 0.1 --mass 0.02 --stiffness 0.05 --damping 0.001 --plot $fig/modes_3node.png >/dev/null
+  "$whip" modes --whip fitted --plot $fig/modes_fitted.png >/dev/null
+}
+
+group_spectrum() {  # spectrum_3node: figure 5-2, 300 s at 500 Hz per damping (about 20 s)
+  "$whip" spectrum --nodes 3 --length 0.1 --mass 0.02 --stiffness 0.05 --damping 0.001 --quiet \
+    --plot $fig/spectrum_3node.png >/dev/null
+}
+
+group_decay_fit() {  # decay_fit: figure 6-5 (seconds)
+  "$whip" decay-fit --plot $fig/decay_fit.png >/dev/null
+}
+
+group_landscape_short() {  # landscape_short: table 7.4's grid, short whip, b = 0.005 (about 2 min)
+  "$whip" landscape --whip short --ranges thesis --threads "$threads" --quiet --out "$data/landscape_short.csv" >/dev/null
+  "$py" $plots/plot_landscape.py "$data/landscape_short.csv" --out $fig/landscape_short.png
+}
+
+group_landscape_sweep() {  # landscape_damping_sweep{,_view}: figure 7-13, four dampings (about 12 min)
+  "$whip" landscape --whip short --ranges thesis --damping-sweep --threads "$threads" --quiet \
+    --out "$data/landscape_sweep.csv" >/dev/null
+  "$py" $plots/plot_landscape.py "$data/landscape_sweep.csv" --out $fig/landscape_damping_sweep.png
+  "$py" $plots/plot_landscape.py "$data/landscape_sweep.csv" --style surface --thesis-view \
+    --out $fig/landscape_damping_sweep_view.png
+}
+
+group_compare() {  # compare_convergence, compare_raw_400: figures C-1..C-3 (about 20 min)
+  "$whip" compare-optimizers --evals 600 --seeds 5 --threads "$threads" --quiet --out "$data/compare" >/dev/null
+  "$py" $plots/plot_convergence.py "$data/compare" --log --out $fig/compare_convergence.png
+  "$py" $plots/plot_convergence.py "$data/compare" --raw --seed 0 --from-eval 400 --ymax 0.5 --out $fig/compare_raw_400.png
+}
+
+group_convergence() {  # convergence_direct_l, convergence_short_threshold: figures 7-10, 7-11 (about 5 min)
+  for w in short medium long; do
+    "$whip" optimize --task planar --whip $w --evals 600 --out "$data/$w" --quiet --force >/dev/null
+  done
+  "$py" $plots/plot_convergence.py "$data/short" "$data/medium" "$data/long" \
+    --labels "short whip (DIRECT-L),medium whip (DIRECT-L),long whip (DIRECT-L)" --ymax 1.0 \
+    --out $fig/convergence_direct_l.png
+  "$py" $plots/plot_convergence.py "$data/short" --threshold 0.05 --ymax 0.3 --out $fig/convergence_short_threshold.png
+}
+
+group_timelapse() {  # timelapse_short, timelapse_short_strip, timelapse_fitted: figures 7-9, 7-14 (seconds)
+  "$whip" evaluate --task planar --whip short --params=-1.312,1.670,1.565,0.000,0.667 \
+    --trajectory "$data/traj_short.csv" --trajectory-rate 200 --json >"$data/traj_short.json"
+  "$py" $plots/plot_timelapse.py "$data/traj_short.csv" --title "short whip, thesis optimum (table 7.3)" \
+    --out $fig/timelapse_short.png
+  "$py" $plots/plot_timelapse.py "$data/traj_short.csv" --strip --count 10 \
+    --title "short whip, thesis optimum (table 7.3)" --out $fig/timelapse_short_strip.png
+  "$whip" evaluate --task planar --whip fitted --params=-1.367,0.015,1.571,0.054,0.810 \
+    --trajectory "$data/traj_fitted.csv" --trajectory-rate 200 --json >"$data/traj_fitted.json"
+  "$py" $plots/plot_timelapse.py "$data/traj_fitted.csv" --title "fitted whip, thesis optimum (table 7.5)" \
+    --out $fig/timelapse_fitted.png
+}
+
+group_animate_frame() {  # animate_frame: whip animate --frame, fitted whip at table 7.5's optimum (about 30 s)
+  "$whip" evaluate --task planar --whip fitted --params=-1.367,0.015,1.571,0.054,0.810 \
+    --trajectory "$data/anim/trajectory.csv" --trajectory-rate 200 >/dev/null
+  "$whip" animate "$data/anim/trajectory.csv" --out "$data/anim/movie.gif" --slow 2 --frame $fig/animate_frame.png >/dev/null
+}
+
+group_spatial() {  # spatial_motion_t{1,2,3}, spatial_arm_paths_t{1,2,3}: figures 8-4..8-9 at table 8.2 (seconds)
+  for t in 1 2 3; do
+    "$whip" evaluate --task spatial --target-index $t --params thesis --trajectory "$data/t$t.csv" --trajectory-rate 200 >/dev/null
+    "$py" $plots/plot_spatial.py "$data/t$t.csv" --target-index $t --dpi 80 --out $fig/spatial_motion_t$t.png
+    "$py" $plots/plot_spatial.py "$data/t$t.csv" --target-index $t --arm-paths --dpi 80 --out $fig/spatial_arm_paths_t$t.png
+  done
+}
+
+group_spatial_slice() {  # spatial_slice_t1: L* over phi_1f, phi_4f about T1's optimum (about 3 min)
+  "$whip" landscape --task spatial --target-index 1 --around thesis --vary phi_1f,phi_4f --half-width 0.1 --step 0.02 \
+    --threads "$threads" --quiet --out "$data/slice_t1.csv" >/dev/null
+  "$py" $plots/plot_landscape.py "$data/slice_t1.csv" --dpi 80 --out $fig/spatial_slice_t1.png
+}
+
+group_spatial_direct() {  # spatial_direct_{motion,arm_paths}_t1, spatial_direct_convergence: run-spatial.sh T1 (about 5 min)
+  WHIP_TARGET=1 WHIP_EVALS=600 WHIP_OUT="$data/spatial_t1" ./scripts/run-spatial.sh >/dev/null
+  cp "$data/spatial_t1/motion.png" $fig/spatial_direct_motion_t1.png
+  cp "$data/spatial_t1/arm_paths.png" $fig/spatial_direct_arm_paths_t1.png
+  cp "$data/spatial_t1/convergence.png" $fig/spatial_direct_convergence.png
+}
+
+group_long_two() {  # long_two_submovements, long_two_timelapse: docs/results.md (issue 16), long whip, two submovements (seconds)
+  local p
+  p=$("$py" -c "import json; r=[r for r in json.load(open('data/movements/best_known.json'))['results'] if r['whip']=='long' and r['movement']=='two'][0]; print(','.join(map(repr, r['params'])))")
+  "$whip" evaluate --task planar --whip long --movement two --params="$p" --trajectory "$data/long_two.csv" \
+    --trajectory-rate 500 >/dev/null
+  "$py" $plots/plot_submovements.py "$data/long_two.csv" --params="$p" --out $fig/long_two_submovements.png
+  "$py" $plots/plot_timelapse.py "$data/long_two.csv" --out $fig/long_two_timelapse.png
+}
+
+groups=$(declare -F | sed -n 's/^declare -f group_//p')
+if [ "${1:-}" = "--list" ]; then
+  for g in $groups; do printf '%-18s %s\n' "$g" "$(grep -m1 "^group_$g()" "$0" | sed 's/.*{  # //')"; done
+  exit 0
+fi
+chosen=("$@")
+[ ${#chosen[@]} -gt 0 ] || chosen=($groups)
+for g in "${chosen[@]}"; do
+  declare -F "group_$g" >/dev/null || { echo "make-figures: group '$g' is unknown: expected one of" $groups >&2; exit 2; }
+done
+for g in "${chosen[@]}"; do
+  start=$(date +%s)
+  "group_$g"
+  echo "make-figures: $g done in $(( $(date +%s) - start )) s"
+done
