@@ -99,19 +99,16 @@ def plot_comparison(path, args):
         runs.setdefault(r["whip"], OrderedDict()).setdefault(r["algorithm"], defaultdict(list))[r["seed"]].append(
             (int(r["evaluation"]), float(r["L"]), float(r["best"])))
     whips = list(runs)
-    fig, axes = plt.subplots(len(whips), 1, figsize=(8, 3.2 * len(whips)), squeeze=False)
     colours = dict(zip(["esch", "direct-l", "ags", "isres"], ["tab:orange", "tab:blue", "tab:green", "tab:red"]))
+    if args.raw:
+        return plot_raw(runs, colours, args)
+    fig, axes = plt.subplots(len(whips), 1, figsize=(8, 3.2 * len(whips)), squeeze=False)
     for ax, whip in zip(axes[:, 0], whips):
         for i, (alg, seeds) in enumerate(runs[whip].items()):
             c = colours.get(alg, f"C{i + 4}")
             n = min(len(v) for v in seeds.values())
             k = np.array([e[0] for e in next(iter(seeds.values()))[:n]])
             keep = k >= args.from_eval
-            if args.raw:
-                for j, v in enumerate(seeds.values()):
-                    L = np.array([e[1] for e in v[:n]])
-                    ax.plot(k[keep], L[keep], "-", lw=0.7, color=c, alpha=0.7, label=alg if j == 0 else None)
-                continue
             best = np.array([[e[2] for e in v[:n]] for v in seeds.values()])
             mean = best.mean(axis=0)
             final = best[:, -1]
@@ -120,7 +117,7 @@ def plot_comparison(path, args):
             if len(final) > 1:
                 ax.fill_between(k[keep], best.min(axis=0)[keep], best.max(axis=0)[keep], color=c, alpha=0.18)
         ax.set_title(f"{whip} whip")
-        ax.set_ylabel("L [m]" if args.raw else "best L so far [m]")
+        ax.set_ylabel("best L so far [m]")
         if args.log:
             log_axis(ax)
         elif args.ymax:
@@ -128,6 +125,33 @@ def plot_comparison(path, args):
         ax.legend(fontsize=8)
         ax.grid(alpha=0.3)
     axes[-1, 0].set_xlabel("evaluation")
+    return fig
+
+
+def plot_raw(runs, colours, args):
+    """--raw: one panel per whip (row) and algorithm (column), L per evaluation as dots: the four
+    algorithms' lines overplotted in one panel were unreadable."""
+    whips = list(runs)
+    algorithms = list(dict.fromkeys(a for w in whips for a in runs[w]))
+    fig, axes = plt.subplots(len(whips), len(algorithms), figsize=(3.4 * len(algorithms), 2.8 * len(whips)),
+                             squeeze=False, sharex=True, sharey=True)
+    for r, whip in enumerate(whips):
+        for c, alg in enumerate(algorithms):
+            ax = axes[r, c]
+            for v in runs[whip].get(alg, {}).values():
+                k = np.array([e[0] for e in v])
+                L = np.array([e[1] for e in v])
+                keep = k >= args.from_eval
+                ax.plot(k[keep], L[keep], ".", ms=2.5, alpha=0.6, color=colours.get(alg, f"C{c}"))
+            ax.set_title(f"{whip} whip, {alg}", fontsize=9)
+            ax.grid(alpha=0.3)
+            if args.log:
+                log_axis(ax)
+            elif args.ymax:
+                ax.set_ylim(0, args.ymax)
+        axes[r, 0].set_ylabel("L [m]")
+    for ax in axes[-1]:
+        ax.set_xlabel("evaluation")
     return fig
 
 
