@@ -21,8 +21,10 @@ data=out/make-figures
 threads="${WHIP_THREADS:-2}"
 mkdir -p "$data" "$fig"
 
-params_of() {  # the best point of an optimisation folder, for --params=
-  "$py" -c 'import json,sys; print(",".join(repr(x) for x in json.load(open(sys.argv[1]))["params"]))' "$1/best.json"
+plot_into_figures() {  # NAME COMMAND...: COMMAND --plot $data/NAME.png (its data files stay there), the PNG copied
+  local name=$1; shift
+  "$@" --plot "$data/$name.png" >/dev/null
+  cp "$data/$name.png" "$fig/$name.png"
 }
 
 # ---- groups: one function each; the comment line is --list's text ----
@@ -55,17 +57,16 @@ group_work_precision() {  # work_precision: every integrator, N = 10 release (ab
 }
 
 group_modes() {  # modes_3node, modes_fitted: pole maps and mode shapes (seconds)
-  "$whip" modes --nodes 3 --length 0.1 --mass 0.02 --stiffness 0.05 --damping 0.001 --plot $fig/modes_3node.png >/dev/null
-  "$whip" modes --whip fitted --plot $fig/modes_fitted.png >/dev/null
+  plot_into_figures modes_3node "$whip" modes --nodes 3 --length 0.1 --mass 0.02 --stiffness 0.05 --damping 0.001
+  plot_into_figures modes_fitted "$whip" modes --whip fitted
 }
 
 group_spectrum() {  # spectrum_3node: figure 5-2, 300 s at 500 Hz per damping (about 20 s)
-  "$whip" spectrum --nodes 3 --length 0.1 --mass 0.02 --stiffness 0.05 --damping 0.001 --quiet \
-    --plot $fig/spectrum_3node.png >/dev/null
+  plot_into_figures spectrum_3node "$whip" spectrum --nodes 3 --length 0.1 --mass 0.02 --stiffness 0.05 --damping 0.001 --quiet
 }
 
 group_decay_fit() {  # decay_fit: figure 6-5 (seconds)
-  "$whip" decay-fit --plot $fig/decay_fit.png >/dev/null
+  plot_into_figures decay_fit "$whip" decay-fit
 }
 
 group_landscape_short() {  # landscape_short: table 7.4's grid, short whip, b = 0.005 (about 2 min)
@@ -111,6 +112,7 @@ group_timelapse() {  # timelapse_short, timelapse_short_strip, timelapse_fitted:
 }
 
 group_animate_frame() {  # animate_frame: whip animate --frame, fitted whip at table 7.5's optimum (about 30 s)
+  mkdir -p "$data/anim"
   "$whip" evaluate --task planar --whip fitted --params=-1.367,0.015,1.571,0.054,0.810 \
     --trajectory "$data/anim/trajectory.csv" --trajectory-rate 200 >/dev/null
   "$whip" animate "$data/anim/trajectory.csv" --out "$data/anim/movie.gif" --slow 2 --frame $fig/animate_frame.png >/dev/null
