@@ -2,7 +2,7 @@
 """Docs that run as written (issue 22): every command of README.md and docs/*.md, run, then
 `git status --porcelain` must be what it was (the examples write to out/, git-ignored).
 
-Takes about 4 minutes on the 2-core development machine (not part of ctest or .ci/run).
+Takes about 3.5 minutes on the 2-core development machine at load 4-5 (not part of ctest or .ci/run).
 
 Every line of a ```sh block is a command (a trailing backslash continues it; a `for ... done`
 loop is one command). Each runs with bash in a fresh copy of the repository root (a temporary
@@ -59,7 +59,7 @@ CUTS = [
     (r"\blandscape\b.*--around", (r"--step 0\.4", "--step 0.05")),  # a slice +-0.1 wide: 5 x 5 points
     (r"\bspectrum\b", (r"(--damping \S+)", r"\1 --duration 12 --segment-start 2 --segment-end 12")),
     (r"\bdecay-fit\b", (r"decay-fit", "decay-fit --duration 12")),
-    (r"\bcrosscheck --suite", (r"--suite", "--suite --repeats 3 --timing-steps 200")),
+    (r"\bcrosscheck --suite", (r"--suite", "--suite --no-timing")),  # its speed-up verdict is a timing: load-dependent
     (r"\bcrosscheck\b(?!.*--suite)", (r"--duration \d+", "--duration 2"), (r"$", " --states 10 --no-timing")),
     (r"\bbench\b", (r"bench", "bench --repeats 3 --steps 200 --aba-calls 500 --node-counts 5,25")),
     (r"\bwrist --locked", (r"(--whip \S+)", r"\1 --duration 1.5")),
