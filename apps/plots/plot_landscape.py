@@ -1,11 +1,11 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """The L* landscape: thesis figures 7-12 and 7-13, from `whip landscape --out FILE.csv`.
 
     whip landscape --whip short --ranges thesis --out out/landscape_short.csv
-    python3 apps/plots/plot_landscape.py out/landscape_short.csv --out landscape.png
+    /usr/bin/python3 apps/plots/plot_landscape.py out/landscape_short.csv --out landscape.png
 
     whip landscape --whip short --ranges thesis --damping-sweep --out out/landscape_sweep.csv
-    python3 apps/plots/plot_landscape.py out/landscape_sweep.csv --out landscape_sweep.png
+    /usr/bin/python3 apps/plots/plot_landscape.py out/landscape_sweep.csv --out landscape_sweep.png
 
 The CSV has the columns damping,<param_a>,<param_b>,L,t_star,ok. One row of
 panels per damping value: a 3-D surface of L* over the two parameters and a
@@ -17,6 +17,7 @@ matplotlib azimuth 44.3242 - 90. Failed evaluations (ok = 0) are left blank.
 Needs python3-matplotlib (Debian; where pyenv shadows it, run /usr/bin/python3).
 """
 import argparse
+import os
 import csv
 from collections import OrderedDict
 
@@ -24,6 +25,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.ticker import MaxNLocator  # noqa: E402
 import numpy as np  # noqa: E402
 
 # Axis labels: phi_<j><i|f> (planar j = 1, 2; spatial j = 1..4) and D.
@@ -78,7 +80,7 @@ def main():
         BB, AA = np.meshgrid(B, A)
         k = np.nanargmin(Z)
         ka, kb = np.unravel_index(k, Z.shape)
-        label = (f"b = {b} N m s/rad: {Z.shape[0]} x {Z.shape[1]} = {Z.size} points, "
+        label = (f"b = {b} N m s/rad: {Z.shape[0]} x {Z.shape[1]} = {Z.size} points\n"
                  f"min L* {Z[ka, kb]:.4f} m at ({A[ka]:.3f}, {B[kb]:.3f})")
         c = r * per + 1
         if args.style in ("surface", "both"):
@@ -88,21 +90,26 @@ def main():
             ax.set_xlabel(PRETTY.get(name_a, name_a))
             ax.set_ylabel(PRETTY.get(name_b, name_b))
             ax.set_zlabel(r"$L^*$ [m]")
+            for axis in (ax.xaxis, ax.yaxis, ax.zaxis):  # four small ticks per axis: the labels collided
+                axis.set_major_locator(MaxNLocator(4))
+                axis.set_tick_params(labelsize=7, pad=1)
             ax.set_zlim(zmin, zmax)
             ax.view_init(elev=el, azim=az)
             ax.set_title(label, fontsize=8)
             c += 1
         if args.style in ("map", "both"):
             ax = fig.add_subplot(rows, cols, c)
-            im = ax.pcolormesh(B, A, Z, shading="nearest", cmap="viridis", vmin=zmin, vmax=zmax)
-            ax.plot(B[kb], A[ka], "r*", ms=12, label=f"grid minimum {Z[ka, kb]:.4f} m")
-            ax.set_xlabel(PRETTY.get(name_b, name_b))
-            ax.set_ylabel(PRETTY.get(name_a, name_a))
+            # The same axes as the surface: the first parameter across, the second up.
+            im = ax.pcolormesh(A, B, Z.T, shading="nearest", cmap="viridis", vmin=zmin, vmax=zmax)
+            ax.plot(A[ka], B[kb], "r*", ms=12, label=f"grid minimum {Z[ka, kb]:.4f} m")
+            ax.set_xlabel(PRETTY.get(name_a, name_a))
+            ax.set_ylabel(PRETTY.get(name_b, name_b))
             ax.legend(fontsize=8, loc="upper right")
             fig.colorbar(im, ax=ax, label=r"$L^*$ [m]")
             if args.style == "map":
                 ax.set_title(label, fontsize=8)
     fig.tight_layout()
+    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)  # out/... need not exist
     fig.savefig(args.out, dpi=args.dpi)
     print(f"wrote {args.out}: {len(grids)} damping value(s), {name_a} x {name_b}")
 
