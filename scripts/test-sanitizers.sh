@@ -21,6 +21,14 @@
 #     needs the sanitizer runtime preloaded into python, and clang links that
 #     runtime statically into executables. Its pytest suite runs in the Release
 #     build (label python).
+#   - Label slow here also covers the CLI scripts golden_outputs,
+#     cli_optimize_resume, cli_sweep, cli_interrupt, cli_landscape_resume and
+#     cli_determinism (4 to 8 minutes each at load 5
+#     under the sanitizers; tests/CMakeLists.txt), and two Catch2 cases are
+#     skipped by name for the same reason (3.5 and 1.5 minutes): the 1 s
+#     direction-vs-hinge2 chain at h = 1e-5 and the table 6.1 fit sweep.
+#   - The MPI ranks of cli_sweep_mpi run without the leak check: OpenMPI
+#     unloads its components at MPI_Finalize, so their frames cannot be named.
 # Environment: WHIP_ASAN_BUILD_DIR (default build-asan), WHIP_JOBS (default nproc).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -46,5 +54,6 @@ export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 tests_start=$SECONDS
-ctest --test-dir "$build_dir" --output-on-failure -j"$jobs" -LE slow
+ctest --test-dir "$build_dir" --output-on-failure -j"$jobs" -LE slow \
+  -E '^(direction chain = hinge2 chain: tips agree|fit: k and b of table 6.1 from the lowest mode)'
 echo "sanitizers: the suite (less label slow) ran in $((SECONDS - tests_start)) s; $((SECONDS - start)) s in all"

@@ -65,6 +65,18 @@ if(TARGET whip)
   # Determinism (issue 23): same bytes across two runs and 1, 2, 3 threads, timings apart.
   add_test(NAME cli_determinism COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_determinism.sh $<TARGET_FILE:whip>)
   set_tests_properties(cli_determinism PROPERTIES TIMEOUT 600)
+  if(WHIP_SANITIZE)
+    # Under the sanitizers (scripts/test-sanitizers.sh skips label slow) each of these scripts, which run
+    # hundreds of simulations, took 4 to 8 minutes on 2 cores (load 5); the Release run covers them.
+    set_tests_properties(golden_outputs cli_optimize_resume cli_sweep cli_interrupt cli_landscape_resume cli_determinism
+                         PROPERTIES LABELS slow)
+    # OpenMPI unloads its dlopen'ed components at MPI_Finalize, so LeakSanitizer cannot name their frames
+    # ("<unknown module>") and no suppression by library can match them: the ranks run without the leak
+    # check (the address and undefined-behaviour checks stay on).
+    if(WHIP_HAVE_MPI)
+      set_tests_properties(cli_sweep_mpi PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:halt_on_error=1")
+    endif()
+  endif()
   add_test(NAME cli_movement COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_movement.sh $<TARGET_FILE:whip>)
   # The results table (docs/results.md) reproduces from data/movements/best_known.json to 1e-9 m.
   add_test(NAME cli_results_reproduce COMMAND whip results --check --tolerance 1e-9)
