@@ -2,7 +2,6 @@
 
 #include <mpi.h>
 
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -79,8 +78,8 @@ class MpiEngine : public studies::SweepEngine {
       int flag = 0;
       MPI_Status st;
       MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
-      if (!flag) {  // poll gently: a blocking receive would spin a core that computes points
-        std::this_thread::sleep_for(std::chrono::microseconds(200));
+      if (!flag) {  // poll gently (the workers ask one point ahead): a blocking receive would spin a core
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
         continue;
       }
       long dummy = 0;
@@ -96,17 +95,39 @@ class MpiEngine : public studies::SweepEngine {
     if (error) std::rethrow_exception(error);
   }
 
-  // The other ranks: each worker asks rank 0 (one MPI call at a time) until none is left.
+  // The other ranks: each worker asks rank 0 (one MPI call at a time) until none is left. The rank
+  // keeps one request ahead: as a worker takes its point, the next one is already asked for, so the
+  // worker never waits on rank 0's poll and rank 0 can poll rarely.
   void ask(int threads, const std::function<void(int, int)>& job) {
     std::mutex m;
-    std::atomic<bool> exhausted{false};
+    bool exhausted = false, pending = false;
+    long reply = -1;
+    MPI_Request reply_request = MPI_REQUEST_NULL;
+    const auto request_next = [&] {
+      long request = 0;
+      MPI_Send(&request, 1, MPI_LONG, 0, kRequest, MPI_COMM_WORLD);
+      MPI_Irecv(&reply, 1, MPI_LONG, 0, kReply, MPI_COMM_WORLD, &reply_request);
+      pending = true;
+    };
+    const auto await_reply = [&] {  // without spinning a core that other workers of this rank compute on
+      for (int done = 0;;) {
+        MPI_Test(&reply_request, &done, MPI_STATUS_IGNORE);
+        if (done) break;
+        std::this_thread::sleep_for(std::chrono::microseconds(50));
+      }
+      pending = false;
+    };
     const JobSource next = [&]() -> int {
       const std::lock_guard<std::mutex> lock(m);
       if (exhausted) return -1;
-      long request = 0, k = -1;
-      MPI_Send(&request, 1, MPI_LONG, 0, kRequest, MPI_COMM_WORLD);
-      MPI_Recv(&k, 1, MPI_LONG, 0, kReply, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-      if (k < 0) exhausted = true;
+      if (!pending) request_next();
+      await_reply();
+      const long k = reply;
+      if (k < 0) {
+        exhausted = true;
+        return -1;
+      }
+      request_next();
       return static_cast<int>(k);
     };
     std::exception_ptr error;
@@ -115,6 +136,7 @@ class MpiEngine : public studies::SweepEngine {
     } catch (...) {
       error = std::current_exception();
     }
+    if (pending) await_reply();  // a failed worker left a request out; rank 0 answers it before the end
     long done = 0;
     MPI_Send(&done, 1, MPI_LONG, 0, kFinished, MPI_COMM_WORLD);
     if (error) std::rethrow_exception(error);
