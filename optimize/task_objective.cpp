@@ -7,7 +7,7 @@ Objective task_objective(const WhipTask& task) {
   return [t](const Eigen::VectorXd& x, bool& ok) {
     const TaskEvaluation e = t->evaluate(x);
     ok = e.ok;
-    return e.L_star;  // a failed evaluation carries failed_evaluation_penalty
+    return e.objective;  // L* or -tip_speed_max; a failed evaluation carries failed_evaluation_penalty
   };
 }
 

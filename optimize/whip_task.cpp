@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -209,8 +210,16 @@ TaskEvaluation WhipTask::evaluate(const Eigen::VectorXd& params, const TaskSampl
   const double h = options_.integrator.dt;
   const long steps = std::lround(options_.duration / h);
   TaskMinimum minimum(m, options_.target, h, reach_, controller, sample, sample_every);
-  const RunReport report =
-      run(loop, in.q0, Eigen::VectorXd::Zero(m.nv), OutputGrid::steps(0.0, h, steps), minimum);
+  const OutputGrid grid = OutputGrid::steps(0.0, h, steps);
+  std::optional<TipSpeedMaximum> speed;
+  if (options_.measures_tip_speed()) speed.emplace(m, h);
+  RunReport report;
+  if (speed) {
+    ObserverPair both(minimum, *speed);
+    report = run(loop, in.q0, Eigen::VectorXd::Zero(m.nv), grid, both);
+  } else {
+    report = run(loop, in.q0, Eigen::VectorXd::Zero(m.nv), grid, minimum);
+  }
   if (!report.ok) {
     result.ok = false;
     result.message = report.failure.message;
@@ -224,6 +233,12 @@ TaskEvaluation WhipTask::evaluate(const Eigen::VectorXd& params, const TaskSampl
   result.t_star = minimum.t_star;
   result.tip_at_min = minimum.tip_at_min;
   minimum.continuous_minimum(result.L_star_continuous, result.t_star_continuous);
+  if (speed) {  // only a run the divergence policy passed reaches here
+    result.tip_speed_measured = true;
+    result.tip_speed_max = speed->speed_max;
+    result.t_tip_speed_max = speed->t_max;
+  }
+  result.objective = options_.objective == TaskObjectiveKind::tip_speed ? -result.tip_speed_max : result.L_star;
   return result;
 }
 

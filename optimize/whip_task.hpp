@@ -18,6 +18,7 @@
 #include "integrators/integrator.hpp"
 #include "optimize/movement.hpp"
 #include "optimize/task_minimum.hpp"
+#include "optimize/tip_speed.hpp"
 
 namespace whip {
 
@@ -56,6 +57,12 @@ struct TaskOptions {
   Vec3 target = Vec3::Zero();
   ImpedanceGains gains;
   MovementFamily movement = MovementFamily::single;
+  // What task_objective() returns: L*, or -tip_speed_max (optimize/tip_speed.hpp).
+  TaskObjectiveKind objective = TaskObjectiveKind::L_star;
+  // Measure the peak tip speed (one Jacobian a step) even when the objective is
+  // L*; it is always measured for the tip-speed objective.
+  bool track_tip_speed = false;
+  bool measures_tip_speed() const { return track_tip_speed || objective == TaskObjectiveKind::tip_speed; }
 };
 
 // A task evaluation. A failed one (ok false) scores failed_evaluation_penalty:
@@ -76,6 +83,13 @@ struct TaskEvaluation {
   double t_star_continuous = 0.0;
   Vec3 tip_at_min = Vec3::Zero();
   long steps = 0;
+  // The largest tip speed over the steps and its time, when the options
+  // measure it (TaskOptions::measures_tip_speed); 0 for a failed evaluation.
+  bool tip_speed_measured = false;
+  double tip_speed_max = 0.0, t_tip_speed_max = 0.0;
+  // What the optimiser minimises (TaskOptions::objective): L_star, or
+  // -tip_speed_max; failed_evaluation_penalty when failed.
+  double objective = failed_evaluation_penalty;
 };
 
 // The inputs WhipTask::evaluate applies at `params`: the arm's controller, the

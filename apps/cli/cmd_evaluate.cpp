@@ -45,6 +45,9 @@ void print_json(const WhipTask& task, const Eigen::VectorXd& params, const studi
                       {"dt", task.options().integrator.dt},
                       {"steps", e.steps},
                       {"wall_s", run.wall_s},
+                      {"objective", to_string(task.options().objective)},
+                      {"tip_speed_max", e.tip_speed_max},
+                      {"t_tip_speed_max", e.t_tip_speed_max},
                       {"time_convention", "the state after step k has time k*dt"}};
   if (thesis) j["thesis_L_star"] = thesis->L_star;
   j["provenance"] = to_json(make_provenance(task_settings_text(task)));
@@ -64,12 +67,16 @@ void print_text(const ResolvedTask& r, const studies::TaskRun& run, const Thesis
              e.t_star_continuous);
   fmt::print("tip = ({:.6f}, {:.6f}, {:.6f}) m, target ({:.4f}, {:.4f}, {:.4f}) m\n", e.tip_at_min.x(),
              e.tip_at_min.y(), e.tip_at_min.z(), target.x(), target.y(), target.z());
+  fmt::print("|v_tip|max = {:.6f} m/s at t = {:.4f} s   (largest tip speed over the steps)\n", e.tip_speed_max,
+             e.t_tip_speed_max);
   fmt::print("{} steps in {:.3f} s ({:.3f} us/step)\n", e.steps, run.wall_s,
              1e6 * run.wall_s / static_cast<double>(e.steps));
 }
 
 void run_evaluate(const EvaluateOptions& o) {
-  const ResolvedTask r = resolve_task(o.task);
+  studies::TaskSetupOptions setup = task_setup_options(o.task);
+  setup.track_tip_speed = true;  // the report always gives the peak tip speed
+  const ResolvedTask r = with_flags(task_flag_names(), [&] { return studies::make_task(setup); });
   const WhipTask& task = *r.task;
   const bool thesis = o.params == "thesis";
   if (thesis && task.space().family != MovementFamily::single)
@@ -99,6 +106,7 @@ void register_evaluate(CLI::App& app) {
   auto o = std::make_shared<EvaluateOptions>();
   CLI::App* sub = app.add_subcommand("evaluate", "One whip-task simulation: L*, t* and the tip at the minimum");
   add_task_options(*sub, o->task);
+  add_objective_option(*sub, o->task);
   sub->add_option("--params", o->params,
                   "Movement parameters (--movement single): planar phi_1i,phi_2i,phi_1f,phi_2f,D; spatial phi_i (4), "
                   "phi_f (4), D; the other families' in docs/results.md; or "

@@ -52,7 +52,8 @@ void run_optimize(OptimizeCliOptions o) {
   ProgressLine progress("evaluation", o.study.budget(), !o.quiet, 50);
   const studies::TaskOptimization opt = with_flags(optimize_flag_names(), [&] {
     return studies::optimize_task(task, o.study, [&](int k, double best) {
-      progress.update(k, fmt::format("best L {:.5f} m", best));
+      const bool speed = task.options().objective == TaskObjectiveKind::tip_speed;
+      progress.update(k, speed ? fmt::format("best |v_tip| {:.3f} m/s", -best) : fmt::format("best L {:.5f} m", best));
     });
   });
   progress.finish();
@@ -68,6 +69,7 @@ void register_optimize(CLI::App& app) {
   auto o = std::make_shared<OptimizeCliOptions>();
   CLI::App* sub = app.add_subcommand("optimize", "Optimise the arm movement that brings the whip tip to the target");
   add_task_options(*sub, o->task);
+  add_objective_option(*sub, o->task);
   OptimizerOptions& opt = o->study.optimizer;
   PolishOptions& polish = o->study.polish;
   sub->add_option("--algorithm", opt.algorithm,

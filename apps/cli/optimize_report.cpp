@@ -30,7 +30,8 @@ void print_optimization_json(const WhipTask& task, const studies::TaskOptimizati
   const OptimizerResult& res = pr.global;
   const int evaluations = pr.evaluations();
   const double wall = pr.wall_s();
-  nlohmann::json j = {{"L_star", pr.best_value},
+  const bool speed = task.options().objective == TaskObjectiveKind::tip_speed;  // best_value is -speed then
+  nlohmann::json j = {{"L_star", speed ? opt.best.L_star : pr.best_value},
                       {"t_star", opt.best.t_star},
                       {"L_star_continuous", opt.best.L_star_continuous},
                       {"t_star_continuous", opt.best.t_star_continuous},
@@ -52,6 +53,11 @@ void print_optimization_json(const WhipTask& task, const studies::TaskOptimizati
                       {"seed", o.optimizer.seed},
                       {"task", to_string(task.kind())},
                       {"stop_reason", res.stop_reason}};
+  j["objective"] = to_string(task.options().objective);
+  if (speed) {  // the best point re-evaluated: it passed the divergence policy
+    j["tip_speed_max"] = opt.best.tip_speed_max;
+    j["t_tip_speed_max"] = opt.best.t_tip_speed_max;
+  }
   j["provenance"] = to_json(opt.provenance);
   fmt::print("{}\n", j.dump());
 }
@@ -73,7 +79,10 @@ void print_optimization_text(const ResolvedTask& r, const studies::TaskOptimizat
     fmt::print("split: {} global + {} local = {} evaluations; best from {}\n", res.evaluations, pr.local_evaluations(),
                pr.evaluations(), pr.best_phase);
   }
-  fmt::print("L* = {:.6f} m at t* = {:.4f} s; between steps L*c = {:.6f} m at {:.5f} s\n", pr.best_value,
+  if (task.options().objective == TaskObjectiveKind::tip_speed)
+    fmt::print("objective tip-speed (minimises -|v_tip|max): |v_tip|max = {:.6f} m/s at t = {:.4f} s\n",
+               opt.best.tip_speed_max, opt.best.t_tip_speed_max);
+  fmt::print("L* = {:.6f} m at t* = {:.4f} s; between steps L*c = {:.6f} m at {:.5f} s\n", opt.best.L_star,
              opt.best.t_star, opt.best.L_star_continuous, opt.best.t_star_continuous);
   const auto& names = task.parameter_names();
   for (std::size_t i = 0; i < names.size(); ++i) fmt::print("  {:<7} = {:+.6f}\n", names[i], pr.best_params[i]);

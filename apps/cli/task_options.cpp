@@ -26,6 +26,14 @@ void add_task_options(CLI::App& app, TaskCliOptions& o) {
   add_integrator_options(app, o.integrator);
 }
 
+void add_objective_option(CLI::App& app, TaskCliOptions& o) {
+  app.add_option("--objective", o.objective,
+                 "What the optimiser minimises: L-star (default, the tip-to-target minimum) or tip-speed (the "
+                 "largest tip speed over the run, maximised; a diverging run is a failed evaluation)")
+      ->type_name("L-star|tip-speed")
+      ->group("Task");
+}
+
 const FlagNames& task_flag_names() {
   static const FlagNames names = {{"duration", "--duration"},
                                   {"activation time", "--t0"},
@@ -61,6 +69,7 @@ studies::TaskSetupOptions timing_options(const TaskCliOptions& o) {
   s.duration = o.duration;
   s.activation_time = o.activation_time;
   s.movement = parse_movement_family(o.movement);
+  s.objective = parse_task_objective(o.objective);
   return s;
 }
 

@@ -28,9 +28,12 @@ struct TaskCliOptions {
   double duration = 3.0;
   double activation_time = 0.1;
   std::string movement = "single";  // single | two | oscillation (optimize/movement.hpp)
+  std::string objective = "L-star";  // L-star | tip-speed (optimize/tip_speed.hpp)
 };
 
 void add_task_options(CLI::App& app, TaskCliOptions& options);
+// --objective L-star|tip-speed (evaluate, optimize).
+void add_objective_option(CLI::App& app, TaskCliOptions& options);
 
 // The model options resolved for the task: the fitted whip by default, the
 // task's arm (an --arm of another kind is an error).

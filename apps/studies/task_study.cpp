@@ -40,7 +40,7 @@ class TrajectoryCsv {
     if (model.summary.arm_bodies.size() == 3) out_ << ",wrist_x,wrist_y,wrist_z";
     out_ << ",hand_x,hand_y,hand_z";
     for (int k = 0; k < model.summary.whip_nodes; ++k) out_ << fmt::format(",node{0}_x,node{0}_y,node{0}_z", k + 1);
-    out_ << ",tip_x,tip_y,tip_z,target_x,target_y,target_z";
+    out_ << ",tip_x,tip_y,tip_z,tip_vx,tip_vy,tip_vz,target_x,target_y,target_z";
     const std::vector<std::string> names = configuration_names(model);  // d<n>_x.. for direction nodes
     for (int i = 0; i < model.nq; ++i) out_ << ',' << (names[i][0] == 'q' ? fmt::format("q_{}", i + 1) : names[i]);
     out_ << "\n";
@@ -59,6 +59,8 @@ class TrajectoryCsv {
     point(body_point(data_, arm_bodies.back(), m.summary.hand_offset));  // the handle
     for (int body : m.summary.node_bodies) point(body_point(data_, body, m.inertia[body].com));
     point(tip_position(m, data_));
+    const Vec3 v = tip_velocity(m, data_, s.q, s.qd);  // full precision: the tip-speed objective's check
+    out_ << fmt::format(",{:.17g},{:.17g},{:.17g}", v.x(), v.y(), v.z());
     point(target_);
     for (int i = 0; i < m.nq; ++i) out_ << fmt::format(",{:.17g}", s.q[i]);
     out_ << "\n";
@@ -148,28 +150,43 @@ void check_duration(const WhipTask& task) {
                                  task.options().duration, to_string(space.family), longest, longest));
 }
 
-nlohmann::json best_json(const TaskOptimization& r, const std::vector<std::string>& names, const char* movement) {
+nlohmann::json best_json(const TaskOptimization& r, const std::vector<std::string>& names, const char* movement,
+                         TaskObjectiveKind objective) {
   const Eigen::VectorXd& p = r.result.best_params;
-  return {{"L_star", r.result.best_value},
-          {"L_star_continuous", r.best.L_star_continuous},
-          {"params", std::vector<double>(p.data(), p.data() + p.size())},
-          {"names", names},
-          {"movement", movement},
-          {"evaluations", r.result.evaluations()},
-          {"provenance", to_json(r.provenance)}};
+  const bool speed = objective == TaskObjectiveKind::tip_speed;
+  nlohmann::json j = {{"L_star", speed ? r.best.L_star : r.result.best_value},
+                      {"L_star_continuous", r.best.L_star_continuous},
+                      {"params", std::vector<double>(p.data(), p.data() + p.size())},
+                      {"names", names},
+                      {"movement", movement},
+                      {"evaluations", r.result.evaluations()},
+                      {"provenance", to_json(r.provenance)}};
+  if (speed) {  // the best point re-evaluated: its speed passed the divergence policy
+    j["objective"] = to_string(objective);
+    j["tip_speed_max"] = r.best.tip_speed_max;
+    j["t_tip_speed_max"] = r.best.t_tip_speed_max;
+  }
+  return j;
 }
 
 // The best point so far of an interrupted optimisation, marked partial.
 nlohmann::json partial_best_json(const Eigen::VectorXd& p, double value, int evaluations,
-                                 const std::vector<std::string>& names, const char* movement, const Provenance& prov) {
-  return {{"partial", true},
-          {"L_star", value},
+                                 const std::vector<std::string>& names, const char* movement, const Provenance& prov,
+                                 TaskObjectiveKind objective) {
+  const bool speed = objective == TaskObjectiveKind::tip_speed;
+  nlohmann::json j = {{"partial", true},
+          {"L_star", speed ? nlohmann::json() : nlohmann::json(value)},
           {"L_star_continuous", nullptr},
           {"params", std::vector<double>(p.data(), p.data() + p.size())},
           {"names", names},
           {"movement", movement},
           {"evaluations", evaluations},
           {"provenance", to_json(prov)}};
+  if (speed) {
+    j["objective"] = to_string(objective);
+    j["tip_speed_max"] = value < failed_evaluation_penalty ? nlohmann::json(-value) : nlohmann::json();
+  }
+  return j;
 }
 
 }  // namespace
@@ -203,6 +220,8 @@ TaskSetup make_task(const TaskSetupOptions& o) {
   to.activation_time = o.activation_time;
   to.integrator = o.integrator;
   to.movement = o.movement;
+  to.objective = o.objective;
+  to.track_tip_speed = o.track_tip_speed;
   if (!(o.gains_scale > 0.0) || !std::isfinite(o.gains_scale))
     throw InputError(fmt::format("gains scale {}: expected a finite number > 0", o.gains_scale));
   to.gains.K *= o.gains_scale;  // make_task_options gave the kind's gains
@@ -309,7 +328,9 @@ TaskOptimization optimize_task(const WhipTask& task, const TaskOptimizationOptio
     if (!log) throw;
     log->commit();
     write_file(std::filesystem::path(o.out_dir) / "best.json",
-               partial_best_json(best_params, best, logged, space.names, to_string(space.family), r.provenance).dump(2) +
+               partial_best_json(best_params, best, logged, space.names, to_string(space.family), r.provenance,
+                                 task.options().objective)
+                       .dump(2) +
                    "\n");
     throw Interrupted(fmt::format("{}: {} evaluations kept in '{}' (resume with the same command and its resume "
                                   "option), best.json partial",
@@ -320,7 +341,7 @@ TaskOptimization optimize_task(const WhipTask& task, const TaskOptimizationOptio
   if (log) {
     log->commit();
     write_file(std::filesystem::path(o.out_dir) / "best.json",
-               best_json(r, space.names, to_string(space.family)).dump(2) + "\n");
+               best_json(r, space.names, to_string(space.family), task.options().objective).dump(2) + "\n");
   }
   return r;
 }

@@ -31,6 +31,8 @@ struct TaskSetupOptions {
   double activation_time = 0.1;  // t0 [s]: only gravity compensation acts before it
   MovementFamily movement = MovementFamily::single;  // optimize/movement.hpp
   double gains_scale = 1.0;      // the arm's impedance K and B scaled together (the impedance-matching study)
+  TaskObjectiveKind objective = TaskObjectiveKind::L_star;  // optimize/tip_speed.hpp
+  bool track_tip_speed = false;  // measure the peak tip speed with the L* objective too
 };
 
 // A preset whip (core/presets.hpp) held by the task's arm: planar, or made
@@ -54,7 +56,8 @@ TaskSetup make_preset_task(TaskSetupOptions base, TaskKind kind, const std::stri
 
 // One evaluation, timed. With `trajectory_csv`, the trajectory is written there
 // at `trajectory_rate` Hz: t, theta_j, phi_j, tau_j, elbow, hand, node k, tip,
-// target (x, y, z each; the shoulder is at the origin), then every joint angle
+// (x, y, z each; the shoulder is at the origin), the tip's velocity
+// tip_vx, tip_vy, tip_vz at full precision, the target, then every joint angle
 // q_1..q_nv at full precision (the whole state replays). The file is committed
 // only when the evaluation succeeds.
 struct TaskRun {
