@@ -160,3 +160,61 @@ TEST_CASE("a sweep on 1 and 3 threads, and one resumed after a torn record, give
   REQUIRE(resumed.L_min == one.L_min);
   fs::remove_all(root);
 }
+
+TEST_CASE("motor noise: angle and duration draws depend on (seed, point index) alone", "[sweep]") {
+  // noise on every angle, noise_duration on D; a grid over noise x noise_duration x draw.
+  const auto spec_of = [](const std::string& levels, int seed) {
+    return studies::parse_sweep_spec(
+        R"({"task": {"task": "planar", "whip": "fitted", "duration": 0.4}, "base": "thesis", "seed": )" +
+            std::to_string(seed) + R"(, "parameters": [)" + levels + R"(, {"name": "draw", "from": 1, "to": 50, "count": 50}]})",
+        "noise spec");
+  };
+  const auto spec = spec_of(R"({"name": "noise", "from": 0.01, "to": 0.02, "count": 2},
+                               {"name": "noise_duration", "from": 0.0, "to": 0.01, "count": 2})",
+                            7);
+  const SweepPlan plan(spec.parameters, spec.sample);
+  REQUIRE(plan.size() == 200);
+  const studies::TaskSetup setup = studies::make_task(spec.task);
+  const auto movement = [&](const studies::SweepSpec& s, const SweepPlan& p, long i) {
+    return studies::sweep_point_movement(s, p, *setup.task, p.point(i), i);
+  };
+  const Eigen::VectorXd& base = spec.base;
+  // Point order: noise slowest, then noise_duration, then draw. Index i: noise 0.01, D noise 0;
+  // 50 + i: noise 0.01, D noise 0.01; 100 + i: noise 0.02, D noise 0.
+  double sum = 0.0, sum2 = 0.0;
+  for (long i = 0; i < 50; ++i) {
+    const Eigen::VectorXd a = movement(spec, plan, i), b = movement(spec, plan, 50 + i);
+    REQUIRE(a == movement(spec, plan, i));  // the same point twice: the same draw
+    REQUIRE(a[4] == base[4]);               // no duration noise at noise_duration 0
+    REQUIRE(a.head<4>() != base.head<4>());
+    REQUIRE(b[4] != base[4]);
+    const double z = (b[4] - base[4]) / 0.01;  // the duration's standard normal
+    sum += z;
+    sum2 += z * z;
+    // Point 100 + i has the stream of index 100 + i: twice the noise of the same normal
+    // draws as a spec whose index 100 + i is at noise 0.01.
+    const Eigen::VectorXd c = movement(spec, plan, 100 + i);
+    const auto low = spec_of(R"({"name": "noise", "from": 0.005, "to": 0.01, "count": 2},
+                                {"name": "noise_duration", "from": 0.0, "to": 0.01, "count": 2})",
+                             7);
+    const SweepPlan low_plan(low.parameters, low.sample);
+    const Eigen::VectorXd c1 = movement(low, low_plan, 100 + i);
+    for (int j = 0; j < 4; ++j) REQUIRE(c[j] - base[j] == Approx(2.0 * (c1[j] - base[j])).epsilon(1e-12));
+    // Another seed: other draws.
+    const auto other = spec_of(R"({"name": "noise", "from": 0.01, "to": 0.02, "count": 2},
+                                  {"name": "noise_duration", "from": 0.0, "to": 0.01, "count": 2})",
+                               8);
+    REQUIRE(movement(other, SweepPlan(other.parameters, other.sample), i) != a);
+  }
+  // Angle draws come first, so the angles at D-noise 0.01 equal those of the same index without it.
+  // Index 60 there: noise 0.02 and no duration noise; here: noise 0.01 and D noise 0.01.
+  const auto angles_only = spec_of(R"({"name": "noise", "from": 0.01, "to": 0.02, "count": 2})", 7);
+  const SweepPlan ao_plan(angles_only.parameters, angles_only.sample);
+  const Eigen::VectorXd ao = movement(angles_only, ao_plan, 60), here = movement(spec, plan, 60);
+  REQUIRE(ao[4] == base[4]);
+  for (int j = 0; j < 4; ++j) REQUIRE(ao[j] - base[j] == Approx(2.0 * (here[j] - base[j])).epsilon(1e-12));
+  REQUIRE(std::abs(sum / 50) < 0.6);         // 4.2 standard errors of a standard normal's mean
+  REQUIRE(std::abs(sum2 / 50 - 1.0) < 0.85);  // 4 standard errors of its variance
+  // The spec's checks: noise_duration >= 0.
+  REQUIRE_THROWS_AS(spec_of(R"({"name": "noise_duration", "from": -0.01, "to": 0.01, "count": 2})", 7), InputError);
+}

@@ -126,7 +126,8 @@ void check_physical_ranges(const std::vector<SweepParameter>& parameters, const 
   for (std::size_t i = 0; i < parameters.size(); ++i) {
     const SweepParameter& p = parameters[i];
     const bool positive = p.name == "mass" || p.name == "taper" || p.name == "gains_scale";
-    const bool non_negative = p.name == "stiffness" || p.name == "damping" || p.name == "noise";
+    const bool non_negative = p.name == "stiffness" || p.name == "damping" || p.name == "noise" ||
+                              p.name == "noise_duration";
     if ((positive && !(p.from > 0.0)) || (non_negative && !(p.from >= 0.0)))
       throw InputError(fmt::format("{}: field 'parameters[{}].from' {}: expected {} 0 for {}", source, i, p.from,
                                    positive ? ">" : ">=", p.name));
@@ -141,6 +142,7 @@ std::vector<std::string> sweepable_parameters(const SweepSpec& s) {
     const MovementSpace space = movement_space(s.task.kind, s.task.movement);
     names.insert(names.begin(), space.names.begin(), space.names.end());
     names.emplace_back("noise");
+    names.emplace_back("noise_duration");
     names.emplace_back("draw");
   }
   return names;

@@ -8,6 +8,9 @@
 //   - taper: the tip node's mass over the handle node's, masses geometric in between;
 //   - noise: motor noise, the standard deviation [rad] of a normal draw added
 //     to every joint angle of the movement, from the stream (seed, point index);
+//   - noise_duration: the same for every duration of the movement (D; D1 and
+//     D2_extra of the two-movement family) [s], drawn after the angles' from
+//     the same stream;
 //   - draw: a replicate number with no effect of its own (each point has its
 //     own noise stream): a grid over noise x draw repeats every noise level.
 #pragma once

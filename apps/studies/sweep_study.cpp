@@ -52,25 +52,34 @@ TaskSetupOptions point_task(const SweepSpec& s, const SweepPlan& plan, const Eig
   return t;
 }
 
-// The point's movement: the base with the swept movement parameters, then the motor noise.
-Eigen::VectorXd point_movement(const SweepSpec& s, const SweepPlan& plan, const WhipTask& task,
+}  // namespace
+
+Eigen::VectorXd sweep_point_movement(const SweepSpec& s, const SweepPlan& plan, const WhipTask& task,
                                const Eigen::VectorXd& values, long index) {
   Eigen::VectorXd x = s.base;
   const std::vector<std::string>& names = task.parameter_names();
-  double noise = 0.0;
+  double noise = 0.0, noise_duration = 0.0;
   for (std::size_t j = 0; j < plan.parameters().size(); ++j) {
     const std::string& name = plan.parameters()[j].name;
     const auto it = std::find(names.begin(), names.end(), name);
     if (it != names.end()) x[it - names.begin()] = values[static_cast<Eigen::Index>(j)];
     if (name == "noise") noise = values[static_cast<Eigen::Index>(j)];
+    if (name == "noise_duration") noise_duration = values[static_cast<Eigen::Index>(j)];
   }
-  if (noise > 0.0) {
+  if (noise > 0.0 || noise_duration > 0.0) {
+    // One stream per point: first a normal for every angle, then one for every
+    // duration, so that each draw depends on (seed, point index) alone.
     KeyedRandom r(s.seed ^ kNoiseKey, static_cast<std::uint64_t>(index));
     for (std::size_t i = 0; i < names.size(); ++i)
       if (names[i].rfind("phi", 0) == 0) x[static_cast<Eigen::Index>(i)] += noise * r.normal();
+    if (noise_duration > 0.0)
+      for (std::size_t i = 0; i < names.size(); ++i)
+        if (names[i].rfind("D", 0) == 0) x[static_cast<Eigen::Index>(i)] += noise_duration * r.normal();
   }
   return x;
 }
+
+namespace {
 
 void put_evaluation(json& rec, const TaskEvaluation& e) {
   rec["ok"] = e.ok;
@@ -88,7 +97,7 @@ json run_sweep_point(const SweepSpec& s, const SweepPlan& plan, long index) {
   json rec = {{"index", index}, {"values", as_vector(values)}};
   const TaskSetup setup = make_task(point_task(s, plan, values));
   if (s.point == SweepPointKind::evaluate) {
-    put_evaluation(rec, setup.task->evaluate(point_movement(s, plan, *setup.task, values, index)));
+    put_evaluation(rec, setup.task->evaluate(sweep_point_movement(s, plan, *setup.task, values, index)));
   } else {
     TaskOptimizationOptions o;
     o.optimizer = s.optimizer;

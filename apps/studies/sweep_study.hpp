@@ -22,6 +22,11 @@ namespace whip::studies {
 // message when it failed; optimize points also params, evaluations,
 // failed_evaluations; wall_s).
 nlohmann::json run_sweep_point(const SweepSpec& spec, const SweepPlan& plan, long index);
+// An evaluate point's movement: the spec's base with the point's movement
+// parameters, plus the motor noise (noise on every angle, noise_duration on
+// every duration) from the stream (seed, point index) alone.
+Eigen::VectorXd sweep_point_movement(const SweepSpec& spec, const SweepPlan& plan, const WhipTask& task,
+                                     const Eigen::VectorXd& values, long index);
 
 struct SweepRunOptions {
   std::string out_dir;
