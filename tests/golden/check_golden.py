@@ -30,6 +30,11 @@ Outputs a later issue may change on purpose (re-record them with --update in tha
   - issue 15 (direction node): info may gain a node_joint key; hinge2 models keep every value;
   - issue 22 (one CLI vocabulary): renamed options change the recorded command lines; re-record
     with the new spelling and check that the outputs are unchanged.
+  - issue 19 (tip-speed objective): evaluate gained objective, tip_speed_max and t_tip_speed_max,
+    optimize gained objective; the four evaluate_* and two optimize_* records were re-recorded
+    for those keys alone (every other value, settings_hash included, unchanged: the L* objective
+    adds nothing to the settings text). Independent evidence for the new numbers: the Catch2 test
+    test_tip_speed.cpp (trajectory CSV's body-velocity tip speeds).
 """
 import json
 import os
