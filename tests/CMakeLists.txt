@@ -53,6 +53,9 @@ if(TARGET whip)
   # Bad input everywhere (issue 23): >= 60 cases, exit code, one error line naming the value, no output left.
   add_test(NAME cli_bad_input COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.py $<TARGET_FILE:whip>)
   set_tests_properties(cli_bad_input PROPERTIES TIMEOUT 600)
+  # One CLI vocabulary (issue 22): --help, --json, --quiet on every command; shared options alike everywhere.
+  add_test(NAME cli_vocabulary COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_vocabulary.py $<TARGET_FILE:whip>)
+  set_tests_properties(cli_vocabulary PROPERTIES TIMEOUT 300)
   # SIGINT / SIGTERM stop optimize, landscape and sweep cleanly (issue 23).
   add_test(NAME cli_interrupt COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_interrupt.sh $<TARGET_FILE:whip>
                                       ${PROJECT_SOURCE_DIR}/data/sweeps/small_landscape.json)
@@ -65,6 +68,15 @@ if(TARGET whip)
   add_test(NAME cli_movement COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_movement.sh $<TARGET_FILE:whip>)
   # The results table (docs/results.md) reproduces from data/movements/best_known.json to 1e-9 m.
   add_test(NAME cli_results_reproduce COMMAND whip results --check --tolerance 1e-9)
+  # The equal-budget comparison (docs/results.md) reproduces from data/movements/equal_budget.json to 1e-9 m,
+  # and its scripts (results-runs.sh: same search per family, resume; results-equal-budget.py) on a tiny budget.
+  add_test(NAME cli_results_equal_budget COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/results-equal-budget.py
+                                                 --check --whip $<TARGET_FILE:whip>)
+  add_test(NAME cli_results_runs COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_results_runs.sh ${PROJECT_SOURCE_DIR}
+                                         ${PROJECT_BINARY_DIR})
+  # The plot scripts of docs/results.md's figures on a trajectory CSV (python3-matplotlib).
+  add_test(NAME plot_submovements COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/plot_submovements.sh $<TARGET_FILE:whip>
+                                          ${PROJECT_SOURCE_DIR})
   # MJCF import and `whip animate` (python3-matplotlib, python3-pil; ffmpeg optional).
   add_test(NAME cli_mjcf_animate
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_mjcf_animate.sh $<TARGET_FILE:whip> ${CMAKE_CURRENT_SOURCE_DIR}/data)

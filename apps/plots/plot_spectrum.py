@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Figure 5-2 from `whip spectrum --plot`: per damping b (one column each) the
 N-th relative joint angle over the whole record (the analysed segment shaded)
 and the power spectrum of the segment: the Hann-windowed, zero-padded
@@ -6,11 +6,12 @@ spectrum as a line, the raw unpadded 1/T bins as dots, the linear modes'
 frequencies as dotted lines.
 
     whip spectrum --nodes 3 --length 0.1 --mass 0.02 --stiffness 0.05 --dampings 0,0.0005,0.001 --plot out/spectrum
-    python3 apps/plots/plot_spectrum.py out/spectrum/spectrum_data.json --out out/spectrum/spectrum.png
+    /usr/bin/python3 apps/plots/plot_spectrum.py out/spectrum/spectrum_data.json --out out/spectrum/spectrum.png
 
 Needs python3-matplotlib (Debian; where pyenv shadows it, run /usr/bin/python3).
 """
 import argparse
+import os
 import csv
 import json
 
@@ -35,10 +36,12 @@ def main():
         d = json.load(f)
     runs = d["runs"]
     seg = d["segment"]
-    fig, axes = plt.subplots(2, len(runs), figsize=(4.8 * len(runs), 7), squeeze=False)
+    # Three rows: the whole signal (the kick sets its scale), the analysed segment on its own scale
+    # (hidden behind the kick in the first row), and its spectrum.
+    fig, axes = plt.subplots(3, len(runs), figsize=(4.8 * len(runs), 10), squeeze=False)
     for i, r in enumerate(runs):
         t, q = columns(r["files"]["series"])
-        top, bottom = axes[0][i], axes[1][i]
+        top, middle, bottom = axes[0][i], axes[1][i], axes[2][i]
         top.plot(t, q, lw=0.4)
         top.axvspan(seg[0], seg[1], color="orange", alpha=0.15, label=f"segment {seg[0]:g}-{seg[1]:g} s")
         top.set_xlabel("time [s]")
@@ -46,6 +49,12 @@ def main():
         top.set_title(f"b = {r['damping']:g} N m s/rad")
         top.legend(fontsize=8, loc="upper right")
         top.grid(alpha=0.3)
+        inside = [(x, y) for x, y in zip(t, q) if seg[0] <= x <= seg[1]]
+        middle.plot([x for x, _ in inside], [y for _, y in inside], lw=0.5, color="tab:orange")
+        middle.set_xlabel("time [s]")
+        middle.set_ylabel(f"{d['signal'].split()[0]} [rad]")
+        middle.set_title(f"the analysed segment {seg[0]:g}-{seg[1]:g} s, enlarged", fontsize=9)
+        middle.grid(alpha=0.3)
 
         f, amp = columns(r["files"]["spectrum"])
         fr, ampr = columns(r["files"]["raw"])
@@ -67,6 +76,7 @@ def main():
         bottom.grid(alpha=0.3)
     fig.suptitle(f"{d['description']}: eq. 4.1 excitation, {d['integrator']} h = {d['dt']:g} s", fontsize=9)
     fig.tight_layout()
+    os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)  # out/... need not exist
     fig.savefig(a.out, dpi=120)
     print(a.out)
 

@@ -1,10 +1,10 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """The joint-space zero-torque trajectory of a `two` movement with both
 submovements dashed, as in thesis figure 2-2 (eq. 2.2, m = 2).
 
     whip evaluate --task planar --whip long --movement two --params=P \\
         --trajectory out/long_two.csv --trajectory-rate 500
-    python3 apps/plots/plot_submovements.py out/long_two.csv --params=P --out two.png
+    /usr/bin/python3 apps/plots/plot_submovements.py out/long_two.csv --params=P --out two.png
 
 Top row: phi_j(t) per joint (solid, from the CSV's phi_j columns) and each
 submovement's contribution phi_ji + Delta_kj s_k(t) (dashed). Bottom row: the
@@ -14,6 +14,7 @@ D1, b2_frac, D2_extra; --t0 the movement start (default 0.1 s).
 Needs python3-matplotlib (Debian; where pyenv shadows it, run /usr/bin/python3).
 """
 import argparse
+import os
 import csv
 
 import matplotlib
@@ -47,7 +48,8 @@ def main():
     phi_i, phi_m, phi_f = x[:n], x[n:2 * n], x[2 * n:3 * n]
     d1, b2, d2 = x[3 * n], x[3 * n + 1] * x[3 * n], x[3 * n] * (1 - x[3 * n + 1]) + x[3 * n + 2]
     end = a.end if a.end is not None else a.t0 + max(d1, b2 + d2) + 0.3
-    rows = list(csv.DictReader(open(a.csv)))
+    with open(a.csv) as f:  # lines starting with '#' (the provenance) are skipped, as in whip_trajectory.py
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
     t = [float(r["t"]) for r in rows if float(r["t"]) <= end]
     fig, ax = plt.subplots(2, n, figsize=(4.2 * n, 6.0), squeeze=False, sharex=True)
     for j in range(n):
@@ -72,6 +74,7 @@ def main():
     if a.title:
         fig.suptitle(a.title)
     fig.tight_layout()
+    os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)  # out/... need not exist
     fig.savefig(a.out, dpi=120)
 
 
