@@ -33,6 +33,8 @@ void validate(const std::vector<SweepParameter>& parameters, const SweepSample& 
   for (const SweepParameter& p : parameters) {
     if (!std::isfinite(p.from) || !std::isfinite(p.to) || p.from > p.to)
       throw InputError(fmt::format("parameter '{}' range [{}, {}]: expected finite from <= to", p.name, p.from, p.to));
+    if (p.log && !(p.from > 0.0))
+      throw InputError(fmt::format("parameter '{}' from {}: expected > 0 for log spacing", p.name, p.from));
     if (sample.kind == SampleKind::grid && p.count < 1)
       throw InputError(fmt::format("parameter '{}' count {}: expected an integer >= 1 (grid values)", p.name, p.count));
     if (sample.kind == SampleKind::grid && p.count > 1 && p.from == p.to)
@@ -47,8 +49,14 @@ void validate(const std::vector<SweepParameter>& parameters, const SweepSample& 
   if (n > limit) throw InputError(fmt::format("the grid has {:g} points: expected at most {:g}", n, limit));
 }
 
+// The value a fraction t in [0, 1] along the parameter's range: linear, or geometric (log spacing).
+double along(const SweepParameter& p, double t) {
+  if (p.log) return t == 1.0 ? p.to : p.from * std::pow(p.to / p.from, t);
+  return p.from + (p.to - p.from) * t;
+}
+
 double grid_value(const SweepParameter& p, long k) {
-  return p.count == 1 ? p.from : p.from + (p.to - p.from) * static_cast<double>(k) / (p.count - 1);
+  return p.count == 1 ? p.from : along(p, static_cast<double>(k) / (p.count - 1));
 }
 
 // A permutation of 0..n-1 (Fisher-Yates) from the stream (seed, parameter j).
@@ -96,7 +104,7 @@ Eigen::VectorXd SweepPlan::point(long index) const {
     if (sample_.kind == SampleKind::latin_hypercube)
       u = (static_cast<double>(strata_[static_cast<std::size_t>(j)][static_cast<std::size_t>(index)]) + u) /
           static_cast<double>(size_);
-    x[j] = p.from + (p.to - p.from) * u;
+    x[j] = along(p, u);
   }
   return x;
 }

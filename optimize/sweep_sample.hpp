@@ -15,6 +15,7 @@ struct SweepParameter {
   std::string name;
   double from = 0.0, to = 0.0;  // the range, both ends included (from <= to)
   int count = 0;                // grid: the number of values (>= 1); ignored by the samples
+  bool log = false;             // log spacing: geometric grid values, log-uniform samples (from > 0)
 };
 
 enum class SampleKind { grid, latin_hypercube, random };
@@ -39,6 +40,7 @@ class SweepPlan {
   // varies slowest; value k of n is from + (to - from) k / (n - 1). Samples:
   // from + (to - from) u, u from the stream (seed, index); a Latin hypercube
   // puts u in the point's stratum, (s + u) / n, s a permutation per parameter.
+  // A log-spaced parameter takes from (to / from)^t for the same fraction t.
   Eigen::VectorXd point(long index) const;
   const std::vector<SweepParameter>& parameters() const { return parameters_; }
   const SweepSample& sample() const { return sample_; }

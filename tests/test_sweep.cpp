@@ -69,6 +69,23 @@ TEST_CASE("sweep points: the grid's order, the Latin hypercube's strata, seeded 
   REQUIRE(std::abs(mean - 2.5) < 0.03);  // 3.3 standard errors of a uniform's mean (0.0091)
 }
 
+TEST_CASE("log spacing: geometric grid values, log-uniform samples", "[sweep]") {
+  SweepParameter c{"gains_scale", 0.1, 10.0, 13};
+  c.log = true;
+  const SweepPlan grid({c}, {});
+  REQUIRE(grid.point(0)[0] == 0.1);
+  REQUIRE(grid.point(12)[0] == 10.0);
+  REQUIRE(std::abs(grid.point(6)[0] - 1.0) < 1e-15);                                  // the geometric middle
+  for (long k = 1; k < 13; ++k)                                                      // a constant ratio, 10^(1/6)
+    REQUIRE(std::abs(grid.point(k)[0] / grid.point(k - 1)[0] - std::pow(10.0, 1.0 / 6.0)) < 1e-13);
+  const SweepPlan lhs({c}, {SampleKind::latin_hypercube, 40, 2});
+  std::set<long> strata;  // one point in each of the 40 equal strata of log c
+  for (long i = 0; i < 40; ++i) strata.insert(static_cast<long>(std::floor((std::log10(lhs.point(i)[0]) + 1.0) / 2.0 * 40)));
+  REQUIRE(strata.size() == 40);
+  c.from = 0.0;
+  REQUIRE_THROWS_WITH(SweepPlan({c}, {}), Catch::Contains("from 0: expected > 0 for log spacing"));
+}
+
 TEST_CASE("keyed random streams: independent of one another, standard normals", "[sweep]") {
   KeyedRandom a(1, 0), b(1, 1), a2(1, 0);
   REQUIRE(a.next() == a2.next());
@@ -107,6 +124,10 @@ TEST_CASE("a sweep spec's errors name the field", "[sweep]") {
                Catch::Contains("expected > 0 for mass"));
   REQUIRE_THAT(error("{" + task + R"(, "point": "optimize", "parameters": [{"name": "D", "from": 0, "to": 1, "count": 2}]})"),
                Catch::Contains("'D' is unknown"));  // an optimisation searches the movement itself
+  REQUIRE_THAT(error("{" + task + R"(, "parameters": [{"name": "D", "from": 0.5, "to": 1, "count": 2, "spacing": "exp"}]})"),
+               Catch::Contains("field 'parameters[0].spacing' 'exp': expected linear or log"));
+  REQUIRE_THAT(error("{" + task + R"(, "parameters": [{"name": "phi_1f", "from": -1, "to": 1, "count": 2, "spacing": "log"}]})"),
+               Catch::Contains("field 'parameters[0].from' -1: expected > 0 for log spacing"));
   REQUIRE_THAT(error(R"({"parameters": []})"), Catch::Contains("field 'task' is missing"));
   REQUIRE_THAT(error("{" + task + R"(, "sample": {"kind": "lhs", "count": 0}, "parameters": [{"name": "D", "from": 0, "to": 1}]})"),
                Catch::Contains("sample count 0"));

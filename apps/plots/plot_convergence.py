@@ -11,7 +11,9 @@ figures C-1 to C-3 from `whip compare-optimizers --out DIR`.
 Each argument is an evaluations.csv, a convergence.csv, or a directory holding one.
 evaluations.csv: one panel per run, L per evaluation (dots) and the best so far (line),
 titled with the task, the whip and the algorithm of the run (from the best.json beside it);
---threshold 0.05 shades L < 0.05 m as figure 7-11 does. convergence.csv: one panel per
+--threshold 0.05 shades L < 0.05 m as figure 7-11 does; with --parameters, figure 7-11's
+lower half too: each movement parameter of the evaluations with L below the threshold,
+against the optimiser's bounds (shaded, from data/movements/bounds.json). convergence.csv: one panel per
 whip, one colour per algorithm: the best L so far, the mean over the seeds as a line
 and their min..max as a band (--raw: each run's L per evaluation instead;
 --seed S: only seed S, as the thesis ran one seed; DIRECT-L and AGS are seed 0).
@@ -90,6 +92,44 @@ def plot_evaluations(ax, path, label, args):
     ax.legend(loc="upper center", fontsize=8)
 
 
+def family_bounds(names, path):
+    """The optimiser's box for these parameter names: the family in bounds.json whose names they are."""
+    with open(path) as f:
+        bounds = json.load(f)
+    for task in ("planar", "spatial"):
+        for family, box in bounds.get(task, {}).items():
+            if isinstance(box, dict) and box.get("names") == names:
+                return np.array(box["lower"]), np.array(box["upper"])
+    raise SystemExit(f"{path}: no movement family has the parameters {', '.join(names)}")
+
+
+def plot_parameters(fig, grid, path, args):
+    """Figure 7-11 (bottom): every parameter of the evaluations with L < threshold, on the bounds' scale."""
+    rows = read_rows(path)
+    header = list(rows[0].keys())
+    names = header[header.index("index") + 1:header.index("L")]
+    lower, upper = family_bounds(names, args.bounds)
+    L = np.array([float(r["L"]) for r in rows])
+    near = L < args.threshold
+    if not near.any():
+        raise SystemExit(f"{path}: no evaluation has L < {args.threshold} m")
+    rng = np.random.default_rng(0)  # the horizontal jitter only
+    for j, name in enumerate(names):
+        ax = fig.add_subplot(grid[j])
+        v = np.array([float(r[name]) for r in rows])[near]
+        ax.axhspan(lower[j], upper[j], color="0.85", zorder=0, label="bounds")
+        ax.plot(rng.uniform(-0.25, 0.25, v.size), v, ".", ms=3, color="tab:green", alpha=0.7)
+        ax.boxplot(v, positions=[0], widths=0.6, showfliers=False)
+        pad = 0.05 * (upper[j] - lower[j])
+        ax.set_ylim(lower[j] - pad, upper[j] + pad)
+        ax.set_xlim(-0.6, 0.6)
+        ax.set_xticks([])
+        ax.set_title(f"{name}\n{v.mean():.3f} ± {v.std(ddof=1) if v.size > 1 else 0:.3f}", fontsize=8)
+        ax.tick_params(labelsize=7)
+    fig.text(0.5, 0.03, f"the {int(near.sum())} evaluations with L < {args.threshold} m: each parameter against "
+             "the optimiser's bounds (grey)", ha="center", va="bottom", fontsize=8)
+
+
 def plot_comparison(path, args):
     rows = read_rows(path)
     runs = OrderedDict()  # whip -> algorithm -> seed -> (k, L, best)
@@ -166,6 +206,12 @@ def main():
     p.add_argument("--seed", type=int, help="comparison: only this seed (the deterministic algorithms' runs are seed 0)")
     p.add_argument("--log", action="store_true", help="logarithmic L axis")
     p.add_argument("--ymax", type=float, help="upper limit of the L axis")
+    p.add_argument("--parameters", action="store_true",
+                   help="with --threshold and one evaluations.csv: figure 7-11's lower half, the parameters of "
+                        "the evaluations below the threshold against the bounds")
+    p.add_argument("--bounds", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "data",
+                                                    "movements", "bounds.json"),
+                   help="the movement families' bounds (default: the repository's data/movements/bounds.json)")
     p.add_argument("--dpi", type=int, default=120)
     args = p.parse_args()
 
@@ -175,6 +221,18 @@ def main():
         if len(paths) != 1:
             raise SystemExit("give one convergence.csv at a time")
         fig = plot_comparison(paths[0], args)
+    elif args.parameters:
+        if len(paths) != 1 or not args.threshold:
+            raise SystemExit("--parameters needs one evaluations.csv and --threshold")
+        label = args.labels or run_title(paths[0]) or os.path.basename(os.path.dirname(os.path.abspath(paths[0])))
+        n = len([h for h in headers[0][headers[0].index("index") + 1:headers[0].index("L")]])
+        fig = plt.figure(figsize=(max(8, 1.6 * n), 7.2))
+        outer = fig.add_gridspec(2, 1, height_ratios=[1.0, 1.1], hspace=0.35)
+        ax = fig.add_subplot(outer[0])
+        plot_evaluations(ax, paths[0], label, args)
+        ax.grid(alpha=0.3)
+        ax.set_xlabel("evaluation")
+        plot_parameters(fig, outer[1].subgridspec(1, n, wspace=0.6), paths[0], args)
     else:
         labels = args.labels.split(",") if args.labels else [
             run_title(x) or os.path.basename(os.path.dirname(os.path.abspath(x))) for x in paths]
@@ -183,7 +241,8 @@ def main():
             plot_evaluations(ax, path, label, args)
             ax.grid(alpha=0.3)
         axes[-1, 0].set_xlabel("evaluation")
-    fig.tight_layout()
+    if not args.parameters:
+        fig.tight_layout()
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)  # out/... need not exist
     fig.savefig(args.out, dpi=args.dpi)
     print(f"wrote {args.out}")

@@ -103,7 +103,7 @@ void parse_parameters(const json& list, SweepSpec& s, const Fields& top) {
   std::set<std::string> seen;
   for (std::size_t i = 0; i < list.size(); ++i) {
     const Fields f(list[i], fmt::format("parameters[{}]", i), top.source());
-    f.allow({"name", "from", "to", "count"});
+    f.allow({"name", "from", "to", "count", "spacing"});
     SweepParameter p;
     p.name = f.text("name", "");
     if (p.name.empty()) f.at("name");
@@ -117,6 +117,11 @@ void parse_parameters(const json& list, SweepSpec& s, const Fields& top) {
     const long count = f.integer("count", 0);
     if (grid && count < 1) f.fail("count", fmt::format("{}: expected an integer >= 1", count));
     p.count = static_cast<int>(count);
+    const std::string spacing = f.text("spacing", "linear");
+    if (spacing != "linear" && spacing != "log")
+      f.fail("spacing", fmt::format("'{}': expected linear or log", spacing));
+    p.log = spacing == "log";
+    if (p.log && !(p.from > 0.0)) f.fail("from", fmt::format("{}: expected > 0 for log spacing", p.from));
     s.parameters.push_back(p);
   }
 }
