@@ -95,7 +95,8 @@ group_convergence() {  # convergence_direct_l, convergence_short_threshold: figu
   "$py" $plots/plot_convergence.py "$data/short" "$data/medium" "$data/long" \
     --labels "short whip (DIRECT-L),medium whip (DIRECT-L),long whip (DIRECT-L)" --ymax 1.0 \
     --out $fig/convergence_direct_l.png
-  "$py" $plots/plot_convergence.py "$data/short" --threshold 0.05 --ymax 0.3 --out $fig/convergence_short_threshold.png
+  "$py" $plots/plot_convergence.py "$data/short" --threshold 0.05 --ymax 0.3 --parameters \
+    --out $fig/convergence_short_threshold.png
 }
 
 group_timelapse() {  # timelapse_short, timelapse_short_strip, timelapse_fitted: figures 7-9, 7-14 (seconds)
