@@ -179,6 +179,23 @@ TEST_CASE("a sweep on 1 and 3 threads, and one resumed after a torn record, give
   REQUIRE(resumed.points == 12);
   REQUIRE(untimed(root / "one" / "table.csv") == untimed(root / "three" / "table.csv"));
   REQUIRE(resumed.L_min == one.L_min);
+
+  // --limit: chunks of 5 points, each resumed, until the table is written; the same table.
+  studies::SweepRunOptions chunk;
+  chunk.out_dir = (root / "chunks").string();
+  chunk.limit = 5;
+  const studies::SweepSummary first = studies::run_sweep(spec, chunk, engine);
+  REQUIRE(first.remaining == 7);
+  REQUIRE(first.ok + first.failed == 5);
+  REQUIRE_FALSE(fs::exists(root / "chunks" / "table.csv"));
+  chunk.resume = true;
+  REQUIRE(studies::run_sweep(spec, chunk, engine).remaining == 2);
+  const studies::SweepSummary last = studies::run_sweep(spec, chunk, engine);
+  REQUIRE(last.remaining == 0);
+  REQUIRE(last.skipped == 10);
+  REQUIRE(untimed(root / "one" / "table.csv") == untimed(root / "chunks" / "table.csv"));
+  chunk.limit = -1;
+  REQUIRE_THROWS_WITH(studies::run_sweep(spec, chunk, engine), Catch::Contains("limit -1: expected an integer >= 0"));
   fs::remove_all(root);
 }
 

@@ -49,6 +49,15 @@ void print(const studies::SweepSummary& s, const studies::SweepSpec& spec, const
   }
   fmt::print("{} points ({} skipped, with records before this run): {} ok, {} failed; {:.1f} s of point time\n",
              s.points, s.skipped, s.ok, s.failed, s.point_seconds);
+  if (s.remaining > 0) {
+    fmt::print("{} points have no record yet (--limit): run the same command with --resume to go on; the table is "
+               "written when every point has one\n",
+               s.remaining);
+    if (s.argmin >= 0)
+      fmt::print("so far: L* min {:.6f} m at point {}, mean {:.6f} m, max {:.6f} m\n", s.L_min, s.argmin, s.L_mean,
+                 s.L_max);
+    return;
+  }
   if (s.argmin >= 0)
     fmt::print("L* min {:.6f} m at point {}, mean {:.6f} m, max {:.6f} m; table {}/table.csv\n", s.L_min, s.argmin,
                s.L_mean, s.L_max, dir);
@@ -62,7 +71,7 @@ int exit_code_of(const std::exception& e) {
 }
 
 const FlagNames& sweep_flags() {
-  static const FlagNames f = {{"output folder", "--out"}, {"threads", "--threads"}};
+  static const FlagNames f = {{"output folder", "--out"}, {"threads", "--threads"}, {"limit", "--limit"}};
   return f;
 }
 
@@ -103,6 +112,10 @@ void register_sweep(CLI::App& app) {
   sub->add_option("--out", o->run.out_dir, "Folder of the records, the table and the summary")->type_name("DIR");
   sub->add_option("--threads", o->run.threads, "Worker threads per process (default 1; 0: all cores)");
   sub->add_flag("--resume", o->run.resume, "Skip the points with a complete record in DIR");
+  sub->add_option("--limit", o->run.limit,
+                  "Run at most N of the points without a record, the first in point order (a trial, or one chunk "
+                  "that --resume continues; default 0: all); the table is written once every point has a record")
+      ->type_name("N");
   sub->add_option("--merge", o->merge, "Only merge DIR's records into its table")->type_name("DIR");
   add_json_flag(*sub, o->json, "{points, done, failed, best, ...} (the summary)");
   add_quiet_flag(*sub, o->quiet);

@@ -78,9 +78,18 @@ json SweepSummary::to_json(const std::vector<SweepParameter>& parameters) const 
   json values = json::object();
   for (std::size_t j = 0; j < parameters.size() && argmin >= 0; ++j)
     values[parameters[j].name] = argmin_values[static_cast<Eigen::Index>(j)];
-  return {{"points", points}, {"ok", ok},         {"failed", failed}, {"skipped", skipped},
+  return {{"points", points}, {"ok", ok},         {"failed", failed}, {"skipped", skipped}, {"remaining", remaining},
           {"L_min", L_min},   {"L_mean", L_mean}, {"L_max", L_max},   {"argmin_index", argmin},
           {"argmin", values}, {"point_seconds", point_seconds}};
+}
+
+SweepSummary sweep_records_summary(const std::string& dir) {
+  const SweepSpec spec = load_sweep_spec((fs::path(dir) / "spec.json").string());
+  const SweepPlan plan(spec.parameters, spec.sample);
+  const SweepRecords recs = read_sweep_records(dir, plan.size());
+  SweepSummary s = summarise(recs, plan.size(), plan);
+  s.remaining = plan.size() - static_cast<long>(recs.by_index.size());
+  return s;
 }
 
 SweepSummary merge_sweep(const std::string& dir) {

@@ -124,6 +124,9 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepRunOptions& o, SweepEng
   std::vector<long> todo;
   for (long i = 0; i < plan.size(); ++i)
     if (!done.by_index.count(i)) todo.push_back(i);
+  if (o.limit < 0) throw InputError(fmt::format("limit {}: expected an integer >= 0 (0: every point)", o.limit));
+  const bool limited = o.limit > 0 && static_cast<long>(todo.size()) > o.limit;
+  if (limited) todo.resize(static_cast<std::size_t>(o.limit));
   PointRunOptions run;
   run.todo = std::move(todo);
   run.threads = o.threads == 0 ? hardware_threads() : o.threads;
@@ -134,7 +137,7 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepRunOptions& o, SweepEng
   throw_if_interrupted(fmt::format("the sweep stopped; its records are kept in '{}' (resume it)", o.out_dir));
   engine.barrier();
   if (engine.rank() != 0) return {};
-  SweepSummary s = merge_sweep(o.out_dir);
+  SweepSummary s = limited ? sweep_records_summary(o.out_dir) : merge_sweep(o.out_dir);
   s.skipped = static_cast<long>(done.by_index.size());
   return s;
 }

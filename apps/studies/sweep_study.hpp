@@ -32,6 +32,10 @@ struct SweepRunOptions {
   std::string out_dir;
   bool resume = false;  // skip the points with a complete record (otherwise DIR must hold none)
   int threads = 1;      // per rank; 0: all hardware threads
+  // > 0: run at most this many of the points without a record (the first in point order:
+  // a trial, or one time-boxed chunk of a long sweep that --resume continues); the table
+  // is merged only once every point has a record.
+  long limit = 0;
   // On rank 0: (points handed out so far in this run, points to run in this run).
   std::function<void(long done, long total)> progress;
 };
@@ -39,6 +43,7 @@ struct SweepRunOptions {
 struct SweepSummary {
   long points = 0, ok = 0, failed = 0;
   long skipped = 0;  // points with a record before this run (resume)
+  long remaining = 0;  // points still without a record (a --limit run); no table is merged then
   double L_min = 0.0, L_mean = 0.0, L_max = 0.0;
   long argmin = -1;
   Eigen::VectorXd argmin_values;
@@ -51,5 +56,7 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepRunOptions& options, Sw
 // The merge of DIR alone (its spec.json and records/): throws InputError when
 // a point has no record.
 SweepSummary merge_sweep(const std::string& out_dir);
+// The summary of DIR's records so far, writing nothing (an unfinished sweep).
+SweepSummary sweep_records_summary(const std::string& out_dir);
 
 }  // namespace whip::studies
