@@ -18,37 +18,44 @@ Eigen::VectorXd neutral_configuration(const Model& model) {
   return q;
 }
 
-void integrate_configuration(const Model& model, Eigen::Ref<Eigen::VectorXd> q, const VectorRef& qd, double h) {
-  detail::check_size("integrate_configuration", "q", q.size(), "model.nq", model.nq);
-  detail::check_size("integrate_configuration", "qd", qd.size(), "model.nv", model.nv);
+namespace {
+
+// Each configuration block in joint order: a hinge's angle, or a direction
+// node's d (with its geometry computed from q).
+template <class Hinge, class Direction>
+void for_each_block(const Model& model, const double* q, Hinge&& hinge, Direction&& direction) {
   DirectionScratch ds;
   for (int i = 0; i < model.nv; ++i) {
     const Joint& j = model.joint[i];
     if (j.kind == joint_kind::direction_second) continue;
     if (j.kind == joint_kind::direction_first) {
-      direction_calc(q.data() + j.iq, ds);
-      q.segment<3>(j.iq) = direction_step(ds, qd[i], qd[i + 1], h);
+      direction_calc(q + j.iq, ds);
+      direction(j, i, ds);
     } else {
-      q[j.iq] += h * qd[i];
+      hinge(j, i);
     }
   }
+}
+
+}  // namespace
+
+void integrate_configuration(const Model& model, Eigen::Ref<Eigen::VectorXd> q, const VectorRef& qd, double h) {
+  detail::check_size("integrate_configuration", "q", q.size(), "model.nq", model.nq);
+  detail::check_size("integrate_configuration", "qd", qd.size(), "model.nv", model.nv);
+  for_each_block(
+      model, q.data(), [&](const Joint& j, int i) { q[j.iq] += h * qd[i]; },
+      [&](const Joint& j, int i, DirectionScratch& ds) { q.segment<3>(j.iq) = direction_step(ds, qd[i], qd[i + 1], h); });
 }
 
 void configuration_rate(const Model& model, const VectorRef& q, const VectorRef& qd, Eigen::Ref<Eigen::VectorXd> rate) {
   detail::check_size("configuration_rate", "q", q.size(), "model.nq", model.nq);
   detail::check_size("configuration_rate", "qd", qd.size(), "model.nv", model.nv);
   detail::check_size("configuration_rate", "rate", rate.size(), "model.nq", model.nq);
-  DirectionScratch ds;
-  for (int i = 0; i < model.nv; ++i) {
-    const Joint& j = model.joint[i];
-    if (j.kind == joint_kind::direction_second) continue;
-    if (j.kind == joint_kind::direction_first) {
-      direction_calc(q.data() + j.iq, ds);
-      rate.segment<3>(j.iq) = direction_rate(ds, qd[i], qd[i + 1]);
-    } else {
-      rate[j.iq] = qd[i];
-    }
-  }
+  for_each_block(
+      model, q.data(), [&](const Joint& j, int i) { rate[j.iq] = qd[i]; },
+      [&](const Joint& j, int i, DirectionScratch& ds) {
+        rate.segment<3>(j.iq) = direction_rate(ds, qd[i], qd[i + 1]);
+      });
 }
 
 void normalize_configuration(const Model& model, Eigen::Ref<Eigen::VectorXd> q) {

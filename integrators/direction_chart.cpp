@@ -5,7 +5,7 @@
 namespace whip {
 
 DirectionChart::DirectionChart(const Model& model, double max_angle)
-    : model_(&model), tan2_max_(std::tan(max_angle) * std::tan(max_angle)) {
+    : tan2_max_(std::tan(max_angle) * std::tan(max_angle)) {
   for (int i = 0; i < model.nv; ++i) {
     const Joint& j = model.joint[i];
     if (j.kind == joint_kind::direction_first) {

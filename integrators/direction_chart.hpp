@@ -41,7 +41,6 @@ class DirectionChart {
     Vec3 r = Vec3(0.0, 0.0, -1.0), t1 = Vec3::UnitX(), t2 = Vec3::UnitY();
   };
   void set_centre(Node& node, const Vec3& d);
-  const Model* model_;
   std::vector<Node> nodes_;
   std::vector<int> hinge_body_, hinge_iq_;
   double tan2_max_;

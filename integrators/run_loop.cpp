@@ -46,6 +46,7 @@ bool RunLoop::start(double t0, const VectorRef& q0, const VectorRef& qd0) {
   integ.reset(t0, q0, qd0);
   failed_ = false;
   failure_ = {};
+  checked_time_ = std::numeric_limits<double>::quiet_NaN();
   max_balance_ = 0.0;
   last_check_ = t0;
   if (!q0.allFinite() || !qd0.allFinite()) {
@@ -55,7 +56,8 @@ bool RunLoop::start(double t0, const VectorRef& q0, const VectorRef& qd0) {
     s.message = fmt::format("{} at t = {:.6f} s: non-finite initial state", integ.name(), t0);
     return fail(s);
   }
-  const Energy e = energy(integ.model(), data_, integ.q(), integ.qd());
+  const Energy& e = checked_ = energy(integ.model(), data_, integ.q(), integ.qd());
+  checked_time_ = t0;
   e0_ = e.total();
   scale0_ = gravity_scale_ + e.kinetic + e.spring;
   return true;
@@ -85,7 +87,8 @@ bool RunLoop::advance_to(double t_out, bool force_check) {
 bool RunLoop::check_balance() {
   const Integrator& integ = *integrator_;
   const double t = integ.time();
-  const Energy e = energy(integ.model(), data_, integ.q(), integ.qd());
+  const Energy& e = checked_ = energy(integ.model(), data_, integ.q(), integ.qd());
+  checked_time_ = t;
   const double r = e.total() - e0_ - integ.work();
   const double scale = scale0_ + integ.work_abs();
   if (!std::isfinite(r)) {  // a finite state of infinite energy (a huge q or qd)

@@ -19,10 +19,13 @@
 // A failure is reported as a NumericalFailure (core/error.hpp) naming the time,
 // the joint when known, and the cause. Nothing here allocates per step.
 #pragma once
+#include <limits>
+
 #include <Eigen/Core>
 
 #include "core/data.hpp"
 #include "core/error.hpp"
+#include "dynamics/energy.hpp"
 #include "integrators/integrator.hpp"
 
 namespace whip {
@@ -67,6 +70,9 @@ class RunLoop {
   const Integrator& integrator() const { return *integrator_; }
   // The workspace the balance used (forward kinematics at the last check).
   Data& data() { return data_; }
+  // The energies of the state at time t when the last check (or the start) was
+  // at t, computed into data(); null otherwise.
+  const Energy* checked_energy(double t) const { return t == checked_time_ ? &checked_ : nullptr; }
 
  private:
   bool fail(const StepStatus& s);
@@ -75,6 +81,8 @@ class RunLoop {
   DivergencePolicy policy_;
   Data data_;
   double gravity_scale_ = 0.0, e0_ = 0.0, scale0_ = 0.0, last_check_ = 0.0, max_balance_ = 0.0;
+  Energy checked_;
+  double checked_time_ = std::numeric_limits<double>::quiet_NaN();
   bool failed_ = false;
   NumericalFailure failure_;
 };

@@ -46,15 +46,18 @@ namespace {
 // included) and the tip in the world.
 class TrajectoryRecorder final : public RunObserver {
  public:
-  TrajectoryRecorder(const Model& model, const BaseMotion* base, Data& data, Trajectory& trajectory)
-      : model_(model), base_(base), data_(data), tr_(trajectory), mass_(total_mass(model)) {}
+  TrajectoryRecorder(const Model& model, const BaseMotion* base, const RunLoop& loop, Data& data, Trajectory& trajectory)
+      : model_(model), base_(base), loop_(loop), data_(data), tr_(trajectory), mass_(total_mass(model)) {}
   void observe(long /*j*/, const Integrator& integ) override {
     const double t = integ.time();
     const Eigen::VectorXd& q = integ.q();
     const Eigen::VectorXd& qd = integ.qd();
     const Vec3 pb = base_ ? base_->position(t) : Vec3::Zero();
     const Vec3 vb = base_ ? base_->velocity(t) : Vec3::Zero();
-    const Energy e = energy(model_, data_, q, qd, vb);  // also the kinematics of the tip below
+    // The balance check computed this sample's energies (and the kinematics of the tip below) into
+    // data_ already, the base at rest; a moving base needs them with its velocity.
+    const Energy* checked = base_ ? nullptr : loop_.checked_energy(t);
+    const Energy e = checked ? *checked : energy(model_, data_, q, qd, vb);
     const double gravity = e.gravity - mass_ * model_.gravity.dot(pb);
     auto row = tr_.samples.row(tr_.rows);
     row(0) = t;
@@ -72,6 +75,7 @@ class TrajectoryRecorder final : public RunObserver {
  private:
   const Model& model_;
   const BaseMotion* base_;
+  const RunLoop& loop_;
   Data& data_;
   Trajectory& tr_;
   double mass_;
@@ -95,7 +99,7 @@ SimulationResult Simulator::run(const VectorRef& q0, const VectorRef& qd0, const
   tr.q_names = configuration_names(model);
   tr.samples.resize(grid.count(), tr.cols());
   RunLoop loop(*integrator_, policy_);
-  TrajectoryRecorder recorder(model, base_.get(), loop.data(), tr);
+  TrajectoryRecorder recorder(model, base_.get(), loop, loop.data(), tr);
   const RunReport report = whip::run(loop, q0, qd0, grid, recorder);
   if (!report.ok) res.failure = report.failure;
   res.max_balance = report.max_balance;
