@@ -41,6 +41,12 @@ void add_model_options(CLI::App& app, ModelOptions& o) {
   text("--node-joint", o.node_joint, "KIND",
        "Spatial node: hinge2 (two hinges, default) or direction (the link direction, no gimbal singularity; "
        "implies --spatial)");
+  number("--taper", o.taper,
+         "Tapered whip: the tip node's mass over the handle node's, masses geometric in between at the same total "
+         "mass (core/taper.hpp)");
+  text("--taper-stiffness", o.taper_stiffness, "RULE",
+       "With --taper: uniform (k and b kept at every node, default) or mass-scaled (k and b scaled with each "
+       "node's mass)");
   number("--node-radius", o.node_radius, "Node sphere radius [m] (default 0 planar, 0.012 spatial)");
   text("--arm", o.arm, "KIND",
        "none (fixed pivot, first joint sprung; default), planar, planar-wrist (planar + wrist and hand, "

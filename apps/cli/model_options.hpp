@@ -1,7 +1,7 @@
 // The model options shared by every `whip` subcommand that needs a model:
 //   --whip short|medium|long|fitted  |  --model FILE  |  --nodes N --length L --mass M
 //   [--stiffness K] [--damping B] [--spatial] [--node-joint hinge2|direction] [--node-radius R]
-//   [--arm none|planar|planar-wrist|spatial]
+//   [--arm none|planar|planar-wrist|spatial] [--taper R] [--taper-stiffness uniform|mass-scaled]
 //   [--arm-joints K] [--strict] (MJCF model files, docs/mjcf-import.md)
 // Use in a subcommand:
 //   add_model_options(*sub, opts->model);          // when registering
@@ -30,6 +30,8 @@ struct ModelOptions {
   std::optional<std::string> arm;                          // --arm none|planar|planar-wrist|spatial
   std::optional<int> arm_joints;                           // --arm-joints K (MJCF files)
   bool strict = false;                                     // --strict: MJCF contacts are an error
+  std::optional<double> taper;                             // --taper R: m_N / m_1 at the same total mass
+  std::optional<std::string> taper_stiffness;              // --taper-stiffness RULE (core/taper.hpp)
 };
 
 // Largest --nodes accepted (protects against runaway allocations).
@@ -42,6 +44,7 @@ void add_model_options(CLI::App& app, ModelOptions& options);
 // The model the options describe. Explicit values override the preset's or the
 // model file's: --length/--mass/--stiffness/--damping set every node; --nodes
 // with a preset or file resizes the whip to N nodes, all with node 1's values.
+// --taper then tapers the resulting whip (core/taper.hpp) by --taper-stiffness's rule.
 // Throws whip::InputError (one line, naming the value) on bad or missing input.
 ModelConfig resolve_model(const ModelOptions& options);
 

@@ -10,6 +10,7 @@
 #include "apps/cli/model_options.hpp"
 #include "core/error.hpp"
 #include "core/mjcf_import.hpp"
+#include "core/taper.hpp"
 
 namespace whip::cli {
 namespace {
@@ -37,6 +38,10 @@ void check_options(const ModelOptions& o) {
   check_value(o.stiffness, "--stiffness", true);
   check_value(o.damping, "--damping", true);
   check_value(o.node_radius, "--node-radius", true);
+  check_value(o.taper, "--taper", false);
+  if (o.taper_stiffness && !o.taper) throw InputError("--taper-stiffness without --taper: expected --taper R too");
+  if (o.taper_stiffness && *o.taper_stiffness != "uniform" && *o.taper_stiffness != "mass-scaled")
+    throw InputError(fmt::format("--taper-stiffness {}: expected uniform or mass-scaled", *o.taper_stiffness));
   if ((o.arm_joints || o.strict) && !(o.model_file && is_mjcf_path(*o.model_file)))
     throw InputError(fmt::format("{}: expected an MJCF model file (--model FILE.xml)", o.arm_joints ? "--arm-joints" : "--strict"));
 }
@@ -118,6 +123,11 @@ ModelConfig resolve_model(const ModelOptions& o) {
     c.whip.node_radius = spatial ? default_spatial_node_radius : 0.0;
   else if (became_spatial && c.whip.node_radius == 0.0)
     c.whip.node_radius = default_spatial_node_radius;
+  if (o.taper) {
+    const std::string rule = o.taper_stiffness.value_or("uniform");
+    c.whip = tapered_whip(c.whip, *o.taper, parse_taper_stiffness(rule));
+    c.description += fmt::format(" (tapered: --taper {} --taper-stiffness {})", *o.taper, rule);
+  }
   c.whip.validate();
   return c;
 }

@@ -21,11 +21,16 @@ using nlohmann::json;
 
 std::string number(const json& v) { return v.is_number() ? fmt::format("{:.17g}", v.get<double>()) : ""; }
 
-std::string csv_row(const json& r, bool optimize) {
+// The tip-speed objective's table also has the peak speed and its time.
+bool has_tip_speed(const SweepSpec& spec) { return spec.task.objective == TaskObjectiveKind::tip_speed; }
+
+std::string csv_row(const json& r, bool optimize, bool speed) {
   std::vector<std::string> cells = {std::to_string(r.at("index").get<long>())};
   for (const json& v : r.at("values")) cells.push_back(number(v));
   for (const char* k : {"L_star", "t_star", "L_star_continuous"}) cells.push_back(number(r.at(k)));
   cells.emplace_back(r.at("ok").get<bool>() ? "1" : "0");
+  if (speed)  // a failed evaluation reports no speed: empty cells
+    for (const char* k : {"tip_speed_max", "t_tip_speed_max"}) cells.push_back(r.contains(k) ? number(r.at(k)) : "");
   if (optimize) {
     cells.push_back(std::to_string(r.at("evaluations").get<long>()));
     cells.push_back(std::to_string(r.at("failed_evaluations").get<long>()));
@@ -39,6 +44,8 @@ std::string csv_header(const SweepSpec& spec, bool optimize) {
   std::vector<std::string> cells = {"index"};
   for (const SweepParameter& p : spec.parameters) cells.push_back(p.name);
   for (const char* k : {"L_star", "t_star", "L_star_continuous", "ok"}) cells.emplace_back(k);
+  if (has_tip_speed(spec))
+    for (const char* k : {"tip_speed_max", "t_tip_speed_max"}) cells.emplace_back(k);
   if (optimize) {
     cells.emplace_back("evaluations");
     cells.emplace_back("failed_evaluations");
@@ -100,7 +107,7 @@ SweepSummary merge_sweep(const std::string& dir) {
   csv << csv_provenance_line(provenance) << csv_header(spec, optimize);
   json rows = json::array();
   for (const auto& [index, r] : recs.by_index) {
-    csv << csv_row(r, optimize);
+    csv << csv_row(r, optimize, has_tip_speed(spec));
     rows.push_back(r);
   }
   csv.commit();

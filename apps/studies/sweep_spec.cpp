@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/taper.hpp"
 #include "optimize/thesis_data.hpp"
 
 namespace whip::studies {
@@ -64,8 +65,19 @@ class Fields {
   std::string where_, source_;
 };
 
+// A named choice parsed by `parse`, its error naming the field.
+template <class Parse>
+auto parse_field(const Fields& f, const std::string& field, const std::string& value, Parse parse) {
+  try {
+    return parse(value);
+  } catch (const InputError& e) {
+    f.fail(field, e.what());
+  }
+}
+
 void parse_task(const Fields& f, SweepSpec& s) {
-  f.allow({"task", "whip", "target_index", "movement", "duration", "t0", "integrator", "dt"});
+  f.allow({"task", "whip", "target_index", "movement", "duration", "t0", "integrator", "dt",
+           "taper_stiffness"});
   const std::string kind = f.text("task", "planar");
   s.task.kind = parse_task_kind(kind);
   s.whip = f.text("whip", "fitted");
@@ -77,6 +89,7 @@ void parse_task(const Fields& f, SweepSpec& s) {
   s.task.integrator.kind = parse_integrator(f.text("integrator", "semi-implicit-euler"));
   s.task.integrator.dt = f.number("dt", 1e-4);
   s.task.integrator.validate();
+  s.taper_stiffness = parse_field(f, "taper_stiffness", f.text("taper_stiffness", "uniform"), parse_taper_stiffness);
 }
 
 Eigen::VectorXd parse_base(const json* base, const SweepSpec& s, const MovementSpace& space, const Fields& f) {
@@ -171,11 +184,12 @@ SweepSpec parse_sweep_spec(const std::string& text, const std::string& source) {
   s.base = parse_base(f.has("base") ? &f.at("base") : nullptr, s, space, f);
   if (f.has("optimizer")) {
     const Fields o(f.at("optimizer"), "optimizer", source);
-    o.allow({"algorithm", "evals", "seed"});
+    o.allow({"algorithm", "evals", "seed", "objective"});
     s.optimizer.algorithm = o.text("algorithm", s.optimizer.algorithm);
     s.optimizer.max_evaluations = static_cast<int>(o.integer("evals", s.optimizer.max_evaluations));
     s.optimizer.seed = static_cast<unsigned>(o.integer("seed", 0));
     s.optimizer.validate();
+    s.task.objective = parse_field(o, "objective", o.text("objective", "L-star"), parse_task_objective);
   }
   if (f.has("sample")) {
     const Fields o(f.at("sample"), "sample", source);

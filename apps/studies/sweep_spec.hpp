@@ -5,7 +5,9 @@
 //   - the movement's parameters (phi_1i, ..., D: optimize/movement.hpp);
 //   - gains_scale: the arm's impedance K and B scaled together (1: eq. 7.2 / 8.2);
 //   - stiffness, damping, mass: every node's k, b and m;
-//   - taper: the tip node's mass over the handle node's, masses geometric in between;
+//   - taper: the tip node's mass over the handle node's, masses geometric in
+//     between at the base whip's total mass, k and b by the task's
+//     "taper_stiffness" rule (core/taper.hpp: uniform or mass-scaled);
 //   - noise: motor noise, the standard deviation [rad] of a normal draw added
 //     to every joint angle of the movement, from the stream (seed, point index);
 //   - noise_duration: the same for every duration of the movement (D; D1 and
@@ -21,6 +23,7 @@
 #include <Eigen/Core>
 
 #include "apps/studies/task_study.hpp"
+#include "core/taper.hpp"
 #include "optimize/optimizer.hpp"
 #include "optimize/sweep_sample.hpp"
 
@@ -31,9 +34,10 @@ enum class SweepPointKind { evaluate, optimize };
 struct SweepSpec {
   TaskSetupOptions task;        // the base task; task.model is the preset's
   std::string whip = "fitted";  // the preset
+  TaperStiffness taper_stiffness = TaperStiffness::uniform;  // the `taper` parameter's k and b rule
   SweepPointKind point = SweepPointKind::evaluate;
   Eigen::VectorXd base;         // the movement where it is not swept (evaluate points)
-  OptimizerOptions optimizer;   // optimize points: the movement is searched
+  OptimizerOptions optimizer;   // optimize points: the movement is searched (for task.objective)
   std::vector<SweepParameter> parameters;
   SweepSample sample;
   std::uint64_t seed = 0;       // the noise streams

@@ -42,12 +42,7 @@ TaskSetupOptions point_task(const SweepSpec& s, const SweepPlan& plan, const Eig
     if (name == "mass") w.mass.assign(w.mass.size(), v);
     if (name == "taper") taper = v;
   }
-  if (taper) {  // m_i = m_1 taper^(i / (N - 1)): the tip's mass over the handle's is `taper`
-    const double m1 = w.mass.front();
-    const double n = static_cast<double>(w.mass.size());
-    for (std::size_t i = 0; i < w.mass.size(); ++i)
-      w.mass[i] = m1 * (n > 1 ? std::pow(*taper, static_cast<double>(i) / (n - 1)) : 1.0);
-  }
+  if (taper) w = tapered_whip(w, *taper, s.taper_stiffness);  // m_N / m_1 = taper at the same total mass
   w.validate();
   return t;
 }
@@ -86,6 +81,10 @@ void put_evaluation(json& rec, const TaskEvaluation& e) {
   rec["L_star"] = e.L_star;
   rec["t_star"] = e.t_star;
   rec["L_star_continuous"] = e.L_star_continuous;
+  if (e.ok && e.tip_speed_measured) {
+    rec["tip_speed_max"] = e.tip_speed_max;
+    rec["t_tip_speed_max"] = e.t_tip_speed_max;
+  }
   if (!e.ok) rec["message"] = e.message;
 }
 

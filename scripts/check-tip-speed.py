@@ -1,0 +1,100 @@
+#!/usr/bin/python3
+"""The h/2 check of the tapered-whip study (issue 19, docs/studies.md "Tapered whips and tip speed").
+
+    scripts/check-tip-speed.py out/studies/taper_tip_speed_uniform out/studies/taper_tip_speed_mass_scaled
+
+For every row of each merged sweep folder (DIR/spec.json and DIR/table.json, as `whip sweep`
+writes them; optimize points), re-evaluates the optimum with `whip evaluate --objective tip-speed
+--json` at the spec's step h and at h/2, with the point's whip (--whip, --taper,
+--taper-stiffness) and timing. Prints one line per row: the swept values, the speed and L* at h
+and at h/2, and the speed's relative difference. A row whose re-evaluation fails (a diverging
+run: the energy balance or the |qd| bound, docs/studies.md) or whose speeds differ by more than
+--tolerance (default 1 %) fails the check. With --json FILE, writes the rows there.
+
+Exit 0 when every row passes, 1 when any fails, 2 on bad input (a folder without a merged table).
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+
+# spec "task" field -> `whip evaluate` flag
+TASK_FLAGS = [("task", "--task"), ("whip", "--whip"), ("target_index", "--target-index"), ("movement", "--movement"),
+              ("duration", "--duration"), ("t0", "--t0"), ("integrator", "--integrator")]
+MODEL_PARAMETERS = {"taper": "--taper", "stiffness": "--stiffness", "damping": "--damping", "mass": "--mass"}
+
+
+def evaluate(whip, args):
+    p = subprocess.run([whip, "evaluate", "--objective", "tip-speed", "--json", *args], capture_output=True, text=True)
+    if p.returncode != 0:  # a diverging run exits non-zero with its cause on stderr
+        lines = (p.stderr or p.stdout).strip().splitlines()
+        return {"ok": False, "message": f"exit {p.returncode}: " + (lines[-1] if lines else "no output")}
+    out = json.loads(p.stdout)
+    out["ok"] = True
+    return out
+
+
+def check_folder(whip, folder, tolerance):
+    try:
+        with open(os.path.join(folder, "spec.json")) as f:
+            spec = json.load(f)
+        with open(os.path.join(folder, "table.json")) as f:
+            table = json.load(f)
+    except (OSError, ValueError) as e:
+        print(f"{folder}: {e}: expected a merged sweep folder (whip sweep ... --out {folder})", file=sys.stderr)
+        sys.exit(2)
+    task = spec["task"]
+    base = [flag + "=" + str(task[key]) for key, flag in TASK_FLAGS if key in task]
+    if "taper_stiffness" in task:
+        base.append("--taper-stiffness=" + task["taper_stiffness"])
+    h = float(task.get("dt", 1e-4))
+    rows = []
+    for r in table["rows"]:
+        model = [MODEL_PARAMETERS[n] + "=" + repr(v) for n, v in zip(table["names"], r["values"]) if n in MODEL_PARAMETERS]
+        if "taper_stiffness" in task and "taper" not in table["names"]:
+            model.append("--taper=1")
+        params = "--params=" + ",".join(repr(v) for v in r["params"])
+        at_h = evaluate(whip, base + model + [params, f"--dt={h!r}"])
+        at_h2 = evaluate(whip, base + model + [params, f"--dt={h / 2!r}"])
+        row = {"folder": folder, "names": table["names"], "values": r["values"], "params": r["params"],
+               "sweep_tip_speed_max": r.get("tip_speed_max"), "ok": bool(r["ok"]) and at_h["ok"] and at_h2["ok"]}
+        if row["ok"]:
+            v, v2 = at_h["tip_speed_max"], at_h2["tip_speed_max"]
+            row.update(speed_h=v, speed_h2=v2, L_star_h=at_h["L_star"], L_star_h2=at_h2["L_star"],
+                       rel_diff=abs(v2 - v) / v if v > 0 else float("inf"))
+            row["ok"] = row["rel_diff"] <= tolerance
+        else:
+            row["message"] = at_h.get("message") or at_h2.get("message") or "the sweep's optimum failed"
+        rows.append(row)
+        values = " ".join(f"{n}={v:.6g}" for n, v in zip(table["names"], r["values"]))
+        if "speed_h" in row:
+            print(f"{folder} {values}: |v_tip|max {row['speed_h']:.6f} m/s at h = {h:g}, {row['speed_h2']:.6f} m/s at "
+                  f"h/2 (difference {100 * row['rel_diff']:.3f} %); L* {row['L_star_h']:.6f} / {row['L_star_h2']:.6f} m"
+                  f"{'' if row['ok'] else '  FAIL'}")
+        else:
+            print(f"{folder} {values}: FAIL ({row['message']})")
+    return rows
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("folders", nargs="+", help="merged sweep folders (optimize points)")
+    ap.add_argument("--whip", default="build/whip", help="the whip binary (default build/whip)")
+    ap.add_argument("--tolerance", type=float, default=0.01, help="largest relative difference (default 0.01)")
+    ap.add_argument("--json", help="write the rows here")
+    a = ap.parse_args()
+    if not (a.tolerance > 0):
+        print(f"--tolerance {a.tolerance}: expected a number > 0", file=sys.stderr)
+        sys.exit(2)
+    rows = [row for folder in a.folders for row in check_folder(a.whip, folder, a.tolerance)]
+    if a.json:
+        with open(a.json, "w") as f:
+            json.dump(rows, f, indent=2)
+    failed = sum(not r["ok"] for r in rows)
+    print(f"{len(rows) - failed} of {len(rows)} optima pass (energy balance, h/2 within {100 * a.tolerance:g} %)")
+    sys.exit(1 if failed else 0)
+
+
+if __name__ == "__main__":
+    main()
