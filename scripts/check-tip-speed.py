@@ -6,7 +6,7 @@
 For every row of each merged sweep folder (DIR/spec.json and DIR/table.json, as `whip sweep`
 writes them; optimize points), re-evaluates the optimum with `whip evaluate --objective tip-speed
 --json` at the spec's step h and at h/2, with the point's whip (--whip, --taper,
---taper-stiffness) and timing. Prints one line per row: the swept values, the speed and L* at h
+--taper-stiffness) and timing; the speed at h must be the sweep's own (to 1e-9). Prints one line per row: the swept values, the speed and L* at h
 and at h/2, and the speed's relative difference. A row whose re-evaluation fails (a diverging
 run: the energy balance or the |qd| bound, docs/studies.md) or whose speeds differ by more than
 --tolerance (default 1 %) fails the check. With --json FILE, writes the rows there.
@@ -63,7 +63,10 @@ def check_folder(whip, folder, tolerance):
             v, v2 = at_h["tip_speed_max"], at_h2["tip_speed_max"]
             row.update(speed_h=v, speed_h2=v2, L_star_h=at_h["L_star"], L_star_h2=at_h2["L_star"],
                        rel_diff=abs(v2 - v) / v if v > 0 else float("inf"))
-            row["ok"] = row["rel_diff"] <= tolerance
+            # at h the CLI's whip must give the sweep's own number back (the same --taper whip)
+            sweep = r.get("tip_speed_max")
+            row["reproduces_sweep"] = sweep is not None and abs(v - sweep) <= 1e-9 * abs(sweep)
+            row["ok"] = row["rel_diff"] <= tolerance and row["reproduces_sweep"]
         else:
             row["message"] = at_h.get("message") or at_h2.get("message") or "the sweep's optimum failed"
         rows.append(row)
@@ -71,6 +74,7 @@ def check_folder(whip, folder, tolerance):
         if "speed_h" in row:
             print(f"{folder} {values}: |v_tip|max {row['speed_h']:.6f} m/s at h = {h:g}, {row['speed_h2']:.6f} m/s at "
                   f"h/2 (difference {100 * row['rel_diff']:.3f} %); L* {row['L_star_h']:.6f} / {row['L_star_h2']:.6f} m"
+                  f"{'' if row['reproduces_sweep'] else '  (not the sweep speed ' + str(row['sweep_tip_speed_max']) + ')'}"
                   f"{'' if row['ok'] else '  FAIL'}")
         else:
             print(f"{folder} {values}: FAIL ({row['message']})")

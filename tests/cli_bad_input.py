@@ -110,6 +110,10 @@ case("length 0", ["simulate", "--nodes", "3", "--length", "0", "--mass", "0.1", 
 case("mass negative", ["simulate", "--nodes", "3", "--length", "0.1", "--mass", "-0.1", "--duration", "1"], "--mass")
 case("mass 1e-300 is fine but 1e308 is not", ["info", "--nodes", "3", "--length", "0.1", "--mass", "1e308"], "mass")
 case("missing mass", ["simulate", "--nodes", "3", "--length", "0.1", "--duration", "1"], "--mass")
+case("taper 0", ["info", "--whip", "fitted", "--taper", "0"], "--taper 0: expected")
+case("taper rule unknown", ["info", "--whip", "fitted", "--taper", "0.1", "--taper-stiffness", "soft"],
+     "--taper-stiffness soft: expected uniform or mass-scaled")
+case("taper rule without taper", ["info", "--whip", "fitted", "--taper-stiffness", "uniform"], "without --taper")
 case("unknown preset", ["info", "--whip", "shrot"], "shrot")
 case("preset and model file", ["info", "--whip", "short", "--model", "x.json"], "--whip and --model")
 case("model file missing", ["info", "--model", "absent.json"], "absent.json")
