@@ -148,6 +148,16 @@ group_long_two() {  # long_two_submovements, long_two_timelapse: docs/results.md
   "$py" $plots/plot_timelapse.py "$data/long_two.csv" --out $fig/long_two_timelapse.png
 }
 
+group_taper() {  # taper: tapered whips, peak tip speed and L* against m_N/m_1 (docs/studies.md; 2 x 7 x 600 + 2 x 7 x 300 evaluations, about 25 min on 2 cores)
+  local s
+  for s in taper_tip_speed_uniform taper_tip_speed_mass_scaled taper_l_star_uniform taper_l_star_mass_scaled; do
+    "$whip" sweep data/sweeps/$s.json --out "$data/taper/$s" --threads "$threads" --resume --quiet >/dev/null
+  done
+  "$py" scripts/check-tip-speed.py "$data/taper/taper_tip_speed_uniform" "$data/taper/taper_tip_speed_mass_scaled" \
+    --whip "$whip" --json "$data/taper_check.json" >/dev/null
+  "$py" $plots/plot_taper.py "$data/taper" --check "$data/taper_check.json" --out $fig/taper.png >/dev/null
+}
+
 groups=$(declare -F | sed -n 's/^declare -f group_//p')
 if [ "${1:-}" = "--list" ]; then
   for g in $groups; do printf '%-18s %s\n' "$g" "$(grep -m1 "^group_$g()" "$0" | sed 's/.*{  # //')"; done
