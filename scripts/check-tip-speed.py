@@ -6,10 +6,12 @@
 For every row of each merged sweep folder (DIR/spec.json and DIR/table.json, as `whip sweep`
 writes them; optimize points), re-evaluates the optimum with `whip evaluate --objective tip-speed
 --json` at the spec's step h and at h/2, with the point's whip (--whip, --taper,
---taper-stiffness) and timing; the speed at h must be the sweep's own (to 1e-9). Prints one line per row: the swept values, the speed and L* at h
-and at h/2, and the speed's relative difference. A row whose re-evaluation fails (a diverging
-run: the energy balance or the |qd| bound, docs/studies.md) or whose speeds differ by more than
---tolerance (default 1 %) fails the check. With --json FILE, writes the rows there.
+--taper-stiffness) and timing. The value checked is the one the sweep optimised: the peak tip
+speed (optimizer.objective tip-speed), else L*. At h it must be the sweep's own (to 1e-9). Prints
+one line per row: the swept values, the speed and L* at h and at h/2, and the checked value's
+relative difference. A row whose re-evaluation fails (a diverging run: the energy balance or the
+|qd| bound, docs/studies.md) or whose values differ by more than --tolerance (default 1 %) fails
+the check. With --json FILE, writes the rows there.
 
 Exit 0 when every row passes, 1 when any fails, 2 on bad input (a folder without a merged table).
 """
@@ -49,6 +51,8 @@ def check_folder(whip, folder, tolerance):
     if "taper_stiffness" in task:
         base.append("--taper-stiffness=" + task["taper_stiffness"])
     h = float(task.get("dt", 1e-4))
+    speed = spec.get("optimizer", {}).get("objective", "L-star") == "tip-speed"
+    key = "tip_speed_max" if speed else "L_star"  # what the optimum is reported by
     rows = []
     for r in table["rows"]:
         model = [MODEL_PARAMETERS[n] + "=" + repr(v) for n, v in zip(table["names"], r["values"]) if n in MODEL_PARAMETERS]
@@ -58,13 +62,14 @@ def check_folder(whip, folder, tolerance):
         at_h = evaluate(whip, base + model + [params, f"--dt={h!r}"])
         at_h2 = evaluate(whip, base + model + [params, f"--dt={h / 2!r}"])
         row = {"folder": folder, "names": table["names"], "values": r["values"], "params": r["params"],
-               "sweep_tip_speed_max": r.get("tip_speed_max"), "ok": bool(r["ok"]) and at_h["ok"] and at_h2["ok"]}
+               "objective": key, "sweep_value": r.get(key), "ok": bool(r["ok"]) and at_h["ok"] and at_h2["ok"]}
         if row["ok"]:
-            v, v2 = at_h["tip_speed_max"], at_h2["tip_speed_max"]
-            row.update(speed_h=v, speed_h2=v2, L_star_h=at_h["L_star"], L_star_h2=at_h2["L_star"],
-                       rel_diff=abs(v2 - v) / v if v > 0 else float("inf"))
+            row.update(speed_h=at_h["tip_speed_max"], speed_h2=at_h2["tip_speed_max"], L_star_h=at_h["L_star"],
+                       L_star_h2=at_h2["L_star"])
+            v, v2 = (row["speed_h"], row["speed_h2"]) if speed else (row["L_star_h"], row["L_star_h2"])
+            row["rel_diff"] = abs(v2 - v) / v if v > 0 else float("inf")
             # at h the CLI's whip must give the sweep's own number back (the same --taper whip)
-            sweep = r.get("tip_speed_max")
+            sweep = r.get(key)
             row["reproduces_sweep"] = sweep is not None and abs(v - sweep) <= 1e-9 * abs(sweep)
             row["ok"] = row["rel_diff"] <= tolerance and row["reproduces_sweep"]
         else:
@@ -73,8 +78,9 @@ def check_folder(whip, folder, tolerance):
         values = " ".join(f"{n}={v:.6g}" for n, v in zip(table["names"], r["values"]))
         if "speed_h" in row:
             print(f"{folder} {values}: |v_tip|max {row['speed_h']:.6f} m/s at h = {h:g}, {row['speed_h2']:.6f} m/s at "
-                  f"h/2 (difference {100 * row['rel_diff']:.3f} %); L* {row['L_star_h']:.6f} / {row['L_star_h2']:.6f} m"
-                  f"{'' if row['reproduces_sweep'] else '  (not the sweep speed ' + str(row['sweep_tip_speed_max']) + ')'}"
+                  f"h/2; L* {row['L_star_h']:.6f} / {row['L_star_h2']:.6f} m; {key} differs by "
+                  f"{100 * row['rel_diff']:.3f} %"
+                  f"{'' if row['reproduces_sweep'] else '  (not the sweep value ' + str(row['sweep_value']) + ')'}"
                   f"{'' if row['ok'] else '  FAIL'}")
         else:
             print(f"{folder} {values}: FAIL ({row['message']})")

@@ -47,6 +47,8 @@ def main():
     if a.check:
         with open(a.check) as f:
             for r in json.load(f):
+                if r.get("objective") != "tip_speed_max":
+                    continue  # an L* folder's row
                 rule = "mass_scaled" if "mass_scaled" in r["folder"] else "uniform"
                 h2[(rule, r["values"][r["names"].index("taper")])] = r
     fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2))
