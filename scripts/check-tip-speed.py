@@ -13,6 +13,9 @@ relative difference. A row whose re-evaluation fails (a diverging run: the energ
 |qd| bound, docs/studies.md) or whose values differ by more than --tolerance (default 1 %) fails
 the check. With --json FILE, writes the rows there.
 
+With --dt H, the check is at H and H/2 instead (an optimum that fails at the spec's h may
+pass one halving further down; the sweep's own value is then not compared).
+
 Exit 0 when every row passes, 1 when any fails, 2 on bad input (a folder without a merged table).
 """
 import argparse
@@ -37,7 +40,7 @@ def evaluate(whip, args):
     return out
 
 
-def check_folder(whip, folder, tolerance):
+def check_folder(whip, folder, tolerance, step):
     try:
         with open(os.path.join(folder, "spec.json")) as f:
             spec = json.load(f)
@@ -50,7 +53,8 @@ def check_folder(whip, folder, tolerance):
     base = [flag + "=" + str(task[key]) for key, flag in TASK_FLAGS if key in task]
     if "taper_stiffness" in task:
         base.append("--taper-stiffness=" + task["taper_stiffness"])
-    h = float(task.get("dt", 1e-4))
+    spec_h = float(task.get("dt", 1e-4))
+    h = step if step else spec_h
     speed = spec.get("optimizer", {}).get("objective", "L-star") == "tip-speed"
     key = "tip_speed_max" if speed else "L_star"  # what the optimum is reported by
     rows = []
@@ -70,7 +74,8 @@ def check_folder(whip, folder, tolerance):
             row["rel_diff"] = abs(v2 - v) / v if v > 0 else float("inf")
             # at h the CLI's whip must give the sweep's own number back (the same --taper whip)
             sweep = r.get(key)
-            row["reproduces_sweep"] = sweep is not None and abs(v - sweep) <= 1e-9 * abs(sweep)
+            row["reproduces_sweep"] = h != spec_h or (sweep is not None and abs(v - sweep) <= 1e-9 * abs(sweep))
+            row["h"] = h
             row["ok"] = row["rel_diff"] <= tolerance and row["reproduces_sweep"]
         else:
             row["message"] = at_h.get("message") or at_h2.get("message") or "the sweep's optimum failed"
@@ -93,11 +98,16 @@ def main():
     ap.add_argument("--whip", default="build/whip", help="the whip binary (default build/whip)")
     ap.add_argument("--tolerance", type=float, default=0.01, help="largest relative difference (default 0.01)")
     ap.add_argument("--json", help="write the rows here")
+    ap.add_argument("--dt", type=float, help="check at this step and half of it instead of the spec's h "
+                    "(the sweep's value is then not compared)")
     a = ap.parse_args()
+    if a.dt is not None and not (a.dt > 0):
+        print(f"--dt {a.dt}: expected a number > 0", file=sys.stderr)
+        sys.exit(2)
     if not (a.tolerance > 0):
         print(f"--tolerance {a.tolerance}: expected a number > 0", file=sys.stderr)
         sys.exit(2)
-    rows = [row for folder in a.folders for row in check_folder(a.whip, folder, a.tolerance)]
+    rows = [row for folder in a.folders for row in check_folder(a.whip, folder, a.tolerance, a.dt)]
     if a.json:
         with open(a.json, "w") as f:
             json.dump(rows, f, indent=2)

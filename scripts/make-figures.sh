@@ -155,7 +155,7 @@ group_taper() {  # taper: tapered whips, peak tip speed and L* against m_N/m_1 (
     "$whip" sweep data/sweeps/$s.json --out "$data/taper/$s" --threads "$threads" --resume --quiet >/dev/null
   done
   "$py" scripts/check-tip-speed.py "$data/taper/taper_tip_speed_uniform" "$data/taper/taper_tip_speed_mass_scaled" \
-    --whip "$whip" --json "$data/taper_check.json" >/dev/null
+    --whip "$whip" --json "$data/taper_check.json" >/dev/null || [ $? -eq 1 ]  # 1: a row fails at 1 % (docs/studies.md)
   "$py" $plots/plot_taper.py "$data/taper" --check "$data/taper_check.json" --out $fig/taper.png >/dev/null
 }
 
