@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "apps/studies/sweep_study.hpp"
+#include "control/impedance.hpp"
 #include "core/error.hpp"
 #include "optimize/sweep_sample.hpp"
 
@@ -238,4 +239,84 @@ TEST_CASE("motor noise: angle and duration draws depend on (seed, point index) a
   REQUIRE(std::abs(sum2 / 50 - 1.0) < 0.85);  // 4 standard errors of its variance
   // The spec's checks: noise_duration >= 0.
   REQUIRE_THROWS_AS(spec_of(R"({"name": "noise_duration", "from": -0.01, "to": 0.01, "count": 2})", 7), InputError);
+}
+
+TEST_CASE("stiffness_scale: K by c, B by c (proportional) or by sqrt(c) (constant-ratio)", "[sweep]") {
+  const auto spec_of = [](const std::string& kind, const std::string& rule) {
+    return studies::parse_sweep_spec(R"({"task": {"task": ")" + kind + R"(", "duration": 0.4}, "base": "thesis", )" + rule +
+                                         R"("parameters": [{"name": "stiffness_scale", "from": 0.25, "to": 4, "count": 3, "spacing": "log"}]})",
+                                     "impedance spec");
+  };
+  for (const std::string kind : {"planar", "spatial"}) {
+    for (const std::string rule : {"", R"("damping_rule": "proportional", )", R"("damping_rule": "constant-ratio", )"}) {
+      const studies::SweepSpec spec = spec_of(kind, rule);
+      const SweepPlan plan(spec.parameters, spec.sample);
+      REQUIRE(plan.size() == 3);
+      REQUIRE(plan.point(2)[0] == Approx(4.0).epsilon(1e-14));
+      const studies::TaskSetup base = studies::make_task(spec.task);
+      const studies::TaskSetup four = studies::make_task(studies::sweep_point_task(spec, plan, plan.point(2)));
+      const ImpedanceGains& g0 = base.task->options().gains;
+      const ImpedanceGains& g4 = four.task->options().gains;
+      const double b_factor = spec.damping_rule == studies::DampingRule::constant_ratio ? 2.0 : 4.0;
+      REQUIRE((spec.damping_rule == studies::DampingRule::constant_ratio) == (rule.find("constant") != std::string::npos));
+      REQUIRE(g0.K.norm() > 0.0);
+      REQUIRE((g4.K - 4.0 * g0.K).norm() <= 1e-12 * g0.K.norm());
+      REQUIRE((g4.B - b_factor * g0.B).norm() <= 1e-12 * g0.B.norm());
+    }
+  }
+  REQUIRE(studies::damping_scale(studies::DampingRule::proportional, 4.0) == 4.0);
+  REQUIRE(studies::damping_scale(studies::DampingRule::constant_ratio, 4.0) == 2.0);
+}
+
+TEST_CASE("impedance spec errors name the field: damping_rule, optimizer.polish", "[sweep]") {
+  const auto error = [](const std::string& json) {
+    try {
+      studies::parse_sweep_spec(json, "spec");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string head = R"({"task": {"task": "planar"}, "point": "optimize", )";
+  const std::string c = R"("parameters": [{"name": "stiffness_scale", "from": 0.1, "to": 10, "count": 3, "spacing": "log"}]})";
+  REQUIRE(error(head + R"("damping_rule": "constant-ratio", )" + c) == "no error");
+  REQUIRE_THAT(error(head + R"("damping_rule": "sqrt", )" + c),
+               Catch::Contains("field 'damping_rule' damping rule 'sqrt': expected proportional or constant-ratio"));
+  REQUIRE_THAT(error(head + R"("damping_rule": 2, )" + c), Catch::Contains("field 'damping_rule' 2: expected a string"));
+  REQUIRE_THAT(error(head + R"("damping_rule": "proportional", "parameters": [{"name": "gains_scale", "from": 0.1, "to": 10, "count": 3}]})"),
+               Catch::Contains("field 'damping_rule' is given but no parameter is stiffness_scale"));
+  REQUIRE_THAT(error(head + R"("parameters": [{"name": "stiffness_scale", "from": 0, "to": 10, "count": 3}]})"),
+               Catch::Contains("expected > 0 for stiffness_scale"));
+  REQUIRE_THAT(error(head + R"("optimizer": {"polish": {"algorithm": "bobyqa"}}, )" + c),
+               Catch::Contains("field 'optimizer.polish.evals' 0: expected an integer >= 1"));
+  REQUIRE_THAT(error(head + R"("optimizer": {"polish": {"evals": 5}}, )" + c),
+               Catch::Contains("field 'optimizer.polish.algorithm' is missing"));
+  REQUIRE_THAT(error(head + R"("optimizer": {"polish": {"algorithm": "newton", "evals": 5}}, )" + c),
+               Catch::Contains("field 'optimizer.polish' polish algorithm 'newton' is unknown"));
+  REQUIRE_THAT(error(head + R"("optimizer": {"polish": {"algorithm": "bobyqa", "evals": 5, "x": 1}}, )" + c),
+               Catch::Contains("field 'optimizer.polish.x' is unknown"));
+}
+
+TEST_CASE("an optimize point with a polish: DIRECT-L then the local method, as minimize_and_polish", "[sweep]") {
+  const studies::SweepSpec spec = studies::parse_sweep_spec(
+      R"({"task": {"task": "planar", "duration": 0.4}, "point": "optimize", "damping_rule": "constant-ratio",
+          "optimizer": {"algorithm": "direct-l", "evals": 12, "polish": {"algorithm": "bobyqa", "evals": 8}},
+          "parameters": [{"name": "stiffness_scale", "from": 2, "to": 2, "count": 1}]})",
+      "polish spec");
+  const SweepPlan plan(spec.parameters, spec.sample);
+  const nlohmann::json rec = studies::run_sweep_point(spec, plan, 0);
+  REQUIRE(rec["ok"] == true);
+  REQUIRE(rec["polish_evaluations"].get<int>() == 8);
+  REQUIRE(rec["evaluations"].get<int>() == 20);
+  // The same optimisation by hand: the task at K x 2, B x sqrt(2), minimize_and_polish.
+  studies::TaskSetupOptions t = spec.task;
+  t.stiffness_scale = 2.0;
+  t.damping_scale = std::sqrt(2.0);
+  const studies::TaskSetup setup = studies::make_task(t);
+  studies::TaskOptimizationOptions o;
+  o.optimizer = spec.optimizer;
+  o.polish = spec.polish;
+  const studies::TaskOptimization r = studies::optimize_task(*setup.task, o);
+  REQUIRE(rec["L_star"].get<double>() == r.best.L_star);
+  REQUIRE(r.result.best_value <= r.result.global.best_value);
 }

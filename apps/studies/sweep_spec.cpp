@@ -1,6 +1,7 @@
 #include "apps/studies/sweep_spec.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -17,7 +18,7 @@ namespace {
 
 using nlohmann::json;
 
-const std::vector<std::string> kModelParameters = {"gains_scale", "stiffness", "damping", "mass", "taper"};
+const std::vector<std::string> kModelParameters = {"gains_scale", "stiffness_scale", "stiffness", "damping", "mass", "taper"};
 
 // Field access that names the field on every error.
 class Fields {
@@ -97,6 +98,22 @@ Eigen::VectorXd parse_base(const json* base, const SweepSpec& s, const MovementS
   return x;
 }
 
+// "polish": {"algorithm": "bobyqa", "evals": N[, "starts": K]}: minimize_and_polish's local phase.
+void parse_polish(const Fields& f, SweepSpec& s) {
+  f.allow({"algorithm", "evals", "starts"});
+  s.polish.algorithm = f.text("algorithm", "");
+  if (s.polish.algorithm.empty()) f.at("algorithm");
+  const long evals = f.integer("evals", 0);
+  if (evals < 1) f.fail("evals", fmt::format("{}: expected an integer >= 1 (the local evaluation budget)", evals));
+  s.polish.evaluations = static_cast<int>(evals);
+  s.polish.starts = static_cast<int>(f.integer("starts", 1));
+  try {
+    s.polish.validate();
+  } catch (const InputError& e) {
+    f.fail("", e.what());
+  }
+}
+
 void parse_parameters(const json& list, SweepSpec& s, const Fields& top) {
   if (!list.is_array() || list.empty()) top.fail("parameters", "expected a non-empty list of {name, from, to[, count]}");
   const std::vector<std::string> allowed = sweepable_parameters(s);
@@ -130,7 +147,7 @@ void parse_parameters(const json& list, SweepSpec& s, const Fields& top) {
 void check_physical_ranges(const std::vector<SweepParameter>& parameters, const std::string& source) {
   for (std::size_t i = 0; i < parameters.size(); ++i) {
     const SweepParameter& p = parameters[i];
-    const bool positive = p.name == "mass" || p.name == "taper" || p.name == "gains_scale";
+    const bool positive = p.name == "mass" || p.name == "taper" || p.name == "gains_scale" || p.name == "stiffness_scale";
     const bool non_negative = p.name == "stiffness" || p.name == "damping" || p.name == "noise" ||
                               p.name == "noise_duration";
     if ((positive && !(p.from > 0.0)) || (non_negative && !(p.from >= 0.0)))
@@ -140,6 +157,14 @@ void check_physical_ranges(const std::vector<SweepParameter>& parameters, const 
 }
 
 }  // namespace
+
+DampingRule parse_damping_rule(const std::string& name) {
+  if (name == "proportional") return DampingRule::proportional;
+  if (name == "constant-ratio") return DampingRule::constant_ratio;
+  throw InputError(fmt::format("damping rule '{}': expected proportional or constant-ratio", name));
+}
+
+double damping_scale(DampingRule rule, double c) { return rule == DampingRule::proportional ? c : std::sqrt(c); }
 
 std::vector<std::string> sweepable_parameters(const SweepSpec& s) {
   std::vector<std::string> names = kModelParameters;
@@ -161,7 +186,7 @@ SweepSpec parse_sweep_spec(const std::string& text, const std::string& source) {
     throw InputError(fmt::format("{}: not valid JSON ({}): expected a sweep spec (docs/sweeps.md)", source, e.what()));
   }
   const Fields f(j, "", source);
-  f.allow({"description", "task", "point", "base", "optimizer", "sample", "parameters", "seed"});
+  f.allow({"description", "task", "point", "base", "optimizer", "sample", "parameters", "seed", "damping_rule"});
   SweepSpec s;
   parse_task(Fields(f.at("task"), "task", source), s);
   const std::string point = f.text("point", "evaluate");
@@ -171,11 +196,12 @@ SweepSpec parse_sweep_spec(const std::string& text, const std::string& source) {
   s.base = parse_base(f.has("base") ? &f.at("base") : nullptr, s, space, f);
   if (f.has("optimizer")) {
     const Fields o(f.at("optimizer"), "optimizer", source);
-    o.allow({"algorithm", "evals", "seed"});
+    o.allow({"algorithm", "evals", "seed", "polish"});
     s.optimizer.algorithm = o.text("algorithm", s.optimizer.algorithm);
     s.optimizer.max_evaluations = static_cast<int>(o.integer("evals", s.optimizer.max_evaluations));
     s.optimizer.seed = static_cast<unsigned>(o.integer("seed", 0));
     s.optimizer.validate();
+    if (o.has("polish")) parse_polish(Fields(o.at("polish"), "optimizer.polish", source), s);
   }
   if (f.has("sample")) {
     const Fields o(f.at("sample"), "sample", source);
@@ -194,6 +220,15 @@ SweepSpec parse_sweep_spec(const std::string& text, const std::string& source) {
     throw InputError(fmt::format("{}: {}", source, e.what()));
   }
   check_physical_ranges(s.parameters, source);
+  if (f.has("damping_rule")) {  // only where it acts
+    try {
+      s.damping_rule = parse_damping_rule(f.text("damping_rule", ""));
+    } catch (const InputError& e) {
+      f.fail("damping_rule", e.what());
+    }
+    if (std::none_of(s.parameters.begin(), s.parameters.end(), [](const SweepParameter& p) { return p.name == "stiffness_scale"; }))
+      f.fail("damping_rule", "is given but no parameter is stiffness_scale: expected it only with stiffness_scale");
+  }
   j.erase("description");
   s.canonical = j.dump();
   return s;

@@ -4,6 +4,9 @@
 // parameters:
 //   - the movement's parameters (phi_1i, ..., D: optimize/movement.hpp);
 //   - gains_scale: the arm's impedance K and B scaled together (1: eq. 7.2 / 8.2);
+//   - stiffness_scale: the arm's K scaled by c, its B by the spec's damping
+//     rule: "proportional" (B by c, as gains_scale) or "constant-ratio" (B by
+//     sqrt(c), so that the damping ratio B / sqrt(K M) stays the base's);
 //   - stiffness, damping, mass: every node's k, b and m;
 //   - taper: the tip node's mass over the handle node's, masses geometric in between;
 //   - noise: motor noise, the standard deviation [rad] of a normal draw added
@@ -28,12 +31,20 @@ namespace whip::studies {
 
 enum class SweepPointKind { evaluate, optimize };
 
+// How the arm's B follows its K under stiffness_scale c.
+enum class DampingRule { proportional, constant_ratio };
+DampingRule parse_damping_rule(const std::string& name);  // throws InputError
+// B's scale at K's scale c: c (proportional) or sqrt(c) (constant-ratio).
+double damping_scale(DampingRule rule, double c);
+
 struct SweepSpec {
   TaskSetupOptions task;        // the base task; task.model is the preset's
   std::string whip = "fitted";  // the preset
   SweepPointKind point = SweepPointKind::evaluate;
   Eigen::VectorXd base;         // the movement where it is not swept (evaluate points)
   OptimizerOptions optimizer;   // optimize points: the movement is searched
+  PolishOptions polish;         // optimize points: the local polish after it (algorithm empty: none)
+  DampingRule damping_rule = DampingRule::proportional;  // with stiffness_scale
   std::vector<SweepParameter> parameters;
   SweepSample sample;
   std::uint64_t seed = 0;       // the noise streams

@@ -28,8 +28,9 @@ constexpr std::uint64_t kNoiseKey = 0x6e6f697365ULL;  // the noise streams: (see
 
 std::vector<double> as_vector(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
 
-// The point's task: the base task with the model and gain parameters applied.
-TaskSetupOptions point_task(const SweepSpec& s, const SweepPlan& plan, const Eigen::VectorXd& values) {
+}  // namespace
+
+TaskSetupOptions sweep_point_task(const SweepSpec& s, const SweepPlan& plan, const Eigen::VectorXd& values) {
   TaskSetupOptions t = s.task;
   WhipSpec& w = t.model.whip;
   std::optional<double> taper;
@@ -37,6 +38,10 @@ TaskSetupOptions point_task(const SweepSpec& s, const SweepPlan& plan, const Eig
     const std::string& name = plan.parameters()[j].name;
     const double v = values[static_cast<Eigen::Index>(j)];
     if (name == "gains_scale") t.gains_scale = v;
+    if (name == "stiffness_scale") {
+      t.stiffness_scale = v;
+      t.damping_scale = damping_scale(s.damping_rule, v);
+    }
     if (name == "stiffness") w.stiffness.assign(w.stiffness.size(), v);
     if (name == "damping") w.damping.assign(w.damping.size(), v);
     if (name == "mass") w.mass.assign(w.mass.size(), v);
@@ -51,8 +56,6 @@ TaskSetupOptions point_task(const SweepSpec& s, const SweepPlan& plan, const Eig
   w.validate();
   return t;
 }
-
-}  // namespace
 
 Eigen::VectorXd sweep_point_movement(const SweepSpec& s, const SweepPlan& plan, const WhipTask& task,
                                const Eigen::VectorXd& values, long index) {
@@ -95,17 +98,22 @@ json run_sweep_point(const SweepSpec& s, const SweepPlan& plan, long index) {
   const auto start = std::chrono::steady_clock::now();
   const Eigen::VectorXd values = plan.point(index);
   json rec = {{"index", index}, {"values", as_vector(values)}};
-  const TaskSetup setup = make_task(point_task(s, plan, values));
+  const TaskSetup setup = make_task(sweep_point_task(s, plan, values));
   if (s.point == SweepPointKind::evaluate) {
     put_evaluation(rec, setup.task->evaluate(sweep_point_movement(s, plan, *setup.task, values, index)));
   } else {
     TaskOptimizationOptions o;
     o.optimizer = s.optimizer;
+    o.polish = s.polish;
     const TaskOptimization r = optimize_task(*setup.task, o);
     put_evaluation(rec, r.best);
     rec["params"] = as_vector(r.result.best_params);
     rec["evaluations"] = r.result.evaluations();
     rec["failed_evaluations"] = r.failed;
+    if (!s.polish.algorithm.empty()) {
+      rec["polish_evaluations"] = r.result.local_evaluations();
+      rec["best_phase"] = r.result.best_phase;
+    }
   }
   rec["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return rec;

@@ -22,6 +22,9 @@ namespace whip::studies {
 // message when it failed; optimize points also params, evaluations,
 // failed_evaluations; wall_s).
 nlohmann::json run_sweep_point(const SweepSpec& spec, const SweepPlan& plan, long index);
+// The point's task: the spec's base task with the point's model and gain
+// parameters applied (stiffness_scale with the spec's damping rule).
+TaskSetupOptions sweep_point_task(const SweepSpec& spec, const SweepPlan& plan, const Eigen::VectorXd& values);
 // An evaluate point's movement: the spec's base with the point's movement
 // parameters, plus the motor noise (noise on every angle, noise_duration on
 // every duration) from the stream (seed, point index) alone.

@@ -224,8 +224,12 @@ TaskSetup make_task(const TaskSetupOptions& o) {
   to.track_tip_speed = o.track_tip_speed;
   if (!(o.gains_scale > 0.0) || !std::isfinite(o.gains_scale))
     throw InputError(fmt::format("gains scale {}: expected a finite number > 0", o.gains_scale));
-  to.gains.K *= o.gains_scale;  // make_task_options gave the kind's gains
-  to.gains.B *= o.gains_scale;
+  if (!(o.stiffness_scale > 0.0) || !std::isfinite(o.stiffness_scale))
+    throw InputError(fmt::format("stiffness scale {}: expected a finite number > 0", o.stiffness_scale));
+  if (!(o.damping_scale > 0.0) || !std::isfinite(o.damping_scale))
+    throw InputError(fmt::format("damping scale {}: expected a finite number > 0", o.damping_scale));
+  to.gains.K *= o.gains_scale * o.stiffness_scale;  // make_task_options gave the kind's gains
+  to.gains.B *= o.gains_scale * o.damping_scale;
   if (o.target)
     to.target = *o.target;
   else if (o.model.target)  // a model file's target (MJCF)

@@ -31,6 +31,10 @@ struct TaskSetupOptions {
   double activation_time = 0.1;  // t0 [s]: only gravity compensation acts before it
   MovementFamily movement = MovementFamily::single;  // optimize/movement.hpp
   double gains_scale = 1.0;      // the arm's impedance K and B scaled together (the impedance-matching study)
+  // K and B scaled apart, on top of gains_scale (the sweep's stiffness_scale
+  // with its damping rule: B by c, or by sqrt(c) for a constant damping ratio).
+  double stiffness_scale = 1.0;
+  double damping_scale = 1.0;
   TaskObjectiveKind objective = TaskObjectiveKind::L_star;  // optimize/tip_speed.hpp
   bool track_tip_speed = false;  // measure the peak tip speed with the L* objective too
 };
