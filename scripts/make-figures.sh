@@ -148,6 +148,15 @@ group_long_two() {  # long_two_submovements, long_two_timelapse: docs/results.md
   "$py" $plots/plot_timelapse.py "$data/long_two.csv" --out $fig/long_two_timelapse.png
 }
 
+group_impedance() {  # impedance: L*(c), fitted whip and T1, both damping rules, docs/studies.md (about 20 min on one core)
+  local s
+  for s in impedance_fitted_proportional impedance_fitted_constant_ratio impedance_t1_proportional \
+           impedance_t1_constant_ratio; do  # --resume: a finished folder is only merged again
+    "$whip" sweep data/sweeps/$s.json --out "$data/studies/$s" --threads "$threads" --resume >/dev/null
+  done
+  "$py" $plots/plot_impedance.py "$data/studies" --out $fig/impedance.png --json "$data/impedance.json" >/dev/null
+}
+
 groups=$(declare -F | sed -n 's/^declare -f group_//p')
 if [ "${1:-}" = "--list" ]; then
   for g in $groups; do printf '%-18s %s\n' "$g" "$(grep -m1 "^group_$g()" "$0" | sed 's/.*{  # //')"; done

@@ -11,7 +11,9 @@ scale c (K -> c K; B -> c B for the proportional rule, sqrt(c) B for the constan
 damping ratio). Prints L*(c) per table and the minimum (c and L*; "interior" when it is
 not at an end of the range); with --json FILE, writes them there. The figure: L*(c) on
 log c, one panel per task, both damping rules, the minimum of each marked, and the
-thesis's c = 1 as a dotted line. A failed optimisation (ok = 0) is left out of the line.
+thesis's c = 1 as a dotted line, with the best-known L* at c = 1 (data/movements/best_known.json,
+found with many more evaluations) as a black cross: the gap is the optimiser's error at
+the study's budget. A failed optimisation (ok = 0) is left out of the line.
 Needs python3-matplotlib (Debian; where pyenv shadows it, run /usr/bin/python3).
 """
 import argparse
@@ -26,6 +28,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 TASKS = [("fitted", "planar, fitted whip"), ("t1", "spatial, target 1")]
+BEST_KNOWN = {"fitted": ("planar", 1), "t1": ("spatial", 1)}  # (task, target) of the fitted whip's single movement
 RULES = [("proportional", r"B $\propto$ c (thesis: B = 0.1 K / 0.05 K)", "o-"),
          ("constant_ratio", r"B $\propto \sqrt{c}$ (constant damping ratio)", "s--")]
 
@@ -39,6 +42,15 @@ def read(path):
     evals = [int(r["evaluations"]) for r in rows]
     wall = sum(float(r["wall_s"]) for r in rows)
     return {"c": c, "L_star": L, "t_star": t, "evaluations": evals, "point_seconds": wall}
+
+
+def best_known(task, path=os.path.join(os.path.dirname(__file__), "..", "..", "data", "movements", "best_known.json")):
+    kind, target = BEST_KNOWN[task]
+    with open(path) as f:
+        rows = json.load(f)["results"]
+    r = [r for r in rows if r["task"] == kind and r["whip"] == "fitted" and r["target"] == target
+         and r["movement"] == "single"][0]
+    return r["L_star"], r["evaluations"]
 
 
 def minimum(d):
@@ -73,7 +85,7 @@ def main():
                       f"{d['point_seconds']:.0f} s in points")
     if not data:
         raise SystemExit(f"{a.root}: no impedance_*/table.csv: expected the sweeps' output folders")
-    fig, axes = plt.subplots(1, len(TASKS), figsize=(11, 4.2))
+    fig, axes = plt.subplots(1, len(TASKS), figsize=(11, 5.6))
     for ax, (task, label) in zip(axes, TASKS):
         for k, (rule, rlabel, style) in enumerate(RULES):
             if (task, rule) not in data:
@@ -83,13 +95,16 @@ def main():
             if m:
                 ax.plot([m["c"]], [m["L_star"]], "*", color=f"C{k}", ms=14, mec="k",
                         label=f"minimum: c = {m['c']:.3g}, L* = {m['L_star']:.4f} m")
+        L1, n1 = best_known(task)
+        ax.plot([1.0], [L1], "kx", ms=9, mew=2, label=f"best known at c = 1: {L1:.4f} m ({n1} evaluations)")
         ax.axvline(1.0, color="k", ls=":", lw=0.8)
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel(r"arm stiffness scale c (K $\to$ c K)")
         ax.set_ylabel(r"optimised $L^*$ [m]")
-        ax.set_title(label)
-        ax.legend(fontsize=7)
+        budgets = sorted({n for (t, _), (d, _) in data.items() if t == task for n in d["evaluations"]})
+        ax.set_title(f"{label} ({'/'.join(map(str, budgets))} evaluations per c)" if budgets else label)
+        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16))
     fig.tight_layout()
     os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
     fig.savefig(a.out, dpi=120)
