@@ -44,6 +44,15 @@ SKIP = [
     (r"--params LIST|--params=…|NAME FAMILY", "a synopsis with placeholders"),
     (r"for t in 1 2 3; do WHIP_TARGET", "three 600-evaluation spatial runs (the single-target line runs, cut)"),
     (r"--node-joint direction --out out/dir_t1", "600 spatial evaluations with direction nodes (docs/spatial-task.md)"),
+    # docs/studies.md: the studies' sweeps run for many minutes each (their compute is tabled there);
+    # the sweep command itself runs in ctest (cli_sweep, cli_taper) and above (README, docs/sweeps.md)
+    (r"for s in motor_noise ", "ten 2000-draw motor-noise sweeps (about 15 min of CPU, docs/studies.md)"),
+    (r"plot_motor_noise\.py out/studies", "needs the ten motor-noise sweeps' tables (skipped above)"),
+    (r"for s in impedance_", "the impedance study's 52 optimisations (about 9 min of CPU, docs/studies.md)"),
+    (r"plot_impedance\.py out/studies", "needs the impedance sweeps' tables (skipped above)"),
+    (r"for s in taper_", "the taper study's 28 optimisations (about 19 min of CPU, docs/studies.md)"),
+    (r"(check-tip-speed|plot_taper)\.py out/studies", "needs the taper sweeps' tables (skipped above; ctest cli_taper "
+     "runs the check on a small sweep)"),
 ]
 # (pattern, (regex, replacement), ...): how a long command is cut short, by its own options.
 CUTS = [
