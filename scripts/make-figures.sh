@@ -168,6 +168,15 @@ group_impedance() {  # impedance: L*(c), fitted whip and T1, both damping rules,
   "$py" $plots/plot_impedance.py "$data/studies" --out $fig/impedance.png --json "$data/impedance.json" >/dev/null
 }
 
+group_motor_noise() {  # motor_noise: motor-noise robustness, ten 2000-draw sweeps, docs/studies.md (about 15 min on one core)
+  local s
+  for s in motor_noise motor_noise_0.0025 motor_noise_0.005 motor_noise_0.02 motor_noise_short motor_noise_medium \
+           motor_noise_long motor_noise_spatial_1 motor_noise_spatial_2 motor_noise_spatial_3; do
+    "$whip" sweep data/sweeps/$s.json --out "$data/motor_noise/$s" --threads "$threads" --resume --quiet >/dev/null
+  done
+  "$py" $plots/plot_motor_noise.py "$data/motor_noise" --out $fig/motor_noise.png --json "$data/motor_noise.json" >/dev/null
+}
+
 groups=$(declare -F | sed -n 's/^declare -f group_//p')
 if [ "${1:-}" = "--list" ]; then
   for g in $groups; do printf '%-18s %s\n' "$g" "$(grep -m1 "^group_$g()" "$0" | sed 's/.*{  # //')"; done
