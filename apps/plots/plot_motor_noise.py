@@ -23,7 +23,8 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import numpy as np
+from matplotlib.ticker import FormatStrFormatter, LogLocator, NullFormatter  # noqa: E402
 
 HIT = 0.032  # [m]: the expert's 6.4 cm target (chapter 1), as a radius
 TASKS = [("motor_noise", "planar, fitted whip"), ("motor_noise_short", "planar, short whip"),
@@ -80,6 +81,9 @@ def main():
     left.axvline(HIT, color="k", ls="--", lw=0.8)
     left.text(HIT * 1.03, 0.05, "6.4 cm target", fontsize=8)
     left.set_xscale("log")
+    left.xaxis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
+    left.xaxis.set_major_formatter(FormatStrFormatter("%g"))
+    left.xaxis.set_minor_formatter(NullFormatter())
     left.set_xlabel(r"$L^*$ [m]")
     left.set_ylabel(r"fraction of draws with $L^*$ below")
     left.set_title(r"$\sigma$ = 0.01 rad on every angle, 0.01 s on $D$")
@@ -99,6 +103,9 @@ def main():
         right.set_xticks(sig)
         right.set_xticklabels([f"{v:g}" for v in sig])
         right.minorticks_off()
+        # less than a decade of L*: label 1, 2 and 5 times each power of ten, as plain numbers
+        right.yaxis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
+        right.yaxis.set_major_formatter(FormatStrFormatter("%g"))
         right.set_xlabel(r"noise $\sigma$ [rad on angles, s on $D$]")
         right.set_ylabel(r"$L^*$ [m] (fitted whip, planar)")
         twin = right.twinx()
