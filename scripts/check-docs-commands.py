@@ -12,8 +12,7 @@ and its commands run in its order, so a plot finds the CSV the command above it 
 variable set by one command (P=$(...)) is set for the ones after it. build/ is on PATH (so
 `whip` is build/whip); mpirun may run as root here (OMPI_ALLOW_RUN_AS_ROOT). Commands that run for minutes are cut short by documented options (CUTS: the
 --evals, --duration, --step, ... of the command's own --help), and the cut is printed.
-Commands that cannot run here are skipped with the reason (SKIP). docs/results.md is issue 16's
-(being rewritten beside this one): its commands are run like the others but only reported.
+Commands that cannot run here are skipped with the reason (SKIP).
 
 Usage: scripts/check-docs-commands.py [--build DIR] [--only FILE,...] [--list]
 Exit 0 when every command that ran passed and the tree is as clean as before; 1 otherwise.
@@ -41,6 +40,7 @@ SKIP = [
     (r"whip_tests ", "the Catch2 suite (ctest runs it)"),
     (r"scripts/results-(runs|polish)\.sh|scripts/results-collect\.py", "issue 16's result runs (hours)"),
     (r"--markdown docs/", "rewrites docs/results.md by design"),
+    (r"scripts/results-equal-budget\.py +#", "needs scripts/results-runs.sh's runs (hours; skipped above)"),
     (r"--params LIST|--params=…|NAME FAMILY", "a synopsis with placeholders"),
     (r"for t in 1 2 3; do WHIP_TARGET", "three 600-evaluation spatial runs (the single-target line runs, cut)"),
     (r"--node-joint direction --out out/dir_t1", "600 spatial evaluations with direction nodes (docs/spatial-task.md)"),
@@ -65,6 +65,7 @@ CUTS = [
                                                              r"--reference-dt 1e-4 --repeats 1")),
     (r"\blandscape\b", (r"--step [0-9.]+", ""), (r"(--out \S+)", r"--step 0.4 --duration 1 --threads 2 \1")),
     (r"\blandscape\b.*--from", (r"--from", "--threshold 2 --from")),  # the cut optimisation has no L < 0.05
+    (r"plot_convergence\.py.*--parameters", (r"--threshold 0\.05", "--threshold 2")),  # nor here
     (r"\blandscape\b.*--around", (r"--step 0\.4", "--step 0.05")),  # a slice +-0.1 wide: 5 x 5 points
     (r"\bspectrum\b", (r"(--damping \S+)", r"\1 --duration 12 --segment-start 2 --segment-end 12")),
     (r"\bdecay-fit\b", (r"decay-fit", "decay-fit --duration 12")),
@@ -149,7 +150,7 @@ def main():
             os.symlink(os.path.join(ROOT, entry), os.path.join(root, entry))
 
     ran = passed = skipped = 0
-    failures, informational = [], []
+    failures = []
     t0 = time.time()
     for doc in docs:
         shutil.rmtree(os.path.join(root, "out"), ignore_errors=True)
@@ -186,7 +187,7 @@ def main():
                 passed += 1
             else:
                 entry = f"{where}: exit {rc}: {' '.join(err)[:300]}"
-                (informational if doc == "docs/results.md" else failures).append(entry)
+                failures.append(entry)
                 print("     ", entry)
     if a.keep:
         print(f"kept {root}")
@@ -197,8 +198,6 @@ def main():
     after = subprocess.run(["git", "status", "--porcelain"], capture_output=True, text=True).stdout
     print(f"\n{ran} commands ran, {passed} passed, {len(failures)} failed, {skipped} skipped; "
           f"{time.time() - t0:.0f} s")
-    for f in informational:
-        print(f"issue 16's docs/results.md (reported, not counted): {f}")
     clean = before == after
     if not clean:
         print("git status changed: the commands wrote into the source tree:")

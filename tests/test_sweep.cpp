@@ -40,6 +40,16 @@ std::string untimed(const fs::path& p) {
 const char* kSpec = R"({"task": {"task": "planar", "whip": "fitted", "duration": 0.4}, "base": "thesis",
   "parameters": [{"name": "phi_1f", "from": 1.5, "to": 1.6, "count": 3}, {"name": "D", "from": 0.7, "to": 0.9, "count": 4}]})";
 
+// The message of the InputError that parsing this spec throws ("no error" when none).
+std::string spec_error(const std::string& json) {
+  try {
+    studies::parse_sweep_spec(json, "spec");
+  } catch (const InputError& e) {
+    return std::string(e.what());
+  }
+  return std::string("no error");
+}
+
 }  // namespace
 
 TEST_CASE("sweep points: the grid's order, the Latin hypercube's strata, seeded samples", "[sweep]") {
@@ -104,33 +114,25 @@ TEST_CASE("keyed random streams: independent of one another, standard normals", 
 }
 
 TEST_CASE("a sweep spec's errors name the field", "[sweep]") {
-  const auto error = [](const std::string& json) {
-    try {
-      studies::parse_sweep_spec(json, "spec");
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
   const std::string task = R"("task": {"task": "planar"})";
-  REQUIRE_THAT(error("{" + task + R"(, "parameters": [{"name": "x", "from": 0, "to": 1, "count": 2}]})"),
+  REQUIRE_THAT(spec_error("{" + task + R"(, "parameters": [{"name": "x", "from": 0, "to": 1, "count": 2}]})"),
                Catch::Contains("field 'parameters[0].name' 'x' is unknown"));
-  REQUIRE_THAT(error("{" + task + R"(, "parameters": [{"name": "D", "from": 1, "to": 0, "count": 2}]})"),
+  REQUIRE_THAT(spec_error("{" + task + R"(, "parameters": [{"name": "D", "from": 1, "to": 0, "count": 2}]})"),
                Catch::Contains("parameter 'D' range [1, 0]"));
-  REQUIRE_THAT(error("{" + task + R"(, "parameters": [{"name": "D", "from": 0, "to": 1, "count": -1}]})"),
+  REQUIRE_THAT(spec_error("{" + task + R"(, "parameters": [{"name": "D", "from": 0, "to": 1, "count": -1}]})"),
                Catch::Contains("field 'parameters[0].count' -1"));
-  REQUIRE_THAT(error("{" + task + R"(, "parameters": [{"name": "D", "to": 1, "count": 2}]})"),
+  REQUIRE_THAT(spec_error("{" + task + R"(, "parameters": [{"name": "D", "to": 1, "count": 2}]})"),
                Catch::Contains("field 'parameters[0].from' is missing"));
-  REQUIRE_THAT(error("{" + task + R"(, "parameters": [{"name": "mass", "from": -1, "to": 1, "count": 2}]})"),
+  REQUIRE_THAT(spec_error("{" + task + R"(, "parameters": [{"name": "mass", "from": -1, "to": 1, "count": 2}]})"),
                Catch::Contains("expected > 0 for mass"));
-  REQUIRE_THAT(error("{" + task + R"(, "point": "optimize", "parameters": [{"name": "D", "from": 0, "to": 1, "count": 2}]})"),
+  REQUIRE_THAT(spec_error("{" + task + R"(, "point": "optimize", "parameters": [{"name": "D", "from": 0, "to": 1, "count": 2}]})"),
                Catch::Contains("'D' is unknown"));  // an optimisation searches the movement itself
-  REQUIRE_THAT(error("{" + task + R"(, "parameters": [{"name": "D", "from": 0.5, "to": 1, "count": 2, "spacing": "exp"}]})"),
+  REQUIRE_THAT(spec_error("{" + task + R"(, "parameters": [{"name": "D", "from": 0.5, "to": 1, "count": 2, "spacing": "exp"}]})"),
                Catch::Contains("field 'parameters[0].spacing' 'exp': expected linear or log"));
-  REQUIRE_THAT(error("{" + task + R"(, "parameters": [{"name": "phi_1f", "from": -1, "to": 1, "count": 2, "spacing": "log"}]})"),
+  REQUIRE_THAT(spec_error("{" + task + R"(, "parameters": [{"name": "phi_1f", "from": -1, "to": 1, "count": 2, "spacing": "log"}]})"),
                Catch::Contains("field 'parameters[0].from' -1: expected > 0 for log spacing"));
-  REQUIRE_THAT(error(R"({"parameters": []})"), Catch::Contains("field 'task' is missing"));
-  REQUIRE_THAT(error("{" + task + R"(, "sample": {"kind": "lhs", "count": 0}, "parameters": [{"name": "D", "from": 0, "to": 1}]})"),
+  REQUIRE_THAT(spec_error(R"({"parameters": []})"), Catch::Contains("field 'task' is missing"));
+  REQUIRE_THAT(spec_error("{" + task + R"(, "sample": {"kind": "lhs", "count": 0}, "parameters": [{"name": "D", "from": 0, "to": 1}]})"),
                Catch::Contains("sample count 0"));
 }
 
@@ -286,31 +288,23 @@ TEST_CASE("stiffness_scale: K by c, B by c (proportional) or by sqrt(c) (constan
 }
 
 TEST_CASE("impedance spec errors name the field: damping_rule, optimizer.polish", "[sweep]") {
-  const auto error = [](const std::string& json) {
-    try {
-      studies::parse_sweep_spec(json, "spec");
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
   const std::string head = R"({"task": {"task": "planar"}, "point": "optimize", )";
   const std::string c = R"("parameters": [{"name": "stiffness_scale", "from": 0.1, "to": 10, "count": 3, "spacing": "log"}]})";
-  REQUIRE(error(head + R"("damping_rule": "constant-ratio", )" + c) == "no error");
-  REQUIRE_THAT(error(head + R"("damping_rule": "sqrt", )" + c),
+  REQUIRE(spec_error(head + R"("damping_rule": "constant-ratio", )" + c) == "no error");
+  REQUIRE_THAT(spec_error(head + R"("damping_rule": "sqrt", )" + c),
                Catch::Contains("field 'damping_rule' damping rule 'sqrt': expected proportional or constant-ratio"));
-  REQUIRE_THAT(error(head + R"("damping_rule": 2, )" + c), Catch::Contains("field 'damping_rule' 2: expected a string"));
-  REQUIRE_THAT(error(head + R"("damping_rule": "proportional", "parameters": [{"name": "gains_scale", "from": 0.1, "to": 10, "count": 3}]})"),
+  REQUIRE_THAT(spec_error(head + R"("damping_rule": 2, )" + c), Catch::Contains("field 'damping_rule' 2: expected a string"));
+  REQUIRE_THAT(spec_error(head + R"("damping_rule": "proportional", "parameters": [{"name": "gains_scale", "from": 0.1, "to": 10, "count": 3}]})"),
                Catch::Contains("field 'damping_rule' is given but no parameter is stiffness_scale"));
-  REQUIRE_THAT(error(head + R"("parameters": [{"name": "stiffness_scale", "from": 0, "to": 10, "count": 3}]})"),
+  REQUIRE_THAT(spec_error(head + R"("parameters": [{"name": "stiffness_scale", "from": 0, "to": 10, "count": 3}]})"),
                Catch::Contains("expected > 0 for stiffness_scale"));
-  REQUIRE_THAT(error(head + R"("optimizer": {"polish": {"algorithm": "bobyqa"}}, )" + c),
+  REQUIRE_THAT(spec_error(head + R"("optimizer": {"polish": {"algorithm": "bobyqa"}}, )" + c),
                Catch::Contains("field 'optimizer.polish.evals' 0: expected an integer >= 1"));
-  REQUIRE_THAT(error(head + R"("optimizer": {"polish": {"evals": 5}}, )" + c),
+  REQUIRE_THAT(spec_error(head + R"("optimizer": {"polish": {"evals": 5}}, )" + c),
                Catch::Contains("field 'optimizer.polish.algorithm' is missing"));
-  REQUIRE_THAT(error(head + R"("optimizer": {"polish": {"algorithm": "newton", "evals": 5}}, )" + c),
+  REQUIRE_THAT(spec_error(head + R"("optimizer": {"polish": {"algorithm": "newton", "evals": 5}}, )" + c),
                Catch::Contains("field 'optimizer.polish' polish algorithm 'newton' is unknown"));
-  REQUIRE_THAT(error(head + R"("optimizer": {"polish": {"algorithm": "bobyqa", "evals": 5, "x": 1}}, )" + c),
+  REQUIRE_THAT(spec_error(head + R"("optimizer": {"polish": {"algorithm": "bobyqa", "evals": 5, "x": 1}}, )" + c),
                Catch::Contains("field 'optimizer.polish.x' is unknown"));
 }
 

@@ -26,6 +26,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from whip_trajectory import save_figure  # noqa: E402
 
 TASKS = [("fitted", "planar, fitted whip"), ("t1", "spatial, target 1")]
 BEST_KNOWN = {"fitted": ("planar", 1), "t1": ("spatial", 1)}  # (task, target) of the fitted whip's single movement
@@ -105,13 +106,7 @@ def main():
         budgets = sorted({n for (t, _), (d, _) in data.items() if t == task for n in d["evaluations"]})
         ax.set_title(f"{label} ({'/'.join(map(str, budgets))} evaluations per c)" if budgets else label)
         ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16))
-    fig.tight_layout()
-    os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
-    fig.savefig(a.out, dpi=120)
-    print(f"wrote {a.out}")
-    if a.json:
-        with open(a.json, "w") as f:
-            json.dump(results, f, indent=2)
+    save_figure(fig, a.out, json_path=a.json, results=results)
 
 
 if __name__ == "__main__":

@@ -23,6 +23,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from whip_trajectory import save_figure  # noqa: E402
 import numpy as np
 from matplotlib.ticker import FormatStrFormatter, LogLocator, NullFormatter  # noqa: E402
 
@@ -116,13 +117,7 @@ def main():
         right.legend(fontsize=7, loc="upper left")
         twin.legend(fontsize=7, loc="lower left")
         right.set_title("fitted whip against the noise level")
-    fig.tight_layout()
-    os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
-    fig.savefig(a.out, dpi=120)
-    print(f"wrote {a.out}")
-    if a.json:
-        with open(a.json, "w") as f:
-            json.dump(results, f, indent=2)
+    save_figure(fig, a.out, json_path=a.json, results=results)
 
 
 if __name__ == "__main__":

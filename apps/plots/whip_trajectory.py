@@ -131,3 +131,15 @@ def load_result(path):
         path = os.path.join(path, "best.json")
     with open(path) as f:
         return json.load(f)
+
+
+def save_figure(fig, out, dpi=120, json_path=None, results=None):
+    """Lays the figure out and writes it to `out` (its folder made, e.g. out/...), and `results`
+    as JSON to `json_path` when given; prints what it wrote."""
+    fig.tight_layout()
+    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
+    fig.savefig(out, dpi=dpi)
+    print(f"wrote {out}")
+    if json_path:
+        with open(json_path, "w") as f:
+            json.dump(results, f, indent=2)
