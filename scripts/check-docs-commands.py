@@ -44,14 +44,11 @@ SKIP = [
     (r"--params LIST|--params=…|NAME FAMILY", "a synopsis with placeholders"),
     (r"for t in 1 2 3; do WHIP_TARGET", "three 600-evaluation spatial runs (the single-target line runs, cut)"),
     (r"--node-joint direction --out out/dir_t1", "600 spatial evaluations with direction nodes (docs/spatial-task.md)"),
-    # docs/studies.md: the studies' sweeps run for many minutes each (their compute is tabled there);
-    # the sweep command itself runs in ctest (cli_sweep, cli_taper) and above (README, docs/sweeps.md)
-    (r"for s in motor_noise ", "ten 2000-draw motor-noise sweeps (about 15 min of CPU, docs/studies.md)"),
-    (r"plot_motor_noise\.py out/studies", "needs the ten motor-noise sweeps' tables (skipped above)"),
-    (r"for s in impedance_", "the impedance study's 52 optimisations (about 9 min of CPU, docs/studies.md)"),
-    (r"plot_impedance\.py out/studies", "needs the impedance sweeps' tables (skipped above)"),
-    (r"for s in taper_", "the taper study's 28 optimisations (about 19 min of CPU, docs/studies.md)"),
-    (r"(check-tip-speed|plot_taper)\.py out/studies", "needs the taper sweeps' tables (skipped above; ctest cli_taper "
+    # docs/studies.md: the studies' sweeps run for many minutes each (their compute is tabled there):
+    # their loops are cut to one point per spec (--limit, below); the plots need the whole tables
+    (r"plot_motor_noise\.py out/studies", "needs the ten motor-noise sweeps' whole tables (cut above)"),
+    (r"plot_impedance\.py out/studies", "needs the impedance sweeps' whole tables (cut above)"),
+    (r"(check-tip-speed|plot_taper)\.py out/studies", "needs the taper sweeps' whole tables (cut above; ctest cli_taper "
      "runs the check on a small sweep)"),
 ]
 # (pattern, (regex, replacement), ...): how a long command is cut short, by its own options.
@@ -65,6 +62,7 @@ CUTS = [
                                                              r"--reference-dt 1e-4 --repeats 1")),
     (r"\blandscape\b", (r"--step [0-9.]+", ""), (r"(--out \S+)", r"--step 0.4 --duration 1 --threads 2 \1")),
     (r"\blandscape\b.*--from", (r"--from", "--threshold 2 --from")),  # the cut optimisation has no L < 0.05
+    (r"^for s in (motor_noise|impedance_|taper_)", (r"--threads 1", "--threads 1 --limit 1")),  # one point per spec
     (r"plot_convergence\.py.*--parameters", (r"--threshold 0\.05", "--threshold 2")),  # nor here
     (r"\blandscape\b.*--around", (r"--step 0\.4", "--step 0.05")),  # a slice +-0.1 wide: 5 x 5 points
     (r"\bspectrum\b", (r"(--damping \S+)", r"\1 --duration 12 --segment-start 2 --segment-end 12")),
