@@ -62,7 +62,7 @@ CUTS = [
                                                              r"--reference-dt 1e-4 --repeats 1")),
     (r"\blandscape\b", (r"--step [0-9.]+", ""), (r"(--out \S+)", r"--step 0.4 --duration 1 --threads 2 \1")),
     (r"\blandscape\b.*--from", (r"--from", "--threshold 2 --from")),  # the cut optimisation has no L < 0.05
-    (r"^for s in (motor_noise|impedance_|taper_)", (r"--threads 1", "--threads 1 --limit 1")),  # one point per spec
+    (r"whip sweep data/sweeps/\$s\.json", (r"--threads 1", "--threads 1 --limit 1")),  # the studies' loops: one point per spec
     (r"plot_convergence\.py.*--parameters", (r"--threshold 0\.05", "--threshold 2")),  # nor here
     (r"\blandscape\b.*--around", (r"--step 0\.4", "--step 0.05")),  # a slice +-0.1 wide: 5 x 5 points
     (r"\bspectrum\b", (r"(--damping \S+)", r"\1 --duration 12 --segment-start 2 --segment-end 12")),
