@@ -46,6 +46,8 @@ SKIP = [
     (r"--node-joint direction --out out/dir_t1", "600 spatial evaluations with direction nodes (docs/spatial-task.md)"),
     # docs/studies.md: the studies' sweeps run for many minutes each (their compute is tabled there):
     # their loops are cut to one point per spec (--limit, below); the plots need the whole tables
+    (r"for s in taper_", "the taper study's 28 optimisations: even one point per spec is four optimisations of 300 "
+     "to 600 evaluations, over the 240 s limit (compute in docs/studies.md; ctest cli_taper runs a small one)"),
     (r"plot_motor_noise\.py out/studies", "needs the ten motor-noise sweeps' whole tables (cut above)"),
     (r"plot_impedance\.py out/studies", "needs the impedance sweeps' whole tables (cut above)"),
     (r"(check-tip-speed|plot_taper)\.py out/studies", "needs the taper sweeps' whole tables (cut above; ctest cli_taper "
