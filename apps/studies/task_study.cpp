@@ -6,6 +6,7 @@
 #include <fstream>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -222,12 +223,11 @@ TaskSetup make_task(const TaskSetupOptions& o) {
   to.movement = o.movement;
   to.objective = o.objective;
   to.track_tip_speed = o.track_tip_speed;
-  if (!(o.gains_scale > 0.0) || !std::isfinite(o.gains_scale))
-    throw InputError(fmt::format("gains scale {}: expected a finite number > 0", o.gains_scale));
-  if (!(o.stiffness_scale > 0.0) || !std::isfinite(o.stiffness_scale))
-    throw InputError(fmt::format("stiffness scale {}: expected a finite number > 0", o.stiffness_scale));
-  if (!(o.damping_scale > 0.0) || !std::isfinite(o.damping_scale))
-    throw InputError(fmt::format("damping scale {}: expected a finite number > 0", o.damping_scale));
+  for (const auto& [what, scale] : {std::pair<const char*, double>{"gains scale", o.gains_scale},
+                                    {"stiffness scale", o.stiffness_scale},
+                                    {"damping scale", o.damping_scale}})
+    if (!(scale > 0.0) || !std::isfinite(scale))
+      throw InputError(fmt::format("{} {}: expected a finite number > 0", what, scale));
   to.gains.K *= o.gains_scale * o.stiffness_scale;  // make_task_options gave the kind's gains
   to.gains.B *= o.gains_scale * o.damping_scale;
   if (o.target)
