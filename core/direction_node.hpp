@@ -1,33 +1,31 @@
 // The direction node's geometry (issue 15): a spatial whip node whose
-// configuration is the unit link direction d in the parent frame (nq = 3) and
-// whose velocity is the relative angular velocity perpendicular to the link
-// (nv = 2). With a = -e_z the parent's link (rest) direction:
+// configuration is a unit quaternion Q = (w, x, y, z) (nq = 4, MuJoCo's order),
+// the node body's orientation R(Q) in its parent's frame, and whose velocity is
+// the angular velocity relative to the parent perpendicular to the link (nv = 2):
+// in body coordinates
 //
-//   R(d) = c I + [v]x + v v^T / (1 + c),  c = a.d = -d_z,  v = a x d = (d_y, -d_x, 0)
+//   w_b = (u1, -u2, 0),  Q' = 1/2 Q (x) (0, w_b),
 //
-// is the minimal rotation taking a to d (Rodrigues about a x d), the node
-// body's orientation in the parent frame. It is defined except at d = -a
-// (theta = pi, 1 + c = 0): the node's only singular state. The rates
-// u = (u1, u2) are about the body's x and -y axes (the hinge2 node's axes at
-// rest), so the perpendicular angular velocity is w = R (u1, -u2, 0) and
+// about the body's x and -y axes (the hinge2 node's axes at rest). The link
+// points along the body's -z, so its direction in the parent frame is
+// d = R(Q) a with a = -e_z. The motion subspace is constant in body
+// coordinates, so the joint's apparent derivative c_J is zero (RBDA sec. 3.5).
 //
-//   d' = w x d = R (u2, u1, 0).
-//
-// The frame R(d) also turns about the link (the minimal rotation's twist),
-// tau = (g . w_b) / (1 + c) with g = R^T a = (-d_x, -d_y, d_z), so the body's
-// angular velocity relative to the parent, in body coordinates, is S u with
-//
-//   S = [1 0; 0 -1; beta1 beta2],  beta1 = -d_x / (1 - d_z),  beta2 = d_y / (1 - d_z),
-//
-// and the apparent derivative (RBDA sec. 3.5, c_J = dS/dt u) is (0, 0, beta' . u).
-// For a point mass on the link axis the twist carries no energy; a sphere
-// (r > 0) turns with the frame, as the hinge2 node's sphere turns with its hinges.
+// The twist. Q also holds a turn about the link, which has no rate of its own:
+// it follows from the path (w_b has no z part, but the turns about x and y do
+// not commute), so it drifts and is not a function of d. It is harmless: the
+// node's mass is a point on the link axis (or a sphere, whose inertia is the
+// same about every axis), and the child's state is its rotation relative to
+// this body, so positions, velocities, energies and forces depend on d and its
+// rate only. Every d has a regular Q, so the coordinates have no singularity.
 //
 // Spring (log map): torque -k theta n on the link, theta = angle(a, d),
-// n = a x d / |a x d|; its generalised forces on u are S^T (-k theta n):
-//   Q1 = -k theta d_y / sin(theta),  Q2 = -k theta d_x / sin(theta),
-// the gradient of the energy 1/2 k theta^2 (theta' = n . w). For small angles
-// d_y ~ q_x and d_x ~ q_y: the hinge2 node's spring -k q.
+// n = a x d / |a x d| = (d_y, -d_x, 0) / sin(theta) in the parent frame; its
+// generalised forces are the body-frame torque t_b = R^T (-k theta n) on the
+// rates: Q1 = t_b.x, Q2 = -t_b.y. That is the gradient of the energy
+// 1/2 k theta^2, and for small angles the hinge2 node's spring -k q. At
+// theta = pi the axis n is undefined: a sprung node (k != 0) there is in its
+// only singular state; an unsprung one (the free handle) has none.
 #pragma once
 #include <cmath>
 
@@ -37,60 +35,91 @@
 
 namespace whip {
 
-// One direction node's geometry at its d, shared by its two bodies (Data).
+using Vec4 = Eigen::Matrix<double, 4, 1>;
+
+// One direction node's geometry at its Q, shared by its two bodies (Data).
 struct DirectionScratch {
-  Mat3 E = Mat3::Identity();  // R(d)^T: parent -> body coordinates
+  Mat3 E = Mat3::Identity();  // R(Q)^T: parent -> body coordinates
   Vec3 d = Vec3(0.0, 0.0, -1.0);
-  double one_plus_cos = 2.0;  // 1 + c = 1 - d_z
-  double beta[2] = {0.0, 0.0};
+  double one_plus_cos = 2.0;    // 1 + cos(theta) = 1 - d_z
   double theta = 0.0;           // the angle between d and the parent's link
   double theta_over_sin = 1.0;  // theta / sin(theta), 1 at theta = 0
-  double u[2] = {0.0, 0.0};     // the node's rates, recorded by its first body in a velocity pass
+  double u1 = 0.0;              // the first rate, recorded by the first body in a velocity pass
 };
 
-// theta / sin(theta) from sin and cos (series below 1e-4: error < 1e-17).
+// theta / sin(theta) from sin and cos (series below 1e-4 near theta = 0: error < 1e-17).
 inline double direction_angle_over_sin(double s, double c) {
-  return s > 1e-4 ? std::atan2(s, c) / s : 1.0 + s * s / 6.0;
+  return s > 1e-4 || c < 0.0 ? std::atan2(s, c) / s : 1.0 + s * s / 6.0;
 }
 
-// The angle theta between d and a = -e_z (d of any length > 0).
+// The link direction d = R(Q) (0, 0, -1) for Q = q / |q| (any length > 0).
+inline Vec3 link_direction(const double* q) {
+  const double w = q[0], x = q[1], y = q[2], z = q[3];
+  const double n2 = w * w + x * x + y * y + z * z;
+  return Vec3(-2.0 * (x * z + w * y), -2.0 * (y * z - w * x), 2.0 * (x * x + y * y) - n2) / n2;
+}
+
+// The angle theta between d and a = -e_z.
 inline double direction_angle(const double* q) {
-  return std::atan2(std::hypot(q[0], q[1]), -q[2]);
+  const Vec3 d = link_direction(q);
+  return std::atan2(std::hypot(d.x(), d.y()), -d.z());
 }
 
-// Fills the scratch for d = q / |q| (q may be off the unit sphere inside an RK4 stage).
+// Fills the scratch for Q = q / |q| (q may be off the unit sphere inside an RK4 stage).
 inline void direction_calc(const double* q, DirectionScratch& ds) {
-  const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
-  const Vec3 d(q[0] / norm, q[1] / norm, q[2] / norm);
-  ds.d = d;
-  const double c = -d.z(), c1 = 1.0 - d.z();
-  ds.one_plus_cos = c1;
-  const double f = 1.0 / c1;
-  const double vx = d.y(), vy = -d.x();  // v = a x d
-  // E = R^T = c I - [v]x + v v^T / (1 + c).
-  ds.E << c + f * vx * vx, f * vx * vy, -vy,  //
-      f * vx * vy, c + f * vy * vy, vx,       //
-      vy, -vx, c;
-  ds.beta[0] = -d.x() * f;
-  ds.beta[1] = d.y() * f;
-  const double s = std::hypot(d.x(), d.y());
+  const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  const double w = q[0] / n, x = q[1] / n, y = q[2] / n, z = q[3] / n;
+  // E = R^T, R the rotation matrix of (w, x, y, z).
+  ds.E << 1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y + w * z), 2.0 * (x * z - w * y),  //
+      2.0 * (x * y - w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z + w * x),      //
+      2.0 * (x * z + w * y), 2.0 * (y * z - w * x), 1.0 - 2.0 * (x * x + y * y);
+  ds.d = -ds.E.row(2).transpose();
+  const double c = -ds.d.z();
+  ds.one_plus_cos = 1.0 + c;
+  const double s = std::hypot(ds.d.x(), ds.d.y());
   ds.theta = std::atan2(s, c);
   ds.theta_over_sin = direction_angle_over_sin(s, c);
 }
 
-// d' = R (u2, u1, 0) for the scratch's d.
-inline Vec3 direction_rate(const DirectionScratch& ds, double u1, double u2) {
-  return ds.E.transpose() * Vec3(u2, u1, 0.0);
+// The spring's generalised force on rate `rate` (0: u1 about x, 1: u2 about -y).
+inline double direction_spring(const DirectionScratch& ds, double k, int rate) {
+  if (k == 0.0) return 0.0;  // exact at theta = pi too, where theta / sin(theta) is infinite
+  const double f = -k * ds.theta_over_sin;  // t = f (d_y, -d_x, 0), t_b = E t
+  const double tb = f * (ds.E(rate, 0) * ds.d.y() - ds.E(rate, 1) * ds.d.x());
+  return rate == 0 ? tb : -tb;
 }
 
-// d <- exp(h [w]x) d: the exact rotation of d at the constant perpendicular
-// angular velocity w (w . d = 0): d cos(phi) + (w x d) / |w| sin(phi), phi = h |w|.
-inline Vec3 direction_step(const DirectionScratch& ds, double u1, double u2, double h) {
+// The Hamilton product a (x) b of (w, x, y, z) quaternions.
+inline Vec4 quaternion_product(const Vec4& a, const Vec4& b) {
+  return Vec4(a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],  //
+              a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],  //
+              a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],  //
+              a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]);
+}
+
+// Q' = 1/2 Q (x) (0, u1, -u2, 0).
+inline Vec4 direction_rate(const double* q, double u1, double u2) {
+  return 0.5 * quaternion_product(Vec4(q[0], q[1], q[2], q[3]), Vec4(0.0, u1, -u2, 0.0));
+}
+
+// Q <- Q (x) exp(h w_b / 2): the exact turn at the constant body rate w_b = (u1, -u2, 0), renormalised.
+inline Vec4 direction_step(const double* q, double u1, double u2, double h) {
+  const Vec4 Q(q[0], q[1], q[2], q[3]);
   const double w = std::hypot(u1, u2);
-  if (w == 0.0) return ds.d;
-  const double phi = h * w;
-  const Vec3 out = std::cos(phi) * ds.d + (std::sin(phi) / w) * direction_rate(ds, u1, u2);
+  if (w == 0.0) return Q / Q.norm();
+  const double half = 0.5 * h * w, s = std::sin(half) / w;
+  const Vec4 out = quaternion_product(Q, Vec4(std::cos(half), s * u1, -s * u2, 0.0));
   return out / out.norm();
+}
+
+// The quaternion of the smallest rotation taking a = -e_z to the unit d (no
+// twist about the link); at d = -a (theta = pi), the half turn about x.
+inline Vec4 direction_quaternion(const Vec3& d) {
+  const Vec3 v(d.y(), -d.x(), 0.0);  // a x d
+  const double c1 = 1.0 - d.z();     // 1 + a . d
+  if (c1 < 1e-12) return Vec4(0.0, 1.0, 0.0, 0.0);
+  const Vec4 q(c1, v.x(), v.y(), 0.0);
+  return q / q.norm();
 }
 
 }  // namespace whip

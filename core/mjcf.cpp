@@ -128,9 +128,10 @@ class Writer {
   std::ostringstream out_;
 };
 
-// MuJoCo has no joint whose configuration is a unit link direction (nq = 3,
-// nv = 2, core/direction_node.hpp): such models are not exported, so neither
-// the MJCF export nor the MuJoCo bridge takes them.
+// MuJoCo has no joint with a rotation for its configuration and two rates
+// (the direction node: nq = 4, nv = 2, core/direction_node.hpp; a ball joint
+// has three): such models are not exported, so neither the MJCF export nor
+// the MuJoCo bridge takes them.
 void check_exportable(const Model& model) {
   if (model.direction_nodes > 0)
     throw InputError(fmt::format("the model has {} direction node(s) (node joint direction), which MJCF has no joint "

@@ -28,9 +28,10 @@ Joint classify(const ModelFields& m, int i) {
   j.origin = m.joint_origin[i];
   j.origin_axis = on_axis(j.origin);
   j.massless = m.inertia[i].mass == 0.0 && m.inertia[i].inertia_com.isZero();
+  j.sprung = m.stiffness.size() > i && m.stiffness[i] != 0.0;
   if (m.joint_type[i] == JointType::direction_first) {
     j.kind = joint_kind::direction_first;
-    j.nq = 3;
+    j.nq = 4;
     return j;
   }
   if (m.joint_type[i] == JointType::direction_second) {

@@ -1,9 +1,9 @@
 // The immutable multibody model: a tree of bodies, each attached to its parent
 // by one revolute hinge or one part of a direction node. A spatial whip node is
 // two hinges at one point with a massless body between them (hinge2), or a
-// direction node (core/direction_node.hpp): configuration the unit link
-// direction d (nq = 3), velocity the two rates perpendicular to the link
-// (nv = 2), carried by the same two bodies, so nq != nv for such models.
+// direction node (core/direction_node.hpp): configuration a unit quaternion
+// (nq = 4), velocity the two rates perpendicular to the link (nv = 2),
+// carried by the same two bodies, so nq != nv for such models.
 //
 // One description of the tree (parent, joint origin, axis, inertia, spring,
 // damper); everything derived from it (joint kinds, inertia matrices, the
@@ -47,8 +47,8 @@ namespace joint_kind {
 // kind = axis_hinge(K, T) = 4 K + T + 1, 0 .. 11.
 constexpr std::uint8_t axis_hinge(int K, int T) { return static_cast<std::uint8_t>(4 * K + T + 1); }
 constexpr std::uint8_t general_hinge = 12;  // any unit axis, any origin
-// The two bodies of a direction node: the first (massless) carries the link
-// rotation R(d) and the rate about body x, the second the rate about body -y.
+// The two bodies of a direction node: the first (massless) carries the node's
+// rotation R(Q) and the rate about body x, the second the rate about body -y.
 constexpr std::uint8_t direction_first = 13;
 constexpr std::uint8_t direction_second = 14;
 constexpr std::uint8_t count = 15;
@@ -57,15 +57,16 @@ constexpr std::uint8_t count = 15;
 // What joins a body to its parent, in the tree description.
 enum class JointType : std::uint8_t {
   hinge,             // one rotation angle about a fixed axis: nq = nv = 1
-  direction_first,   // a direction node's first body: nq = 3 (d), nv = 1
-  direction_second,  // its second body: nq = 0 (it reads the first's d), nv = 1
+  direction_first,   // a direction node's first body: nq = 4 (Q), nv = 1
+  direction_second,  // its second body: nq = 0 (it reads the first's Q), nv = 1
 };
 
 // Per-joint constants, derived from the tree by derive_constants().
 struct Joint {
   std::uint8_t kind = joint_kind::general_hinge;  // spatial (6-D) kind
   bool massless = false;  // the body carries no inertia (e.g. between a node's two hinges)
-  int nq = 1;             // numbers of q this joint owns (3, 0 for the direction parts)
+  bool sprung = false;    // k != 0 (a direction node: then singular at theta = pi)
+  int nq = 1;             // numbers of q this joint owns (4, 0 for the direction parts)
   int iq = 0, iv = 0;     // first index in q and in qd (a direction node's second part: its first's iq)
   int slot = -1;          // index among the joints of its kind that need Data storage
                           // (general hinges; direction nodes, both parts sharing one)
@@ -90,7 +91,7 @@ struct PlanarModel {
 struct ModelFields {
   // The tree.
   int nv = 0;                       // = number of bodies = number of hinges
-  int nq = 0;                       // = nv for hinge trees; + 1 per direction node (derived)
+  int nq = 0;                       // = nv for hinge trees; + 2 per direction node (derived)
   std::vector<JointType> joint_type;  // hinge unless a direction node's part
   std::vector<int> parent;          // -1 is the world; parents precede children
   // Every body frame is aligned with its parent's at q = 0, so a placement is
@@ -168,8 +169,8 @@ class Model {
 
   // D_i <= singular_pivot_ratio * pivot_scale_i in ABA is a singular state.
   static constexpr double singular_pivot_ratio = 1e-12;
-  // A direction node with 1 + cos(theta) <= this (theta the angle between d and
-  // its parent's link) is singular: theta = pi, where R(d) is undefined.
+  // A sprung direction node with 1 + cos(theta) <= this (theta the angle between
+  // its link and its parent's) is singular: theta = pi, where its spring's axis is undefined.
   static constexpr double singular_direction = 1e-10;
 };
 

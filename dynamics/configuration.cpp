@@ -14,26 +14,23 @@ namespace whip {
 Eigen::VectorXd neutral_configuration(const Model& model) {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nq);
   for (int i = 0; i < model.nv; ++i)
-    if (is_direction_first(model, i)) q[model.joint[i].iq + 2] = -1.0;
+    if (is_direction_first(model, i)) q[model.joint[i].iq] = 1.0;  // Q = (1, 0, 0, 0)
   return q;
 }
 
 namespace {
 
 // Each configuration block in joint order: a hinge's angle, or a direction
-// node's d (with its geometry computed from q).
+// node's quaternion.
 template <class Hinge, class Direction>
-void for_each_block(const Model& model, const double* q, Hinge&& hinge, Direction&& direction) {
-  DirectionScratch ds;
+void for_each_block(const Model& model, Hinge&& hinge, Direction&& direction) {
   for (int i = 0; i < model.nv; ++i) {
     const Joint& j = model.joint[i];
     if (j.kind == joint_kind::direction_second) continue;
-    if (j.kind == joint_kind::direction_first) {
-      direction_calc(q + j.iq, ds);
-      direction(j, i, ds);
-    } else {
+    if (j.kind == joint_kind::direction_first)
+      direction(j, i);
+    else
       hinge(j, i);
-    }
   }
 }
 
@@ -43,8 +40,8 @@ void integrate_configuration(const Model& model, Eigen::Ref<Eigen::VectorXd> q, 
   detail::check_size("integrate_configuration", "q", q.size(), "model.nq", model.nq);
   detail::check_size("integrate_configuration", "qd", qd.size(), "model.nv", model.nv);
   for_each_block(
-      model, q.data(), [&](const Joint& j, int i) { q[j.iq] += h * qd[i]; },
-      [&](const Joint& j, int i, DirectionScratch& ds) { q.segment<3>(j.iq) = direction_step(ds, qd[i], qd[i + 1], h); });
+      model, [&](const Joint& j, int i) { q[j.iq] += h * qd[i]; },
+      [&](const Joint& j, int i) { q.segment<4>(j.iq) = direction_step(q.data() + j.iq, qd[i], qd[i + 1], h); });
 }
 
 void configuration_rate(const Model& model, const VectorRef& q, const VectorRef& qd, Eigen::Ref<Eigen::VectorXd> rate) {
@@ -52,15 +49,13 @@ void configuration_rate(const Model& model, const VectorRef& q, const VectorRef&
   detail::check_size("configuration_rate", "qd", qd.size(), "model.nv", model.nv);
   detail::check_size("configuration_rate", "rate", rate.size(), "model.nq", model.nq);
   for_each_block(
-      model, q.data(), [&](const Joint& j, int i) { rate[j.iq] = qd[i]; },
-      [&](const Joint& j, int i, DirectionScratch& ds) {
-        rate.segment<3>(j.iq) = direction_rate(ds, qd[i], qd[i + 1]);
-      });
+      model, [&](const Joint& j, int i) { rate[j.iq] = qd[i]; },
+      [&](const Joint& j, int i) { rate.segment<4>(j.iq) = direction_rate(q.data() + j.iq, qd[i], qd[i + 1]); });
 }
 
 void normalize_configuration(const Model& model, Eigen::Ref<Eigen::VectorXd> q) {
   for (int i = 0; i < model.nv; ++i)
-    if (is_direction_first(model, i)) q.segment<3>(model.joint[i].iq).normalize();
+    if (is_direction_first(model, i)) q.segment<4>(model.joint[i].iq).normalize();
 }
 
 std::vector<std::string> configuration_names(const Model& model) {
@@ -70,7 +65,7 @@ std::vector<std::string> configuration_names(const Model& model) {
     const Joint& j = model.joint[i];
     if (j.kind == joint_kind::direction_first) {
       ++node;
-      for (const char* axis : {"x", "y", "z"}) names.push_back("d" + std::to_string(node) + "_" + axis);
+      for (const char* part : {"w", "x", "y", "z"}) names.push_back("quat" + std::to_string(node) + "_" + part);
     } else if (j.kind != joint_kind::direction_second) {
       names.push_back("q" + std::to_string(j.iq + 1));
     }
@@ -84,18 +79,18 @@ void check_configuration(const Model& model, const VectorRef& q, const char* wha
   for (int i = 0; i < model.nv; ++i) {
     if (!is_direction_first(model, i)) continue;
     const int iq = model.joint[i].iq;
-    const double norm = q.segment<3>(iq).norm();
+    const double norm = q.segment<4>(iq).norm();
     if (!(std::abs(norm - 1.0) <= 1e-9))
-      throw InputError(fmt::format("{}: the direction of '{}' (entries {} to {}) has norm {:.12g}: expected a unit "
-                                   "vector (d_x, d_y, d_z)",
-                                   what, model.joint_names[i], iq + 1, iq + 3, norm));
+      throw InputError(fmt::format("{}: the rotation of '{}' (entries {} to {}) has norm {:.12g}: expected a unit "
+                                   "quaternion (w, x, y, z)",
+                                   what, model.joint_names[i], iq + 1, iq + 4, norm));
   }
 }
 
 double direction_norm_error(const Model& model, const VectorRef& q) {
   double e = 0.0;
   for (int i = 0; i < model.nv; ++i)
-    if (is_direction_first(model, i)) e = std::max(e, std::abs(q.segment<3>(model.joint[i].iq).norm() - 1.0));
+    if (is_direction_first(model, i)) e = std::max(e, std::abs(q.segment<4>(model.joint[i].iq).norm() - 1.0));
   return e;
 }
 

@@ -1,6 +1,6 @@
 // Operations on configurations q (size nq) with velocities qd (size nv), as
 // Pinocchio's neutral / integrate: for a hinge q_i is an angle and its rate is
-// qd_i; a direction node's q is its unit link direction d (3 numbers) and its
+// qd_i; a direction node's q is its unit quaternion Q = (w, x, y, z) and its
 // rates are (u1, u2) (core/direction_node.hpp). None of these allocate.
 #pragma once
 #include <string>
@@ -13,28 +13,28 @@
 
 namespace whip {
 
-// The rest state: every hinge at 0, every direction along its parent's link (0, 0, -1).
+// The rest state: every hinge at 0, every direction node at Q = (1, 0, 0, 0) (along its parent's link).
 Eigen::VectorXd neutral_configuration(const Model& model);
 
-// q <- q (+) h qd: a hinge angle q + h qd, a direction d <- exp(h [w]x) d
-// (the exact rotation at the constant perpendicular angular velocity w).
+// q <- q (+) h qd: a hinge angle q + h qd, a direction node's Q <- Q (x) exp(h w_b / 2)
+// (the exact rotation at the constant perpendicular angular velocity w_b).
 void integrate_configuration(const Model& model, Eigen::Ref<Eigen::VectorXd> q, const VectorRef& qd, double h);
 
-// dq/dt (size nq): qd for a hinge, d' = w x d for a direction node.
+// dq/dt (size nq): qd for a hinge, Q' = 1/2 Q (x) (0, w_b) for a direction node.
 void configuration_rate(const Model& model, const VectorRef& q, const VectorRef& qd, Eigen::Ref<Eigen::VectorXd> rate);
 
-// Puts each direction back on the unit sphere (after a step in R^3).
+// Puts each direction node's Q back on the unit sphere (after a step in R^4).
 void normalize_configuration(const Model& model, Eigen::Ref<Eigen::VectorXd> q);
 
-// Throws InputError unless q has nq finite numbers and every direction is a
-// unit vector to 1e-9 (`what` names q in the message).
+// Throws InputError unless q has nq finite numbers and every direction node's
+// Q is a unit quaternion to 1e-9 (`what` names q in the message).
 void check_configuration(const Model& model, const VectorRef& q, const char* what);
 
-// The largest |1 - |d|| over the direction nodes (0 without any).
+// The largest |1 - |Q|| over the direction nodes (0 without any).
 double direction_norm_error(const Model& model, const VectorRef& q);
 
-// Names of the q entries: "q<k>" (k = 1 + index in q) for a hinge, "d<n>_x",
-// "d<n>_y", "d<n>_z" for the n-th direction node (1-based).
+// Names of the q entries: "q<k>" (k = 1 + index in q) for a hinge, "quat<n>_w",
+// "quat<n>_x", "quat<n>_y", "quat<n>_z" for the n-th direction node (1-based).
 std::vector<std::string> configuration_names(const Model& model);
 
 // A direction node's first body (the one that owns its d in q).

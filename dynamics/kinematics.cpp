@@ -57,10 +57,11 @@ void forward_kinematics_prefix(const Model& model, Data& data, const VectorRef& 
   }
 }
 
-Vec3 motion_axis(const Model& model, const Data& data, int i) {
+Vec3 motion_axis(const Model& model, const Data& /*data*/, int i) {
   const Joint& j = model.joint[i];
-  if (j.kind == joint_kind::direction_first) return Vec3(1.0, 0.0, data.direction[j.slot].beta[0]);
-  if (j.kind == joint_kind::direction_second) return Vec3(0.0, -1.0, data.direction[j.slot].beta[1]);
+  // A direction node's axes are constant in its body frame: x, then -y (core/direction_node.hpp).
+  if (j.kind == joint_kind::direction_first) return Vec3::UnitX();
+  if (j.kind == joint_kind::direction_second) return Vec3(0.0, -1.0, 0.0);
   return model.axis[i];
 }
 

@@ -31,7 +31,9 @@ std::string flag_name(int flag) {
 struct Cvode::Impl {
   Cvode* self = nullptr;
   IntegratorOptions options;
-  int n = 0;  // DOF; the state is [y, qd, W, W_abs], y = q for hinge trees, else the chart's coordinates
+  int n = 0;   // DOF (nv)
+  int ny = 0;  // position coordinates: the state is [y (ny), qd (n), W, W_abs], y = q for hinge trees
+               // (ny = n), else the chart's coordinates (ny = chart->size())
   std::unique_ptr<DirectionChart> chart;  // models with direction nodes (integrators/direction_chart.hpp)
   Eigen::VectorXd q_chart;                // the configuration at a chart point (size nq)
   long recentrings = 0;
@@ -70,7 +72,7 @@ struct Cvode::Impl {
 
   int evaluate(double t, const double* yp, double* dp) {
     System& sys = self->system_;
-    const Eigen::Map<const Eigen::VectorXd> qd(yp + n, n);
+    const Eigen::Map<const Eigen::VectorXd> qd(yp + ny, n);
     if (chart) chart->configuration(yp, q_chart.data());
     const Eigen::Map<const Eigen::VectorXd> q(chart ? q_chart.data() : yp, chart ? q_chart.size() : n);
     if (sys.acceleration(t, q, qd) != Status::ok) {
@@ -81,12 +83,12 @@ struct Cvode::Impl {
     if (!qdd.allFinite()) return 1;  // recoverable: CVODE retries with a smaller step
     const double P = sys.input_power(t, q, qd, sys.tau());
     if (chart)
-      chart->chart_rate(yp, q.data(), qd.data(), dp);
+      chart->chart_rate(yp, qd.data(), dp);
     else
       Eigen::Map<Eigen::VectorXd>(dp, n) = qd;
-    Eigen::Map<Eigen::VectorXd>(dp + n, n) = qdd;
-    dp[2 * n] = P;
-    dp[2 * n + 1] = std::abs(P);
+    Eigen::Map<Eigen::VectorXd>(dp + ny, n) = qdd;
+    dp[ny + n] = P;
+    dp[ny + n + 1] = std::abs(P);
     return 0;
   }
 
@@ -134,13 +136,15 @@ Cvode::Cvode(System system, const IntegratorOptions& options) : Integrator(std::
   Impl& m = *impl_;
   m.self = this;
   m.options = options;
-  m.n = system_.nv();
+  m.n = m.ny = system_.nv();
   if (model().direction_nodes > 0) {
     m.chart = std::make_unique<DirectionChart>(model());
     m.q_chart = Eigen::VectorXd::Zero(model().nq);
+    m.ny = m.chart->size();
   }
   m.breakpoints = system_.inputs().all_breakpoints();
-  const sunindextype len = 2 * m.n + 2;
+  const int w = m.ny + m.n;  // the work integrals' index
+  const sunindextype len = w + 2;
   if (SUNContext_Create(nullptr, &m.ctx) != 0) throw std::runtime_error("SUNContext_Create failed");
   m.y = N_VNew_Serial(len, m.ctx);
   m.abstol = N_VNew_Serial(len, m.ctx);
@@ -149,8 +153,8 @@ Cvode::Cvode(System system, const IntegratorOptions& options) : Integrator(std::
   m.mem = CVodeCreate(options.adams ? CV_ADAMS : CV_BDF, m.ctx);
   if (!m.y || !m.abstol || !m.A || !m.LS || !m.mem) throw std::runtime_error("CVODE allocation failed");
   double* a = N_VGetArrayPointer(m.abstol);
-  for (int i = 0; i < 2 * m.n; ++i) a[i] = options.atol;
-  a[2 * m.n] = a[2 * m.n + 1] = 1e30;  // work integrals: no error control
+  for (int i = 0; i < w; ++i) a[i] = options.atol;
+  a[w] = a[w + 1] = 1e30;  // work integrals: no error control
 }
 
 Cvode::~Cvode() = default;
@@ -163,9 +167,9 @@ void Cvode::reset(double t0, const VectorRef& q, const VectorRef& qd) {
     m.chart->centre(q_.data(), y);
   else
     Eigen::Map<Eigen::VectorXd>(y, m.n) = q;
-  Eigen::Map<Eigen::VectorXd>(y + m.n, m.n) = qd;
+  Eigen::Map<Eigen::VectorXd>(y + m.ny, m.n) = qd;
   m.recentrings = 0;
-  y[2 * m.n] = y[2 * m.n + 1] = 0.0;
+  y[m.ny + m.n] = y[m.ny + m.n + 1] = 0.0;
   m.next_bp = 0;
   while (m.next_bp < m.breakpoints.size() && m.breakpoints[m.next_bp] <= t0) ++m.next_bp;
   m.steps_done = m.nonlin_done = 0;
@@ -205,14 +209,14 @@ StepStatus Cvode::advance_to(double t_out) {
       m.restart(bp);
     }
   }
-  const int n = m.n;
+  const int n = m.n, ny = m.ny;
   if (m.chart)
     m.chart->configuration(y, q_.data());
   else
     q_ = Eigen::Map<const Eigen::VectorXd>(y, n);
-  qd_ = Eigen::Map<const Eigen::VectorXd>(y + n, n);
-  work_ = y[2 * n];
-  work_abs_ = y[2 * n + 1];
+  qd_ = Eigen::Map<const Eigen::VectorXd>(y + ny, n);
+  work_ = y[ny + n];
+  work_abs_ = y[ny + n + 1];
   return check_state(t_, q_, qd_);
 }
 

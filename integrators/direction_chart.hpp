@@ -1,14 +1,16 @@
 // CVODE's coordinates for a model with direction nodes: a local chart of the
-// configuration with one number per DOF (nv in all), so CVODE integrates a
-// plain vector ODE. A hinge's chart coordinate is its angle. A direction
-// node's are the gnomonic coordinates about a centre direction r with an
-// orthonormal tangent basis (t1, t2):
-//   d = (r + phi1 t1 + phi2 t2) / |r + phi1 t1 + phi2 t2|,  phi_k = t_k . d / r . d,
-//   phi_k' = (t_k . d' - phi_k r . d') / r . d,
-// regular on the open hemisphere about r. The chart is re-centred (r <- d,
-// phi <- 0, then CVodeReInit) only when a node's angle from its centre passes
-// `max_angle`: CVODE finds that instant as a root of tan^2(max_angle) - |phi|^2,
-// so between re-centrings the multistep history survives.
+// configuration, so CVODE integrates a plain vector ODE. A hinge's chart
+// coordinate is its angle (one number). A direction node's configuration is a
+// rotation (core/direction_node.hpp), so its chart has three numbers: the
+// Gibbs vector p of its turn from a centre rotation C,
+//   Q = C (x) (1, p) / |(1, p)|,  |p| = tan(alpha / 2) for a turn by alpha,
+//   p' = 1/2 (w + p x w + p (p . w)),  w = (u1, -u2, 0) the body rate,
+// regular for every turn short of a half turn. The chart is re-centred (C <- Q,
+// p <- 0, then CVodeReInit) only when a node's turn from its centre passes
+// `max_angle`: CVODE finds that instant as a root of tan^2(max_angle / 2) - |p|^2,
+// so between re-centrings the multistep history survives. The chart has
+// nv + (direction nodes) coordinates: the turn about the link is a coordinate
+// too, although it has no rate of its own (it follows from the path).
 #pragma once
 #include <vector>
 
@@ -21,30 +23,31 @@ namespace whip {
 
 class DirectionChart {
  public:
-  explicit DirectionChart(const Model& model, double max_angle = 1.0);
+  explicit DirectionChart(const Model& model, double max_angle = 2.0);
+  int size() const { return size_; }  // chart coordinates: the hinges' and 3 per direction node
   int roots() const { return static_cast<int>(nodes_.size()); }  // one root function per direction node
 
-  // Centres every node's chart on q's directions; writes the chart coordinates of q into y (size nv).
+  // Centres every node's chart on q's rotations; writes the chart coordinates of q into y (size()).
   void centre(const double* q, double* y);
   // Re-centres the nodes at or past max_angle (y: the coordinates, rewritten); returns how many.
   int recentre(double* y);
   // q (size nq) from the chart coordinates y.
   void configuration(const double* y, double* q) const;
-  // y' (size nv) at chart coordinates y with rates qd; q the matching configuration.
-  void chart_rate(const double* y, const double* q, const double* qd, double* ydot);
-  // tan^2(max_angle) - |phi|^2 per node (CVODE's root functions).
+  // y' (size()) at chart coordinates y with rates qd (size nv).
+  void chart_rate(const double* y, const double* qd, double* ydot) const;
+  // tan^2(max_angle / 2) - |p|^2 per node (CVODE's root functions).
   void root_functions(const double* y, double* g) const;
 
  private:
   struct Node {
-    int body = 0, iq = 0;  // first body (its rates at body, body + 1), d at iq
-    Vec3 r = Vec3(0.0, 0.0, -1.0), t1 = Vec3::UnitX(), t2 = Vec3::UnitY();
+    int body = 0, iq = 0, iy = 0;  // first body (its rates at body, body + 1), Q at iq, p at iy
+    Vec4 centre = Vec4(1.0, 0.0, 0.0, 0.0);
   };
-  void set_centre(Node& node, const Vec3& d);
+  Vec4 rotation(const Node& n, const double* y) const;
   std::vector<Node> nodes_;
-  std::vector<int> hinge_body_, hinge_iq_;
+  std::vector<int> hinge_body_, hinge_iq_, hinge_iy_;
+  int size_ = 0;
   double tan2_max_;
-  DirectionScratch scratch_;
 };
 
 }  // namespace whip

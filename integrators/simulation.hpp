@@ -24,7 +24,7 @@ struct SimulationOptions {
 };
 
 // One row per sample: t, q_1..q_nq, qd_1..qd_nv, kinetic, gravity, spring, total, tip x, y, z
-// (nq = nv for hinge trees; a direction node's q is d_x, d_y, d_z).
+// (nq = nv for hinge trees; a direction node's q is its quaternion w, x, y, z).
 // Energies are inertial (the pivot's velocity and height included), gravity is
 // sum m g z with z = 0 at the pivot's rest position; the tip is in the world.
 struct Trajectory {

@@ -16,7 +16,7 @@ Symplectic::Symplectic(System system, double h)
     : FixedStepIntegrator(std::move(system), h), ldlt_(system_.nv()), ldlt_mass_(system_.nv()) {
   if (model().direction_nodes > 0)
     throw InputError(fmt::format(
-        "integrator symplectic: the model has {} direction node(s), whose configuration (a unit direction, nq = 3) "
+        "integrator symplectic: the model has {} direction node(s), whose configuration (a unit quaternion, nq = 4) "
         "is no vector of angles; the variational scheme needs nq = nv: expected semi-implicit-euler, rk4 or cvode",
         model().direction_nodes));
   const Eigen::VectorXd z = Eigen::VectorXd::Zero(system_.nv());

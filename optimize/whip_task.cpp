@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "core/direction_node.hpp"
 #include "core/error.hpp"
 #include "dynamics/configuration.hpp"
 #include "dynamics/kinematics.hpp"
@@ -139,13 +140,8 @@ bool WhipTask::try_initial_state(const Eigen::VectorXd& phi_i, Eigen::VectorXd& 
   Mat3 R = Mat3::Identity();
   for (int j = m.summary.arm_bodies.back(); j >= 0; j = m.parent[j]) R = axis_rotation(m.axis[j], q0[j]) * R;
   const Vec3 d = R.transpose() * Vec3(0.0, 0.0, -1.0);
-  if (m.summary.direction_nodes) {  // the handle's d is that direction; every later node continues it (d = a)
-    if (1.0 - d.z() <= Model::singular_direction) {
-      why = "phi_i points the forearm straight up, so the straight-down handle is at the direction node's "
-            "singular state (theta = pi): expected an initial posture away from it";
-      return false;
-    }
-    q0.segment<3>(m.joint[handle].iq) = d;
+  if (m.summary.direction_nodes) {  // the handle turns to that direction; every later node continues it (Q = 1)
+    q0.segment<4>(m.joint[handle].iq) = direction_quaternion(d);
     return true;
   }
   const double cos_b = std::hypot(d.y(), d.z());

@@ -19,9 +19,9 @@ inline Model spatial_chain(int n, double l, double m, double k, double b, double
 }
 
 // The direction chain's (q, qd) with the same node positions and velocities as
-// the hinge2 chain's (qh, qdh): each d from the world link directions through
-// the parents' rotations R(d), the rates from the node velocities by least
-// squares on the node Jacobians (exact: the velocities are reachable).
+// the hinge2 chain's (qh, qdh): each node's Q the smallest turn to its link
+// direction d in its parent's frame (no twist), the rates from the node
+// velocities by least squares on the node Jacobians (exact: the velocities are reachable).
 inline void direction_state(const Model& hinge, const Eigen::VectorXd& qh, const Eigen::VectorXd& qdh,
                             const Model& direction, Eigen::VectorXd& q, Eigen::VectorXd& qd) {
   const int n = hinge.summary.whip_nodes;
@@ -38,9 +38,10 @@ inline void direction_state(const Model& hinge, const Eigen::VectorXd& qh, const
     previous = p;
     const Vec3 d = parent_rotation.transpose() * world_d;
     const int first = direction.summary.node_bodies[k] - 1;
-    q.segment<3>(direction.joint[first].iq) = d;
+    const Vec4 Q = direction_quaternion(d);
+    q.segment<4>(direction.joint[first].iq) = Q;
     DirectionScratch ds;
-    direction_calc(d.data(), ds);
+    direction_calc(Q.data(), ds);
     parent_rotation = parent_rotation * ds.E.transpose();
     PointJacobian J;
     point_jacobian(hinge, dh, body, hinge.inertia[body].com, J);

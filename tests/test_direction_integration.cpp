@@ -77,8 +77,8 @@ TEST_CASE("direction chain: RK4's energy error falls at 4th order, springs count
     for (double r : {0.0, 0.012}) {
       const Model model = spatial_chain(5, 0.1, 0.1, k, 0.0, r, NodeJoint::direction);
       Eigen::VectorXd q = neutral_configuration(model), qd = Eigen::VectorXd::Zero(model.nv);
-      q.segment<3>(0) = Vec3(0.5, 0.2, -1.0).normalized();
-      q.segment<3>(3) = Vec3(-0.3, 0.3, -1.0).normalized();
+      q.segment<4>(0) = direction_quaternion(Vec3(0.5, 0.2, -1.0).normalized());
+      q.segment<4>(8) = Vec4(0.9, 0.1, -0.2, 0.3).normalized();  // node 3, with a twist
       qd[0] = 3.0;
       qd[3] = -2.0;
       double previous = 0.0;
@@ -97,9 +97,9 @@ TEST_CASE("direction chain: RK4's energy error falls at 4th order, springs count
         if (previous > 0.0) {
           const double order = std::log2(previous / err);
           CAPTURE(order);
-          // Measured: 4.2-4.4 from 1e-3 to 5e-4, 4.1-4.3 from 5e-4 to 2.5e-4.
-          REQUIRE(order > (h < 4e-4 ? 3.7 : 3.5));
-          REQUIRE(order < (h < 4e-4 ? 4.4 : 4.8));
+          // Measured: 3.87-4.82 from 1e-3 to 5e-4, 3.93-4.51 from 5e-4 to 2.5e-4.
+          REQUIRE(order > 3.7);
+          REQUIRE(order < 5.0);
         }
         previous = err;
       }
@@ -111,8 +111,8 @@ TEST_CASE("direction chain: CVODE on its re-centred chart follows RK4 through la
           "[direction][integrators][cvode]") {
   const Model model = spatial_chain(3, 0.1, 0.1, 0.05, 0.0, 0.0, NodeJoint::direction);
   Eigen::VectorXd q = neutral_configuration(model), qd = Eigen::VectorXd::Zero(model.nv);
-  q.segment<3>(0) = Vec3(std::sin(1.3), 0.0, -std::cos(1.3));  // released at 1.3 rad: swings past the chart's 1 rad
-  qd[0] = 1.5;                                                  // and out of the plane
+  q.segment<4>(0) = direction_quaternion(Vec3(std::sin(1.3), 0.0, -std::cos(1.3)));  // released at 1.3 rad:
+  qd[0] = 1.5;  // swings past the chart's 2 rad turn, and out of the plane
   const SimulationResult rk = run(model, IntegratorKind::rk4, 1e-4, q, qd, 1.0);
   IntegratorOptions o;
   o.kind = IntegratorKind::cvode;
@@ -126,9 +126,9 @@ TEST_CASE("direction chain: CVODE on its re-centred chart follows RK4 through la
   REQUIRE(cv.ok());
   const double e = max_tip_difference(rk.trajectory, cv.trajectory);
   CAPTURE(e, cv.stats.chart_recentrings, cv.stats.steps);
-  REQUIRE(cv.stats.chart_recentrings >= 2);
+  REQUIRE(cv.stats.chart_recentrings >= 1);
   REQUIRE(e < 1e-7);
-  // Every recorded direction is a unit vector.
+  // Every recorded Q is a unit quaternion.
   const Trajectory& t = cv.trajectory;
   for (int row = 0; row < t.rows; ++row)
     REQUIRE(direction_norm_error(model, t.samples.row(row).segment(1, model.nq).transpose()) < 1e-12);

@@ -1,6 +1,7 @@
 // The direction node (issue 15): its geometry against finite differences, the
-// passes against each other, the linear modes against the hinge2 chain's
-// (acceptance 3), its one singular state (acceptance 5), and what refuses it.
+// twist's invariance, the passes against each other, the linear modes against
+// the hinge2 chain's (acceptance 3), its one singular state (acceptance 5),
+// and what refuses it.
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -26,44 +27,98 @@ using whip::test::spatial_chain;
 
 namespace {
 
-Mat3 rotation_of(const Vec3& d) {
+Mat3 rotation_of(const Vec4& Q) {
   DirectionScratch ds;
-  direction_calc(d.data(), ds);
+  direction_calc(Q.data(), ds);
   return ds.E.transpose();
 }
 
+Vec4 random_quaternion(std::mt19937& rng, double spread) {
+  std::uniform_real_distribution<double> u(-spread, spread);
+  return Vec4(1.0, u(rng), u(rng), u(rng)).normalized();
+}
+
+// Random node rotations, each with a twist about its link.
 Eigen::VectorXd random_direction_state(const Model& model, std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(-0.6, 0.6);
   Eigen::VectorXd q = neutral_configuration(model);
   for (int i = 0; i < model.nv; ++i)
-    if (is_direction_first(model, i)) q.segment<3>(model.joint[i].iq) = Vec3(u(rng), u(rng), -1.0).normalized();
+    if (is_direction_first(model, i)) q.segment<4>(model.joint[i].iq) = random_quaternion(rng, 0.4);
   return q;
 }
 
 }  // namespace
 
-TEST_CASE("direction node: R(d) takes the parent's link to d; S u is its angular velocity", "[direction]") {
+TEST_CASE("direction node: R(Q) turns the parent's link to d; (u1, -u2, 0) is its body angular velocity",
+          "[direction]") {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int trial = 0; trial < 20; ++trial) {
-    const Vec3 d = Vec3(u(rng), u(rng), u(rng) - 0.5).normalized();
+    const Vec4 Q = Vec4(u(rng), u(rng), u(rng), u(rng)).normalized();
     const double u1 = u(rng), u2 = u(rng);
     DirectionScratch ds;
-    direction_calc(d.data(), ds);
+    direction_calc(Q.data(), ds);
     const Mat3 R = ds.E.transpose();
-    REQUIRE((R * Vec3(0, 0, -1) - d).norm() < 1e-14);
+    REQUIRE((R * Vec3(0, 0, -1) - ds.d).norm() < 1e-14);
+    REQUIRE((link_direction(Q.data()) - ds.d).norm() < 1e-14);
     REQUIRE((R.transpose() * R - Mat3::Identity()).norm() < 1e-14);
     REQUIRE(R.determinant() == Approx(1.0).margin(1e-14));
-    // d(t) = exp(t [w]x) d: central differences of R(d(t)) give [omega_b]x = R^T R'.
+    REQUIRE(std::cos(ds.theta) == Approx(-ds.d.z()).margin(1e-14));
+    // Central differences of R(Q(t)) along the exact step give [omega_b]x = R^T R'.
     const double h = 1e-6;
-    const Mat3 Rdot = (rotation_of(direction_step(ds, u1, u2, h)) - rotation_of(direction_step(ds, u1, u2, -h))) / (2 * h);
-    const Mat3 W = R.transpose() * Rdot;
+    const Vec4 plus = direction_step(Q.data(), u1, u2, h), minus = direction_step(Q.data(), u1, u2, -h);
+    const Mat3 W = R.transpose() * (rotation_of(plus) - rotation_of(minus)) / (2 * h);
     const Vec3 omega(W(2, 1), W(0, 2), W(1, 0));
-    const Vec3 expected(u1, -u2, ds.beta[0] * u1 + ds.beta[1] * u2);  // S u
-    CAPTURE(d.transpose(), omega.transpose(), expected.transpose());
-    REQUIRE((omega - expected).norm() < 1e-8);
-    REQUIRE((direction_rate(ds, u1, u2) - (direction_step(ds, u1, u2, h) - direction_step(ds, u1, u2, -h)) / (2 * h))
-                .norm() < 1e-8);
+    CAPTURE(Q.transpose(), omega.transpose());
+    REQUIRE((omega - Vec3(u1, -u2, 0.0)).norm() < 1e-8);
+    REQUIRE((direction_rate(Q.data(), u1, u2) - (plus - minus) / (2 * h)).norm() < 1e-8);
+    // The smallest turn to a direction: it reaches d and has no twist (no z part).
+    const Vec4 P = direction_quaternion(ds.d);
+    REQUIRE((link_direction(P.data()) - ds.d).norm() < 1e-14);
+    REQUIRE(P[3] == 0.0);
+  }
+  // The half turn at theta = pi.
+  const Vec4 P = direction_quaternion(Vec3(0.0, 0.0, 1.0));
+  REQUIRE((link_direction(P.data()) - Vec3(0.0, 0.0, 1.0)).norm() < 1e-15);
+}
+
+TEST_CASE("direction node: the twist about the link changes no physics", "[direction][twist]") {
+  // Node 2 twisted by alpha about its link, node 3's rotation turned back by alpha (the same
+  // world frame), node 2's rates turned with its frame: the same chain in the same state.
+  for (double r : {0.0, 0.012}) {
+    const Model model = spatial_chain(4, 0.1, 0.1, 0.3, 0.05, r, NodeJoint::direction);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> rate(-3.0, 3.0);
+    Data data(model);
+    const Eigen::VectorXd q = random_direction_state(model, rng);
+    Eigen::VectorXd qd(model.nv);
+    for (int i = 0; i < model.nv; ++i) qd[i] = rate(rng);
+    const Eigen::VectorXd tau = Eigen::VectorXd::Zero(model.nv);
+    REQUIRE(aba(model, data, q, qd, tau) == Status::ok);
+    const Eigen::VectorXd qdd = data.qdd;
+    const Energy e = energy(model, data, q, qd);
+    const Vec3 tip = tip_position(model, data);
+    const double alpha = 0.7, c = std::cos(alpha), s = std::sin(alpha);
+    const Vec4 twist(std::cos(alpha / 2), 0.0, 0.0, std::sin(alpha / 2)), back(twist[0], 0.0, 0.0, -twist[3]);
+    const int n2 = model.summary.node_bodies[1] - 1, n3 = model.summary.node_bodies[2] - 1;
+    Eigen::VectorXd qt = q, qdt = qd;
+    qt.segment<4>(model.joint[n2].iq) = quaternion_product(q.segment<4>(model.joint[n2].iq), twist);
+    qt.segment<4>(model.joint[n3].iq) = quaternion_product(back, q.segment<4>(model.joint[n3].iq));
+    // w_b' = Rz(-alpha) w_b with w_b = (u1, -u2, 0).
+    const auto turn = [&](const Eigen::VectorXd& x, int i, Eigen::VectorXd& out) {
+      const double wx = x[i], wy = -x[i + 1];
+      out[i] = c * wx + s * wy;
+      out[i + 1] = -(-s * wx + c * wy);
+    };
+    turn(qd, n2, qdt);
+    REQUIRE(aba(model, data, qt, qdt, tau) == Status::ok);
+    Eigen::VectorXd expected = qdd;
+    turn(qdd, n2, expected);
+    const Energy et = energy(model, data, qt, qdt);
+    CAPTURE(r);
+    REQUIRE((tip_position(model, data) - tip).norm() < 1e-15);
+    REQUIRE(et.kinetic == Approx(e.kinetic).epsilon(1e-13));
+    REQUIRE(et.spring == Approx(e.spring).epsilon(1e-13));
+    REQUIRE((data.qdd - expected).norm() < 1e-10 * (1.0 + expected.norm()));
   }
 }
 
@@ -97,7 +152,7 @@ TEST_CASE("direction node: ABA, RNEA and CRBA agree (r = 0 and 0.012)", "[direct
   for (double r : {0.0, 0.012}) {
     const Model model = spatial_chain(6, 0.1, 0.1, 0.3, 0.05, r, NodeJoint::direction);
     REQUIRE(model.nv == 12);
-    REQUIRE(model.nq == 18);
+    REQUIRE(model.nq == 24);
     Data data(model);
     for (int trial = 0; trial < 5; ++trial) {
       const Eigen::VectorXd q = random_direction_state(model, rng);
@@ -151,7 +206,7 @@ TEST_CASE("direction node: theta -> pi is singular and names the node (acceptanc
   const int first3 = model.summary.node_bodies[2] - 1;  // node 3's first body
   for (double eps : {1e-3, 1e-4, 1e-6, 1e-8, 0.0}) {
     Eigen::VectorXd q = neutral_configuration(model);
-    q.segment<3>(model.joint[first3].iq) = Vec3(std::sin(eps), 0.0, std::cos(eps));  // theta = pi - eps
+    q.segment<4>(model.joint[first3].iq) = direction_quaternion(Vec3(std::sin(eps), 0.0, std::cos(eps)));  // pi - eps
     const Status s = aba(model, data, q, zero, zero);
     CAPTURE(eps);
     if (eps >= 1e-4) {
@@ -164,7 +219,7 @@ TEST_CASE("direction node: theta -> pi is singular and names the node (acceptanc
   }
   // Through an integrator the failure is a message naming the node.
   Eigen::VectorXd q = neutral_configuration(model);
-  q.segment<3>(model.joint[first3].iq) = Vec3(0.0, 0.0, 1.0);
+  q.segment<4>(model.joint[first3].iq) = Vec4(0.0, 1.0, 0.0, 0.0);  // the half turn about x: theta = pi
   IntegratorOptions o;
   o.kind = IntegratorKind::rk4;
   auto integ = make_integrator(model, Inputs{}, o);
@@ -173,6 +228,22 @@ TEST_CASE("direction node: theta -> pi is singular and names the node (acceptanc
   REQUIRE(st.code == StepCode::singular);
   CAPTURE(st.message);
   REQUIRE(st.message.find("node 3") != std::string::npos);
+}
+
+TEST_CASE("direction node: an unsprung node (the free handle) has no singular state", "[direction][singularity]") {
+  // k = 0: no spring axis to lose, and Q is regular at every turn, theta = pi included.
+  const Model model = spatial_chain(4, 0.1, 0.1, 0.0, 0.0, 0.012, NodeJoint::direction);
+  Data data(model);
+  const int first3 = model.summary.node_bodies[2] - 1;
+  for (double eps : {1e-3, 1e-8, 0.0}) {
+    Eigen::VectorXd q = neutral_configuration(model), qd = Eigen::VectorXd::Constant(model.nv, 0.5);
+    q.segment<4>(model.joint[first3].iq) = direction_quaternion(Vec3(std::sin(eps), 0.0, std::cos(eps)));
+    CAPTURE(eps);
+    REQUIRE(aba(model, data, q, qd, Eigen::VectorXd::Zero(model.nv)) == Status::ok);
+    REQUIRE(data.qdd.allFinite());
+    const Eigen::VectorXd back = rnea(model, data, q, qd, data.qdd);
+    REQUIRE(back.norm() < 1e-10);
+  }
 }
 
 TEST_CASE("direction node: symplectic refuses it with an InputError naming the reason", "[direction][integrators]") {

@@ -176,7 +176,7 @@ TEST_CASE("fixed-step integrators allocate nothing per step", "[alloc][integrato
 }
 
 // The direction node (nq != nv): the passes, its configuration update and
-// semi-implicit Euler and RK4 on the sphere, on the fitted whip held by the
+// semi-implicit Euler and RK4 on the rotations, on the fitted whip held by the
 // spatial arm.
 TEST_CASE("direction-node dynamics and integrators allocate nothing per step", "[alloc][direction]") {
   if (!WHIP_COUNT_ALLOCATIONS) {
@@ -188,7 +188,7 @@ TEST_CASE("direction-node dynamics and integrators allocate nothing per step", "
   w.node_radius = default_spatial_node_radius;
   w.node_joint = NodeJoint::direction;
   const Model model = build_model(w, ArmKind::spatial);
-  REQUIRE(model.nq == model.nv + 25);
+  REQUIRE(model.nq == model.nv + 50);
   Data data(model);
   Eigen::VectorXd q = neutral_configuration(model), qd = Eigen::VectorXd::Constant(model.nv, 0.1);
   integrate_configuration(model, q, Eigen::VectorXd::Constant(model.nv, 0.3), 1.0);

@@ -62,7 +62,8 @@ void register_forward(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("forward", "Forward dynamics: joint accelerations qdd from q, qd and tau (ABA)");
   add_model_options(*sub, o->model);
   sub->add_option("--q", o->q,
-                  "Configuration, LIST of nq numbers: joint angles [rad] (relative), and d_x, d_y, d_z per direction node")
+                  "Configuration, LIST of nq numbers: joint angles [rad] (relative), and a unit quaternion w, x, y, z "
+                  "per direction node")
       ->type_name("LIST")
       ->required();
   sub->add_option("--qd", o->qd, "Joint velocities, LIST of DOF numbers [rad/s]")->type_name("LIST")->required();

@@ -15,6 +15,7 @@
 #include "apps/cli/model_options.hpp"
 #include "apps/cli/number_option.hpp"
 #include "apps/cli/output_flags.hpp"
+#include "core/direction_node.hpp"
 #include "core/error.hpp"
 #include "core/output_file.hpp"
 #include "core/provenance.hpp"
@@ -48,8 +49,8 @@ Eigen::VectorXd initial_angles(const SimulateOptions& o, const Model& model) {
   if (!std::isfinite(*o.angle)) throw InputError(fmt::format("--angle {}: expected a finite number", *o.angle));
   if (model.summary.arm_dof > 0)
     throw InputError("--angle with an arm: expected --q LIST (the arm's and whip's joint angles)");
-  if (model.summary.direction_nodes)  // node 1's direction, turned by A towards +x
-    q.segment<3>(model.joint[0].iq) = Vec3(std::sin(*o.angle), 0.0, -std::cos(*o.angle));
+  if (model.summary.direction_nodes)  // node 1 turned by A towards +x: by A about -y
+    q.segment<4>(model.joint[0].iq) = direction_quaternion(Vec3(std::sin(*o.angle), 0.0, -std::cos(*o.angle)));
   else
     q[model.summary.spatial_whip ? 1 : 0] = *o.angle;  // node 1's (0, -1, 0) hinge
   return q;
@@ -127,8 +128,8 @@ void register_simulate(CLI::App& app) {
   };
   number("--angle", o->angle, "Initial state: the straight chain rotated by A [rad] about the pivot (x-z plane)");
   sub->add_option("--q", o->q,
-                  "Initial configuration, LIST of nq numbers: joint angles [rad], and d_x, d_y, d_z (a unit vector) "
-                  "per direction node (not with --angle)")
+                  "Initial configuration, LIST of nq numbers: joint angles [rad], and a unit quaternion w, x, y, z "
+                  "(the node's rotation relative to its parent) per direction node (not with --angle)")
       ->type_name("LIST");
   sub->add_option("--qd", o->qd, "Initial joint velocities, LIST of DOF numbers [rad/s] (default 0)")
       ->type_name("LIST");

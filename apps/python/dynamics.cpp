@@ -1,6 +1,7 @@
 // whip.forward (ABA), inverse (RNEA), mass_matrix (CRBA), energy, tip_position
 // and modes on numpy arrays. Sizes are checked by the passes (ValueError naming
-// the argument: "aba: q has size 3: expected nv = 2").
+// the argument: "aba: q has size 3: expected model.nq = 2"); q has nq numbers,
+// qd, qdd and tau nv.
 #include <optional>
 
 #include <fmt/format.h>
@@ -92,8 +93,8 @@ void bind_dynamics(py::module_& m) {
   m.def(
       "tip_position",
       [](PyModel& p, const Vector& q) -> Vector {
-        if (q.size() != p.model.nv)
-          throw InputError(fmt::format("tip_position: q has size {}: expected nv = {}", q.size(), p.model.nv));
+        if (q.size() != p.model.nq)
+          throw InputError(fmt::format("tip_position: q has size {}: expected nq = {}", q.size(), p.model.nq));
         forward_kinematics(p.model, p.data, q);
         return tip_position(p.model, p.data);
       },

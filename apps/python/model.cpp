@@ -4,10 +4,12 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
 #include "apps/python/module.hpp"
 #include <whip/core/error.hpp>
+#include <whip/dynamics/configuration.hpp>
 
 namespace whip::python {
 namespace {
@@ -24,9 +26,13 @@ std::vector<double> per_node(const PerNode& v, int nodes, const char* name) {
   return list;
 }
 
-// The arm and, for a spatial whip, the node spheres (as the CLI's --arm, --spatial, --node-radius).
-ModelConfig with_arm(ModelConfig c, const std::string& arm, bool spatial, std::optional<double> node_radius) {
+// The arm and, for a spatial whip, the node spheres and joints (as the CLI's
+// --arm, --spatial, --node-radius, --node-joint; direction implies spatial).
+ModelConfig with_arm(ModelConfig c, const std::string& arm, bool spatial, std::optional<double> node_radius,
+                     const std::string& node_joint) {
   c.arm = parse_arm_kind(arm);
+  c.whip.node_joint = parse_node_joint(node_joint);
+  if (c.whip.node_joint == NodeJoint::direction) spatial = true;
   if (spatial || c.arm == ArmKind::spatial) {
     if (!c.whip.spatial && !node_radius && c.whip.node_radius == 0.0) c.whip.node_radius = default_spatial_node_radius;
     c.whip.spatial = true;
@@ -57,13 +63,16 @@ void bind_model(py::module_& m) {
 Make one with Model.preset, Model.from_file or Model.from_parameters.)")
       .def_static(
           "preset",
-          [](const std::string& name, const std::string& arm, bool spatial, std::optional<double> node_radius) {
+          [](const std::string& name, const std::string& arm, bool spatial, std::optional<double> node_radius,
+             const std::string& node_joint) {
             ModelConfig c = preset(name);
             c.description = fmt::format("preset '{}': {}", name, c.description);
-            return std::make_shared<PyModel>(with_arm(std::move(c), arm, spatial, node_radius));
+            return std::make_shared<PyModel>(with_arm(std::move(c), arm, spatial, node_radius, node_joint));
           },
           py::arg("name"), py::arg("arm") = "none", py::arg("spatial") = false, py::arg("node_radius") = py::none(),
-          "A preset whip ('short', 'medium', 'long', 'fitted'); arm 'none' (fixed pivot), 'planar' or 'spatial'.")
+          py::arg("node_joint") = "hinge2",
+          "A preset whip ('short', 'medium', 'long', 'fitted'); arm 'none' (fixed pivot), 'planar' or 'spatial'; "
+          "node_joint 'hinge2' or 'direction' (a spatial whip of quaternion nodes).")
       .def_static(
           "from_file",
           [](const std::string& path) { return std::make_shared<PyModel>(load_model_file(path)); }, py::arg("path"),
@@ -71,15 +80,25 @@ Make one with Model.preset, Model.from_file or Model.from_parameters.)")
       .def_static(
           "from_parameters",
           [](int nodes, const PerNode& length, const PerNode& mass, const PerNode& stiffness, const PerNode& damping,
-             const std::string& arm, bool spatial, std::optional<double> node_radius) {
-            return std::make_shared<PyModel>(
-                with_arm(from_parameters(nodes, length, mass, stiffness, damping), arm, spatial, node_radius));
+             const std::string& arm, bool spatial, std::optional<double> node_radius, const std::string& node_joint) {
+            return std::make_shared<PyModel>(with_arm(from_parameters(nodes, length, mass, stiffness, damping), arm,
+                                                      spatial, node_radius, node_joint));
           },
           py::arg("nodes"), py::arg("length"), py::arg("mass"), py::arg("stiffness") = 0.0, py::arg("damping") = 0.0,
           py::arg("arm") = "none", py::arg("spatial") = false, py::arg("node_radius") = py::none(),
+          py::arg("node_joint") = "hinge2",
           "An N-node whip: each of length [m], mass [kg], stiffness [N m/rad], damping [N m s/rad] is one number "
           "or a list of N.")
       .def_property_readonly("nv", [](const PyModel& p) { return p.model.nv; }, "degrees of freedom")
+      .def_property_readonly(
+          "nq", [](const PyModel& p) { return p.model.nq; },
+          "configuration numbers: nv, plus 2 per direction node (a quaternion for its 2 rates)")
+      .def_property_readonly("node_joint", [](const PyModel& p) { return std::string(to_string(p.config.whip.node_joint)); })
+      .def_property_readonly("configuration_names", [](const PyModel& p) { return configuration_names(p.model); },
+                             "names of the q entries: q<k>, or quat<n>_w .. quat<n>_z for direction node n")
+      .def(
+          "neutral", [](const PyModel& p) -> Eigen::VectorXd { return neutral_configuration(p.model); },
+          "The rest configuration (size nq): hinges at 0, direction nodes at the unit quaternion (1, 0, 0, 0).")
       .def_property_readonly("joint_names", [](const PyModel& p) { return p.model.joint_names; })
       .def_property_readonly("arm_dof", [](const PyModel& p) { return p.model.summary.arm_dof; })
       .def_property_readonly("whip_nodes", [](const PyModel& p) { return p.model.summary.whip_nodes; })

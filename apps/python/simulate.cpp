@@ -9,6 +9,7 @@
 
 #include "apps/python/module.hpp"
 #include <whip/core/error.hpp>
+#include <whip/dynamics/configuration.hpp>
 #include <whip/integrators/inputs.hpp>
 #include <whip/integrators/simulation.hpp>
 
@@ -26,10 +27,10 @@ struct SimulateArgs {
 
 py::dict to_dict(const SimulationResult& r) {
   const Trajectory& tr = r.trajectory;
-  const int n = tr.rows, nv = tr.nv;
+  const int n = tr.rows, nv = tr.nv, nq = tr.nq;
   py::dict d;
   d["t"] = Eigen::VectorXd(tr.samples.col(0).head(n));
-  d["q"] = Eigen::MatrixXd(tr.samples.block(0, tr.col_q(0), n, nv));
+  d["q"] = Eigen::MatrixXd(tr.samples.block(0, tr.col_q(0), n, nq));
   d["qd"] = Eigen::MatrixXd(tr.samples.block(0, tr.col_qd(0), n, nv));
   d["energies"] = Eigen::MatrixXd(tr.samples.block(0, tr.col_kinetic(), n, 4));  // kinetic, gravity, spring, total
   d["tip"] = Eigen::MatrixXd(tr.samples.block(0, tr.col_tip(), n, 3));
@@ -45,9 +46,9 @@ py::dict simulate(const PyModel& p, const SimulateArgs& a) {
   IntegratorOptions io = integrator_options(a.integrator, a.dt, a.rtol, a.atol);
   io.divergence.energy_tolerance = a.energy_tolerance;
   io.validate();
-  const Eigen::VectorXd q0 = a.q0 ? *a.q0 : Eigen::VectorXd::Zero(model.nv);
+  const Eigen::VectorXd q0 = a.q0 ? *a.q0 : neutral_configuration(model);
   const Eigen::VectorXd qd0 = a.qd0 ? *a.qd0 : Eigen::VectorXd::Zero(model.nv);
-  if (q0.size() != model.nv) throw InputError(fmt::format("q0 has size {}: expected nv = {}", q0.size(), model.nv));
+  check_configuration(model, q0, "q0");  // nq numbers, unit quaternions
   if (qd0.size() != model.nv)
     throw InputError(fmt::format("qd0 has size {}: expected nv = {}", qd0.size(), model.nv));
   if (!(a.duration > 0.0) || !std::isfinite(a.duration))
@@ -85,7 +86,7 @@ void bind_simulate(py::module_& m) {
       py::arg("amplitude") = py::none(), py::arg("start") = 1.5, py::arg("width") = 0.1,
       R"(Simulate from (q0, qd0) (default: hanging at rest) for `duration` s, as `whip simulate`.
 
-Returns a dict of arrays sampled at `sample_rate` Hz: t (n,), q (n, nv), qd (n, nv),
+Returns a dict of arrays sampled at `sample_rate` Hz: t (n,), q (n, nq), qd (n, nv),
 energies (n, 4: kinetic, gravity, spring, total), tip (n, 3); and steps, evaluations,
 wall_s. `amplitude` (with start, width) moves the pivot as eq. 4.1. A divergence
 raises whip.NumericalError naming the time.)");

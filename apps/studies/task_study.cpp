@@ -42,8 +42,9 @@ class TrajectoryCsv {
     out_ << ",hand_x,hand_y,hand_z";
     for (int k = 0; k < model.summary.whip_nodes; ++k) out_ << fmt::format(",node{0}_x,node{0}_y,node{0}_z", k + 1);
     out_ << ",tip_x,tip_y,tip_z,tip_vx,tip_vy,tip_vz,target_x,target_y,target_z";
-    const std::vector<std::string> names = configuration_names(model);  // d<n>_x.. for direction nodes
-    for (int i = 0; i < model.nq; ++i) out_ << ',' << (names[i][0] == 'q' ? fmt::format("q_{}", i + 1) : names[i]);
+    const std::vector<std::string> names = configuration_names(model);  // quat<n>_w.. for direction nodes
+    for (int i = 0; i < model.nq; ++i)
+      out_ << ',' << (names[i].rfind("quat", 0) == 0 ? names[i] : fmt::format("q_{}", i + 1));
     out_ << "\n";
   }
   void write(const TaskSample& s) {

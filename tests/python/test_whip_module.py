@@ -147,6 +147,31 @@ def test_model_file(tmp_path):
     assert m.nv == 4 and m.whip_mass == pytest.approx(0.3)
 
 
+def test_direction_nodes_have_nq_quaternion_numbers_and_move_as_hinge2():
+    # Issue 15: a direction node's q is a unit quaternion (w, x, y, z), so nq = nv + 2 per node.
+    d = whip.Model.from_parameters(5, length=0.1, mass=0.1, node_radius=0.0, node_joint="direction")
+    h = whip.Model.from_parameters(5, length=0.1, mass=0.1, node_radius=0.0, spatial=True)
+    assert d.node_joint == "direction" and d.spatial and h.node_joint == "hinge2"
+    assert (d.nv, d.nq, h.nq) == (10, 20, 10)
+    assert d.configuration_names[:4] == ["quat1_w", "quat1_x", "quat1_y", "quat1_z"]
+    np.testing.assert_array_equal(d.neutral(), np.tile([1.0, 0.0, 0.0, 0.0], 5))
+    # The planar release at 0.4 rad: node 1 turned by 0.4 about -y, and hinge2's (0, -1, 0) hinge at 0.4.
+    qd = d.neutral()
+    qd[:4] = [np.cos(0.2), 0.0, -np.sin(0.2), 0.0]
+    qh = np.zeros(h.nq)
+    qh[1] = 0.4
+    a = whip.simulate(d, qd, duration=0.5, sample_rate=20, integrator="rk4", dt=1e-5)
+    b = whip.simulate(h, qh, duration=0.5, sample_rate=20, integrator="rk4", dt=1e-5)
+    assert a["q"].shape == (11, 20) and a["qd"].shape == (11, 10)
+    np.testing.assert_allclose(np.linalg.norm(a["q"].reshape(11, 5, 4), axis=2), 1.0, atol=1e-12)
+    np.testing.assert_allclose(a["tip"], b["tip"], atol=1e-9)
+    np.testing.assert_allclose(whip.tip_position(d, a["q"][-1]), a["tip"][-1], atol=1e-14)
+    with pytest.raises(ValueError, match="unit quaternion"):
+        whip.simulate(d, np.zeros(d.nq), duration=0.1)
+    with pytest.raises(ValueError, match="expected nq = 20"):
+        whip.simulate(d, np.zeros(d.nv), duration=0.1)
+
+
 def test_simulate_returns_arrays_consistent_with_the_model():
     model = PENDULUM.model()
     q0 = np.array([0.5, -0.2])
