@@ -48,8 +48,10 @@ SKIP = [
     # their loops are cut to one point per spec (--limit, below); the plots need the whole tables
     (r"for s in taper_", "the taper study's 28 optimisations: even one point per spec is four optimisations of 300 "
      "to 600 evaluations, over the 240 s limit (compute in docs/studies.md; ctest cli_taper runs a small one)"),
+    (r"for s in impedance_", "the impedance study's 52 optimisations: even one point per spec is four optimisations "
+     "of 700 evaluations (about 210 s of CPU), too near the 240 s limit (compute in docs/studies.md)"),
     (r"plot_motor_noise\.py out/studies", "needs the ten motor-noise sweeps' whole tables (cut above)"),
-    (r"plot_impedance\.py out/studies", "needs the impedance sweeps' whole tables (cut above)"),
+    (r"plot_impedance\.py out/studies", "needs the impedance sweeps' whole tables (skipped above)"),
     (r"(check-tip-speed|plot_taper)\.py out/studies", "needs the taper sweeps' whole tables (cut above; ctest cli_taper "
      "runs the check on a small sweep)"),
 ]

@@ -159,7 +159,7 @@ group_taper() {  # taper: tapered whips, peak tip speed and L* against m_N/m_1 (
   "$py" $plots/plot_taper.py "$data/taper" --check "$data/taper_check.json" --out $fig/taper.png >/dev/null
 }
 
-group_impedance() {  # impedance: L*(c), fitted whip and T1, both damping rules, docs/studies.md (about 20 min on one core)
+group_impedance() {  # impedance: L*(c), fitted whip and T1, both damping rules, docs/studies.md (about 46 min on one core)
   local s
   for s in impedance_fitted_proportional impedance_fitted_constant_ratio impedance_t1_proportional \
            impedance_t1_constant_ratio; do  # --resume: a finished folder is only merged again
