@@ -44,6 +44,7 @@ SKIP = [
     (r"--params LIST|--params=…|NAME FAMILY", "a synopsis with placeholders"),
     (r"for t in 1 2 3; do WHIP_TARGET", "three 600-evaluation spatial runs (the single-target line runs, cut)"),
     (r"--node-joint direction --out out/dir_t1", "600 spatial evaluations with direction nodes (docs/spatial-task.md)"),
+    (r"classify-failures\.py out/dir_t1", "needs the 600-evaluation direction-node run (skipped above)"),
     # docs/studies.md: the studies' sweeps run for many minutes each (their compute is tabled there):
     # their loops are cut to one point per spec (--limit, below); the plots need the whole tables
     (r"for s in taper_", "the taper study's 28 optimisations: even one point per spec is four optimisations of 300 "
