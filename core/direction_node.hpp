@@ -42,6 +42,9 @@ struct DirectionScratch {
   Mat3 E = Mat3::Identity();  // R(Q)^T: parent -> body coordinates
   Vec3 d = Vec3(0.0, 0.0, -1.0);
   double one_plus_cos = 2.0;    // 1 + cos(theta) = 1 - d_z
+  // The angle terms, computed on first use after direction_calc (only the
+  // springs need them: the kinematics passes skip the atan2).
+  bool angle_ready = true;
   double theta = 0.0;           // the angle between d and the parent's link
   double theta_over_sin = 1.0;  // theta / sin(theta), 1 at theta = 0
   double u1 = 0.0;              // the first rate, recorded by the first body in a velocity pass
@@ -62,7 +65,7 @@ inline Vec3 link_direction(const double* q) {
 // The angle theta between d and a = -e_z.
 inline double direction_angle(const double* q) {
   const Vec3 d = link_direction(q);
-  return std::atan2(std::hypot(d.x(), d.y()), -d.z());
+  return std::atan2(std::sqrt(d.x() * d.x() + d.y() * d.y()), -d.z());
 }
 
 // Fills the scratch for Q = q / |q| (q may be off the unit sphere inside an RK4 stage).
@@ -74,16 +77,23 @@ inline void direction_calc(const double* q, DirectionScratch& ds) {
       2.0 * (x * y - w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z + w * x),      //
       2.0 * (x * z + w * y), 2.0 * (y * z - w * x), 1.0 - 2.0 * (x * x + y * y);
   ds.d = -ds.E.row(2).transpose();
-  const double c = -ds.d.z();
-  ds.one_plus_cos = 1.0 + c;
-  const double s = std::hypot(ds.d.x(), ds.d.y());
+  ds.one_plus_cos = 1.0 - ds.d.z();
+  ds.angle_ready = false;
+}
+
+// theta and theta / sin(theta) into the scratch, once per direction_calc.
+inline void direction_angle_terms(DirectionScratch& ds) {
+  if (ds.angle_ready) return;
+  const double c = -ds.d.z(), s = std::sqrt(ds.d.x() * ds.d.x() + ds.d.y() * ds.d.y());
   ds.theta = std::atan2(s, c);
   ds.theta_over_sin = direction_angle_over_sin(s, c);
+  ds.angle_ready = true;
 }
 
 // The spring's generalised force on rate `rate` (0: u1 about x, 1: u2 about -y).
-inline double direction_spring(const DirectionScratch& ds, double k, int rate) {
+inline double direction_spring(DirectionScratch& ds, double k, int rate) {
   if (k == 0.0) return 0.0;  // exact at theta = pi too, where theta / sin(theta) is infinite
+  direction_angle_terms(ds);
   const double f = -k * ds.theta_over_sin;  // t = f (d_y, -d_x, 0), t_b = E t
   const double tb = f * (ds.E(rate, 0) * ds.d.y() - ds.E(rate, 1) * ds.d.x());
   return rate == 0 ? tb : -tb;

@@ -62,7 +62,9 @@ TEST_CASE("direction node: R(Q) turns the parent's link to d; (u1, -u2, 0) is it
     REQUIRE((link_direction(Q.data()) - ds.d).norm() < 1e-14);
     REQUIRE((R.transpose() * R - Mat3::Identity()).norm() < 1e-14);
     REQUIRE(R.determinant() == Approx(1.0).margin(1e-14));
+    direction_angle_terms(ds);
     REQUIRE(std::cos(ds.theta) == Approx(-ds.d.z()).margin(1e-14));
+    REQUIRE(ds.theta_over_sin * std::sin(ds.theta) == Approx(ds.theta).margin(1e-14));
     // Central differences of R(Q(t)) along the exact step give [omega_b]x = R^T R'.
     const double h = 1e-6;
     const Vec4 plus = direction_step(Q.data(), u1, u2, h), minus = direction_step(Q.data(), u1, u2, -h);

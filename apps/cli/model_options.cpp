@@ -39,7 +39,7 @@ void add_model_options(CLI::App& app, ModelOptions& o) {
   number("--damping", o.damping, "Joint damper b of every node [N m s/rad] (default 0)");
   app.add_flag("--spatial", o.spatial, "Spatial whip: two hinges per node, (1,0,0) then (0,-1,0)")->group(group);
   text("--node-joint", o.node_joint, "KIND",
-       "Spatial node: hinge2 (two hinges, default) or direction (the link direction, no gimbal singularity; "
+       "Spatial node: hinge2 (two hinges, default) or direction (a unit quaternion per node, no gimbal singularity; "
        "implies --spatial)");
   number("--taper", o.taper,
          "Tapered whip: the tip node's mass over the handle node's, masses geometric in between at the same total "
