@@ -58,10 +58,8 @@ void forward_kinematics_prefix(const Model& model, Data& data, const VectorRef& 
 }
 
 Vec3 motion_axis(const Model& model, const Data& /*data*/, int i) {
-  const Joint& j = model.joint[i];
-  // A direction node's axes are constant in its body frame: x, then -y (core/direction_node.hpp).
-  if (j.kind == joint_kind::direction_first) return Vec3::UnitX();
-  if (j.kind == joint_kind::direction_second) return Vec3(0.0, -1.0, 0.0);
+  // A direction node's axes are constant in its body frame, x then -y, and the
+  // builder stores them as its two parts' axes (core/model_builder.cpp).
   return model.axis[i];
 }
 

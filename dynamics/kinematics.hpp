@@ -18,7 +18,7 @@ void forward_kinematics_prefix(const Model& model, Data& data, const VectorRef& 
 
 // The angular motion axis s_i of joint i in its body's frame, S_i = [s_i; 0]
 // (every joint here turns its body about the body origin), after
-// forward_kinematics: the hinge axis, or a direction node's body x and -y.
+// forward_kinematics: model.axis[i] (a direction node's parts: body x and -y).
 Vec3 motion_axis(const Model& model, const Data& data, int i);
 // data.v: body velocities v_i = X_i v_p + S_i qd_i (RBDA eq. 5.7), the root's
 // parent moving at `base_velocity` (linear), after forward_kinematics.
