@@ -45,6 +45,8 @@ install(CODE "
   file(CREATE_LINK ../studies \"\${_apps}/studies\" SYMBOLIC)")
 install(DIRECTORY apps/plots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/whip/plots FILES_MATCHING PATTERN "*.py")
 install(DIRECTORY data/presets data/thesis data/movements DESTINATION ${CMAKE_INSTALL_DATADIR}/whip/data)
+# The licence (BSD-3-Clause), the README, the changelog and the citation: share/doc/whip.
+install(FILES LICENSE README.md CHANGELOG.md CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 install(EXPORT whipTargets NAMESPACE whip:: DESTINATION ${WHIP_INSTALL_CMAKEDIR})
 configure_package_config_file(cmake/whipConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/whipConfig.cmake

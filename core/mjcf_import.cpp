@@ -8,12 +8,11 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/model_file.hpp"
 
 namespace whip {
 namespace {
@@ -196,13 +195,6 @@ class Recogniser {
 
 }  // namespace
 
-bool is_mjcf_path(const std::string& path) {
-  if (path.size() < 4) return false;
-  std::string ext = path.substr(path.size() - 4);
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".xml";
-}
-
 MjcfImport import_mjcf(const std::string& xml, const std::string& source, const MjcfImportOptions& options) {
   MjcfImport r;
   r.tree = parse_mjcf_tree(xml, source);
@@ -219,11 +211,7 @@ MjcfImport import_mjcf(const std::string& xml, const std::string& source, const 
 }
 
 MjcfImport load_mjcf_file(const std::string& path, const MjcfImportOptions& options) {
-  std::ifstream in(path);
-  if (!in) throw InputError(fmt::format("model file '{}' cannot be read: expected a readable MJCF file", path));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return import_mjcf(ss.str(), path, options);
+  return import_mjcf(read_model_text(path), path, options);
 }
 
 }  // namespace whip

@@ -62,7 +62,4 @@ struct MjcfImport {
 MjcfImport import_mjcf(const std::string& xml, const std::string& source, const MjcfImportOptions& options = {});
 MjcfImport load_mjcf_file(const std::string& path, const MjcfImportOptions& options = {});
 
-// Whether a model file path names MJCF (ends in .xml, any case).
-bool is_mjcf_path(const std::string& path);
-
 }  // namespace whip

@@ -1,9 +1,7 @@
 #include "core/presets.hpp"
 
 #include <cstdint>
-#include <fstream>
 #include <type_traits>
-#include <sstream>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -110,14 +108,6 @@ ModelConfig parse_model_json(const std::string& text, const std::string& source)
   }
   c.whip.validate();
   return c;
-}
-
-ModelConfig load_model_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(fmt::format("model file '{}' cannot be read: expected a readable JSON file", path));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_model_json(ss.str(), path);
 }
 
 }  // namespace whip

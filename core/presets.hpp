@@ -1,5 +1,5 @@
 // Named presets (data/presets/*.json, embedded at build time) and the JSON
-// model file format.
+// model file format (files are read by core/model_file.hpp).
 #pragma once
 #include <optional>
 #include <string>
@@ -33,7 +33,6 @@ ModelConfig preset(const std::string& name);
 // "damping": …, "node_radius": r, "spatial": bool, "node_joint": "hinge2" | "direction"},
 // "arm": "none" | "planar" | "planar-wrist" | "spatial"}. "node_joint": "direction" makes "spatial" default to true.
 ModelConfig parse_model_json(const std::string& text, const std::string& source);
-ModelConfig load_model_file(const std::string& path);
 
 ArmKind parse_arm_kind(const std::string& name);
 const char* to_string(ArmKind kind);

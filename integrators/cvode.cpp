@@ -5,6 +5,8 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <stdexcept>
@@ -19,6 +21,15 @@
 namespace whip {
 
 namespace {
+// Two times that round-off keeps apart (t0 + D against k h, say) are one time:
+// CVODE refuses an output time within round-off of its start (CV_TOO_CLOSE),
+// and the state cannot change over such a gap.
+bool same_time(double a, double b) {
+  if (!std::isfinite(a) || !std::isfinite(b)) return a == b;  // no breakpoint left: +inf
+  const double scale = std::max({1.0, std::abs(a), std::abs(b)});
+  return std::abs(a - b) <= 64.0 * std::numeric_limits<double>::epsilon() * scale;
+}
+
 // CVodeGetReturnFlagName returns a malloc'd string that the caller must free.
 std::string flag_name(int flag) {
   char* name = CVodeGetReturnFlagName(flag);
@@ -96,6 +107,10 @@ struct Cvode::Impl {
     if (flag < 0) throw NumericalError(fmt::format("CVODE {} failed: {}", what, flag_name(flag)), -1.0, {}, "solver failure");
   }
 
+  // Steps past the breakpoints at or within round-off of t.
+  void skip_breakpoints_to(double t) {
+    while (next_bp < breakpoints.size() && (breakpoints[next_bp] <= t || same_time(breakpoints[next_bp], t))) ++next_bp;
+  }
   double next_breakpoint() const {
     return next_bp < breakpoints.size() ? breakpoints[next_bp] : std::numeric_limits<double>::infinity();
   }
@@ -171,7 +186,7 @@ void Cvode::reset(double t0, const VectorRef& q, const VectorRef& qd) {
   m.recentrings = 0;
   y[m.ny + m.n] = y[m.ny + m.n + 1] = 0.0;
   m.next_bp = 0;
-  while (m.next_bp < m.breakpoints.size() && m.breakpoints[m.next_bp] <= t0) ++m.next_bp;
+  m.skip_breakpoints_to(t0);
   m.steps_done = m.nonlin_done = 0;
   m.singular_joint = -1;
   m.error.clear();
@@ -187,8 +202,13 @@ StepStatus Cvode::advance_to(double t_out) {
   Impl& m = *impl_;
   double* y = N_VGetArrayPointer(m.y);
   while (t_ < t_out) {
+    if (same_time(t_, t_out)) {  // at t_out up to round-off: nothing to integrate
+      t_ = t_out;
+      break;
+    }
     const double bp = m.next_breakpoint();
-    const double target = bp <= t_out ? bp : t_out;
+    const bool to_breakpoint = bp <= t_out || same_time(bp, t_out);  // a breakpoint is never stepped over
+    const double target = to_breakpoint ? bp : t_out;
     realtype t_ret = t_;
     const int flag = CVode(m.mem, target, m.y, &t_ret, CV_NORMAL);
     if (flag < 0) {
@@ -197,18 +217,24 @@ StepStatus Cvode::advance_to(double t_out) {
     }
     if (flag == CV_ROOT_RETURN) {  // a direction node passed its chart's max angle
       t_ = t_ret;
-      if (m.chart->recentre(y) > 0) {
-        ++m.recentrings;
+      const bool recentred = m.chart->recentre(y) > 0;
+      if (recentred) ++m.recentrings;
+      if (to_breakpoint && same_time(t_ret, bp)) {  // the root is the breakpoint, up to round-off
+        t_ = bp;
+        m.skip_breakpoints_to(bp);
+        m.restart(bp);
+      } else if (recentred) {
         m.restart(t_ret);
       }
       continue;
     }
     t_ = target;  // the stop time, or the dense output at t_out
-    if (target == bp) {
-      ++m.next_bp;
+    if (to_breakpoint) {
+      m.skip_breakpoints_to(bp);
       m.restart(bp);
     }
   }
+  if (same_time(t_, t_out)) t_ = t_out;  // a breakpoint round-off past t_out
   const int n = m.n, ny = m.ny;
   if (m.chart)
     m.chart->configuration(y, q_.data());

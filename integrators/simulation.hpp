@@ -19,7 +19,7 @@ namespace whip {
 struct SimulationOptions {
   double t0 = 0.0;
   double duration = 1.0;
-  double sample_rate = 50.0;        // Hz; samples at t0 + j / rate, and at t0 + duration
+  double sample_rate = 100.0;       // Hz; samples at t0 + j / rate, and at t0 + duration (the one default: CLI, Python)
   void validate() const;
 };
 

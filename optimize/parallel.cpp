@@ -4,6 +4,7 @@
 #include <atomic>
 #include <exception>
 #include <mutex>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -36,7 +37,14 @@ void run_workers(int threads, const JobSource& next, const std::function<void(in
   };
   std::vector<std::thread> pool;
   pool.reserve(static_cast<std::size_t>(threads));
-  for (int t = 0; t < threads; ++t) pool.emplace_back(worker, t);
+  for (int t = 0; t < threads; ++t) {
+    try {
+      pool.emplace_back(worker, t);
+    } catch (const std::system_error&) {  // no more threads to be had (a limit, memory): run on those that started
+      break;
+    }
+  }
+  if (pool.empty()) worker(0);  // not even one: the calling thread does the work
   for (auto& th : pool) th.join();
   if (error) std::rethrow_exception(error);
 }

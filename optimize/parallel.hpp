@@ -19,7 +19,9 @@ using JobSource = std::function<int()>;
 // (<= 0: hardware_threads()); `worker` is 0..threads-1, the thread's own number
 // (a per-worker output file). The first exception a job throws stops the
 // workers taking further jobs and is rethrown here after all have joined. With
-// threads == 1 it runs on the calling thread.
+// threads == 1 it runs on the calling thread. When the system refuses a thread
+// (a process or memory limit), it runs on the threads that started, or on the
+// calling thread if none did: never an abort.
 void run_workers(int threads, const JobSource& next, const std::function<void(int worker, int job)>& job);
 
 // Runs job(i) for i = 0..n-1 on `threads` threads (<= 0: hardware_threads()),

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Fuzzes the JSON and MJCF model-file parsers with libFuzzer for WHIP_FUZZ_SECONDS
-# (default 60) seconds, starting from tests/fuzz/corpus, in its own build
+# Fuzzes the JSON and MJCF model-file parsers with libFuzzer, WHIP_FUZZ_SECONDS
+# (default 60) seconds each, starting from tests/fuzz/corpus*, in its own build
 # folder (build-fuzz, clang with address and undefined-behaviour sanitizers).
 # A crash fails the script and prints the crashing input in base64, to be added
 # to tests/fuzz/corpus as a regression case. Needs clang and libclang-rt-14-dev
@@ -25,14 +25,14 @@ cmake --build "$build_dir" -j"${WHIP_JOBS:-$(nproc)}" --target whip_fuzz_model_j
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 status=0
-# fuzz FORMAT SEEDS: half the time each.
+# fuzz FORMAT SEEDS: WHIP_FUZZ_SECONDS each.
 fuzz() {
   local format=$1 seeds=$2 corpus="$work/$1" log="$build_dir/fuzz_$1.log"
   mkdir -p "$corpus" "$work/artifacts_$1"
   cp "$seeds"/* "$corpus/"
-  if "$build_dir/whip_fuzz_model_$format" "$corpus" -max_total_time=$((seconds / 2)) -max_len=4096 -timeout=10 \
+  if "$build_dir/whip_fuzz_model_$format" "$corpus" -max_total_time=$seconds -max_len=4096 -timeout=10 \
       -rss_limit_mb=2048 -artifact_prefix="$work/artifacts_$1/" > "$log" 2>&1; then
-    echo "fuzz $format: no crash in $((seconds / 2)) s: $(grep -E '^#[0-9]+' "$log" | tail -n 1)"
+    echo "fuzz $format: no crash in $seconds s: $(grep -E '^#[0-9]+' "$log" | tail -n 1)"
     echo "fuzz $format: $(ls "$seeds" | wc -l) seed files, $(ls "$corpus" | wc -l) in the corpus after the run"
   else
     status=1

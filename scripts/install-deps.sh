@@ -3,7 +3,7 @@
 # those that are missing (nothing is run when all are present). Uses sudo when
 # not root and sudo exists.
 #
-# Required: the toolchain, the libraries of the engine and the CLI, the MuJoCo
+# Required: the toolchain (with ccache, the compiler cache of scripts/build.sh), the libraries of the engine and the CLI, the MuJoCo
 # 2.2 cross-check (libmujoco-dev, plus libqhull-dev, whose include folder
 # Debian's mujocoConfig.cmake names, and the OpenGL headers its
 # find_dependency(OpenGL) needs), OpenMPI for the sweeps, pybind11/numpy/pytest
@@ -17,7 +17,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake git
+  build-essential cmake git ccache
   libeigen3-dev catch2 libbenchmark-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   libsundials-dev libnlopt-cxx-dev libtinyxml2-dev
   libmujoco-dev libqhull-dev libgl-dev libopengl-dev

@@ -4,6 +4,12 @@
 # fitted whip (thesis ch. 7), 600 DIRECT-L evaluations, with its live progress
 # line, result, convergence plot, a time-lapse and a movie (movie.gif) of the best movement.
 # WHIP_OUT overrides the output folder (default out/fitted).
+# A rerun never loses the first run's results: the optimisation runs with
+# --resume, so a finished run with the same settings is replayed from its
+# evaluations.csv at once (a resume with nothing left to do), one interrupted
+# with Ctrl-C continues where it stopped, and a run of other settings in the
+# folder is refused with a message naming the setting. The evaluation, the
+# plots and the movie are then remade from best.json.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -14,7 +20,7 @@ out="${WHIP_OUT:-out/fitted}"
 python=/usr/bin/python3
 [ -x "$python" ] || python=python3
 
-"$whip" optimize --task planar --whip fitted --algorithm direct-l --evals 600 --out "$out"
+"$whip" optimize --task planar --whip fitted --algorithm direct-l --evals 600 --out "$out" --resume
 params=$("$python" -c 'import json,sys; print(",".join(repr(x) for x in json.load(open(sys.argv[1]))["params"]))' "$out/best.json")
 "$whip" evaluate --task planar --whip fitted --params="$params" --trajectory "$out/trajectory.csv" --trajectory-rate 200 \
   --json > "$out/evaluate.json"

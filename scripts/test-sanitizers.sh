@@ -7,7 +7,7 @@
 # the Release run covers it). .ci/run runs it after the Release tests.
 #   - The compiler is clang, at -O1 with line tables: it builds this project
 #     about twice as fast as gcc under the sanitizers, which keeps .ci/run
-#     inside its 45 minutes on 2 cores. The same folder builds the libFuzzer
+#     inside its budget (.ci/run: 90 minutes at most on 2 cores, 60 the aim). The same folder builds the libFuzzer
 #     targets (scripts/fuzz.sh then only runs them).
 #   - LeakSanitizer suppressions for third-party leaks: scripts/lsan.supp, each
 #     with its reason. The project's own leaks are fixed, not suppressed.
@@ -36,12 +36,13 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 build_dir="${WHIP_ASAN_BUILD_DIR:-build-asan}"
 jobs="${WHIP_JOBS:-$(nproc)}"
 read -r -a extra <<< "${WHIP_CMAKE_ARGS:-}"
+source scripts/compiler-cache.sh
 mkdir -p "$build_dir"
 start=$SECONDS
 CC=clang CXX=clang++ cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG" \
   -DWHIP_SANITIZE=ON -DWHIP_BUILD_FUZZER=ON -DWHIP_BUILD_BENCH=OFF -DWHIP_BUILD_PYTHON=OFF \
-  "${extra[@]}" > "$build_dir/configure.log" 2>&1 || {
+  "${compiler_cache[@]}" "${extra[@]}" > "$build_dir/configure.log" 2>&1 || {
   cat "$build_dir/configure.log" >&2
   exit 1
 }

@@ -80,6 +80,12 @@ if(TARGET whip)
       set_tests_properties(cli_sweep_mpi PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:halt_on_error=1")
     endif()
   endif()
+  if(NOT WHIP_SANITIZE)  # a 2 GB address-space limit; ASan's shadow memory does not fit in one
+    add_test(NAME cli_thread_limit COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_thread_limit.sh $<TARGET_FILE:whip>)
+  endif()
+  # CVODE at every breakpoint (issue 31): D on a grid with 0.5245, 0.6 and 0.7, three t0, simulate at 300 Hz.
+  add_test(NAME cli_cvode_breakpoints COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_cvode_breakpoints.sh $<TARGET_FILE:whip>)
+  set_tests_properties(cli_cvode_breakpoints PROPERTIES TIMEOUT 900)
   add_test(NAME cli_movement COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_movement.sh $<TARGET_FILE:whip>)
   # The results table (docs/results.md) reproduces from data/movements/best_known.json to 1e-9 m.
   add_test(NAME cli_results_reproduce COMMAND whip results --check --tolerance 1e-9)

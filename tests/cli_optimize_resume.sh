@@ -67,3 +67,14 @@ run --evals 5 --out "$dir/killed" --force >/dev/null || fail "--force after the 
 [ "$(($(wc -l <"$dir/killed/evaluations.csv") - 2))" -eq 5 ] || fail "--force: expected a new 5-evaluation log"
 [ -e "$dir/killed/.lock" ] && fail "the lock was left behind"
 echo "ok: other settings refused naming the line; a live lock refused; a stale one taken over; --force overwrites"
+
+# The main job's rerun (issue 31, scripts/run-default.sh passes --resume): --resume into a new folder starts
+# fresh, and the same command again replays the finished run at once, with the same best.json and L*.
+run --evals 40 --out "$dir/rerun" --resume >"$dir/first.txt" || fail "--resume into a new folder: exit $?"
+run --evals 40 --out "$dir/rerun" --resume >"$dir/second.txt" || fail "the rerun: exit $?"
+grep -q "^resumed: 40 evaluations replayed from .*, 0 simulated (the run had finished: nothing left to do)" \
+  "$dir/second.txt" || fail "the rerun does not say it replayed the finished run: $(cat "$dir/second.txt")"
+[ "$(grep '^L\* = ' "$dir/first.txt")" = "$(grep '^L\* = ' "$dir/second.txt")" ] && grep -q '^L\* = ' "$dir/first.txt" ||
+  fail "the rerun's L* line differs: '$(grep '^L' "$dir/first.txt")' then '$(grep '^L' "$dir/second.txt")'"
+grep -q "^resumed" "$dir/first.txt" && fail "the first run says it resumed"
+echo "ok: --resume reruns: a new folder starts fresh, a finished run is replayed with the same L*"

@@ -14,7 +14,7 @@ prefix=$tmp/prefix
 "$cmake" --install "$build" --prefix "$prefix" > "$tmp/install.log" || { cat "$tmp/install.log"; exit 1; }
 for f in include/whip/dynamics/aba.hpp include/whip/studies/task_study.hpp lib/cmake/whip/whipConfig.cmake \
          lib/cmake/whip/whipConfigVersion.cmake bin/whip share/whip/plots/plot_energy.py \
-         share/whip/data/presets/fitted.json; do
+         share/whip/data/presets/fitted.json share/doc/whip/LICENSE share/doc/whip/README.md share/doc/whip/CHANGELOG.md; do
   test -e "$prefix/$f" || { echo "install_example: $prefix/$f is missing"; exit 1; }
 done
 # Nothing of the build machine leaks into the exported targets.

@@ -137,10 +137,11 @@ TEST_CASE("excited lossless chain: energy is constant after the excitation", "[i
   Simulator sim(model, inputs, scheme_options(IntegratorKind::cvode, 1e-3, 1e-10));
   SimulationOptions opt;
   opt.duration = 5.0;
+  opt.sample_rate = 50.0;
   const SimulationResult r = sim.run(Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(3), opt);
   REQUIRE(r.ok());
   const Trajectory& tr = r.trajectory;
-  const int after = 30;  // t = 0.6 = t0 + w
+  const int after = 30;  // t = 0.6 = t0 + w at 50 samples a second
   REQUIRE(tr.t(after) == Approx(0.6));
   CAPTURE(r.max_balance);
   CHECK(tr.total_energy(after) - tr.total_energy(0) > 1e-5);

@@ -32,7 +32,7 @@ struct SimulateOptions {
   std::optional<double> angle;
   std::string q, qd;
   double duration = 0.0;
-  double sample_rate = 100.0;
+  double sample_rate = SimulationOptions{}.sample_rate;
   std::optional<double> amplitude;
   double start = 1.5, width = 0.1;
   std::string out;
@@ -123,7 +123,7 @@ void register_simulate(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("simulate", "Simulate a model from an initial state; CSV of states, energies, tip");
   add_model_options(*sub, o->model);
   add_integrator_options(*sub, o->integrator);
-  const auto number = [&](const char* name, auto& out, const char* help) {
+  const auto number = [&](const char* name, auto& out, const std::string& help) {
     add_number_option(*sub, name, out, help);
   };
   number("--angle", o->angle, "Initial state: the straight chain rotated by A [rad] about the pivot (x-z plane)");
@@ -135,7 +135,7 @@ void register_simulate(CLI::App& app) {
       ->type_name("LIST");
   number("--duration", o->duration, "Simulated time T [s]");
   sub->get_option("--duration")->required();
-  number("--sample-rate", o->sample_rate, "Samples per second [Hz] (default 100)");
+  number("--sample-rate", o->sample_rate, fmt::format("Samples per second [Hz] (default {})", SimulationOptions{}.sample_rate));
   number("--amplitude", o->amplitude, "Pivot excitation eq. 4.1: amplitude A [m] (off unless given)");
   number("--start", o->start, "Pivot excitation start t0 [s] (default 1.5)");
   number("--width", o->width, "Pivot excitation duration w [s] (default 0.1)");

@@ -12,6 +12,7 @@
 #include "apps/mujoco/mj_crosscheck.hpp"
 #include "core/error.hpp"
 #include "core/mjcf_import.hpp"
+#include "core/model_file.hpp"
 
 namespace whip::cli {
 namespace {
@@ -75,7 +76,7 @@ void run_task(const CrosscheckOptions& o) {
   add_task(j, mujoco::check_task(task, params));
   const ModelOptions& m = o.task.model;
   const bool as_in_file = !(m.nodes || m.length || m.mass || m.stiffness || m.damping || m.node_radius || m.spatial);
-  if (m.model_file && is_mjcf_path(*m.model_file) && as_in_file) {  // MuJoCo on the MJCF file itself, contacts off
+  if (m.model_file && is_mjcf_file(*m.model_file) && as_in_file) {  // MuJoCo on the MJCF file itself, contacts off
     const MjcfImport in = load_mjcf_file(*m.model_file, MjcfImportOptions{m.arm_joints, false});
     const mujoco::MjcfFile file{*m.model_file, in.joint_names, in.tree.tip_name, in.tree.tip_is_site};
     const mujoco::TaskCheck c = mujoco::check_task(task, params, &file);

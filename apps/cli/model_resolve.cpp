@@ -7,9 +7,10 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "apps/cli/flag_names.hpp"
 #include "apps/cli/model_options.hpp"
 #include "core/error.hpp"
-#include "core/mjcf_import.hpp"
+#include "core/model_file.hpp"
 #include "core/taper.hpp"
 
 namespace whip::cli {
@@ -31,6 +32,11 @@ void resize_keeping_first(std::vector<double>& per_node, int nodes) {
 }
 
 
+const FlagNames& model_file_flag_names() {
+  static const FlagNames names = {{"arm_joints", "--arm-joints"}, {"strict", "--strict"}};
+  return names;
+}
+
 void check_options(const ModelOptions& o) {
   if (o.preset && o.model_file) throw InputError("--whip and --model both given: expected at most one of them");
   check_value(o.length, "--length", false);
@@ -42,7 +48,7 @@ void check_options(const ModelOptions& o) {
   if (o.taper_stiffness && !o.taper) throw InputError("--taper-stiffness without --taper: expected --taper R too");
   if (o.taper_stiffness && *o.taper_stiffness != "uniform" && *o.taper_stiffness != "mass-scaled")
     throw InputError(fmt::format("--taper-stiffness {}: expected uniform or mass-scaled", *o.taper_stiffness));
-  if ((o.arm_joints || o.strict) && !(o.model_file && is_mjcf_path(*o.model_file)))
+  if ((o.arm_joints || o.strict) && !o.model_file)
     throw InputError(fmt::format("{}: expected an MJCF model file (--model FILE.xml)", o.arm_joints ? "--arm-joints" : "--strict"));
 }
 
@@ -52,15 +58,12 @@ ModelConfig base_model(const ModelOptions& o) {
   if (o.preset) {
     c = preset(*o.preset);
     c.description = fmt::format("preset '{}': {}", *o.preset, c.description);
-  } else if (o.model_file && is_mjcf_path(*o.model_file)) {
-    const MjcfImport imported = load_mjcf_file(*o.model_file, MjcfImportOptions{o.arm_joints, o.strict});
-    if (!imported.warning.empty()) fmt::print(stderr, "{} (--strict)\n", imported.warning);
-    c = imported.config;
-    c.description = fmt::format("model file '{}': {}", *o.model_file, c.description);
   } else if (o.model_file) {
-    c = load_model_file(*o.model_file);
-    c.description = c.description.empty() ? fmt::format("model file '{}'", *o.model_file)
-                                          : fmt::format("model file '{}': {}", *o.model_file, c.description);
+    const LoadedModel loaded = with_flags(model_file_flag_names(), [&] {
+      return load_model(*o.model_file, ModelFileOptions{o.arm_joints, o.strict});
+    });
+    if (!loaded.warning.empty()) fmt::print(stderr, "{} (--strict)\n", loaded.warning);
+    c = loaded.config;
   } else {
     std::vector<std::string> missing;
     if (!o.nodes) missing.emplace_back("--nodes");

@@ -70,6 +70,9 @@ void print_optimization_text(const ResolvedTask& r, const studies::TaskOptimizat
   fmt::print("task {} ({}), {} movement, {} with {} evaluations ({} failed), {:.2f} s wall ({:.4f} s per evaluation)\n",
              to_string(task.kind()), r.model_description, to_string(task.space().family), res.algorithm,
              res.evaluations, opt.failed, res.wall_s, res.wall_s / std::max(1, res.evaluations));
+  if (opt.replayed > 0)
+    fmt::print("resumed: {} evaluations replayed from {}/evaluations.csv, {} simulated{}\n", opt.replayed, o.out_dir,
+               opt.simulated, opt.simulated == 0 ? " (the run had finished: nothing left to do)" : "");
   if (!o.polish.algorithm.empty()) {
     fmt::print("global L* = {:.6f} m; polish {} from {} start(s), {} evaluations:\n", res.best_value, o.polish.algorithm,
                pr.local.size(), pr.local_evaluations());

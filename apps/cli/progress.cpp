@@ -27,9 +27,13 @@ void ProgressLine::update(long done, const std::string& extra) {
   if (!last && now - last_draw_ < std::chrono::milliseconds(100)) return;  // redraw at most 10 times a second
   last_draw_ = now;
   const double wall = std::chrono::duration<double>(now - start_).count();
-  const double rate = wall > 0 ? static_cast<double>(done) / wall : 0.0;
-  const std::string eta = rate > 0 ? fmt::format("ETA {:.0f} s", static_cast<double>(total_ - done) / rate) : "ETA ?";
-  say(fmt::format("\r{} {}/{}{}{}  {:.1f}/s  {}   {}", what_, done, total_, extra.empty() ? "" : "  ", extra, rate, eta,
+  // A rate and an ETA only from a measured one: at least 1 s and 5 points.
+  const double rate = static_cast<double>(done) / wall;
+  const std::string speed =
+      wall >= 1.0 && done >= 5
+          ? fmt::format("  {:.1f}/s  ETA {:.0f} s", rate, static_cast<double>(total_ - done) / rate)
+          : std::string();
+  say(fmt::format("\r{} {}/{}{}{}{}   {}", what_, done, total_, extra.empty() ? "" : "  ", extra, speed,
                   last ? "\n" : ""));
   open_line_ = !last;
 }

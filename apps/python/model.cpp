@@ -9,6 +9,7 @@
 
 #include "apps/python/module.hpp"
 #include <whip/core/error.hpp>
+#include <whip/core/model_file.hpp>
 #include <whip/dynamics/configuration.hpp>
 
 namespace whip::python {
@@ -75,8 +76,18 @@ Make one with Model.preset, Model.from_file or Model.from_parameters.)")
           "node_joint 'hinge2' or 'direction' (a spatial whip of quaternion nodes).")
       .def_static(
           "from_file",
-          [](const std::string& path) { return std::make_shared<PyModel>(load_model_file(path)); }, py::arg("path"),
-          "A JSON model file or an MJCF (.xml) file, as the CLI's --model.")
+          [](const std::string& path, std::optional<int> arm_joints, bool strict) {
+            LoadedModel loaded = load_model(path, ModelFileOptions{arm_joints, strict});
+            const std::string prefix = "warning: ";  // the CLI's form; Python names the category itself
+            const std::string w = loaded.warning.rfind(prefix, 0) == 0 ? loaded.warning.substr(prefix.size()) : loaded.warning;
+            if (!w.empty() && PyErr_WarnEx(PyExc_UserWarning, w.c_str(), 1) < 0)
+              throw py::error_already_set();  // warnings turned into errors
+            return std::make_shared<PyModel>(std::move(loaded.config));
+          },
+          py::arg("path"), py::arg("arm_joints") = py::none(), py::arg("strict") = false,
+          "A JSON model file or an MJCF file (told apart by the content, as the CLI's --model). MJCF only: "
+          "arm_joints, the hinges before the whip (default: those of bodies named like an arm); strict, dropped "
+          "contacts are an error instead of a UserWarning.")
       .def_static(
           "from_parameters",
           [](int nodes, const PerNode& length, const PerNode& mass, const PerNode& stiffness, const PerNode& damping,

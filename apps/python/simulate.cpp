@@ -18,7 +18,7 @@ namespace {
 
 struct SimulateArgs {
   std::optional<Eigen::VectorXd> q0, qd0;
-  double duration = 1.0, sample_rate = 100.0, energy_tolerance = 0.05;
+  double duration = 1.0, sample_rate = SimulationOptions{}.sample_rate, energy_tolerance = 0.05;
   std::string integrator = "semi-implicit-euler";
   double dt = 1e-4, rtol = 1e-8, atol = 1e-10;
   std::optional<double> amplitude;  // the pivot excitation of eq. 4.1
@@ -81,7 +81,7 @@ void bind_simulate(py::module_& m) {
                             rtol, atol, amplitude, start, width});
       },
       py::arg("model"), py::arg("q0") = py::none(), py::arg("qd0") = py::none(), py::kw_only(),
-      py::arg("duration"), py::arg("sample_rate") = 100.0, py::arg("integrator") = "semi-implicit-euler",
+      py::arg("duration"), py::arg("sample_rate") = SimulationOptions{}.sample_rate, py::arg("integrator") = "semi-implicit-euler",
       py::arg("dt") = 1e-4, py::arg("rtol") = 1e-8, py::arg("atol") = 1e-10, py::arg("energy_tolerance") = 0.05,
       py::arg("amplitude") = py::none(), py::arg("start") = 1.5, py::arg("width") = 0.1,
       R"(Simulate from (q0, qd0) (default: hanging at rest) for `duration` s, as `whip simulate`.
