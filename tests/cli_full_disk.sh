@@ -101,4 +101,30 @@ rc=$?
   fail "results > full: exit $rc, expected 4 and one line naming standard output; stderr: $(cat "$err")"
 n=$((n + 1))
 
+# Every command that prints, into /dev/full (issue 33): exit 4 and one line naming standard output, checked when
+# the command ends, --help and --version included (these exited 0 with nothing written).
+to_dev_full() {  # to_dev_full NAME -- command...
+  name=$1; shift 2
+  "$@" >/dev/full 2>"$err"
+  rc=$?
+  [ "$rc" -eq 4 ] && [ "$(grep -c . "$err")" -eq 1 ] &&
+    grep -q "^whip: error: cannot write standard output: " "$err" ||
+    fail "$name >/dev/full: exit $rc, expected 4 and one line naming standard output; stderr: $(cat "$err")"
+  n=$((n + 1))
+}
+p=--params=-1.367,0.015,1.571,0.054,0.810
+to_dev_full "--version" -- "$whip" --version
+to_dev_full "--help" -- "$whip" --help
+to_dev_full "evaluate --help" -- "$whip" evaluate --help
+to_dev_full "info --json" -- "$whip" info --whip fitted --json
+to_dev_full "info" -- "$whip" info --whip short
+to_dev_full "evaluate --json" -- "$whip" evaluate --task planar --whip fitted "$p" --duration 1.3 --json
+to_dev_full "forward --json" -- "$whip" forward --nodes 2 --length 0.1 --mass 0.1 --q 0.1,0.2 --qd 0,0 --json
+to_dev_full "simulate" -- "$whip" simulate --whip short --duration 0.1
+to_dev_full "modes" -- "$whip" modes --whip short
+to_dev_full "optimize --json" -- "$whip" optimize --task planar --whip fitted --duration 1.3 --evals 3 --quiet --json
+to_dev_full "landscape" -- "$whip" landscape --task planar --whip fitted --duration 1.3 --around=-1.367,0.015,1.571,0.054,0.810 \
+  --vary phi_1f,D --half-width 0.004 --step 0.004 --threads 1 --quiet --out "$dir/dev-full-landscape.csv"
+to_dev_full "integrators" -- "$whip" integrators --nodes 3 --length 0.1 --mass 0.1 --stiffness 0.05 --duration 0.2 \
+  --dts 1e-3 --repeats 1 --reference-dt 1e-4
 echo "full-disk: $n commands exit 4 naming the file, with no truncated result file"

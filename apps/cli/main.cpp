@@ -6,9 +6,11 @@
 #include <csignal>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <iostream>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -87,7 +89,9 @@ void register_commands(CLI::App& app) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+
+int run_whip(int argc, char** argv) {
   using namespace whip::cli;
   whip::set_command_line(argc, argv);
   // A file-size limit (ulimit -f) makes a write fail with EFBIG, reported as an
@@ -146,3 +150,24 @@ int main(int argc, char** argv) {
     return fail(exit_internal, "internal error: unknown exception");
   }
 }
+
+// Standard output is checked at the end of every command, --help and --version
+// included: a write or flush that fails (>/dev/full, a full disk, ulimit -f)
+// is exit 4 with one line, never exit 0 with nothing or half of it written.
+int finish_standard_output(int code) {
+  errno = 0;
+  std::cout.flush();
+  const bool cout_failed = !std::cout;
+  int err = errno;
+  const bool stdio_failed = std::fflush(stdout) != 0 || std::ferror(stdout) != 0;
+  if (!(cout_failed || stdio_failed)) return code;
+  if (err == 0) err = errno;  // 0 when an earlier write failed and left only the stream's error flag
+  std::clearerr(stdout);
+  if (code != whip::cli::exit_ok) return code;  // the run's own failure is already reported
+  return fail(whip::cli::exit_io, fmt::format("cannot write standard output: {}",
+                                              err != 0 ? std::strerror(err) : "a write failed (a full disk or device)"));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return finish_standard_output(run_whip(argc, argv)); }
