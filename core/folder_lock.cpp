@@ -29,6 +29,14 @@ bool alive(long pid) { return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 
 }  // namespace
 
 FolderLock::FolderLock(const std::filesystem::path& dir) : path_(dir / ".lock") {
+  acquire(fmt::format("output folder '{}'", dir.string()));
+}
+
+FolderLock::FolderLock(const std::filesystem::path& file, ForFile) : path_(file.string() + ".lock") {
+  acquire(fmt::format("output file '{}'", file.string()));
+}
+
+void FolderLock::acquire(const std::string& what) {
   for (int attempt = 0; attempt < 2; ++attempt) {
     const int fd = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
     if (fd >= 0) {
@@ -43,12 +51,11 @@ FolderLock::FolderLock(const std::filesystem::path& dir) : path_(dir / ".lock") 
                                    path_.string(), std::strerror(errno)));
     const long owner = lock_owner(path_);
     if (alive(owner) && owner != ::getpid())
-      throw InputError(fmt::format("output folder '{}' is in use by another run (pid {}, {}): expected one run per "
-                                   "folder",
-                                   dir.string(), owner, path_.string()));
+      throw InputError(fmt::format("{} is in use by another run (pid {}, {}): expected one run per output", what, owner,
+                                   path_.string()));
     std::filesystem::remove(path_);  // left by a killed run: take it over
   }
-  throw InputError(fmt::format("lock file '{}' keeps reappearing: expected one run per folder", path_.string()));
+  throw InputError(fmt::format("lock file '{}' keeps reappearing: expected one run per output", path_.string()));
 }
 
 FolderLock::~FolderLock() {

@@ -1,5 +1,6 @@
 // Small text helpers shared by the parsers (model files, CSV logs, option lists).
 #pragma once
+#include <sstream>
 #include <string>
 
 namespace whip {
@@ -10,6 +11,20 @@ inline std::string trim(const std::string& s) {
   if (first == std::string::npos) return {};
   const auto last = s.find_last_not_of(" \t\r");
   return s.substr(first, last - first + 1);
+}
+
+// The first line where two multi-line settings texts differ, for a refusal's
+// message: "line N: 'A' there, 'B' here" (each cut to 100 characters), or "none".
+inline std::string first_line_difference(const std::string& there, const std::string& here) {
+  std::istringstream a(there), b(here);
+  std::string la, lb;
+  for (int line = 1;; ++line) {
+    const bool ga = static_cast<bool>(std::getline(a, la)), gb = static_cast<bool>(std::getline(b, lb));
+    if (!ga && !gb) return "none";
+    if (!ga || !gb || la != lb)
+      return "line " + std::to_string(line) + ": '" + (ga ? la.substr(0, 100) : "(end)") + "' there, '" +
+             (gb ? lb.substr(0, 100) : "(end)") + "' here";
+  }
 }
 
 }  // namespace whip

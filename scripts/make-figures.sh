@@ -70,12 +70,12 @@ group_decay_fit() {  # decay_fit: figure 6-5 (seconds)
 }
 
 group_landscape_short() {  # landscape_short: table 7.4's grid, short whip, b = 0.005 (about 2 min)
-  "$whip" landscape --whip short --ranges thesis --threads "$threads" --quiet --out "$data/landscape_short.csv" >/dev/null
+  "$whip" landscape --whip short --ranges thesis --threads "$threads" --quiet --force --out "$data/landscape_short.csv" >/dev/null
   "$py" $plots/plot_landscape.py "$data/landscape_short.csv" --out $fig/landscape_short.png
 }
 
 group_landscape_sweep() {  # landscape_damping_sweep{,_view}: figure 7-13, four dampings (about 12 min)
-  "$whip" landscape --whip short --ranges thesis --damping-sweep --threads "$threads" --quiet \
+  "$whip" landscape --whip short --ranges thesis --damping-sweep --threads "$threads" --quiet --force \
     --out "$data/landscape_sweep.csv" >/dev/null
   "$py" $plots/plot_landscape.py "$data/landscape_sweep.csv" --out $fig/landscape_damping_sweep.png
   "$py" $plots/plot_landscape.py "$data/landscape_sweep.csv" --style surface --thesis-view \
@@ -129,7 +129,7 @@ group_spatial() {  # spatial_motion_t{1,2,3}, spatial_arm_paths_t{1,2,3}: figure
 
 group_spatial_slice() {  # spatial_slice_t1: L* over phi_1f, phi_4f about T1's optimum (about 3 min)
   "$whip" landscape --task spatial --target-index 1 --around thesis --vary phi_1f,phi_4f --half-width 0.1 --step 0.02 \
-    --threads "$threads" --quiet --out "$data/slice_t1.csv" >/dev/null
+    --threads "$threads" --quiet --force --out "$data/slice_t1.csv" >/dev/null
   "$py" $plots/plot_landscape.py "$data/slice_t1.csv" --dpi 80 --out $fig/spatial_slice_t1.png
 }
 

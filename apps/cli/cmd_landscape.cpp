@@ -4,6 +4,7 @@
 // L < 0.05 m; then L* on the 2-D grid over the two most dispersed parameters
 // (figure 7-12), optionally for several whip dampings (figure 7-13). Or a
 // slice through a point of any task: --around LIST|thesis --vary NAME,NAME.
+#include <filesystem>
 #include <memory>
 
 #include <CLI/CLI.hpp>
@@ -51,6 +52,12 @@ void run_landscape(LandscapeCliOptions o) {
   out["grid"] = grid_json(movement_space(kind, s.task.movement, arm_dof(s.task.model.arm)).names, grid, o.step, slice, o.json);
   s.csv_path = o.out;
   s.resume = o.resume;
+  s.force = o.force;
+  if (o.resume && o.force) throw InputError("--resume with --force: expected at most one of them");
+  if (!o.out.empty() && !o.resume && !o.force && std::filesystem::exists(o.out))
+    throw InputError(fmt::format("--out {}: the file already exists: expected --resume to continue it, --force to "
+                                 "overwrite it, or another file",
+                                 o.out));
   std::unique_ptr<ProgressLine> progress;
   s.progress = [&](double b, std::size_t done, std::size_t total) {
     if (!progress) progress = std::make_unique<ProgressLine>(fmt::format("landscape b = {:g}: point", b), static_cast<long>(total),
@@ -101,7 +108,10 @@ void register_landscape(CLI::App& app) {
   sub->add_option("--out", o->out, "Write the grid CSV: damping,<param_a>,<param_b>,L,t_star,ok")
       ->type_name("FILE.csv");
   sub->add_flag("--stats-only", o->stats_only, "Print the statistics only; no grid");
-  sub->add_flag("--resume", o->resume, "Continue the --out CSV of a killed run: its complete rows are kept");
+  sub->add_flag("--resume", o->resume,
+                "Continue the --out CSV of a killed run: its complete rows are kept; its '# setting' lines (task, "
+                "model, integrator, grid, dampings) must be this run's");
+  sub->add_flag("--force", o->force, "Overwrite an existing --out CSV instead of refusing");
   add_json_flag(*sub, o->json, "{statistics, grid, runs, threads, csv}");
   add_quiet_flag(*sub, o->quiet);
   sub->callback([o] { run_landscape(*o); });

@@ -15,7 +15,7 @@ struct LandscapeCliOptions {
   double half_width = 0.1, threshold = 0.05, step = 0.01;
   int threads = 0;
   std::string damping_values, out;
-  bool damping_sweep = false, stats_only = false, json = false, quiet = false, resume = false;  // resume: continue the CSV
+  bool damping_sweep = false, stats_only = false, json = false, quiet = false, resume = false, force = false;  // resume: continue the CSV; force: overwrite it
 };
 
 // The study's quantities and their options, for with_flags().

@@ -3,25 +3,22 @@
 // apps/cli/exit_codes.hpp, here and nowhere else.
 #include <unistd.h>
 
-#include <csignal>
-
 #include <algorithm>
-#include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <exception>
-#include <iostream>
 #include <string>
 #include <system_error>
 #include <vector>
 
 #include <CLI/CLI.hpp>
-
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include "apps/cli/commands.hpp"
 #include "apps/cli/exit_codes.hpp"
+#include "apps/cli/standard_output.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "core/provenance.hpp"
@@ -87,10 +84,6 @@ void register_commands(CLI::App& app) {
   register_sweep(app);
 }
 
-}  // namespace
-
-namespace {
-
 int run_whip(int argc, char** argv) {
   using namespace whip::cli;
   whip::set_command_line(argc, argv);
@@ -151,23 +144,6 @@ int run_whip(int argc, char** argv) {
   }
 }
 
-// Standard output is checked at the end of every command, --help and --version
-// included: a write or flush that fails (>/dev/full, a full disk, ulimit -f)
-// is exit 4 with one line, never exit 0 with nothing or half of it written.
-int finish_standard_output(int code) {
-  errno = 0;
-  std::cout.flush();
-  const bool cout_failed = !std::cout;
-  int err = errno;
-  const bool stdio_failed = std::fflush(stdout) != 0 || std::ferror(stdout) != 0;
-  if (!(cout_failed || stdio_failed)) return code;
-  if (err == 0) err = errno;  // 0 when an earlier write failed and left only the stream's error flag
-  std::clearerr(stdout);
-  if (code != whip::cli::exit_ok) return code;  // the run's own failure is already reported
-  return fail(whip::cli::exit_io, fmt::format("cannot write standard output: {}",
-                                              err != 0 ? std::strerror(err) : "a write failed (a full disk or device)"));
-}
-
 }  // namespace
 
-int main(int argc, char** argv) { return finish_standard_output(run_whip(argc, argv)); }
+int main(int argc, char** argv) { return whip::cli::finish_standard_output(run_whip(argc, argv)); }

@@ -12,8 +12,11 @@
 
 #include "apps/studies/evaluation_log.hpp"
 #include "core/error.hpp"
+#include "core/folder_lock.hpp"
 #include "core/output_file.hpp"
 #include "core/provenance.hpp"
+#include "core/text.hpp"
+#include "optimize/task_settings.hpp"
 #include "optimize/parallel.hpp"
 
 namespace whip::studies {
@@ -36,21 +39,55 @@ ModelConfig with_damping(ModelConfig c, double b) {
 // The CSV's header line.
 std::string csv_header(const std::string& a, const std::string& b) { return fmt::format("damping,{},{},L,t_star,ok\n", a, b); }
 
-// Opens the CSV; resumed: its complete lines are written back (a torn last line,
-// cut by a kill, is dropped) and its rows returned, to be kept.
+// The settings that change the table, one line each (issue 33): the task (its
+// model as a hash of the model's full text), the grid and the dampings; never
+// the output path, the threads, the verbosity or the order of the options.
+std::vector<std::string> landscape_settings(const LandscapeStudyOptions& o, const LandscapeGrid& g,
+                                            const std::vector<std::string>& names, const std::vector<double>& dampings) {
+  const TaskSetup setup = make_task(o.task);
+  const std::string model = model_settings_text(setup.task->model());
+  std::vector<std::string> lines = {fmt::format("model {}", settings_hash(model))};
+  std::istringstream rest(task_settings_text(*setup.task).substr(model.size()));
+  for (std::string line; std::getline(rest, line);) lines.push_back(line);
+  const auto axis = [&](int i, const std::vector<double>& v) {
+    return fmt::format("{} {} values [{:.17g}, {:.17g}] hash {}", names[static_cast<std::size_t>(i)], v.size(), v.front(),
+                       v.back(), settings_hash(fmt::format("{:.17g}", fmt::join(v, " "))));
+  };
+  lines.push_back(fmt::format("grid {} x {} held {:.17g}", axis(g.axis_a, g.a), axis(g.axis_b, g.b),
+                              fmt::join(g.base.data(), g.base.data() + g.base.size(), " ")));
+  lines.push_back(fmt::format("dampings {:.17g}", fmt::join(dampings, " ")));
+  return lines;
+}
+
+std::string joined(const std::vector<std::string>& lines) {
+  std::string s;
+  for (const std::string& l : lines) s += l + "\n";
+  return s;
+}
+
+// Opens the CSV; resumed: its settings are checked, its complete lines are
+// written back (a torn last line, cut by a kill, is dropped) and its rows
+// returned, to be kept. An existing file is refused unless resumed or forced.
 std::vector<std::string> open_csv(std::optional<OutputFile>& csv, const std::string& path, const std::string& header,
-                                  bool resume) {
+                                  const std::vector<std::string>& settings, const LandscapeStudyOptions& o) {
   const std::filesystem::path p = path;
   if (p.has_parent_path()) create_output_folder(p.parent_path());
   std::vector<std::string> rows;
   std::string kept;
-  if (resume && std::filesystem::exists(p)) {
+  const bool exists = std::filesystem::exists(p);
+  if (exists && !o.resume && !o.force)
+    throw InputError(fmt::format("landscape table '{}' already exists: expected resume (continue it), force (overwrite "
+                                 "it) or another file",
+                                 path));
+  if (o.resume && exists) {
     std::ifstream in(p, std::ios::binary);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     kept = text.substr(0, text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1);
     std::istringstream lines(kept);
     bool header_seen = false;
+    std::vector<std::string> there;
     for (std::string line; std::getline(lines, line);) {
+      if (line.rfind("# setting ", 0) == 0 && !header_seen) there.push_back(line.substr(10));
       if (line.empty() || line[0] == '#') continue;
       if (!header_seen && line + "\n" != header)
         throw InputError(fmt::format("'{}' has the header '{}': expected '{}' to resume it", path, line,
@@ -58,12 +95,23 @@ std::vector<std::string> open_csv(std::optional<OutputFile>& csv, const std::str
       if (header_seen) rows.push_back(line);
       header_seen = true;
     }
+    if (!kept.empty() && there.empty())
+      throw InputError(fmt::format("'{}' has no '# setting' lines: expected a landscape table of this whip version to "
+                                   "resume",
+                                   path));
+    if (there != settings)
+      throw InputError(fmt::format("'{}' holds a landscape of other settings ({}): expected the same task, model, "
+                                   "integrator, grid and dampings to resume it",
+                                   path, first_line_difference(joined(there), joined(settings))));
   }
   csv.emplace(p, OutputFile::Mode::log);
-  if (kept.empty())
-    csv->record(csv_provenance_line(make_provenance(command_line())) + header);
-  else
+  if (kept.empty()) {
+    std::string head = csv_provenance_line(make_provenance(joined(settings)));
+    for (const std::string& l : settings) head += "# setting " + l + "\n";
+    csv->record(head + header);
+  } else {
     csv->record(kept);
+  }
   return rows;
 }
 
@@ -173,13 +221,20 @@ LandscapeStudyResult run_landscape_study(const LandscapeStudyOptions& o) {
   r.threads = o.threads == 0 ? hardware_threads() : o.threads;
   const std::string& name_a = r.names[static_cast<std::size_t>(r.grid.axis_a)];
   const std::string& name_b = r.names[static_cast<std::size_t>(r.grid.axis_b)];
-  std::optional<OutputFile> csv;
-  std::vector<std::string> kept;
-  if (!o.csv_path.empty()) kept = open_csv(csv, o.csv_path, csv_header(name_a, name_b), o.resume);
   const bool sweep = !o.dampings.empty();
   const std::vector<double> dampings =
       sweep ? o.dampings
             : std::vector<double>{o.task.model.whip.damping.empty() ? 0.0 : o.task.model.whip.damping.back()};
+  std::optional<OutputFile> csv;
+  std::optional<FolderLock> lock;
+  std::vector<std::string> kept;
+  if (!o.csv_path.empty()) {
+    if (o.resume && o.force) throw InputError("resume with force: expected at most one of them");
+    const std::filesystem::path p = o.csv_path;
+    if (p.has_parent_path()) create_output_folder(p.parent_path());
+    lock.emplace(p, FolderLock::ForFile{});
+    kept = open_csv(csv, o.csv_path, csv_header(name_a, name_b), landscape_settings(o, r.grid, r.names, dampings), o);
+  }
   for (std::size_t j = 0; j < dampings.size(); ++j) {
     const double b = dampings[j];
     LandscapeStream stream;

@@ -64,6 +64,8 @@ struct LandscapeStudyOptions {
   std::function<ModelConfig(double b)> model_for_damping;
   std::string csv_path;                       // when set: damping,<param_a>,<param_b>,L,t_star,ok, flushed per chunk
   bool resume = false;                        // continue csv_path: its complete rows are kept, not evaluated again
+                                              // (its '# setting' lines must equal this run's)
+  bool force = false;                         // overwrite an existing csv_path (else it is refused unless resumed)
   std::function<void(double b, std::size_t done, std::size_t total)> progress;  // under a lock, after each point
 };
 

@@ -17,6 +17,7 @@
 #include "core/interrupt.hpp"
 #include "core/folder_lock.hpp"
 #include "core/output_file.hpp"
+#include "core/text.hpp"
 #include "optimize/task_settings.hpp"
 #include "dynamics/configuration.hpp"
 #include "dynamics/kinematics.hpp"
@@ -84,19 +85,6 @@ std::string polish_settings_text(const PolishOptions& p) {
                                            p.evaluations, p.starts, p.min_separation);
 }
 
-// The first line where two settings texts differ, for the refusal's message.
-std::string first_difference(const std::string& there, const std::string& here) {
-  std::istringstream a(there), b(here);
-  std::string la, lb;
-  for (int line = 1;; ++line) {
-    const bool ga = static_cast<bool>(std::getline(a, la)), gb = static_cast<bool>(std::getline(b, lb));
-    if (!ga && !gb) return "none";
-    if (!ga || !gb || la != lb)
-      return fmt::format("line {}: '{}' there, '{}' here", line, ga ? la.substr(0, 100) : "(end)",
-                         gb ? lb.substr(0, 100) : "(end)");
-  }
-}
-
 std::string read_text(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::stringstream ss;
@@ -121,7 +109,7 @@ std::optional<ResumedLog> resumable_log(const TaskOptimizationOptions& o, const 
     if (there != settings)
       throw InputError(fmt::format("output folder '{}' holds the log of other settings ({}): expected the same task, "
                                    "model, integrator, algorithm, seed and polish",
-                                   o.out_dir, first_difference(there, settings)));
+                                   o.out_dir, first_line_difference(there, settings)));
   } else if (log.settings_hash != provenance.settings_hash) {
     throw InputError(fmt::format("output folder '{}' holds the log of other settings (hash {}, this run {}): expected "
                                  "the same task, model, integrator, algorithm and seed",
