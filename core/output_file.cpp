@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <system_error>
@@ -21,7 +22,32 @@ std::filesystem::path temporary_name(const std::filesystem::path& path) {
   return t;
 }
 
+// The temporaries being written, for remove_output_temporaries (a signal handler):
+// lock-free slots of C strings that their OutputFile owns.
+constexpr int kTemporarySlots = 64;
+std::atomic<const char*> g_temporaries[kTemporarySlots];
+
+int register_temporary(const char* name) noexcept {
+  for (int i = 0; i < kTemporarySlots; ++i) {
+    const char* expected = nullptr;
+    if (g_temporaries[i].compare_exchange_strong(expected, name)) return i;
+  }
+  return -1;  // more than 64 at once: this one is only removed by its destructor
+}
+
 }  // namespace
+
+void remove_output_temporaries() noexcept {
+  for (auto& slot : g_temporaries) {
+    const char* name = slot.load();
+    if (name != nullptr) ::unlink(name);
+  }
+}
+
+void OutputFile::forget_temporary() noexcept {
+  if (slot_ >= 0) g_temporaries[slot_].store(nullptr);
+  slot_ = -1;
+}
 
 OutputFile::OutputFile(std::filesystem::path path, Mode mode) : path_(std::move(path)), mode_(mode) {
   if (path_.empty()) throw InputError("output file name is empty: expected a path");
@@ -29,26 +55,39 @@ OutputFile::OutputFile(std::filesystem::path path, Mode mode) : path_(std::move(
   if (std::filesystem::is_directory(path_, ec))
     throw InputError("output file '" + path_.string() + "' is a folder: expected a file path");
   temporary_ = mode_ == Mode::result ? temporary_name(path_) : path_;
+  if (mode_ == Mode::result) {
+    const std::string& t = temporary_.native();
+    temporary_name_ = std::make_unique<char[]>(t.size() + 1);
+    std::memcpy(temporary_name_.get(), t.c_str(), t.size() + 1);
+    slot_ = register_temporary(temporary_name_.get());
+  }
   errno = 0;
   file_ = std::fopen(temporary_.c_str(), mode_ == Mode::append_log ? "ab" : "wb");
-  if (file_ == nullptr)
-    throw InputError("output file '" + path_.string() + "' cannot be created (" + os_message(errno) +
+  if (file_ == nullptr) {
+    const int error = errno;
+    forget_temporary();
+    throw InputError("output file '" + path_.string() + "' cannot be created (" + os_message(error) +
                      "): expected a writable path");
+  }
 }
 
 OutputFile::OutputFile(OutputFile&& other) noexcept
     : path_(std::move(other.path_)),
       temporary_(std::move(other.temporary_)),
       file_(std::exchange(other.file_, nullptr)),
-      mode_(other.mode_) {}
+      mode_(other.mode_),
+      temporary_name_(std::move(other.temporary_name_)),
+      slot_(std::exchange(other.slot_, -1)) {}
 
 OutputFile::~OutputFile() {
-  if (file_ == nullptr) return;
-  std::fclose(file_);
-  if (mode_ == Mode::result) {
-    std::error_code ec;
-    std::filesystem::remove(temporary_, ec);
+  if (file_ != nullptr) {
+    std::fclose(file_);
+    if (mode_ == Mode::result) {
+      std::error_code ec;
+      std::filesystem::remove(temporary_, ec);
+    }
   }
+  forget_temporary();
 }
 
 void OutputFile::fail(const char* operation, int error) {
@@ -60,6 +99,7 @@ void OutputFile::fail(const char* operation, int error) {
     std::error_code ec;
     std::filesystem::remove(temporary_, ec);
   }
+  forget_temporary();
   throw IoError(path_.string(), operation, os_message(error));
 }
 
@@ -106,11 +146,13 @@ void OutputFile::commit() {
       std::error_code ec;
       std::filesystem::remove(temporary_, ec);
     }
+    forget_temporary();
     throw IoError(path_.string(), "close", os_message(error));
   }
   if (mode_ != Mode::result) return;
   std::error_code ec;
   std::filesystem::rename(temporary_, path_, ec);
+  forget_temporary();
   if (ec) {
     std::error_code ignored;
     std::filesystem::remove(temporary_, ignored);

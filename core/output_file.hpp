@@ -15,6 +15,7 @@
 #pragma once
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -58,10 +59,18 @@ class OutputFile {
 
  private:
   void fail(const char* operation, int error);
+  void forget_temporary() noexcept;  // the temporary is gone or renamed: no longer removed on a signal
   std::filesystem::path path_, temporary_;
   std::FILE* file_ = nullptr;
   Mode mode_;
+  std::unique_ptr<char[]> temporary_name_;  // a stable copy for remove_output_temporaries
+  int slot_ = -1;                           // its place in the signal-time registry, -1: none
 };
+
+// Async-signal-safe: removes the temporary of every result file still being
+// written. The program's signal handler calls it before it exits at once, so
+// that SIGINT or SIGTERM leaves no NAME.part-PID behind.
+void remove_output_temporaries() noexcept;
 
 // Creates `dir` and its parents unless it is a folder already; a path under or
 // at a regular file, or one that cannot be made, is bad input (InputError).

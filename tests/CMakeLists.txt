@@ -83,6 +83,9 @@ if(TARGET whip)
   if(NOT WHIP_SANITIZE)  # a 2 GB address-space limit; ASan's shadow memory does not fit in one
     add_test(NAME cli_thread_limit COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_thread_limit.sh $<TARGET_FILE:whip>)
   endif()
+  # A signal while simulate or evaluate writes its result (issue 33): no NAME.part-PID left.
+  add_test(NAME cli_signal_temporaries COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_signal_temporaries.sh $<TARGET_FILE:whip>)
+  set_tests_properties(cli_signal_temporaries PROPERTIES TIMEOUT 300)
   # CVODE at every breakpoint (issue 31): D on a grid with 0.5245, 0.6 and 0.7, three t0, simulate at 300 Hz.
   add_test(NAME cli_cvode_breakpoints COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_cvode_breakpoints.sh $<TARGET_FILE:whip>)
   set_tests_properties(cli_cvode_breakpoints PROPERTIES TIMEOUT 900)

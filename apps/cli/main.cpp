@@ -1,10 +1,7 @@
 // The `whip` command line: creates the App, registers the subcommands and maps
 // the library's errors (core/error.hpp) to the exit codes of
 // apps/cli/exit_codes.hpp, here and nowhere else.
-#include <unistd.h>
-
 #include <algorithm>
-#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -18,6 +15,7 @@
 
 #include "apps/cli/commands.hpp"
 #include "apps/cli/exit_codes.hpp"
+#include "apps/cli/signals.hpp"
 #include "apps/cli/standard_output.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
@@ -31,22 +29,6 @@ int fail(int code, std::string message) {
     if (c == '\n' || c == '\r') c = ' ';
   fmt::print(stderr, "whip: error: {}\n", message);
   return code;
-}
-
-// SIGINT, SIGTERM: a run that polls (optimize, landscape, sweep) is asked to
-// stop cleanly (core/interrupt.hpp); a second signal, or one during a run
-// that does not poll, exits at once with 128 + the signal.
-extern "C" void on_interrupt(int signal) {
-  if (!whip::interrupt_polled() || whip::interrupt_requested()) _exit(128 + signal);
-  whip::request_interrupt(signal);
-}
-
-void install_interrupt_handlers() {
-  struct sigaction action = {};
-  action.sa_handler = on_interrupt;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
 }
 
 // The optional parts this binary was built with.
@@ -87,10 +69,7 @@ void register_commands(CLI::App& app) {
 int run_whip(int argc, char** argv) {
   using namespace whip::cli;
   whip::set_command_line(argc, argv);
-  // A file-size limit (ulimit -f) makes a write fail with EFBIG, reported as an
-  // I/O error, instead of killing the process.
-  std::signal(SIGXFSZ, SIG_IGN);
-  install_interrupt_handlers();
+  install_signal_handlers();  // apps/cli/signals.hpp
   try {
     CLI::App app{"whip: a human arm holding a whip, modelled as a chain of point-mass pendula"};
     app.set_version_flag("--version", version_text());
