@@ -12,6 +12,11 @@ namespace whip {
 
 int hardware_threads() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
 
+int worker_threads(int requested, long long work) {
+  const long long wanted = requested <= 0 ? hardware_threads() : requested;
+  return static_cast<int>(std::max(1LL, std::min({wanted, work, static_cast<long long>(max_worker_threads)})));
+}
+
 void run_workers(int threads, const JobSource& next, const std::function<void(int, int)>& job) {
   if (threads <= 0) threads = hardware_threads();
   if (threads == 1) {

@@ -11,6 +11,13 @@ namespace whip {
 // The number of hardware threads (at least 1).
 int hardware_threads();
 
+// The most worker threads one run starts (README.md, "Limits").
+constexpr int max_worker_threads = 1024;
+// The threads a run of `work` independent items uses: `requested` (<= 0: all
+// hardware threads) clamped to 1 <= threads <= min(work, max_worker_threads),
+// so that a huge --threads never starts idle threads or exhausts the system.
+int worker_threads(int requested, long long work);
+
 // The next job index, or -1 when none is left; called under no lock, so it
 // must be thread-safe (an atomic counter, or a request to a remote dispatcher).
 using JobSource = std::function<int()>;

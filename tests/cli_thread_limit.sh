@@ -3,7 +3,8 @@
 # limit, 300 threads' stacks do not fit, and --threads 300 used to abort with
 # "terminate called without an active exception" (exit 134) when a
 # std::thread could not start. The run now goes on with the threads that
-# started and writes the same table as on 2 threads. Not under the sanitizers:
+# started and writes the same table as on 2 threads. A huge --threads is
+# clamped to the work items with one warning line. Not under the sanitizers:
 # ASan's shadow memory does not fit in such a limit. Usage: cli_thread_limit.sh WHIP
 whip="$1"
 dir=$(mktemp -d)
@@ -20,3 +21,10 @@ grep -v '^#' "$dir/two.csv" > "$dir/a"
 grep -v '^#' "$dir/many.csv" > "$dir/b"
 cmp -s "$dir/a" "$dir/b" || { echo "FAIL: the table on 300 threads differs from the one on 2"; exit 1; }
 echo "ok: --threads 300 under a 2 GB limit: exit 0, the 2-thread table"
+# --threads is clamped to the work items (9 grid points), with one warning line.
+land --threads 100000 --out "$dir/huge.csv" > /dev/null 2> "$dir/err" || { echo "FAIL: --threads 100000: exit $?"; exit 1; }
+[ "$(grep -c . "$dir/err")" -eq 1 ] && grep -q "^whip: warning: --threads 100000: ran on 9 (at most one per work item" "$dir/err" ||
+  { echo "FAIL: --threads 100000: expected one warning line, got: $(cat "$dir/err")"; exit 1; }
+grep -v '^#' "$dir/huge.csv" > "$dir/c"
+cmp -s "$dir/a" "$dir/c" || { echo "FAIL: the table on 100000 threads differs from the one on 2"; exit 1; }
+echo "ok: --threads 100000: clamped to the 9 points with one warning, the 2-thread table"

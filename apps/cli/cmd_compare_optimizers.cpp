@@ -47,6 +47,7 @@ void run_compare(CompareCliOptions o) {
                            {"output directory", "--out"}};
   const studies::ComparisonStudyResult r = with_flags(flags, [&] {
     studies::ComparisonStudyResult res = with_flags(task_flag_names(), [&] { return studies::run_comparison_study(s); });
+    warn_if_fewer_threads(s.threads, res.threads);
     if (!o.out_dir.empty()) studies::write_comparison_files(o.out_dir, s, res);
     return res;
   });

@@ -66,6 +66,7 @@ void run_landscape(LandscapeCliOptions o) {
     if (done == total) progress.reset();
   };
   const studies::LandscapeStudyResult r = with_flags(landscape_flag_names(), [&] { return studies::run_landscape_study(s); });
+  warn_if_fewer_threads(o.threads, r.threads);
   out["runs"] = nlohmann::json::array();
   for (const studies::LandscapeRun& run : r.runs) {
     out["runs"].push_back(run_json(r, run));

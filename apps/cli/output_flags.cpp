@@ -1,6 +1,9 @@
 #include "apps/cli/output_flags.hpp"
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "optimize/parallel.hpp"
 
 namespace whip::cli {
 
@@ -11,6 +14,12 @@ CLI::Option* add_json_flag(CLI::App& app, bool& json, const std::string& shape) 
 CLI::Option* add_quiet_flag(CLI::App& app, bool& quiet) {
   return app.add_flag("--quiet", quiet, "No progress line on stderr (errors and warnings are still printed)")
       ->group("Output");
+}
+
+void warn_if_fewer_threads(int requested, int used) {
+  if (requested > used)
+    fmt::print(stderr, "whip: warning: --threads {}: ran on {} (at most one per work item and {} in all)\n", requested,
+               used, max_worker_threads);
 }
 
 }  // namespace whip::cli

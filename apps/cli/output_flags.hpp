@@ -16,5 +16,8 @@ namespace whip::cli {
 // "Print one JSON object <shape> instead of the text".
 CLI::Option* add_json_flag(CLI::App& app, bool& json, const std::string& shape);
 CLI::Option* add_quiet_flag(CLI::App& app, bool& quiet);
+// One warning line when a run used fewer threads than --threads asked for
+// (optimize/parallel.hpp: one per work item, max_worker_threads in all).
+void warn_if_fewer_threads(int requested, int used);
 
 }  // namespace whip::cli

@@ -218,7 +218,7 @@ LandscapeStudyResult run_landscape_study(const LandscapeStudyOptions& o) {
   LandscapeStudyResult r;
   r.names = movement_space(o.task.kind, o.task.movement, arm_dof(o.task.model.arm)).names;
   r.grid = landscape_grid(o);
-  r.threads = o.threads == 0 ? hardware_threads() : o.threads;
+  r.threads = worker_threads(o.threads, static_cast<long long>(r.grid.size()));
   const std::string& name_a = r.names[static_cast<std::size_t>(r.grid.axis_a)];
   const std::string& name_b = r.names[static_cast<std::size_t>(r.grid.axis_b)];
   const bool sweep = !o.dampings.empty();

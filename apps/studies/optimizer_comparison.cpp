@@ -103,7 +103,6 @@ ThesisTableC1 thesis_table_c1() {
 ComparisonStudyResult run_comparison_study(const ComparisonStudyOptions& o) {
   check_options(o);
   ComparisonStudyResult r;
-  r.threads = o.threads == 0 ? hardware_threads() : o.threads;
   std::vector<TaskSetup> tasks;  // one per whip; the jobs refer to them
   for (const auto& w : o.whips) {
     TaskSetupOptions to = o.task;
@@ -112,6 +111,7 @@ ComparisonStudyResult run_comparison_study(const ComparisonStudyOptions& o) {
   }
   r.parameter_names = tasks.front().task->parameter_names();
   const std::vector<ComparisonJob> jobs = make_jobs(o, tasks);
+  r.threads = worker_threads(o.threads, static_cast<long long>(jobs.size()));
   const long total = static_cast<long>(jobs.size()) * o.evaluations;
   long done = 0;
   std::vector<int> per_job(jobs.size(), 0);

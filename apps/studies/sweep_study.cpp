@@ -136,7 +136,7 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepRunOptions& o, SweepEng
   if (limited) todo.resize(static_cast<std::size_t>(o.limit));
   PointRunOptions run;
   run.todo = std::move(todo);
-  run.threads = o.threads == 0 ? hardware_threads() : o.threads;
+  run.threads = worker_threads(o.threads, static_cast<long long>(run.todo.size()));
   run.shard_dir = o.out_dir;
   run.attempt = done.last_attempt + 1;
   run.progress = o.progress;
