@@ -1,7 +1,9 @@
 #include "core/size_budget.hpp"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -46,11 +48,21 @@ std::int64_t checked_product(std::int64_t a, std::int64_t b, const std::string& 
   return out;
 }
 
+void check_total_work(double dof_steps, const std::string& quantity) {
+  if (!(dof_steps >= 0.0) || !(dof_steps <= max_dof_steps))
+    throw InputError(fmt::format("{} = {:.3g} DOF x steps: expected at most {:.0e} (the size budget, about 30 min)",
+                                 quantity, dof_steps, max_dof_steps));
+}
+
 std::int64_t memory_budget_bytes() {
   const long pages = sysconf(_SC_PHYS_PAGES);
   const long page = sysconf(_SC_PAGE_SIZE);
-  if (pages <= 0 || page <= 0) return std::int64_t{4} << 30;  // unknown: 4 GiB
-  return static_cast<std::int64_t>(pages) / 2 * page;
+  std::int64_t budget = pages <= 0 || page <= 0 ? std::int64_t{4} << 30  // unknown: 4 GiB
+                                                : static_cast<std::int64_t>(pages) / 2 * page;
+  struct rlimit limit = {};
+  if (getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY)
+    budget = std::min(budget, static_cast<std::int64_t>(limit.rlim_cur / 2));
+  return budget;
 }
 
 void check_memory(std::int64_t rows, std::int64_t cols, std::int64_t bytes_each, const std::string& quantity) {
@@ -58,7 +70,7 @@ void check_memory(std::int64_t rows, std::int64_t cols, std::int64_t bytes_each,
   const double budget = static_cast<double>(memory_budget_bytes());
   if (rows < 0 || cols < 0 || !(bytes <= budget))
     throw InputError(fmt::format("{} needs {:.3g} GB ({} x {} x {} bytes): exceeds the memory budget of {:.3g} GB "
-                                 "(half this machine's memory)",
+                                 "(half this machine's memory, or of its address-space limit)",
                                  quantity, bytes / 1e9, rows, cols, bytes_each, budget / 1e9));
 }
 

@@ -25,6 +25,10 @@ constexpr int max_whip_nodes = 100000;
 constexpr double max_model_value = 1e9;
 // The most fixed steps of one simulated run.
 constexpr std::int64_t max_run_steps = 1'000'000'000;
+// The most work of one study, summed over its runs: DOF x steps (about 30 min
+// at the measured 60 ns per DOF and step of a planar chain). Bounds the
+// multi-N energy study, the integrators' step lists and the bench's repeats.
+constexpr double max_dof_steps = 3e10;
 // The most samples (rows) of one recorded trajectory.
 constexpr std::int64_t max_samples = 100'000'000;
 // The most points of one landscape grid (each an evaluated movement, ~0.1 s).
@@ -50,7 +54,12 @@ std::int64_t checked_intervals(double span, double step, const std::string& quan
 // a * b without overflow, or InputError naming `quantity`.
 std::int64_t checked_product(std::int64_t a, std::int64_t b, const std::string& quantity);
 
-// Half the machine's physical memory, in bytes: the most one array may take.
+// Throws InputError "`quantity` = DOF-STEPS DOF x steps: expected at most 3e+10
+// (the size budget)" unless 0 <= dof_steps <= max_dof_steps (NaN included).
+void check_total_work(double dof_steps, const std::string& quantity);
+
+// The most one array may take, in bytes: half the machine's physical memory,
+// or half the process's address-space limit (RLIMIT_AS, ulimit -v) when lower.
 std::int64_t memory_budget_bytes();
 // Throws InputError "`quantity` needs X GB (`detail`): exceeds the memory budget
 // of Y GB (half this machine's memory)" when rows * cols * bytes_each exceeds

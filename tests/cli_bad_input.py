@@ -45,6 +45,7 @@ MODEL_FILES = {
     "arm_number.json": b'{"whip": {"nodes": 2, "length": 0.1, "mass": 0.1}, "arm": 3}',
     "joint_unknown.json": b'{"whip": {"nodes": 2, "length": 0.1, "mass": 0.1, "node_joint": "ball"}}',
     "empty.json": b"",
+    "plain.txt": b"nodes 3\n",
     "bad.xml": b"<mujoco><worldbody><body name='a'><joint type='hinge'/></body>",
 }
 
@@ -198,6 +199,21 @@ case("crosscheck unknown task", ["crosscheck", "--task", "planer"], "planer")
 case("animate trajectory missing", ["animate", "absent.csv", "--out", "a.mp4"], "absent.csv", outputs=["a.mp4"])
 case("compare-optimizers unknown whip", ["compare-optimizers", "--whips", "shrot", "--evals", "10"], "shrot")
 
+
+# ---- issue 33: the size budget's gaps, a model file that is not a regular file, more threads than items ----
+case("energy node counts 1:100000", ["energy", "--method", "release", "--node-counts", "1:100000", "--out", "en"],
+     "the energy study's work over 100000 node counts", outputs=("en",), budget=True)
+case("integrators dts 1e-12", ["integrators", *UNIFORM, "--duration", "1", "--dts", "1e-12", "--repeats", "1"],
+     "steps (duration / dt) = 1 / 1e-12", budget=True)
+case("evaluate 1e9 trajectory rows", [*PLANAR, "--duration", "1e5", "--trajectory", "t.csv", "--trajectory-rate", "1e4"],
+     "trajectory rows (duration x rate)", outputs=("t.csv",), budget=True)
+case("evaluate trajectory rate inf", [*PLANAR, "--trajectory", "t.csv", "--trajectory-rate", "inf"],
+     "--trajectory-rate inf", outputs=("t.csv",))
+case("bench steps 1e12", ["bench", "--steps", "1000000000000"], "--steps 1000000000000", budget=True)
+case("model file /dev/zero", ["info", "--model", "/dev/zero"], "not a regular file", budget=True)
+case("model file a folder", ["info", "--model", "."], "is a folder")
+case("model file neither JSON nor MJCF", ["info", "--model", "plain.txt"], "starts with 'nodes 3'")
+case("MJCF option for a JSON file", ["info", "--model", "missing_mass.json", "--strict"], "--strict with the JSON model file")
 
 def run_case(root, name, args, code, text, outputs, budget):
     folder = tempfile.mkdtemp(dir=root)

@@ -27,4 +27,12 @@ land --threads 100000 --out "$dir/huge.csv" > /dev/null 2> "$dir/err" || { echo 
   { echo "FAIL: --threads 100000: expected one warning line, got: $(cat "$dir/err")"; exit 1; }
 grep -v '^#' "$dir/huge.csv" > "$dir/c"
 cmp -s "$dir/a" "$dir/c" || { echo "FAIL: the table on 100000 threads differs from the one on 2"; exit 1; }
+# The memory budget respects the address-space limit: a 9 GB trajectory under ulimit -v 3000000 is refused up
+# front (exit 2, one line), not a std::bad_alloc (exit 1).
+(ulimit -v 3000000; "$whip" simulate --whip fitted --angle 0.3 --duration 2000 --sample-rate 1e4 --out "$dir/big.csv") \
+  > /dev/null 2> "$dir/err"
+rc=$?
+[ $rc -eq 2 ] && grep -q "exceeds the memory budget of 1.5. GB (half this machine's memory, or of its address-space" "$dir/err" ||
+  { echo "FAIL: a 9 GB trajectory under ulimit -v 3000000: exit $rc: $(cat "$dir/err")"; exit 1; }
+echo "ok: under ulimit -v 3000000 the memory budget is 1.5 GB: a 9 GB trajectory is refused with exit 2"
 echo "ok: --threads 100000: clamped to the 9 points with one warning, the 2-thread table"

@@ -17,6 +17,7 @@
 #include "apps/cli/task_options.hpp"
 #include "core/builders.hpp"
 #include "core/error.hpp"
+#include "core/size_budget.hpp"
 #include "core/presets.hpp"
 #include "optimize/thesis_data.hpp"
 #include "optimize/timing.hpp"
@@ -81,6 +82,9 @@ std::string cell(const nlohmann::json& x, const char* format_spec) {
 void run_bench(const BenchOptions& o) {
   if (o.repeats < 1) throw InputError(fmt::format("--repeats {}: expected >= 1", o.repeats));
   if (o.steps < 1) throw InputError(fmt::format("--steps {}: expected >= 1", o.steps));
+  // Both engines, both models (the spatial one has 54 DOF): the size budget's whole work.
+  check_total_work(2.0 * 2.0 * 54.0 * static_cast<double>(o.repeats) * static_cast<double>(o.steps),
+                   fmt::format("--repeats {} x --steps {}", o.repeats, o.steps));
   if (o.aba_calls < 1) throw InputError(fmt::format("--aba-calls {}: expected >= 1", o.aba_calls));
   const std::vector<int> counts = parse_node_counts(o.nodes, "--node-counts", 10000);
   ProgressLine progress("bench: row", 2 + static_cast<long>(counts.size()), !o.quiet);

@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "core/output_file.hpp"
 #include "core/provenance.hpp"
+#include "core/size_budget.hpp"
 #include "dynamics/energy.hpp"
 
 namespace whip::studies {
@@ -69,6 +70,12 @@ void check_options(const EnergyStudyOptions& o, double T, double t0, double w) {
   if (!(T > 0.0) || !std::isfinite(T)) throw InputError(fmt::format("duration {}: expected a finite number > 0", T));
   if (excite && !(t0 + w < T))
     throw InputError(fmt::format("pulse start {} + width {}: expected to end before the duration {}", t0, w, T));
+  // The study's whole work before it starts: N x steps summed over the node counts (CVODE counted at h = 1e-4).
+  const double h = o.integrator.kind == IntegratorKind::cvode ? 1e-4 : o.integrator.dt;
+  double work = 0.0;
+  for (int N : o.node_counts) work += static_cast<double>(N) * (T / h);
+  check_total_work(work, fmt::format("the energy study's work over {} node counts (duration {:g} / dt {:g} steps each)",
+                                     o.node_counts.size(), T, h));
 }
 
 }  // namespace

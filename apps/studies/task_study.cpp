@@ -17,6 +17,7 @@
 #include "core/interrupt.hpp"
 #include "core/folder_lock.hpp"
 #include "core/output_file.hpp"
+#include "core/size_budget.hpp"
 #include "core/text.hpp"
 #include "optimize/task_settings.hpp"
 #include "dynamics/configuration.hpp"
@@ -241,7 +242,9 @@ TaskRun evaluate_task(const WhipTask& task, const Eigen::VectorXd& params, const
   TaskSampleFn sample;
   int every = 1;
   if (!trajectory_csv.empty()) {
-    if (!(trajectory_rate > 0.0)) throw InputError(fmt::format("trajectory rate {}: expected > 0", trajectory_rate));
+    if (!(trajectory_rate > 0.0) || !std::isfinite(trajectory_rate))
+      throw InputError(fmt::format("trajectory rate {}: expected a finite rate > 0 [Hz]", trajectory_rate));
+    checked_intervals(task.options().duration, 1.0 / trajectory_rate, "trajectory rows (duration x rate)", max_samples);
     csv = std::make_unique<TrajectoryCsv>(trajectory_csv, task);
     every = std::max(1, static_cast<int>(std::lround(1.0 / (trajectory_rate * task.options().integrator.dt))));
     sample = [&csv](const TaskSample& s) { csv->write(s); };

@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "core/output_file.hpp"
 #include "core/provenance.hpp"
+#include "core/size_budget.hpp"
 
 namespace whip::studies {
 namespace {
@@ -84,6 +85,11 @@ WorkPrecisionStudyResult run_work_precision_study(const WorkPrecisionStudyOption
   check_options(o);
   check_step(o.reference_dt, "reference step", o.c.duration);
   const std::vector<WorkPrecisionConfig> configs = configurations(o);
+  // The whole work before it starts (the size budget): the reference and every fixed step, N x steps each.
+  double steps = static_cast<double>(checked_step_count(o.c.duration, o.reference_dt));
+  for (const WorkPrecisionConfig& cfg : configs)
+    if (cfg.options.kind != IntegratorKind::cvode) steps += static_cast<double>(checked_step_count(o.c.duration, cfg.options.dt));
+  check_total_work(steps * o.c.nodes, fmt::format("the integrators' work over {} steps and the reference", configs.size()));
   const Model model = work_precision_model(o.c);
   WorkPrecisionStudyResult r;
   r.reference = run_work_precision(model, o.c, work_precision_config("rk4", o.reference_dt, 0, 0), 1);
