@@ -11,6 +11,8 @@
 #   P/include/whip/{core,dynamics,integrators,control,optimize,studies}/*.hpp
 #   P/lib/cmake/whip/whipConfig.cmake, whipConfigVersion.cmake, whipTargets.cmake
 #   P/bin/whip, P/share/whip/plots/*.py, P/share/whip/data/...
+#   P/share/doc/whip/README.md, docs/, examples/ (the C++ example with its
+#   CMakeLists.txt, notebooks/*.ipynb)
 # Until the project's own includes use the <whip/...> form, the installed
 # targets also put P/include/whip on the include path (headers include each
 # other as "core/model.hpp"), and P/include/whip/apps/studies links to studies.
@@ -45,6 +47,10 @@ install(CODE "
   file(CREATE_LINK ../studies \"\${_apps}/studies\" SYMBOLIC)")
 install(DIRECTORY apps/plots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/whip/plots FILES_MATCHING PATTERN "*.py")
 install(DIRECTORY data/presets data/thesis data/movements DESTINATION ${CMAKE_INSTALL_DATADIR}/whip/data)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
+install(FILES examples/CMakeLists.txt examples/whip_example.cpp DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)
+install(DIRECTORY examples/notebooks DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples FILES_MATCHING PATTERN "*.ipynb")
 
 install(EXPORT whipTargets NAMESPACE whip:: DESTINATION ${WHIP_INSTALL_CMAKEDIR})
 configure_package_config_file(cmake/whipConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/whipConfig.cmake

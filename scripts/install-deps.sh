@@ -22,7 +22,7 @@ packages=(
   libsundials-dev libnlopt-cxx-dev libtinyxml2-dev
   libmujoco-dev libqhull-dev libgl-dev libopengl-dev
   libopenmpi-dev openmpi-bin
-  pybind11-dev python3-dev python3-numpy python3-pytest
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-venv python3-nbconvert python3-ipykernel
   python3-matplotlib python3-pil
   clang libclang-rt-14-dev
 )

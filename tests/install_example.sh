@@ -14,7 +14,8 @@ prefix=$tmp/prefix
 "$cmake" --install "$build" --prefix "$prefix" > "$tmp/install.log" || { cat "$tmp/install.log"; exit 1; }
 for f in include/whip/dynamics/aba.hpp include/whip/studies/task_study.hpp lib/cmake/whip/whipConfig.cmake \
          lib/cmake/whip/whipConfigVersion.cmake bin/whip share/whip/plots/plot_energy.py \
-         share/whip/data/presets/fitted.json; do
+         share/whip/data/presets/fitted.json share/doc/whip/README.md share/doc/whip/docs/python.md \
+         share/doc/whip/examples/whip_example.cpp share/doc/whip/examples/notebooks/whip_task.ipynb; do
   test -e "$prefix/$f" || { echo "install_example: $prefix/$f is missing"; exit 1; }
 done
 # Nothing of the build machine leaks into the exported targets.
@@ -22,7 +23,8 @@ if grep -n -- "-march=native\|$source" "$prefix"/lib/cmake/whip/whipTargets*.cma
   echo "install_example: the exported targets name a build-machine flag or the source tree"; exit 1
 fi
 
-"$cmake" -S "$source/examples" -B "$tmp/example" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix" \
+# The installed copy of examples/ (P/share/doc/whip/examples), as a user finds it.
+"$cmake" -S "$prefix/share/doc/whip/examples" -B "$tmp/example" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix" \
   -DCMAKE_EXE_LINKER_FLAGS="$ldflags" \
   > "$tmp/configure.log" 2>&1 || { cat "$tmp/configure.log"; exit 1; }
 "$cmake" --build "$tmp/example" > "$tmp/build.log" 2>&1 || { cat "$tmp/build.log"; exit 1; }

@@ -36,7 +36,7 @@ Vector forward(PyModel& p, const Vector& q, const Vector& qd, const std::optiona
   return p.data.qdd;
 }
 
-py::dict modes(const PyModel& p) {
+py::object modes(const PyModel& p) {
   ModalAnalysis modal;
   {
     py::gil_scoped_release release;
@@ -59,7 +59,7 @@ py::dict modes(const PyModel& p) {
   d["shapes"] = shapes;       // one row per mode, largest entry 1
   d["real_eigenvalues"] = modal.real_eigenvalues;
   d["undamped"] = modal.undamped;
-  return d;
+  return make_result("Modes", d);
 }
 
 }  // namespace
@@ -86,7 +86,7 @@ void bind_dynamics(py::module_& m) {
         d["gravity"] = e.gravity;
         d["spring"] = e.spring;
         d["total"] = e.total();
-        return d;
+        return make_result("Energy", d);
       },
       py::arg("model"), py::arg("q"), py::arg("qd"),
       "Energies [J]: kinetic, gravity (sum m g z, z = 0 at the pivot), spring, total.");

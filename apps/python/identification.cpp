@@ -41,22 +41,22 @@ py::list identify(double frequency_hz, double decay_time_s, const std::vector<in
     d["feasible"] = f.fit.feasible;
     d["converged"] = f.fit.converged;
     d["message"] = f.fit.message;
-    out.append(d);
+    out.append(make_result("Identification", d));
   }
   return out;
 }
 
-py::dict damped_sine(const DampedSine& d) {
+py::object damped_sine(const DampedSine& d) {
   py::dict out;
   out["amplitude"] = d.amplitude;
   out["decay_rate"] = d.decay_rate;
   out["decay_time_s"] = d.decay_time();
   out["frequency_hz"] = d.frequency_hz;
   out["phase"] = d.phase;
-  return out;
+  return make_result("DampedSine", out);
 }
 
-py::dict decay_study(const std::shared_ptr<PyModel>& model, std::optional<double> tip_offset,
+py::object decay_study(const std::shared_ptr<PyModel>& model, std::optional<double> tip_offset,
                      std::optional<double> angle, double duration, double sample_rate, const std::string& integrator,
                      double dt) {
   studies::DecayStudyOptions o;
@@ -86,7 +86,7 @@ py::dict decay_study(const std::shared_ptr<PyModel>& model, std::optional<double
   d["linear_frequency_hz"] = e.linear_frequency_hz;
   d["linear_decay_time_s"] = e.linear_decay_time_s;
   d["wall_s"] = e.wall_s;
-  return d;
+  return make_result("DecayStudy", d);
 }
 
 py::object peak(const std::optional<SpectralPeak>& p) {
@@ -95,7 +95,7 @@ py::object peak(const std::optional<SpectralPeak>& p) {
   d["frequency_hz"] = p->frequency_hz;
   d["bin_frequency_hz"] = p->bin_frequency_hz;
   d["magnitude"] = p->magnitude;
-  return std::move(d);
+  return make_result("SpectralPeak", d);
 }
 
 py::list spectrum_study(const std::shared_ptr<PyModel>& model, const std::vector<double>& dampings, double duration,
@@ -129,7 +129,7 @@ py::list spectrum_study(const std::shared_ptr<PyModel>& model, const std::vector
     d["raw"] = peak(r.analysis.raw);
     d["theory_hz"] = r.theory_hz;
     d["theory_decay_s"] = r.theory_decay_s;
-    out.append(d);
+    out.append(make_result("SpectrumRun", d));
   }
   return out;
 }

@@ -1,5 +1,7 @@
-// PYBIND11_MODULE(whip): the error mapping and the pieces (model.cpp,
-// dynamics.cpp, simulate.cpp, task.cpp, studies.cpp, identification.cpp).
+// PYBIND11_MODULE(_whip), the extension of the package `whip` (whip/__init__.py
+// re-exports it): the error mapping and the pieces (result.cpp, model.cpp,
+// bodies.cpp, dynamics.cpp, simulate.cpp, task.cpp, stepper.cpp, studies.cpp,
+// identification.cpp).
 //   whip::InputError     -> ValueError (the message names the quantity)
 //   whip::NumericalError -> whip.NumericalError (a RuntimeError)
 //   whip::IoError        -> OSError
@@ -22,7 +24,7 @@ IntegratorOptions integrator_options(const std::string& kind, double dt, double 
 
 }  // namespace whip::python
 
-PYBIND11_MODULE(whip, m) {
+PYBIND11_MODULE(_whip, m) {
   namespace py = pybind11;
   using namespace whip::python;
   m.doc() = "whip: multibody simulation of a human arm holding a whip (C++17, O(n) dynamics)";
@@ -39,10 +41,13 @@ PYBIND11_MODULE(whip, m) {
     }
   });
   m.attr("__version__") = whip::whip_version();
+  bind_result(m);
   bind_model(m);
+  bind_bodies(m);
   bind_dynamics(m);
   bind_simulate(m);
   bind_task(m);
+  bind_stepper(m);
   bind_studies(m);
   bind_identification(m);
 }

@@ -27,9 +27,15 @@ struct PyModel {
 // "semi-implicit-euler", ... with the step and tolerances; InputError names a bad one.
 IntegratorOptions integrator_options(const std::string& kind, double dt, double rtol, double atol);
 
+// A whip.Result (result.cpp) named `kind` holding `items`, in their order.
+py::object make_result(const std::string& kind, py::dict items);
+
+void bind_result(py::module_& m);
 void bind_model(py::module_& m);
+void bind_bodies(py::module_& m);
 void bind_dynamics(py::module_& m);
 void bind_simulate(py::module_& m);
+void bind_stepper(py::module_& m);
 void bind_task(py::module_& m);
 void bind_studies(py::module_& m);
 void bind_identification(py::module_& m);

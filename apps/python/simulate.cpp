@@ -25,7 +25,7 @@ struct SimulateArgs {
   double start = 1.5, width = 0.1;
 };
 
-py::dict to_dict(const SimulationResult& r) {
+py::object to_result(const SimulationResult& r) {
   const Trajectory& tr = r.trajectory;
   const int n = tr.rows, nv = tr.nv, nq = tr.nq;
   py::dict d;
@@ -38,10 +38,10 @@ py::dict to_dict(const SimulationResult& r) {
   d["evaluations"] = r.stats.evaluations;
   d["wall_s"] = r.wall_s;
   d["max_balance"] = r.max_balance;
-  return d;
+  return make_result("Simulation", d);
 }
 
-py::dict simulate(const PyModel& p, const SimulateArgs& a) {
+py::object simulate(const PyModel& p, const SimulateArgs& a) {
   const Model& model = p.model;
   IntegratorOptions io = integrator_options(a.integrator, a.dt, a.rtol, a.atol);
   io.divergence.energy_tolerance = a.energy_tolerance;
@@ -66,7 +66,7 @@ py::dict simulate(const PyModel& p, const SimulateArgs& a) {
     r = sim.run(q0, qd0, so);
   }
   if (!r.ok()) r.failure->raise();
-  return to_dict(r);
+  return to_result(r);
 }
 
 }  // namespace

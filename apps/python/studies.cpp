@@ -15,7 +15,7 @@
 namespace whip::python {
 namespace {
 
-py::dict run_dict(const studies::EnergyRun& r) {
+py::object run_dict(const studies::EnergyRun& r) {
   py::dict d;
   d["nodes"] = r.nodes;
   d["ok"] = r.ok;
@@ -31,7 +31,7 @@ py::dict run_dict(const studies::EnergyRun& r) {
   d["steps"] = r.steps;
   d["evaluations"] = r.evaluations;
   d["wall_s"] = r.wall_s;
-  return d;
+  return make_result("EnergyRun", d);
 }
 
 py::list energy_study(const std::string& method, const std::vector<int>& node_counts,
@@ -54,7 +54,7 @@ py::list energy_study(const std::string& method, const std::vector<int>& node_co
   return runs;
 }
 
-py::dict work_precision_run(const WorkPrecisionRun& r) {
+py::object work_precision_run(const WorkPrecisionRun& r) {
   py::dict d;
   d["label"] = r.config.label;
   d["dt"] = r.config.options.dt;
@@ -67,10 +67,10 @@ py::dict work_precision_run(const WorkPrecisionRun& r) {
   d["max_energy_error_rel"] = r.max_energy_error_rel;
   d["tip"] = Eigen::VectorXd(r.tip);
   d["tip_error"] = r.tip_error;
-  return d;
+  return make_result("WorkPrecisionRun", d);
 }
 
-py::dict work_precision_study(int nodes, double duration, const std::vector<std::string>& labels,
+py::object work_precision_study(int nodes, double duration, const std::vector<std::string>& labels,
                               const std::vector<double>& dts, const std::vector<double>& rtols, double reference_dt,
                               double target, int repeats) {
   studies::WorkPrecisionStudyOptions o;
@@ -96,7 +96,7 @@ py::dict work_precision_study(int nodes, double duration, const std::vector<std:
   d["cheapest"] = r.cheapest;        // per label: index into runs reaching the target, or -1
   d["best"] = r.best;
   d["baseline"] = r.baseline;
-  return d;
+  return make_result("WorkPrecisionStudy", d);
 }
 
 }  // namespace

@@ -5,23 +5,19 @@
 #include <memory>
 #include <optional>
 
+#include <fmt/format.h>
 #include <pybind11/eigen.h>
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
 
 #include "apps/python/module.hpp"
+#include "apps/python/task.hpp"
 #include <whip/optimize/thesis_data.hpp>
 #include <whip/studies/landscape_study.hpp>
 #include <whip/studies/task_study.hpp>
 
 namespace whip::python {
 namespace {
-
-struct PyTask {
-  studies::TaskSetupOptions options;  // what the studies rebuild the task from
-  studies::TaskSetup setup;
-  const WhipTask& task() const { return *setup.task; }
-};
 
 std::shared_ptr<PyTask> make(const std::string& kind_name, const std::shared_ptr<PyModel>& model,
                              std::optional<Vec3> target, int target_index, double duration, double activation_time,
@@ -38,6 +34,7 @@ std::shared_ptr<PyTask> make(const std::string& kind_name, const std::shared_ptr
   auto t = std::make_shared<PyTask>();
   t->options = o;
   t->setup = studies::make_task(o);
+  t->model = model ? model : std::make_shared<PyModel>(o.model);
   return t;
 }
 
@@ -56,17 +53,30 @@ py::dict evaluation_dict(const TaskEvaluation& e) {
   return d;
 }
 
-py::dict evaluate(const PyTask& t, const Eigen::VectorXd& params) {
-  t.task().check_parameters(params);
-  TaskEvaluation e;
-  {
-    py::gil_scoped_release release;
-    e = t.task().evaluate(params);
-  }
-  return evaluation_dict(e);
+// The trajectory of evaluate_task (its CSV's columns): column name -> numpy array, one entry per sample.
+py::object trajectory_result(const studies::TaskTrajectory& tr) {
+  const auto cols = static_cast<Eigen::Index>(tr.columns.size());
+  const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> rows(
+      tr.values.data(), static_cast<Eigen::Index>(tr.rows), cols);
+  py::dict d;
+  for (Eigen::Index c = 0; c < cols; ++c) d[py::str(tr.columns[static_cast<std::size_t>(c)])] = Eigen::VectorXd(rows.col(c));
+  return make_result("Trajectory", d);
 }
 
-py::dict optimize(const PyTask& t, int evaluations, const std::string& algorithm, unsigned seed,
+py::object evaluate(const PyTask& t, const Eigen::VectorXd& params, bool trajectory, double trajectory_rate) {
+  t.task().check_parameters(params);
+  TaskEvaluation e;
+  studies::TaskTrajectory tr;
+  {
+    py::gil_scoped_release release;
+    e = trajectory ? studies::evaluate_task(t.task(), params, tr, trajectory_rate).evaluation : t.task().evaluate(params);
+  }
+  py::dict d = evaluation_dict(e);
+  if (trajectory) d["trajectory"] = trajectory_result(tr);
+  return make_result("TaskEvaluation", d);
+}
+
+py::object optimize(const PyTask& t, int evaluations, const std::string& algorithm, unsigned seed,
                   std::optional<Eigen::VectorXd> x0, const std::string& polish, int polish_evaluations,
                   const std::string& out_dir, const std::function<void(int, double)>& progress) {
   studies::TaskOptimizationOptions o;
@@ -106,12 +116,12 @@ py::dict optimize(const PyTask& t, int evaluations, const std::string& algorithm
   d["failed"] = r.failed;
   d["best_phase"] = r.result.best_phase;
   d["wall_s"] = r.result.wall_s();
-  d["best"] = evaluation_dict(r.best);
-  return d;
+  d["best"] = make_result("TaskEvaluation", evaluation_dict(r.best));
+  return make_result("TaskOptimization", d);
 }
 
 // A slice of the landscape (section 7.5) through `centre` over two parameters.
-py::dict landscape(const PyTask& t, const std::string& param_a, const std::string& param_b,
+py::object landscape(const PyTask& t, const std::string& param_a, const std::string& param_b,
                    const Eigen::VectorXd& centre, double half_width, double step, int threads) {
   studies::LandscapeStudyOptions o;
   o.task = t.options;
@@ -141,7 +151,7 @@ py::dict landscape(const PyTask& t, const std::string& param_a, const std::strin
   d["L_min"] = run.L_min;
   d["argmin"] = run.argmin;
   d["threads"] = r.threads;
-  return d;
+  return make_result("Landscape", d);
 }
 
 }  // namespace
@@ -159,9 +169,28 @@ void bind_task(py::module_& m) {
       .def_property_readonly("upper", [](const PyTask& t) { return t.task().space().upper; })
       .def_property_readonly("target", [](const PyTask& t) { return Eigen::VectorXd(t.task().options().target); })
       .def_property_readonly("model_description", [](const PyTask& t) { return t.setup.model_description; })
-      .def("evaluate", &evaluate, py::arg("params"),
-           "One movement: a dict with L_star [m] (closest tip-to-target distance), t_star [s], "
-           "L_star_continuous, tip_at_min, ok, message, cause, failure_time, steps.")
+      .def_property_readonly("kind", [](const PyTask& t) { return std::string(to_string(t.task().kind())); })
+      .def_property_readonly("movement", [](const PyTask& t) { return std::string(to_string(t.task().space().family)); })
+      .def_property_readonly("duration", [](const PyTask& t) { return t.task().options().duration; })
+      .def_property_readonly("activation_time", [](const PyTask& t) { return t.task().options().activation_time; })
+      .def_property_readonly("dt", [](const PyTask& t) { return t.task().options().integrator.dt; })
+      .def_property_readonly("integrator",
+                             [](const PyTask& t) { return std::string(to_string(t.task().options().integrator.kind)); })
+      .def("__repr__", [](const PyTask& t) {
+        const WhipTask& task = t.task();
+        return fmt::format("<whip.Task {} ({} movement, {} parameters), T = {:g} s, t0 = {:g} s, {} at dt = {:g}: {}>",
+                           to_string(task.kind()), to_string(task.space().family), task.parameter_count(),
+                           task.options().duration, task.options().activation_time,
+                           to_string(task.options().integrator.kind), task.options().integrator.dt,
+                           t.setup.model_description);
+      })
+      .def("evaluate", &evaluate, py::arg("params"), py::kw_only(), py::arg("trajectory") = false,
+           py::arg("trajectory_rate") = 100.0,
+           "One movement: a Result with L_star [m] (closest tip-to-target distance), t_star [s], "
+           "L_star_continuous, t_star_continuous, tip_at_min, ok, message, cause, failure_time, steps. With "
+           "trajectory=True also `trajectory`: the motion sampled at trajectory_rate Hz, a Result mapping each "
+           "column of `whip evaluate --trajectory`'s CSV (t, theta_j, phi_j, tau_j, elbow_x, ..., tip_x, tip_vx, "
+           "target_x, q_1, ...) to a numpy array (up to the failure when it fails).")
       .def("optimize", &optimize, py::arg("evaluations") = 600, py::arg("algorithm") = "direct-l",
            py::arg("seed") = 0u, py::arg("x0") = py::none(), py::arg("polish") = "", py::arg("polish_evaluations") = 0,
            py::arg("out_dir") = "", py::arg("progress") = nullptr,
@@ -182,7 +211,7 @@ void bind_task(py::module_& m) {
         d["params"] = o.params_vector();
         d["L_star"] = o.L_star;
         d["table"] = o.table;
-        return d;
+        return make_result("ThesisOptimum", d);
       },
       py::arg("task") = "planar", py::arg("whip") = "fitted", py::arg("target") = 1,
       "An optimum the thesis reports (tables 7.3, 7.5, 8.2): params and its L_star.");

@@ -25,58 +25,111 @@
 namespace whip::studies {
 namespace {
 
-// The trajectory CSV of evaluate_task.
-class TrajectoryCsv {
+// One row of the trajectory per sample, as numbers, and each column's
+// precision in the CSV (the time in microseconds, positions and torques to 12
+// significant digits, the tip velocity and the joint angles in full).
+class TrajectoryRows {
  public:
-  TrajectoryCsv(const std::string& path, const WhipTask& task)
-      : out_(path), model_(&task.model()), data_(task.model()), target_(task.options().target) {
+  enum Digits { fixed6, g12, g17 };
+  explicit TrajectoryRows(const WhipTask& task)
+      : model_(&task.model()), data_(task.model()), target_(task.options().target) {
     const Model& model = task.model();
-    out_ << csv_provenance_line(make_provenance(task_settings_text(task)));
     const int arm = model.summary.arm_dof;
-    out_ << "t";
-    for (int j = 0; j < arm; ++j) out_ << ",theta_" << j + 1;
-    for (int j = 0; j < arm; ++j) out_ << ",phi_" << j + 1;
-    for (int j = 0; j < arm; ++j) out_ << ",tau_" << j + 1;
-    out_ << ",elbow_x,elbow_y,elbow_z";
-    if (model.summary.arm_bodies.size() == 3) out_ << ",wrist_x,wrist_y,wrist_z";
-    out_ << ",hand_x,hand_y,hand_z";
-    for (int k = 0; k < model.summary.whip_nodes; ++k) out_ << fmt::format(",node{0}_x,node{0}_y,node{0}_z", k + 1);
-    out_ << ",tip_x,tip_y,tip_z,tip_vx,tip_vy,tip_vz,target_x,target_y,target_z";
+    add("t", fixed6);
+    for (const char* name : {"theta", "phi", "tau"})
+      for (int j = 0; j < arm; ++j) add(fmt::format("{}_{}", name, j + 1), g12);
+    point("elbow", g12);
+    if (model.summary.arm_bodies.size() == 3) point("wrist", g12);
+    point("hand", g12);
+    for (int k = 0; k < model.summary.whip_nodes; ++k) point(fmt::format("node{}", k + 1), g12);
+    point("tip", g12);
+    for (const char* name : {"tip_vx", "tip_vy", "tip_vz"}) add(name, g17);
+    point("target", g12);
     const std::vector<std::string> names = configuration_names(model);  // quat<n>_w.. for direction nodes
-    for (int i = 0; i < model.nq; ++i)
-      out_ << ',' << (names[i].rfind("quat", 0) == 0 ? names[i] : fmt::format("q_{}", i + 1));
-    out_ << "\n";
+    for (int i = 0; i < model.nq; ++i) add(names[i].rfind("quat", 0) == 0 ? names[i] : fmt::format("q_{}", i + 1), g17);
+    row_.resize(columns_.size());
   }
-  void write(const TaskSample& s) {
+  const std::vector<std::string>& columns() const { return columns_; }
+  const std::vector<Digits>& digits() const { return digits_; }
+  const std::vector<double>& row(const TaskSample& s) {
     const Model& m = *model_;
     const int arm = m.summary.arm_dof;
     forward_kinematics(m, data_, s.q);
-    out_ << fmt::format("{:.6f}", s.t);
-    for (int j = 0; j < arm; ++j) out_ << fmt::format(",{:.12g}", s.q[j]);
-    for (int j = 0; j < arm; ++j) out_ << fmt::format(",{:.12g}", s.phi[j]);
-    for (int j = 0; j < arm; ++j) out_ << fmt::format(",{:.12g}", s.tau[j]);
+    std::size_t c = 0;
+    row_[c++] = s.t;
+    for (int j = 0; j < arm; ++j) row_[c++] = s.q[j];
+    for (int j = 0; j < arm; ++j) row_[c++] = s.phi[j];
+    for (int j = 0; j < arm; ++j) row_[c++] = s.tau[j];
     const std::vector<int>& arm_bodies = m.summary.arm_bodies;
-    point(data_.world_position[arm_bodies[1]]);  // the elbow joint
-    if (arm_bodies.size() == 3) point(data_.world_position[arm_bodies[2]]);  // the wrist joint
-    point(body_point(data_, arm_bodies.back(), m.summary.hand_offset));  // the handle
-    for (int body : m.summary.node_bodies) point(body_point(data_, body, m.inertia[body].com));
-    point(tip_position(m, data_));
-    const Vec3 v = tip_velocity(m, data_, s.q, s.qd);  // full precision: the tip-speed objective's check
-    out_ << fmt::format(",{:.17g},{:.17g},{:.17g}", v.x(), v.y(), v.z());
-    point(target_);
-    for (int i = 0; i < m.nq; ++i) out_ << fmt::format(",{:.17g}", s.q[i]);
+    auto put = [&](const Vec3& p) {
+      for (int k = 0; k < 3; ++k) row_[c++] = p[k];
+    };
+    put(data_.world_position[arm_bodies[1]]);  // the elbow joint
+    if (arm_bodies.size() == 3) put(data_.world_position[arm_bodies[2]]);  // the wrist joint
+    put(body_point(data_, arm_bodies.back(), m.summary.hand_offset));  // the handle
+    for (int body : m.summary.node_bodies) put(body_point(data_, body, m.inertia[body].com));
+    put(tip_position(m, data_));
+    put(tip_velocity(m, data_, s.q, s.qd));  // full precision: the tip-speed objective's check
+    put(target_);
+    for (int i = 0; i < m.nq; ++i) row_[c++] = s.q[i];
+    return row_;
+  }
+
+ private:
+  void add(std::string name, Digits d) {
+    columns_.push_back(std::move(name));
+    digits_.push_back(d);
+  }
+  void point(const std::string& name, Digits d) {
+    for (const char* axis : {"_x", "_y", "_z"}) add(name + axis, d);
+  }
+  const Model* model_;
+  Data data_;
+  Vec3 target_;
+  std::vector<std::string> columns_;
+  std::vector<Digits> digits_;
+  std::vector<double> row_;
+};
+
+// The trajectory CSV of evaluate_task: the provenance line, the header, the rows.
+class TrajectoryCsv {
+ public:
+  TrajectoryCsv(const std::string& path, const WhipTask& task) : out_(path), rows_(task) {
+    out_ << csv_provenance_line(make_provenance(task_settings_text(task)));
+    out_ << fmt::format("{}\n", fmt::join(rows_.columns(), ","));
+  }
+  void write(const TaskSample& s) {
+    const std::vector<double>& row = rows_.row(s);
+    const std::vector<TrajectoryRows::Digits>& digits = rows_.digits();
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      if (c) out_ << ',';
+      switch (digits[c]) {
+        case TrajectoryRows::fixed6: out_ << fmt::format("{:.6f}", row[c]); break;
+        case TrajectoryRows::g12: out_ << fmt::format("{:.12g}", row[c]); break;
+        case TrajectoryRows::g17: out_ << fmt::format("{:.17g}", row[c]); break;
+      }
+    }
     out_ << "\n";
   }
   void commit() { out_.commit(); }
 
  private:
-  void point(const Vec3& p) { out_ << fmt::format(",{:.12g},{:.12g},{:.12g}", p.x(), p.y(), p.z()); }
-
   OutputFile out_;
-  const Model* model_;
-  Data data_;
-  Vec3 target_;
+  TrajectoryRows rows_;
 };
+
+int sample_every(const WhipTask& task, double trajectory_rate) {
+  if (!(trajectory_rate > 0.0)) throw InputError(fmt::format("trajectory rate {}: expected > 0", trajectory_rate));
+  return std::max(1, static_cast<int>(std::lround(1.0 / (trajectory_rate * task.options().integrator.dt))));
+}
+
+TaskRun timed_evaluation(const WhipTask& task, const Eigen::VectorXd& params, const TaskSampleFn& sample, int every) {
+  const auto start = std::chrono::steady_clock::now();
+  TaskRun run;
+  run.evaluation = task.evaluate(params, sample, every);
+  run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return run;
+}
 
 std::string polish_settings_text(const PolishOptions& p) {
   return p.algorithm.empty() ? std::string()
@@ -249,20 +302,26 @@ TaskSetup make_preset_task(TaskSetupOptions base, TaskKind kind, const std::stri
 
 TaskRun evaluate_task(const WhipTask& task, const Eigen::VectorXd& params, const std::string& trajectory_csv,
                       double trajectory_rate) {
-  std::unique_ptr<TrajectoryCsv> csv;
-  TaskSampleFn sample;
-  int every = 1;
-  if (!trajectory_csv.empty()) {
-    if (!(trajectory_rate > 0.0)) throw InputError(fmt::format("trajectory rate {}: expected > 0", trajectory_rate));
-    csv = std::make_unique<TrajectoryCsv>(trajectory_csv, task);
-    every = std::max(1, static_cast<int>(std::lround(1.0 / (trajectory_rate * task.options().integrator.dt))));
-    sample = [&csv](const TaskSample& s) { csv->write(s); };
-  }
-  const auto start = std::chrono::steady_clock::now();
-  TaskRun run;
-  run.evaluation = task.evaluate(params, sample, every);
-  run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (csv && run.evaluation.ok) csv->commit();
+  if (trajectory_csv.empty()) return timed_evaluation(task, params, {}, 1);
+  const int every = sample_every(task, trajectory_rate);
+  TrajectoryCsv csv(trajectory_csv, task);
+  const TaskRun run = timed_evaluation(task, params, [&csv](const TaskSample& s) { csv.write(s); }, every);
+  if (run.evaluation.ok) csv.commit();
+  return run;
+}
+
+TaskRun evaluate_task(const WhipTask& task, const Eigen::VectorXd& params, TaskTrajectory& trajectory,
+                      double trajectory_rate) {
+  const int every = sample_every(task, trajectory_rate);
+  TrajectoryRows rows(task);
+  trajectory.columns = rows.columns();
+  trajectory.values.clear();
+  trajectory.rows = 0;
+  const TaskRun run = timed_evaluation(task, params, [&](const TaskSample& s) {
+    const std::vector<double>& row = rows.row(s);
+    trajectory.values.insert(trajectory.values.end(), row.begin(), row.end());
+    ++trajectory.rows;
+  }, every);
   return run;
 }
 

@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -69,6 +70,16 @@ struct TaskRun {
   double wall_s = 0.0;
 };
 TaskRun evaluate_task(const WhipTask& task, const Eigen::VectorXd& params, const std::string& trajectory_csv = {},
+                      double trajectory_rate = 100.0);
+// The same trajectory as numbers (what the Python module returns): the CSV's
+// columns and, row-major, one row of them per sample; the rows up to the
+// failure when the evaluation fails.
+struct TaskTrajectory {
+  std::vector<std::string> columns;
+  std::vector<double> values;  // rows x columns.size()
+  long rows = 0;
+};
+TaskRun evaluate_task(const WhipTask& task, const Eigen::VectorXd& params, TaskTrajectory& trajectory,
                       double trajectory_rate = 100.0);
 
 // One optimisation of the task's parameters within its movement family's
