@@ -165,7 +165,7 @@ def python_impedance(task, params):
     return controller
 
 
-@pytest.mark.parametrize("integrator, dt", [("semi-implicit-euler", 1e-4), ("rk4", 5e-4)])
+@pytest.mark.parametrize("integrator, dt", [("semi-implicit-euler", 1e-4), ("rk4", 1e-4)])
 def test_a_python_controller_equals_the_built_in_impedance_controller(integrator, dt):
     task = whip.Task("planar")
     builtin = task.simulator(FITTED, integrator=integrator, dt=dt)
@@ -187,10 +187,10 @@ def test_a_python_controller_equals_the_built_in_impedance_controller(integrator
 def test_the_task_controller_as_a_python_callable_is_bitwise_the_built_in_one():
     task = whip.Task("planar")
     ctrl = task.controller(FITTED)
-    builtin = whip.Simulator(task.model, ctrl, integrator="rk4", dt=1e-3)
-    wrapped = whip.Simulator(task.model, lambda t, q, qd: ctrl(t, q, qd), integrator="rk4", dt=1e-3,
+    builtin = whip.Simulator(task.model, ctrl, integrator="rk4", dt=1e-4)
+    wrapped = whip.Simulator(task.model, lambda t, q, qd: ctrl(t, q, qd), integrator="rk4", dt=1e-4,
                              q0=ctrl.initial_state)
-    for _ in range(600):
+    for _ in range(3000):
         builtin.step()
         wrapped.step()
     np.testing.assert_array_equal(wrapped.q, builtin.q)

@@ -58,6 +58,6 @@ def test_results_are_mappings_with_a_repr():
     with pytest.raises(KeyError):
         e["L_sta"]
     r = whip.simulate(whip.Model.preset("short"), duration=0.1)
-    assert "q=array(shape=(11, 5))" in repr(r) and r.kind == "Simulation"
+    assert "q=array(shape=(11, 10))" in repr(r) and r.kind == "Simulation"
     assert repr(task).startswith("<whip.Task planar (single movement, 5 parameters), T = 1 s, t0 = 0.1 s")
     assert whip.Simulator.__module__ == "whip" and whip.NumericalError.__module__ == "whip"
