@@ -18,6 +18,7 @@ import os
 import re
 import shlex
 import shutil
+import stat
 import subprocess
 import sys
 import sysconfig
@@ -138,6 +139,14 @@ def _record_line(path, data):
     return f"{path},sha256={digest},{len(data)}"
 
 
+def _zip_info(arcname, executable):
+    """A regular file's entry (pip keeps the executable bit only with S_IFREG set)."""
+    info = zipfile.ZipInfo(arcname, date_time=(2020, 1, 1, 0, 0, 0))
+    info.external_attr = (stat.S_IFREG | (0o755 if executable else 0o644)) << 16
+    info.compress_type = zipfile.ZIP_DEFLATED
+    return info
+
+
 def build_wheel(wheel_directory, config_settings=None, metadata_directory=None):
     with tempfile.TemporaryDirectory(prefix="whip-wheel-") as stage:
         cli = _build(config_settings, stage)
@@ -149,18 +158,15 @@ def build_wheel(wheel_directory, config_settings=None, metadata_directory=None):
                     continue
                 arcname = path.relative_to(stage).as_posix()
                 data = path.read_bytes()
-                info = zipfile.ZipInfo(arcname, date_time=(2020, 1, 1, 0, 0, 0))
-                info.external_attr = (0o755 if os.access(path, os.X_OK) else 0o644) << 16
-                info.compress_type = zipfile.ZIP_DEFLATED
-                z.writestr(info, data)
+                z.writestr(_zip_info(arcname, os.access(path, os.X_OK)), data)
                 record.append(_record_line(arcname, data))
             info_dir = _dist_info()
             for name, text in _metadata_files(cli).items():
                 data = text.encode()
-                z.writestr(f"{info_dir}/{name}", data)
+                z.writestr(_zip_info(f"{info_dir}/{name}", False), data)
                 record.append(_record_line(f"{info_dir}/{name}", data))
             record.append(f"{info_dir}/RECORD,,")
-            z.writestr(f"{info_dir}/RECORD", "\n".join(record) + "\n")
+            z.writestr(_zip_info(f"{info_dir}/RECORD", False), "\n".join(record) + "\n")
     return wheel.name
 
 

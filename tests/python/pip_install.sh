@@ -25,6 +25,7 @@ print(f'pip_install: L* = {e.L_star:.6f} m')
 assert f'{e.L_star:.6f}' == '0.015216', e
 "
 "$tmp/venv/bin/whip" --version
-"$tmp/venv/bin/whip" evaluate --task planar --duration 1.0 --params=-1.367,0.015,1.571,0.054,0.810 | grep "^L\*"
+# The console command is the CLI, and it finds its data: the same optimum from it.
+"$tmp/venv/bin/whip" evaluate --task planar --params=-1.367,0.015,1.571,0.054,0.810 | grep "^L\*  = 0.015216 m"
 "$tmp/venv/bin/python" -m whip --version > /dev/null
 echo "pip_install: ok"
