@@ -11,7 +11,7 @@
 #   P/include/whip/{core,dynamics,integrators,control,optimize,studies}/*.hpp
 #   P/lib/cmake/whip/whipConfig.cmake, whipConfigVersion.cmake, whipTargets.cmake
 #   P/bin/whip, P/share/whip/plots/*.py, P/share/whip/data/...
-#   P/share/doc/whip/README.md, docs/, examples/ (the C++ example with its
+#   P/share/doc/whip/docs/, examples/ (the C++ example with its
 #   CMakeLists.txt, notebooks/*.ipynb)
 # Until the project's own includes use the <whip/...> form, the installed
 # targets also put P/include/whip on the include path (headers include each
@@ -47,7 +47,9 @@ install(CODE "
   file(CREATE_LINK ../studies \"\${_apps}/studies\" SYMBOLIC)")
 install(DIRECTORY apps/plots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/whip/plots FILES_MATCHING PATTERN "*.py")
 install(DIRECTORY data/presets data/thesis data/movements DESTINATION ${CMAKE_INSTALL_DATADIR}/whip/data)
-install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+# The licence (BSD-3-Clause), the README, the changelog and the citation: share/doc/whip.
+install(FILES LICENSE README.md CHANGELOG.md CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR})
+# The docs and the examples (the C++ program with its CMakeLists.txt, the notebook): share/doc/whip.
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
 install(FILES examples/CMakeLists.txt examples/whip_example.cpp DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)
 install(DIRECTORY examples/notebooks DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples FILES_MATCHING PATTERN "*.ipynb")

@@ -60,7 +60,8 @@ def _version():
 
 def _project():
     if tomllib is None:
-        return {"description": "", "requires-python": ">=3.7", "dependencies": ["numpy"]}
+        return {"description": "", "requires-python": ">=3.7", "dependencies": ["numpy"],
+                "license": {"text": "BSD-3-Clause"}}
     with open(ROOT / "pyproject.toml", "rb") as f:
         return tomllib.load(f)["project"]
 
@@ -78,7 +79,8 @@ def _tag():
 def _metadata_files(cli):
     project = _project()
     lines = ["Metadata-Version: 2.1", f"Name: {NAME}", f"Version: {_version()}",
-             f"Summary: {project.get('description', '')}", "License: MIT",
+             f"Summary: {project.get('description', '')}",
+             f"License: {project.get('license', {}).get('text', 'BSD-3-Clause')}",
              f"Requires-Python: {project.get('requires-python', '>=3.7')}"]
     lines += [f"Requires-Dist: {d}" for d in project.get("dependencies", [])]
     files = {"METADATA": "\n".join(lines) + "\n",
