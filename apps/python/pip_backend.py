@@ -4,8 +4,8 @@ CMake component `pip` (apps/python/CMakeLists.txt) is the wheel's tree.
 
 Offline and with nothing but the standard library, CMake, a C++17 compiler and
 the Debian packages the build needs (pybind11-dev, python3-dev, the engine's
-libraries): `pip install --no-build-isolation .`. Settings, by `-C NAME=VALUE`
-(pip's --config-settings) or the environment:
+libraries): `pip install --no-build-isolation .`. Settings, by pip's
+`--config-settings NAME=VALUE` (pip 23.0 has no -C) or the environment:
   WHIP_PIP_CLI        ON (default) or OFF: the console command `whip`
   WHIP_PIP_BUILD_DIR  the CMake build folder (default build-pip/ in the source tree; reused)
   WHIP_JOBS           parallel build jobs (default: all cores)
