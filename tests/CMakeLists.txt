@@ -133,19 +133,22 @@ if(TARGET whip_python)
     list(APPEND WHIP_PYTEST_ENV "LD_PRELOAD=${_asan}:${_ubsan}" "ASAN_OPTIONS=detect_leaks=0:alloc_dealloc_mismatch=0")
   endif()
   set_tests_properties(python_module PROPERTIES LABELS python TIMEOUT 600 ENVIRONMENT "${WHIP_PYTEST_ENV}")
-  # The notebook, executed (Debian python3-nbconvert, python3-ipykernel): the main job, its plots, the checks it ends with.
-  execute_process(COMMAND ${WHIP_PYTHON_EXECUTABLE} -c "import nbconvert, ipykernel" RESULT_VARIABLE _missing
-                  OUTPUT_QUIET ERROR_QUIET)
-  if(_missing)
-    message(FATAL_ERROR "${WHIP_PYTHON_EXECUTABLE} cannot import nbconvert and ipykernel (Debian python3-nbconvert "
-                        "python3-ipykernel), which the notebook's test needs; or pass -DWHIP_BUILD_PYTHON=OFF")
-  endif()
-  add_test(NAME python_notebook
-           COMMAND ${WHIP_PYTHON_EXECUTABLE} -m nbconvert --to notebook --execute --ExecutePreprocessor.timeout=1800
-                   --output-dir ${CMAKE_CURRENT_BINARY_DIR}/notebooks ${PROJECT_SOURCE_DIR}/examples/notebooks/whip_task.ipynb)
-  set_tests_properties(python_notebook PROPERTIES LABELS python TIMEOUT 1800 ENVIRONMENT "${WHIP_PYTEST_ENV}")
-  # `pip install --no-build-isolation .` in a fresh venv, then the installed package and console command (label slow).
+  # Not under the sanitizers (the kernel would preload them into every process of
+  # Jupyter, and the 600 evaluations would take ten times as long); python_module is.
   if(NOT WHIP_SANITIZE)
+    # The notebook, executed (Debian python3-nbconvert, python3-ipykernel): the main job, its plots, the checks it ends with.
+    execute_process(COMMAND ${WHIP_PYTHON_EXECUTABLE} -c "import nbconvert, ipykernel" RESULT_VARIABLE _missing
+                    OUTPUT_QUIET ERROR_QUIET)
+    if(_missing)
+      message(FATAL_ERROR "${WHIP_PYTHON_EXECUTABLE} cannot import nbconvert and ipykernel (Debian python3-nbconvert "
+                          "python3-ipykernel), which the notebook's test needs; or pass -DWHIP_BUILD_PYTHON=OFF")
+    endif()
+    add_test(NAME python_notebook
+             COMMAND ${WHIP_PYTHON_EXECUTABLE} -m nbconvert --to notebook --execute --ExecutePreprocessor.timeout=1800
+                     --output-dir ${CMAKE_CURRENT_BINARY_DIR}/notebooks ${PROJECT_SOURCE_DIR}/examples/notebooks/whip_task.ipynb)
+    set_tests_properties(python_notebook PROPERTIES LABELS python TIMEOUT 1800 ENVIRONMENT "${WHIP_PYTEST_ENV}")
+    # `pip install --no-build-isolation .` in a fresh venv, then the installed package and console command (label
+    # slow): build-pip/ beside build/, so that ccache serves the objects build/ compiled.
     add_test(NAME python_pip_install
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/python/pip_install.sh ${PROJECT_SOURCE_DIR} ${WHIP_PYTHON_EXECUTABLE})
     set_tests_properties(python_pip_install PROPERTIES LABELS "python;slow" TIMEOUT 3600)

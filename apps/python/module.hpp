@@ -8,6 +8,7 @@
 #include <whip/core/data.hpp>
 #include <whip/core/model.hpp>
 #include <whip/core/presets.hpp>
+#include <whip/core/provenance.hpp>
 #include <whip/integrators/integrator.hpp>
 
 namespace whip::python {
@@ -29,6 +30,11 @@ IntegratorOptions integrator_options(const std::string& kind, double dt, double 
 
 // A whip.Result (result.cpp) named `kind` holding `items`, in their order.
 py::object make_result(const std::string& kind, py::dict items);
+
+// A Result of the library's own serialisation (its to_json) of a result.
+py::object json_result(const std::string& kind, const nlohmann::json& j);
+// The provenance of a result (core/provenance.hpp), as the CLI's JSON gives it.
+py::object provenance_result(const Provenance& p);
 
 void bind_result(py::module_& m);
 void bind_model(py::module_& m);

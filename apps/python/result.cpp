@@ -3,6 +3,8 @@
 // `in`, dict(r)) that also reads as attributes (r.L_star) and has a short repr
 // (arrays by shape, numbers in full). The keys are the library's names, the
 // same as the CLI's --json (docs/python.md has the table where they differ).
+// Where the library serialises a result itself (to_json: the provenance so
+// far), the Result is built from that JSON.
 #include <fmt/format.h>
 
 #include "apps/python/module.hpp"
@@ -39,6 +41,12 @@ std::string repr(const Result& r) {
 }  // namespace
 
 py::object make_result(const std::string& kind, py::dict items) { return py::cast(Result{kind, std::move(items)}); }
+
+py::object json_result(const std::string& kind, const nlohmann::json& j) {
+  return make_result(kind, py::module_::import("json").attr("loads")(j.dump()).cast<py::dict>());
+}
+
+py::object provenance_result(const Provenance& p) { return json_result("Provenance", to_json(p)); }
 
 void bind_result(py::module_& m) {
   py::class_<Result> cls(m, "Result",

@@ -12,6 +12,7 @@
 
 #include "apps/python/module.hpp"
 #include "apps/python/task.hpp"
+#include <whip/optimize/task_settings.hpp>
 #include <whip/optimize/thesis_data.hpp>
 #include <whip/studies/landscape_study.hpp>
 #include <whip/studies/task_study.hpp>
@@ -72,6 +73,7 @@ py::object evaluate(const PyTask& t, const Eigen::VectorXd& params, bool traject
     e = trajectory ? studies::evaluate_task(t.task(), params, tr, trajectory_rate).evaluation : t.task().evaluate(params);
   }
   py::dict d = evaluation_dict(e);
+  d["provenance"] = provenance_result(make_provenance(task_settings_text(t.task())));  // as `whip evaluate --json`
   if (trajectory) d["trajectory"] = trajectory_result(tr);
   return make_result("TaskEvaluation", d);
 }
@@ -117,6 +119,7 @@ py::object optimize(const PyTask& t, int evaluations, const std::string& algorit
   d["best_phase"] = r.result.best_phase;
   d["wall_s"] = r.result.wall_s();
   d["best"] = make_result("TaskEvaluation", evaluation_dict(r.best));
+  d["provenance"] = provenance_result(r.provenance);  // as best.json's
   return make_result("TaskOptimization", d);
 }
 

@@ -33,6 +33,9 @@ def test_trajectory_arrays_equal_the_csv(tmp_path, kind, extra):
     task = whip.Task(kind, duration=1.0 if extra else 3.0)
     e = task.evaluate(params, trajectory=True, trajectory_rate=50)
     assert e["L_star"] == ref["L_star"] and e["t_star"] == ref["t_star"]
+    # The same task: the library's settings text, hashed, as the CLI's provenance gives it.
+    assert e["provenance"]["settings_hash"] == ref["provenance"]["settings_hash"]
+    assert e.provenance.version == ref["provenance"]["version"] == whip.__version__
     lines = [line.rstrip("\n") for line in open(out) if not line.startswith("#")]
     header, rows = lines[0].split(","), [line.split(",") for line in lines[1:]]
     tr = e["trajectory"]
