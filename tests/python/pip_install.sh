@@ -7,6 +7,7 @@
 # The build reuses SOURCE_DIR/build-pip (WHIP_PIP_BUILD_DIR) and ccache.
 set -eu
 source=$1 python=${2:-/usr/bin/python3}
+unset PYTHONPATH  # the venv's whip, not a build tree's
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/whip-pip.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
 
