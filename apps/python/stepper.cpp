@@ -198,10 +198,13 @@ class Stepper {
 std::unique_ptr<Stepper> make_stepper(const std::shared_ptr<PyModel>& model, const py::object& controller,
                                       const std::string& integrator, double dt, double rtol, double atol,
                                       double energy_tolerance, const std::optional<Vector>& q0,
-                                      const std::optional<Vector>& qd0, double t0, std::vector<double> breakpoints) {
+                                      const std::optional<Vector>& qd0, double t0, std::vector<double> breakpoints,
+                                      bool adams = false, bool explicit_damping = false) {
   if (!model) throw InputError("model: expected a whip.Model");
   IntegratorOptions io = integrator_options(integrator, dt, rtol, atol);
   io.divergence.energy_tolerance = energy_tolerance;
+  io.adams = adams;                        // the CLI's --adams (CVODE)
+  io.explicit_damping = explicit_damping;  // the CLI's --explicit-damping (semi-implicit Euler's ablation)
   io.validate();
   auto s = std::make_unique<Stepper>(model, controller, io, std::move(breakpoints));
   s->set_state(q0, qd0, t0);
@@ -257,8 +260,11 @@ dynamics evaluation, or task.controller(params). A divergence raises whip.Numeri
            py::arg("integrator") = "semi-implicit-euler", py::arg("dt") = 1e-4, py::arg("rtol") = 1e-8,
            py::arg("atol") = 1e-10, py::arg("energy_tolerance") = 0.05, py::arg("q0") = py::none(),
            py::arg("qd0") = py::none(), py::arg("t0") = 0.0, py::arg("breakpoints") = std::vector<double>{},
-           "q0 defaults to model.neutral() (the controller's initial_state for task.controller), qd0 to 0; "
-           "breakpoints: times where a controller's torque jumps (CVODE stops there).")
+           py::arg("adams") = false, py::arg("explicit_damping") = false,
+           "integrator: semi-implicit-euler, symplectic, rk4 or cvode (adams: CVODE's Adams-Moulton, as --adams; "
+           "explicit_damping: the CLI's --explicit-damping ablation); q0 defaults to model.neutral() (the "
+           "controller's initial_state for task.controller), qd0 to 0; breakpoints: times where a controller's "
+           "torque jumps (CVODE stops there).")
       .def("step", &Stepper::step, py::arg("tau") = py::none(), "One step of dt: tau held over it, else the controller's.")
       .def("run", &Stepper::run, py::arg("duration"),
            "Steps for `duration` s under the controller (no Python per step unless the controller is Python).")
@@ -287,7 +293,8 @@ dynamics evaluation, or task.controller(params). A divergence raises whip.Numeri
         const IntegratorOptions& io = t->task().options().integrator;
         auto s = make_stepper(t->model, py::cast(make_impedance(t, params)),
                               integrator ? *integrator : std::string(to_string(io.kind)), dt ? *dt : io.dt, io.rtol,
-                              io.atol, io.divergence.energy_tolerance, std::nullopt, std::nullopt, 0.0, {});
+                              io.atol, io.divergence.energy_tolerance, std::nullopt, std::nullopt, 0.0, {}, io.adams,
+                              io.explicit_damping);
         return s;
       },
       py::is_method(task), py::arg("params"), py::arg("integrator") = py::none(), py::arg("dt") = py::none(),

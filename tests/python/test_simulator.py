@@ -210,3 +210,18 @@ def test_cvode_steps_the_task_controller_across_its_breakpoints():
         sim.step()
         best = min(best, np.linalg.norm(whip.tip_position(task.model, sim.q) - task.target))
     assert best == pytest.approx(task.evaluate(FITTED)["L_star"], abs=1e-8)
+
+
+def test_every_integrator_of_the_cli_steps():
+    model = whip.Model.preset("short")
+    q0 = np.full(model.nv, 0.2)
+    ends = {}
+    for name, kw in [("semi-implicit-euler", {}), ("symplectic", {}), ("rk4", {}), ("cvode", {}),
+                     ("cvode-adams", {"adams": True})]:
+        sim = whip.Simulator(model, integrator=name.split("-adams")[0], dt=1e-4, q0=q0, **kw)
+        sim.run(0.2)
+        ends[name] = whip.tip_position(model, sim.q)
+    for name, tip in ends.items():  # all the same motion, to each scheme's error at h = 1e-4
+        np.testing.assert_allclose(tip, ends["rk4"], atol=1e-4, err_msg=name)
+    with pytest.raises(ValueError, match="integrator"):
+        whip.Simulator(model, integrator="euler")
