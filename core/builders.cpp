@@ -12,12 +12,14 @@ const Vec3 kPlanarAxis(0.0, -1.0, 0.0);
 
 // Model values are bounded by the size budget (max_model_value), so that derived constants stay finite.
 void check_positive(double x, const std::string& what) {
-  if (!std::isfinite(x) || x <= 0.0 || x > max_model_value)
-    throw InputError(fmt::format("{} = {}: expected a finite number 0 < x <= {:g}", what, x, max_model_value));
+  if (!std::isfinite(x) || x < min_model_value || x > max_model_value)
+    throw InputError(fmt::format("{} = {}: expected a finite number {:g} <= x <= {:g}", what, x, min_model_value,
+                                 max_model_value));
 }
 void check_non_negative(double x, const std::string& what) {
-  if (!std::isfinite(x) || x < 0.0 || x > max_model_value)
-    throw InputError(fmt::format("{} = {}: expected a finite number 0 <= x <= {:g}", what, x, max_model_value));
+  if (!std::isfinite(x) || x < 0.0 || (x > 0.0 && x < min_model_value) || x > max_model_value)
+    throw InputError(fmt::format("{} = {}: expected 0 or a finite number {:g} <= x <= {:g}", what, x,
+                                 min_model_value, max_model_value));
 }
 
 Inertia node_inertia(double mass, double length, double radius) {

@@ -1,9 +1,12 @@
 #include "core/presets.hpp"
 
+#include <algorithm>
 #include <cstdint>
+#include <set>
 #include <type_traits>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include "core/size_budget.hpp"
@@ -43,6 +46,28 @@ T typed_value(const json& j, const char* prefix, const char* key, const T& fallb
   return v.get<T>();
 }
 
+// A key given twice in one object (JSON keeps the last silently): the parser's callback sees each key once.
+json parse_without_duplicate_keys(const std::string& text, const std::string& source) {
+  std::vector<std::set<std::string>> open;  // the keys of each object being read
+  const json::parser_callback_t cb = [&](int, json::parse_event_t event, json& parsed) {
+    if (event == json::parse_event_t::object_start) open.emplace_back();
+    if (event == json::parse_event_t::object_end && !open.empty()) open.pop_back();
+    if (event == json::parse_event_t::key && !open.empty() && !open.back().insert(parsed.get<std::string>()).second)
+      throw InputError(fmt::format("{}: the key \"{}\" is given twice in one object: expected each key once", source,
+                                   parsed.get<std::string>()));
+    return true;
+  };
+  return json::parse(text, cb);
+}
+
+// A key the format does not know (a misspelt "stifness" would silently be k = 0).
+void check_keys(const json& j, const std::vector<std::string>& known, const char* prefix, const std::string& source) {
+  for (const auto& [key, value] : j.items())
+    if (std::find(known.begin(), known.end(), key) == known.end())
+      throw InputError(fmt::format("{}: unknown key \"{}{}\": expected one of {}", source, prefix, key,
+                                   fmt::join(known, ", ")));
+}
+
 }  // namespace
 
 const char* to_string(ArmKind kind) {
@@ -77,13 +102,16 @@ ModelConfig preset(const std::string& name) {
 ModelConfig parse_model_json(const std::string& text, const std::string& source) {
   json j;
   try {
-    j = json::parse(text);
+    j = parse_without_duplicate_keys(text, source);
   } catch (const json::exception& e) {  // a syntax error, or a number out of range (2e308)
     throw InputError(fmt::format("{}: not valid JSON ({})", source, e.what()));
   }
   if (!j.is_object() || !j.contains("whip") || !j.at("whip").is_object())
     throw InputError(fmt::format("{}: expected an object with a \"whip\" object", source));
   const json& w = j.at("whip");
+  check_keys(j, {"whip", "arm", "description"}, "", source);
+  check_keys(w, {"nodes", "length", "mass", "stiffness", "damping", "node_radius", "spatial", "node_joint"}, "whip.",
+             source);
   ModelConfig c;
   try {
     if (!w.contains("nodes") || !w.at("nodes").is_number_integer())

@@ -23,6 +23,9 @@ constexpr int max_whip_nodes = 100000;
 // The largest model value (a length, mass, spring or damper, in SI units): the
 // derived constants (m l^2, sums over the chain) then stay finite.
 constexpr double max_model_value = 1e9;
+// The smallest non-zero model value: a denormal or tiny mass (1e-320 kg) or
+// length would make the derived constants underflow or the step loop crawl.
+constexpr double min_model_value = 1e-9;
 // The most fixed steps of one simulated run.
 constexpr std::int64_t max_run_steps = 1'000'000'000;
 // The most work of one study, summed over its runs: DOF x steps (about 30 min

@@ -46,6 +46,10 @@ MODEL_FILES = {
     "joint_unknown.json": b'{"whip": {"nodes": 2, "length": 0.1, "mass": 0.1, "node_joint": "ball"}}',
     "empty.json": b"",
     "plain.txt": b"nodes 3\n",
+    "misspelt.json": b'{"whip": {"nodes": 3, "length": 0.1, "mass": 0.1, "stifness": 0.2}}',
+    "top_key.json": b'{"whip": {"nodes": 3, "length": 0.1, "mass": 0.1}, "arms": "planar"}',
+    "duplicate.json": b'{"whip": {"nodes": 3, "length": 0.1, "mass": 0.1, "mass": 0.2}}',
+    "denormal.json": b'{"whip": {"nodes": 3, "length": 0.1, "mass": 1e-320}}',
     "bad.xml": b"<mujoco><worldbody><body name='a'><joint type='hinge'/></body>",
 }
 
@@ -148,7 +152,7 @@ case("evaluate params wrong length", ["evaluate", "--task", "planar", "--whip", 
      "--params")
 case("evaluate unknown task", ["evaluate", "--task", "planer", "--whip", "fitted", FITTED_PARAMS], "planer")
 case("evaluate target index 4", ["evaluate", "--task", "spatial", "--target-index", "4", "--params", "thesis"],
-     "target index 4")
+     "--target-index 4 is unknown")
 case("evaluate --trajectory under a regular file", [*PLANAR, "--trajectory", "regular/t.csv"], "regular/t.csv",
      outputs=["regular/t.csv"])
 case("evaluate zero duration", [*PLANAR, "--duration", "0"], "duration")
@@ -214,6 +218,21 @@ case("model file /dev/zero", ["info", "--model", "/dev/zero"], "not a regular fi
 case("model file a folder", ["info", "--model", "."], "is a folder")
 case("model file neither JSON nor MJCF", ["info", "--model", "plain.txt"], "starts with 'nodes 3'")
 case("MJCF option for a JSON file", ["info", "--model", "missing_mass.json", "--strict"], "--strict with the JSON model file")
+case("model file unknown key", ["info", "--model", "misspelt.json"], 'unknown key "whip.stifness"')
+case("model file unknown top-level key", ["info", "--model", "top_key.json"], 'unknown key "arms"')
+case("model file duplicate key", ["info", "--model", "duplicate.json"], 'the key "mass" is given twice')
+case("model file denormal mass", ["info", "--model", "denormal.json"], "node 1 mass = 1e-320")
+case("mass 1e-320", ["info", *UNIFORM[:4], "--mass", "1e-320"], "--mass 1e-320")
+case("length 1e-320", ["info", "--nodes", "3", "--length", "1e-320", "--mass", "0.1"], "--length 1e-320")
+case("taper 1e308", ["info", "--whip", "short", "--taper", "1e308"], "--taper")
+case("target 1e308", [*PLANAR, "--target", "1e308,0,0"], "--target 1e+308,0,0: expected finite coordinates within 1000 m")
+case("t0 at the duration", [*PLANAR, "--t0", "3", "--duration", "3"], "--t0 3 with the duration 3")
+case("out empty", ["simulate", *SHORT, "--duration", "0.1", "--out", ""], "--out: an empty value")
+case("trajectory empty", [*PLANAR, "--trajectory="], "--trajectory: an empty value")
+case("resume without out", ["optimize", "--task", "planar", "--whip", "fitted", "--evals", "3", "--resume"],
+     "--resume without --out")
+case("polish-evals without polish", ["optimize", "--task", "planar", "--whip", "fitted", "--evals", "3",
+                                     "--polish-evals", "10"], "--polish-evals 10 without --polish")
 
 def run_case(root, name, args, code, text, outputs, budget):
     folder = tempfile.mkdtemp(dir=root)

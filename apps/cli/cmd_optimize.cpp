@@ -48,6 +48,13 @@ void run_optimize(OptimizeCliOptions o) {
                                  "it, --force to overwrite it, or another folder",
                                  o.study.out_dir));
   if (o.study.resume && o.study.force) throw InputError("--resume with --force: expected at most one of them");
+  if ((o.study.resume || o.study.force) && o.study.out_dir.empty())
+    throw InputError(fmt::format("{} without --out: expected --out DIR, the folder of the run to {}",
+                                 o.study.resume ? "--resume" : "--force", o.study.resume ? "continue" : "overwrite"));
+  if (o.study.polish.algorithm.empty() && o.study.polish.evaluations > 0)
+    throw InputError(fmt::format("--polish-evals {} without --polish: expected --polish bobyqa, sbplx or nelder-mead "
+                                 "as well (or no --polish-evals)",
+                                 o.study.polish.evaluations));
   if (!o.study.polish.algorithm.empty() && o.study.polish.evaluations == 0)
     throw InputError("--polish: expected --polish-evals N as well (the local evaluation budget)");
   ProgressLine progress("evaluation", o.study.budget(), !o.quiet);

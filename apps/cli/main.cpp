@@ -66,6 +66,16 @@ void register_commands(CLI::App& app) {
   register_sweep(app);
 }
 
+// No option takes an empty value (`--out ""` would write nothing and say nothing): the option given one, or "".
+std::string empty_value(int argc, char** argv) {
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a.empty()) return argv[i - 1];
+    if (a.rfind("--", 0) == 0 && a.back() == '=') return a.substr(0, a.size() - 1);
+  }
+  return {};
+}
+
 int run_whip(int argc, char** argv) {
   using namespace whip::cli;
   whip::set_command_line(argc, argv);
@@ -84,6 +94,8 @@ int run_whip(int argc, char** argv) {
     if (argc < 2)
       return fail(exit_bad_input,
                   fmt::format("no command given: expected one of {} (run 'whip --help')", fmt::join(commands, ", ")));
+    if (const std::string empty = empty_value(argc, argv); !empty.empty())
+      return fail(exit_bad_input, fmt::format("{}: an empty value: expected a value (a path, a number or a list)", empty));
     const std::string first = argv[1];
     if (!first.empty() && first[0] == '-' && first != "-h" && first != "--help" && first != "--version")
       return fail(exit_bad_input, fmt::format("option '{}' is unknown before a command: expected a command ({}), "

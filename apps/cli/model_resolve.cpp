@@ -11,6 +11,7 @@
 #include "apps/cli/model_options.hpp"
 #include "core/error.hpp"
 #include "core/model_file.hpp"
+#include "core/size_budget.hpp"
 #include "core/taper.hpp"
 
 namespace whip::cli {
@@ -18,8 +19,11 @@ namespace {
 
 void check_value(const std::optional<double>& v, const char* option, bool allow_zero) {
   if (!v) return;
-  const bool ok = std::isfinite(*v) && (allow_zero ? *v >= 0.0 : *v > 0.0);
-  if (!ok) throw InputError(fmt::format("{} {}: expected a finite number {} 0", option, *v, allow_zero ? ">=" : ">"));
+  const bool ok = std::isfinite(*v) && *v <= max_model_value &&
+                  (*v >= min_model_value || (allow_zero && *v == 0.0));
+  if (!ok)
+    throw InputError(fmt::format("{} {}: expected {}a finite number {:g} <= x <= {:g}", option, *v,
+                                 allow_zero ? "0 or " : "", min_model_value, max_model_value));
 }
 
 void set_all(std::vector<double>& per_node, const std::optional<double>& v) {

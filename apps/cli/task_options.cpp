@@ -40,7 +40,9 @@ const FlagNames& task_flag_names() {
                                   {"trajectory file", "--trajectory"},
                                   {"trajectory rate", "--trajectory-rate"},
                                   {"output directory", "--out"},
-                                  {"output file", "--out"}};
+                                  {"output file", "--out"},
+                                  {"target index", "--target-index"},
+                                  {"target", "--target"}};
   return names;
 }
 

@@ -259,6 +259,10 @@ TaskSetup make_task(const TaskSetupOptions& o) {
     throw InputError(fmt::format("duration {}: expected a finite time > 0", o.duration));
   if (!(o.activation_time >= 0.0) || !std::isfinite(o.activation_time))
     throw InputError(fmt::format("activation time {}: expected a finite time >= 0", o.activation_time));
+  if (!(o.activation_time < o.duration))
+    throw InputError(fmt::format("activation time {} with the duration {}: expected t0 < T (the movement starts "
+                                 "within the run)",
+                                 o.activation_time, o.duration));
   // The target index only matters for the default target (as before: an explicit target ignores it).
   const bool given_target = o.target || o.model.target;
   TaskOptions to = make_task_options(*r.model, o.kind, given_target ? 1 : o.target_index);
@@ -279,6 +283,10 @@ TaskSetup make_task(const TaskSetupOptions& o) {
     to.target = *o.target;
   else if (o.model.target)  // a model file's target (MJCF)
     to.target = *o.model.target;
+  constexpr double max_target_distance = 1e3;  // [m]; the arm and whip reach about 2.4 m
+  if (!to.target.allFinite() || to.target.cwiseAbs().maxCoeff() > max_target_distance)
+    throw InputError(fmt::format("target {:g},{:g},{:g}: expected finite coordinates within {:g} m of the shoulder",
+                                 to.target.x(), to.target.y(), to.target.z(), max_target_distance));
   r.task = std::make_unique<WhipTask>(*r.model, o.kind, to);
   return r;
 }
