@@ -16,10 +16,11 @@
 
 namespace whip {
 
-// What the task's optimiser minimises: L* (the thesis's objective), or the
-// negated peak tip speed (so that the minimiser maximises the speed).
-enum class TaskObjectiveKind { L_star, tip_speed };
-// "L-star" | "tip-speed"; InputError otherwise.
+// What the task's optimiser minimises: L* (the thesis's objective), the
+// negated peak tip speed (so that the minimiser maximises the speed), or the
+// authors' hit objective (optimize/hit.hpp: the last nodes' distance, 0 on a hit).
+enum class TaskObjectiveKind { L_star, tip_speed, hit };
+// "L-star" | "tip-speed" | "hit"; InputError otherwise.
 TaskObjectiveKind parse_task_objective(const std::string& name);
 const char* to_string(TaskObjectiveKind kind);
 

@@ -13,6 +13,8 @@
 #include "core/error.hpp"
 #include "dynamics/configuration.hpp"
 #include "dynamics/kinematics.hpp"
+#include "optimize/authors_data.hpp"
+#include "optimize/hit.hpp"
 
 namespace whip {
 namespace {
@@ -74,6 +76,20 @@ double full_reach(const Model& model) {
   return reach;
 }
 
+StiffnessMatrix parse_stiffness_matrix(const std::string& name) {
+  if (name == "thesis") return StiffnessMatrix::thesis;
+  if (name == "symmetric") return StiffnessMatrix::symmetric;
+  throw InputError(fmt::format("stiffness matrix '{}' is unknown: expected thesis or symmetric", name));
+}
+
+const char* to_string(StiffnessMatrix kind) { return kind == StiffnessMatrix::thesis ? "thesis" : "symmetric"; }
+
+ImpedanceGains symmetric_gains(ImpedanceGains g) {
+  g.K = (0.5 * (g.K + g.K.transpose())).eval();
+  g.B = (0.5 * (g.B + g.B.transpose())).eval();
+  return g;
+}
+
 ImpedanceGains task_gains(TaskKind kind, int arm_dof) {
   if (kind == TaskKind::planar) return arm_dof_of(kind, arm_dof) == 3 ? ImpedanceGains::planar_wrist() : ImpedanceGains::planar();
   return ImpedanceGains::spatial();
@@ -89,8 +105,9 @@ TaskOptions make_task_options(const Model& model, TaskKind kind, int target_inde
 Vec3 default_target(const Model& model, TaskKind kind, int target_index) {
   const double reach = full_reach(model) + 0.01;
   if (kind == TaskKind::planar) return Vec3(reach, 0.0, 0.0);
+  if (target_index >= first_authors_target && target_index <= last_target_index) return authors_target(target_index);
   if (target_index < 1 || target_index > 3)
-    throw InputError(fmt::format("target index {} is unknown: expected 1, 2 or 3", target_index));
+    throw InputError(fmt::format("target index {} is unknown: expected 1 to {}", target_index, last_target_index));
   const double azimuth = target_index == 1 ? 0.0 : pi / 4;
   const double elevation = target_index == 3 ? pi / 4 : 0.0;
   return reach * Vec3(std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
@@ -110,6 +127,7 @@ WhipTask::WhipTask(const Model& model, TaskKind kind, TaskOptions options)
                                  kind == TaskKind::planar ? "2-DOF (planar) or 3-DOF (planar-wrist)" : "4-DOF",
                                  arm));
   options_.gains.validate(arm);
+  if (options_.measures_hit()) validate(options_.hit);
   options_.integrator.validate();
   if (!(options_.duration > 0.0)) throw InputError(fmt::format("task duration {} must be > 0", options_.duration));
   checked_step_count(options_.duration, options_.integrator.dt);  // the size budget, before any run
@@ -208,14 +226,18 @@ TaskEvaluation WhipTask::evaluate(const Eigen::VectorXd& params, const TaskSampl
   TaskMinimum minimum(m, options_.target, h, reach_, controller, sample, sample_every);
   const OutputGrid grid = OutputGrid::steps(0.0, h, steps);
   std::optional<TipSpeedMaximum> speed;
-  if (options_.measures_tip_speed()) speed.emplace(m, h);
-  RunReport report;
-  if (speed) {
-    ObserverPair both(minimum, *speed);
-    report = run(loop, in.q0, Eigen::VectorXd::Zero(m.nv), grid, both);
-  } else {
-    report = run(loop, in.q0, Eigen::VectorXd::Zero(m.nv), grid, minimum);
+  std::optional<NodeDistanceMinimum> hit;
+  std::optional<ObserverPair> with_speed, with_hit;
+  RunObserver* observer = &minimum;
+  if (options_.measures_tip_speed()) {
+    speed.emplace(m, h);
+    observer = &with_speed.emplace(*observer, *speed);
   }
+  if (options_.measures_hit()) {
+    hit.emplace(m, options_.target, h, options_.hit);
+    observer = &with_hit.emplace(*observer, *hit);
+  }
+  const RunReport report = run(loop, in.q0, Eigen::VectorXd::Zero(m.nv), grid, *observer);
   if (!report.ok) {
     result.ok = false;
     result.message = report.failure.message;
@@ -234,7 +256,18 @@ TaskEvaluation WhipTask::evaluate(const Eigen::VectorXd& params, const TaskSampl
     result.tip_speed_max = speed->speed_max;
     result.t_tip_speed_max = speed->t_max;
   }
-  result.objective = options_.objective == TaskObjectiveKind::tip_speed ? -result.tip_speed_max : result.L_star;
+  if (hit) {
+    result.hit_measured = true;
+    result.hit = hit->hit();
+    result.hit_distance = hit->distance;
+    result.t_hit_distance = hit->t_min;
+    result.hit_node = hit->node;
+  }
+  switch (options_.objective) {
+    case TaskObjectiveKind::tip_speed: result.objective = -result.tip_speed_max; break;
+    case TaskObjectiveKind::hit: result.objective = result.hit ? 0.0 : result.hit_distance; break;
+    default: result.objective = result.L_star;
+  }
   return result;
 }
 

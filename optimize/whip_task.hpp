@@ -16,6 +16,7 @@
 #include "core/constants.hpp"
 #include "core/model.hpp"
 #include "integrators/integrator.hpp"
+#include "optimize/authors_data.hpp"
 #include "optimize/movement.hpp"
 #include "optimize/task_minimum.hpp"
 #include "optimize/tip_speed.hpp"
@@ -39,7 +40,9 @@ std::vector<std::string> task_parameter_names(TaskKind kind, int arm_dof = 0);
 constexpr double wrist_range = pi / 3;
 
 // Target: (full reach + 0.01, 0, 0) planar; spatial index 1, 2, 3 is
-// (R, azimuth, elevation) = (R, 0, 0), (R, 45 deg, 0), (R, 45 deg, 45 deg), R = full reach + 0.01.
+// (R, azimuth, elevation) = (R, 0, 0), (R, 45 deg, 0), (R, 45 deg, 45 deg), R = full reach + 0.01;
+// 4, 5, 6 are the authors' later targets at the same angles at full reach, as
+// their files print them (optimize/authors_data.hpp; fixed points, whatever the model).
 Vec3 default_target(const Model& model, TaskKind kind, int target_index = 1);
 // The arm's limbs (upper arm + forearm, + hand with the wrist) + whip length:
 // the farthest the tip can be from the shoulder, the links being rigid. A
@@ -63,6 +66,9 @@ struct TaskOptions {
   // L*; it is always measured for the tip-speed objective.
   bool track_tip_speed = false;
   bool measures_tip_speed() const { return track_tip_speed || objective == TaskObjectiveKind::tip_speed; }
+  // The hit objective's criterion (optimize/hit.hpp), measured only for it.
+  HitCriterion hit = authors_hit_criterion();
+  bool measures_hit() const { return objective == TaskObjectiveKind::hit; }
 };
 
 // A task evaluation. A failed one (ok false) scores failed_evaluation_penalty:
@@ -87,8 +93,14 @@ struct TaskEvaluation {
   // measure it (TaskOptions::measures_tip_speed); 0 for a failed evaluation.
   bool tip_speed_measured = false;
   double tip_speed_max = 0.0, t_tip_speed_max = 0.0;
-  // What the optimiser minimises (TaskOptions::objective): L_star, or
-  // -tip_speed_max; failed_evaluation_penalty when failed.
+  // The hit objective's measure (TaskOptions::measures_hit): the smallest
+  // distance of the last nodes to the target, its time and node (1-based), and
+  // whether it is within the criterion's radius; a failed evaluation never hits.
+  bool hit_measured = false, hit = false;
+  double hit_distance = failed_evaluation_penalty, t_hit_distance = 0.0;
+  int hit_node = 0;
+  // What the optimiser minimises (TaskOptions::objective): L_star,
+  // -tip_speed_max, or hit_distance (0 on a hit); failed_evaluation_penalty when failed.
   double objective = failed_evaluation_penalty;
 };
 
@@ -101,6 +113,17 @@ struct TaskInputs {
   Inputs inputs;
   Eigen::VectorXd q0;  // size nq; qd0 = 0
 };
+
+// Which K (and B) the controller uses: eq. 8.2's as printed (the thesis's,
+// not symmetric), or its symmetric part (K + K^T) / 2, with B's likewise, as
+// the authors' later code has it (their modules/constants.py K_4DOF). The
+// planar gains (eq. 7.2) are symmetric already.
+enum class StiffnessMatrix { thesis, symmetric };
+// "thesis" | "symmetric"; InputError otherwise.
+StiffnessMatrix parse_stiffness_matrix(const std::string& name);
+const char* to_string(StiffnessMatrix kind);
+// The gains with K and B replaced by their symmetric parts.
+ImpedanceGains symmetric_gains(ImpedanceGains gains);
 
 // The impedance gains of the task's arm: eq. 7.2 (planar, B = 0.1 K), eq. 7.2
 // with the wrist (planar-wrist, arm_dof 3: ImpedanceGains::planar_wrist) or

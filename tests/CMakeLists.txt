@@ -95,6 +95,10 @@ if(TARGET whip)
   # MJCF import and `whip animate` (python3-matplotlib, python3-pil; ffmpeg optional).
   add_test(NAME cli_mjcf_animate
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_mjcf_animate.sh $<TARGET_FILE:whip> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  # The authors' targets T4-T6, --params authors, --objective hit and whip sensitivity (issue 38).
+  add_test(NAME cli_authors COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_authors.py $<TARGET_FILE:whip>
+                                    ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  set_tests_properties(cli_authors PROPERTIES TIMEOUT 600)
 endif()
 
 # The installable package (issue 20): cmake --install to a temporary prefix,

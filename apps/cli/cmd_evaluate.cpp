@@ -1,6 +1,7 @@
 // `whip evaluate`: one whip-task simulation for given movement parameters
-// (or, spatial, table 8.2's optimum for the target: --params thesis): L*, t*
-// and the tip at the minimum; optionally the trajectory as CSV.
+// (or, spatial, table 8.2's optimum for the target: --params thesis; the
+// authors' movement: --params authors): L*, t* and the tip at the minimum, the
+// hit with --objective hit; optionally the trajectory as CSV.
 #include <memory>
 
 #include <CLI/CLI.hpp>
@@ -9,13 +10,12 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/cli/commands.hpp"
-#include "apps/cli/list_parse.hpp"
+#include "apps/cli/named_params.hpp"
 #include "apps/cli/output_flags.hpp"
 #include "apps/cli/task_options.hpp"
 #include "core/error.hpp"
 #include "core/provenance.hpp"
 #include "optimize/task_settings.hpp"
-#include "optimize/thesis_data.hpp"
 
 namespace whip::cli {
 namespace {
@@ -29,10 +29,20 @@ struct EvaluateOptions {
   bool quiet = false;
 };
 
-void print_json(const WhipTask& task, const Eigen::VectorXd& params, const studies::TaskRun& run,
-                const ThesisOptimum* thesis) {
+// The hit objective's measure (optimize/hit.hpp), when evaluated.
+void add_hit_json(const WhipTask& task, const TaskEvaluation& e, nlohmann::json& j) {
+  if (!e.hit_measured) return;
+  j["hit"] = e.hit;
+  j["hit_distance"] = e.hit_distance;
+  j["t_hit_distance"] = e.t_hit_distance;
+  j["hit_node"] = e.hit_node;
+  j["hit_criterion"] = {{"nodes", task.options().hit.nodes}, {"radius", task.options().hit.radius}};
+}
+
+void print_json(const WhipTask& task, const TaskParams& tp, const studies::TaskRun& run) {
   const TaskEvaluation& e = run.evaluation;
   const Vec3& target = task.options().target;
+  const Eigen::VectorXd& params = tp.params;
   nlohmann::json j = {{"L_star", e.L_star},
                       {"t_star", e.t_star},
                       {"L_star_continuous", e.L_star_continuous},
@@ -51,19 +61,21 @@ void print_json(const WhipTask& task, const Eigen::VectorXd& params, const studi
                       {"tip_speed_max", e.tip_speed_max},
                       {"t_tip_speed_max", e.t_tip_speed_max},
                       {"time_convention", "the state after step k has time k*dt"}};
-  if (thesis) j["thesis_L_star"] = thesis->L_star;
+  if (tp.thesis_L_star) j["thesis_L_star"] = *tp.thesis_L_star;
+  if (tp.source == "authors") j["params_source"] = "authors";
+  add_hit_json(task, e, j);
   j["provenance"] = to_json(make_provenance(task_settings_text(task)));
   fmt::print("{}\n", j.dump());
 }
 
-void print_text(const ResolvedTask& r, const studies::TaskRun& run, const ThesisOptimum* thesis, int target_index) {
+void print_text(const ResolvedTask& r, const studies::TaskRun& run, const TaskParams& tp, int target_index) {
   const WhipTask& task = *r.task;
   const TaskEvaluation& e = run.evaluation;
   const Vec3& target = task.options().target;
   fmt::print("task {} ({}), {} at dt = {:g}\n", to_string(task.kind()), r.model_description,
              to_string(task.options().integrator.kind), task.options().integrator.dt);
   fmt::print("L*  = {:.6f} m   (minimum tip-to-target distance)\n", e.L_star);
-  if (thesis) fmt::print("      table 8.2 gives {:.6f} m for target {}\n", thesis->L_star, target_index);
+  if (tp.thesis_L_star) fmt::print("      table 8.2 gives {:.6f} m for target {}\n", *tp.thesis_L_star, target_index);
   fmt::print("t*  = {:.4f} s   (state after step k has time k*dt)\n", e.t_star);
   fmt::print("L*c = {:.6f} m at t = {:.6f} s   (closest approach between steps, interpolated)\n", e.L_star_continuous,
              e.t_star_continuous);
@@ -71,6 +83,10 @@ void print_text(const ResolvedTask& r, const studies::TaskRun& run, const Thesis
              e.tip_at_min.y(), e.tip_at_min.z(), target.x(), target.y(), target.z());
   fmt::print("|v_tip|max = {:.6f} m/s at t = {:.4f} s   (largest tip speed over the steps)\n", e.tip_speed_max,
              e.t_tip_speed_max);
+  if (e.hit_measured)
+    fmt::print("hit = {}: node {} within {:.6f} m of the target at t = {:.4f} s   (the last {} nodes, <= {:g} m)\n",
+               e.hit ? "yes" : "no", e.hit_node, e.hit_distance, e.t_hit_distance, task.options().hit.nodes,
+               task.options().hit.radius);
   fmt::print("{} steps in {:.3f} s ({:.3f} us/step)\n", e.steps, run.wall_s,
              1e6 * run.wall_s / static_cast<double>(e.steps));
 }
@@ -80,26 +96,16 @@ void run_evaluate(const EvaluateOptions& o) {
   setup.track_tip_speed = true;  // the report always gives the peak tip speed
   const ResolvedTask r = with_flags(task_flag_names(), [&] { return studies::make_task(setup); });
   const WhipTask& task = *r.task;
-  const bool thesis = o.params == "thesis";
-  if (thesis && task.space().family != MovementFamily::single)
-    throw InputError("--params thesis: expected --movement single (table 8.2 holds single movements)");
-  if (thesis && (task.kind() != TaskKind::spatial || !o.task.target.empty()))
-    throw InputError("--params thesis: expected --task spatial with --target-index 1|2|3 (table 8.2), not --target");
-  const ThesisOptimum table = thesis ? thesis_spatial_optimum(o.task.target_index) : ThesisOptimum{};
-  const Eigen::VectorXd params =
-      thesis ? table.params_vector()
-             : parse_vector(o.params, "--params", task.parameter_count(),
-                            fmt::format("{} {} movement parameters ({})", to_string(task.kind()),
-                                        to_string(task.space().family), fmt::join(task.parameter_names(), ",")));
+  const TaskParams tp = task_params(o.params, task, o.task);
   const studies::TaskRun run = with_flags(task_flag_names(), [&] {
-    return studies::evaluate_task(task, params, o.trajectory, o.trajectory_rate);
+    return studies::evaluate_task(task, tp.params, o.trajectory, o.trajectory_rate);
   });
   const TaskEvaluation& e = run.evaluation;
   if (!e.ok) throw NumericalError(fmt::format("evaluation failed: {}", e.message), e.failure_time, {}, e.cause);
   if (o.json)
-    print_json(task, params, run, thesis ? &table : nullptr);
+    print_json(task, tp, run);
   else
-    print_text(r, run, thesis ? &table : nullptr, o.task.target_index);
+    print_text(r, run, tp, o.task.target_index);
 }
 
 }  // namespace
@@ -112,7 +118,8 @@ void register_evaluate(CLI::App& app) {
   sub->add_option("--params", o->params,
                   "Movement parameters (--movement single): planar phi_1i,phi_2i,phi_1f,phi_2f,D; spatial phi_i (4), "
                   "phi_f (4), D; the other families' in docs/results.md; or "
-                  "'thesis': table 8.2's optimum for --target-index (spatial)")
+                  "'thesis': table 8.2's optimum for --target-index 1..3, 'authors': the authors' later movement "
+                  "for --target-index 1..6 (spatial)")
       ->type_name("LIST")
       ->required();
   sub->add_option("--trajectory", o->trajectory, "Write the trajectory CSV here")->type_name("FILE.csv");

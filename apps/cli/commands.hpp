@@ -53,5 +53,6 @@ void register_bench(CLI::App& app);
 void register_results(CLI::App& app);
 void register_animate(CLI::App& app);
 void register_sweep(CLI::App& app);
+void register_sensitivity(CLI::App& app);
 
 }  // namespace whip::cli

@@ -83,6 +83,7 @@ void register_commands(CLI::App& app) {
   register_results(app);
   register_animate(app);
   register_sweep(app);
+  register_sensitivity(app);
 }
 
 }  // namespace

@@ -31,7 +31,8 @@ void print_optimization_json(const WhipTask& task, const studies::TaskOptimizati
   const int evaluations = pr.evaluations();
   const double wall = pr.wall_s();
   const bool speed = task.options().objective == TaskObjectiveKind::tip_speed;  // best_value is -speed then
-  nlohmann::json j = {{"L_star", speed ? opt.best.L_star : pr.best_value},
+  const bool l_star = task.options().objective == TaskObjectiveKind::L_star;  // else best_value is not L*
+  nlohmann::json j = {{"L_star", l_star ? pr.best_value : opt.best.L_star},
                       {"t_star", opt.best.t_star},
                       {"L_star_continuous", opt.best.L_star_continuous},
                       {"t_star_continuous", opt.best.t_star_continuous},
@@ -58,6 +59,11 @@ void print_optimization_json(const WhipTask& task, const studies::TaskOptimizati
     j["tip_speed_max"] = opt.best.tip_speed_max;
     j["t_tip_speed_max"] = opt.best.t_tip_speed_max;
   }
+  if (opt.best.hit_measured) {  // the best point re-evaluated
+    j["hit"] = opt.best.hit;
+    j["hit_distance"] = opt.best.hit_distance;
+    j["t_hit_distance"] = opt.best.t_hit_distance;
+  }
   j["provenance"] = to_json(opt.provenance);
   fmt::print("{}\n", j.dump());
 }
@@ -82,6 +88,9 @@ void print_optimization_text(const ResolvedTask& r, const studies::TaskOptimizat
   if (task.options().objective == TaskObjectiveKind::tip_speed)
     fmt::print("objective tip-speed (minimises -|v_tip|max): |v_tip|max = {:.6f} m/s at t = {:.4f} s\n",
                opt.best.tip_speed_max, opt.best.t_tip_speed_max);
+  if (opt.best.hit_measured)
+    fmt::print("objective hit: {} (the last nodes within {:.6f} m of the target at t = {:.4f} s)\n",
+               opt.best.hit ? "hit" : "no hit", opt.best.hit_distance, opt.best.t_hit_distance);
   fmt::print("L* = {:.6f} m at t* = {:.4f} s; between steps L*c = {:.6f} m at {:.5f} s\n", opt.best.L_star,
              opt.best.t_star, opt.best.L_star_continuous, opt.best.t_star_continuous);
   const auto& names = task.parameter_names();

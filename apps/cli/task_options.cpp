@@ -13,7 +13,9 @@ void add_task_options(CLI::App& app, TaskCliOptions& o) {
   app.add_option("--target", o.target, "Target X,Y,Z [m] (default: 0.01 m beyond the reach along +x)")
       ->type_name("X,Y,Z")
       ->group("Task");
-  app.add_option("--target-index", o.target_index, "Spatial target 1, 2 or 3 (table 8.2)")->group("Task");
+  app.add_option("--target-index", o.target_index,
+                 "Spatial target 1, 2 or 3 (table 8.2), or the authors' later 4, 5, 6 (at full reach)")
+      ->group("Task");
   app.add_option("--duration", o.duration, "Simulated time T [s] (default 3)")->group("Task");
   app.add_option("--t0", o.activation_time, "Movement start t0 [s]; before it only gravity compensation acts (default 0.1)")
       ->group("Task");
@@ -22,15 +24,21 @@ void add_task_options(CLI::App& app, TaskCliOptions& o) {
                  "b2_frac, D2_extra) or oscillation (single + windowed sinusoid: ..., A per joint, f, psi); bounds in "
                  "data/movements/bounds.json")
       ->group("Task");
+  app.add_option("--stiffness-matrix", o.stiffness_matrix,
+                 "The arm's K and B: thesis (eq. 8.2 as printed, default) or symmetric (their symmetric part, as the "
+                 "authors' later code)")
+      ->type_name("thesis|symmetric")
+      ->group("Task");
   add_model_options(app, o.model);
   add_integrator_options(app, o.integrator);
 }
 
 void add_objective_option(CLI::App& app, TaskCliOptions& o) {
   app.add_option("--objective", o.objective,
-                 "What the optimiser minimises: L-star (default, the tip-to-target minimum) or tip-speed (the "
-                 "largest tip speed over the run, maximised; a diverging run is a failed evaluation)")
-      ->type_name("L-star|tip-speed")
+                 "What the optimiser minimises: L-star (default, the tip-to-target minimum), tip-speed (the "
+                 "largest tip speed over the run, maximised; a diverging run is a failed evaluation) or hit (the "
+                 "authors': the last 15 nodes' distance to the target, 0 within 0.05 m)")
+      ->type_name("L-star|tip-speed|hit")
       ->group("Task");
 }
 
@@ -70,6 +78,7 @@ studies::TaskSetupOptions timing_options(const TaskCliOptions& o) {
   s.activation_time = o.activation_time;
   s.movement = parse_movement_family(o.movement);
   s.objective = parse_task_objective(o.objective);
+  s.stiffness_matrix = parse_stiffness_matrix(o.stiffness_matrix);
   return s;
 }
 

@@ -1,8 +1,8 @@
 // Options shared by the whip-task subcommands (evaluate, optimize, landscape,
 // compare-optimizers, crosscheck):
 //   --task planar|spatial [model options] [integrator options]
-//   [--target X,Y,Z | --target-index 1|2|3] [--duration T] [--t0 S]
-//   [--movement single|two|oscillation]
+//   [--target X,Y,Z | --target-index 1..6] [--duration T] [--t0 S]
+//   [--movement single|two|oscillation] [--stiffness-matrix thesis|symmetric]
 // The model defaults to the fitted whip held by the task's arm. The task
 // itself is assembled by apps/studies/task_study.hpp.
 #pragma once
@@ -28,11 +28,12 @@ struct TaskCliOptions {
   double duration = 3.0;
   double activation_time = 0.1;
   std::string movement = "single";  // single | two | oscillation (optimize/movement.hpp)
-  std::string objective = "L-star";  // L-star | tip-speed (optimize/tip_speed.hpp)
+  std::string objective = "L-star";  // L-star | tip-speed | hit (optimize/tip_speed.hpp, optimize/hit.hpp)
+  std::string stiffness_matrix = "thesis";  // thesis | symmetric (optimize/whip_task.hpp)
 };
 
 void add_task_options(CLI::App& app, TaskCliOptions& options);
-// --objective L-star|tip-speed (evaluate, optimize).
+// --objective L-star|tip-speed|hit (evaluate, optimize).
 void add_objective_option(CLI::App& app, TaskCliOptions& options);
 
 // The model options resolved for the task: the fitted whip by default, the

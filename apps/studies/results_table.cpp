@@ -1,5 +1,6 @@
 #include "apps/studies/results_table.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -19,6 +20,17 @@ std::string task_label(const BestKnown& k) {
   return k.task == "planar" ? fmt::format("planar {}", k.whip) : fmt::format("spatial T{}", k.target);
 }
 
+namespace {
+
+// Tables 7.3, 7.5 and 8.2 have no optimum for the authors' targets 4-6.
+bool has_thesis_optimum(const BestKnown& k) {
+  for (const ThesisOptimum& o : thesis_optima())
+    if (o.task == k.task && o.whip == k.whip && o.target == k.target) return true;
+  return false;
+}
+
+}  // namespace
+
 ResultsTable reproduce_best_known(bool half_step, double tolerance) {
   if (!(tolerance >= 0.0)) throw InputError(fmt::format("tolerance {}: expected >= 0", tolerance));
   ResultsTable table;
@@ -29,8 +41,9 @@ ResultsTable reproduce_best_known(bool half_step, double tolerance) {
     ResultsRow row;
     row.known = k;
     row.rerun = s.task->evaluate(k.params_vector());
-    row.floor = s.task->options().target.norm() - full_reach(*s.model);
-    row.thesis = thesis_optimum(k.task, k.whip, k.target).L_star;
+    // L* >= max(0, |target| - full reach): the authors' targets 4-6 sit at full reach (floor 0).
+    row.floor = std::max(0.0, s.task->options().target.norm() - full_reach(*s.model));
+    row.thesis = has_thesis_optimum(k) ? thesis_optimum(k.task, k.whip, k.target).L_star : std::nan("");
     if (half_step) {
       TaskOptions h = s.task->options();
       h.integrator.dt *= 0.5;
@@ -64,7 +77,7 @@ std::string family_table(const ResultsTable& table) {
   for (const std::string& t : tasks) {
     double best = 1e300;
     for (const auto& [f, r] : cell[t]) best = std::min(best, r->rerun.L_star);
-    md << fmt::format("| {} | {:.3f} |", t, thesis[t]);
+    md << (std::isnan(thesis[t]) ? fmt::format("| {} | – |", t) : fmt::format("| {} | {:.3f} |", t, thesis[t]));
     std::vector<std::string> evals;
     for (const std::string& f : movement_family_names()) {
       const auto it = cell[t].find(f);

@@ -17,8 +17,8 @@ struct ResultsRow {
   TaskEvaluation rerun;  // at the stored step
   TaskEvaluation half;   // at half the step (when asked for)
   bool half_done = false;
-  double floor = 0.0;   // |target| - full reach [m]
-  double thesis = 0.0;  // the thesis's L* for the task [m]
+  double floor = 0.0;   // max(0, |target| - full reach) [m]
+  double thesis = 0.0;  // the thesis's L* for the task [m]; NaN where it has none (targets 4-6)
   bool mismatch = false;
 };
 

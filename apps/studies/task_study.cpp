@@ -156,7 +156,7 @@ nlohmann::json best_json(const TaskOptimization& r, const std::vector<std::strin
                          TaskObjectiveKind objective) {
   const Eigen::VectorXd& p = r.result.best_params;
   const bool speed = objective == TaskObjectiveKind::tip_speed;
-  nlohmann::json j = {{"L_star", speed ? r.best.L_star : r.result.best_value},
+  nlohmann::json j = {{"L_star", objective == TaskObjectiveKind::L_star ? r.result.best_value : r.best.L_star},
                       {"L_star_continuous", r.best.L_star_continuous},
                       {"params", std::vector<double>(p.data(), p.data() + p.size())},
                       {"names", names},
@@ -168,6 +168,11 @@ nlohmann::json best_json(const TaskOptimization& r, const std::vector<std::strin
     j["tip_speed_max"] = r.best.tip_speed_max;
     j["t_tip_speed_max"] = r.best.t_tip_speed_max;
   }
+  if (r.best.hit_measured) {
+    j["objective"] = to_string(objective);
+    j["hit"] = r.best.hit;
+    j["hit_distance"] = r.best.hit_distance;
+  }
   return j;
 }
 
@@ -177,7 +182,7 @@ nlohmann::json partial_best_json(const Eigen::VectorXd& p, double value, int eva
                                  TaskObjectiveKind objective) {
   const bool speed = objective == TaskObjectiveKind::tip_speed;
   nlohmann::json j = {{"partial", true},
-          {"L_star", speed ? nlohmann::json() : nlohmann::json(value)},
+          {"L_star", objective == TaskObjectiveKind::L_star ? nlohmann::json(value) : nlohmann::json()},
           {"L_star_continuous", nullptr},
           {"params", std::vector<double>(p.data(), p.data() + p.size())},
           {"names", names},
@@ -224,6 +229,7 @@ TaskSetup make_task(const TaskSetupOptions& o) {
   to.movement = o.movement;
   to.objective = o.objective;
   to.track_tip_speed = o.track_tip_speed;
+  if (o.stiffness_matrix == StiffnessMatrix::symmetric) to.gains = symmetric_gains(to.gains);
   for (const auto& [what, scale] : {std::pair<const char*, double>{"gains scale", o.gains_scale},
                                     {"stiffness scale", o.stiffness_scale},
                                     {"damping scale", o.damping_scale}})

@@ -26,7 +26,7 @@ struct TaskSetupOptions {
   ModelConfig model;             // must carry the task's arm (fitted_task_model(kind) is the default whip)
   IntegratorOptions integrator;  // semi-implicit Euler, h = 1e-4
   std::optional<Vec3> target;    // default: the model file's target (MJCF), else default_target(model, kind, target_index)
-  int target_index = 1;          // spatial: table 8.2's target 1, 2 or 3
+  int target_index = 1;          // spatial: table 8.2's target 1, 2 or 3; the authors' 4, 5 or 6
   double duration = 3.0;         // T [s]
   double activation_time = 0.1;  // t0 [s]: only gravity compensation acts before it
   MovementFamily movement = MovementFamily::single;  // optimize/movement.hpp
@@ -36,6 +36,8 @@ struct TaskSetupOptions {
   double stiffness_scale = 1.0;
   double damping_scale = 1.0;
   TaskObjectiveKind objective = TaskObjectiveKind::L_star;  // optimize/tip_speed.hpp
+  // eq. 8.2's K and B as printed, or their symmetric parts (optimize/whip_task.hpp).
+  StiffnessMatrix stiffness_matrix = StiffnessMatrix::thesis;
   bool track_tip_speed = false;  // measure the peak tip speed with the L* objective too
 };
 

@@ -1,0 +1,42 @@
+// The authors' later T4-T6 files (tests/data, BSD-3) run by MuJoCo 2.2.2 itself
+// (contacts off), against our engine on the same files imported and on the
+// built-in --target-index 4..6 at r = 0.02: the same L* at the authors'
+// movements (their main_whip_sensitivity.py rows 4-6), with the thesis's K.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+
+#include "apps/mujoco/mj_crosscheck.hpp"
+#include "apps/studies/task_study.hpp"
+#include "core/mjcf_import.hpp"
+#include "optimize/authors_data.hpp"
+
+using namespace whip;
+
+TEST_CASE("MuJoCo 2.2.2 on the authors' T4-T6 files gives our L* at their movements", "[mujoco][authors]") {
+  for (int k = 4; k <= 6; ++k) {
+    CAPTURE(k);
+    const std::string path = std::string(WHIP_TEST_DATA_DIR) + "/3D_model_w_whip_T" + std::to_string(k) + ".xml";
+    const MjcfImport r = load_mjcf_file(path);
+    studies::TaskSetupOptions f;
+    f.kind = TaskKind::spatial;
+    f.model = r.config;
+    const studies::TaskSetup file_task = studies::make_task(f);
+    studies::TaskSetupOptions b;
+    b.kind = TaskKind::spatial;
+    b.model = studies::fitted_task_model(TaskKind::spatial);
+    b.model.whip.node_radius = 0.02;
+    b.target_index = k;
+    const studies::TaskSetup built_in = studies::make_task(b);
+    const mujoco::MjcfFile file{path, r.joint_names, r.tree.tip_name, r.tree.tip_is_site};
+    const mujoco::TaskCheck c = mujoco::check_task(*file_task.task, authors_movement(k), &file);
+    const TaskEvaluation ours = built_in.task->evaluate(authors_movement(k));
+    CAPTURE(c.L_star_ours, c.L_star_mujoco, c.t_star_ours, c.t_star_mujoco, c.tip_diff_1s_m, ours.L_star);
+    REQUIRE(std::abs(c.L_star_ours - c.L_star_mujoco) <= 1e-9);
+    REQUIRE(c.t_star_ours == c.t_star_mujoco);
+    REQUIRE(c.tip_diff_1s_m <= 1e-9);
+    REQUIRE(std::abs(ours.L_star - c.L_star_mujoco) <= 1e-9);
+    if (k == 4) REQUIRE(std::abs(c.L_star_mujoco - 0.04983) <= 5e-6);  // the MuJoCo number
+  }
+}
