@@ -17,6 +17,7 @@
 #include "tests/model_compare.hpp"
 
 using namespace whip;
+using whip::test::max_model_difference;
 
 namespace {
 

@@ -23,9 +23,12 @@ TaskParams task_params(const std::string& arg, const WhipTask& task, const TaskC
   const char* holds = thesis ? "table 8.2 holds single movements" : "the authors' movements are single movements";
   if (task.space().family != MovementFamily::single)
     throw InputError(fmt::format("--params {}: expected --movement single ({})", arg, holds));
-  if (task.kind() != TaskKind::spatial || !o.target.empty())
-    throw InputError(fmt::format("--params {}: expected --task spatial with --target-index {} ({}), not --target", arg,
-                                 thesis ? "1|2|3" : "1..6", thesis ? "table 8.2" : "the authors' mov_arrs rows"));
+  // Table 8.2's optima belong to its targets; the authors' rows may be tried elsewhere (their later
+  // T1-T3 files put the targets at 1.995 m, docs/authors-targets.md).
+  if (task.kind() != TaskKind::spatial || (thesis && !o.target.empty()))
+    throw InputError(fmt::format("--params {}: expected --task spatial with --target-index {} ({}){}", arg,
+                                 thesis ? "1|2|3" : "1..6", thesis ? "table 8.2" : "the authors' mov_arrs rows",
+                                 thesis ? ", not --target" : ""));
   r.source = arg;
   if (thesis) {
     const ThesisOptimum table = thesis_spatial_optimum(o.target_index);

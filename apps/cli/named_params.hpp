@@ -19,8 +19,8 @@ struct TaskParams {
 };
 
 // InputError (exit 2) naming the value for a list of the wrong length, a named
-// movement on a task that has none (planar, --target, another family) or a
-// target index without one.
+// movement on a task that has none (planar, another family; thesis with
+// --target) or a target index without one.
 TaskParams task_params(const std::string& arg, const WhipTask& task, const TaskCliOptions& options);
 
 }  // namespace whip::cli

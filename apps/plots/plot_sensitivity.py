@@ -54,7 +54,7 @@ def main():
     ax.set_yticklabels([PRETTY.get(r["parameter"], r["parameter"]) for r in reversed(rows)])
     ax.set_xlabel("offset from the movement [rad or s] (x: first miss)")
     ax.set_title(a.title or "interval of each parameter over which the movement still hits")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0, 0.74, 1))  # room for the values on the right
     fig.savefig(a.out, dpi=a.dpi)
 
 
