@@ -7,7 +7,9 @@
 
 #include <cmath>
 #include <string>
+#include <tuple>
 
+#include "apps/studies/sensitivity_study.hpp"
 #include "apps/studies/task_study.hpp"
 #include "core/error.hpp"
 #include "core/mjcf_import.hpp"
@@ -95,7 +97,7 @@ TEST_CASE("the hit objective: T4's movement hits; the distance is the last 15 no
   REQUIRE(e.hit_measured);
   CAPTURE(e.hit_distance, e.t_hit_distance, e.hit_node, e.L_star, d_min);
   REQUIRE(std::abs(e.hit_distance - d_min) <= 1e-12);
-  REQUIRE(e.hit_distance <= e.L_star + 1e-15);  // the tip is the last node
+  REQUIRE(e.hit_distance <= e.L_star + 1e-12);  // the tip is the last node (placed by another path)
   REQUIRE(e.hit);
   REQUIRE(e.objective == 0.0);
   REQUIRE(e.hit_node >= 11);
@@ -128,4 +130,48 @@ TEST_CASE("the symmetric stiffness matrix is the authors' K_4DOF, with B = 0.05 
   REQUIRE(parse_stiffness_matrix("thesis") == StiffnessMatrix::thesis);
   REQUIRE_THROWS_WITH(parse_stiffness_matrix("sym"), Catch::Contains("stiffness matrix 'sym'"));
   REQUIRE(parse_task_objective("hit") == TaskObjectiveKind::hit);
+}
+
+TEST_CASE("the sensitivity study's interval: its edges hit, the first misses beyond them do not", "[authors][sensitivity]") {
+  const studies::TaskSetup s = authors_preset_task(4, TaskObjectiveKind::hit);
+  const WhipTask& task = *s.task;
+  const Eigen::VectorXd base = authors_movement(4);
+  studies::SensitivityOptions o;
+  o.step = 0.01;  // coarse and capped: a few evaluations (the study's default is 0.001 x 500)
+  o.max_steps = 8;
+  o.parameters = {7};  // phi_4f
+  o.threads = 2;
+  const studies::SensitivityResult r = studies::run_sensitivity(task, base, o);
+  REQUIRE(r.base.hit);
+  REQUIRE(r.rows.size() == 1);
+  const studies::SensitivityRow& row = r.rows[0];
+  REQUIRE(row.name == "phi_4f");
+  CAPTURE(r.lower(row), r.upper(row), row.down.stop, row.up.stop, row.down.first_miss, row.up.first_miss);
+  // Direct evaluations at the edges and one step beyond them.
+  for (const auto& [edge, search, sign] : {std::tuple{r.lower(row), row.down, -1}, std::tuple{r.upper(row), row.up, 1}}) {
+    Eigen::VectorXd x = base;
+    x[7] = edge;
+    REQUIRE(task.evaluate(x).hit);
+    if (search.stop == "miss") {
+      x[7] = base[7] + sign * search.first_miss * o.step;
+      REQUIRE(search.first_miss == search.last_hit + 1);
+      const TaskEvaluation beyond = task.evaluate(x);
+      REQUIRE_FALSE(beyond.hit);
+      REQUIRE(beyond.hit_distance == search.miss_distance);
+    } else {
+      REQUIRE(search.stop == "cap");
+      REQUIRE(search.last_hit == o.max_steps);
+    }
+  }
+  REQUIRE(r.evaluations == 1 + row.down.evaluations + row.up.evaluations);
+  // Bad options, and a task without the hit objective.
+  o.step = 0.0;
+  REQUIRE_THROWS_WITH(studies::run_sensitivity(task, base, o), Catch::Contains("sensitivity step 0"));
+  o.step = 0.01;
+  o.max_steps = 0;
+  REQUIRE_THROWS_WITH(studies::run_sensitivity(task, base, o), Catch::Contains("sensitivity max steps 0"));
+  o.max_steps = 1;
+  o.parameters = {9};
+  REQUIRE_THROWS_WITH(studies::run_sensitivity(task, base, o), Catch::Contains("parameter index 9"));
+  REQUIRE_THROWS_WITH(studies::run_sensitivity(*authors_preset_task(4).task, base, o), Catch::Contains("hit objective"));
 }
