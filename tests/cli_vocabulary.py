@@ -63,6 +63,8 @@ RUNS = {
     "results": None,       # every best-known movement (minutes)
     "animate": None,       # needs a trajectory CSV and matplotlib (cli_mjcf_animate.sh)
     "sweep": None,         # needs a spec (cli_sweep.sh)
+    "sensitivity": ["--target-index", "4", "--params", "authors", "--vary", "D", "--max-steps", "1", "--duration", "0.5",
+                    "--no-plot"],  # the base misses in 0.5 s: one evaluation (cli_authors.py runs the study)
 }
 
 failures = []
