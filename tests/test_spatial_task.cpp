@@ -74,7 +74,7 @@ TEST_CASE("spatial targets: (R, 0, 0), (R, 45 deg, 0), (R, 45 deg, 45 deg) with 
   REQUIRE((default_target(model, TaskKind::spatial, 1) - Vec3(R, 0, 0)).norm() < 1e-15);
   REQUIRE((default_target(model, TaskKind::spatial, 2) - Vec3(R * c, R * c, 0)).norm() < 1e-15);
   REQUIRE((default_target(model, TaskKind::spatial, 3) - Vec3(R * 0.5, R * 0.5, R * c)).norm() < 1e-15);
-  REQUIRE_THROWS_AS(default_target(model, TaskKind::spatial, 4), InputError);
+  REQUIRE_THROWS_AS(default_target(model, TaskKind::spatial, 7), InputError);  // 4-6 are the authors' (test_authors_targets)
   REQUIRE(model.nv == 54);
 }
 
