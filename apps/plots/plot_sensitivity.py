@@ -37,7 +37,7 @@ def main():
     ap.add_argument("--dpi", type=int, default=100)
     a = ap.parse_args()
     rows = read(a.csv)
-    fig, ax = plt.subplots(figsize=(8, 0.45 * len(rows) + 1.5))
+    fig, ax = plt.subplots(figsize=(9, 0.45 * len(rows) + 1.7))
     for k, r in enumerate(reversed(rows)):
         lo, hi = float(r["lower_offset"]), float(r["upper_offset"])
         ax.barh(k, hi - lo, left=lo, height=0.5, color="tab:blue", alpha=0.7)
@@ -53,8 +53,8 @@ def main():
     ax.set_yticks(range(len(rows)))
     ax.set_yticklabels([PRETTY.get(r["parameter"], r["parameter"]) for r in reversed(rows)])
     ax.set_xlabel("offset from the movement [rad or s] (x: first miss)")
-    ax.set_title(a.title or "interval of each parameter over which the movement still hits")
-    fig.tight_layout(rect=(0, 0, 0.74, 1))  # room for the values on the right
+    fig.suptitle(a.title or "interval of each parameter over which the movement still hits", fontsize=11)
+    fig.tight_layout(rect=(0, 0, 0.74, 0.95))  # room for the values on the right and the title
     fig.savefig(a.out, dpi=a.dpi)
 
 
