@@ -7,7 +7,8 @@
 2. `--objective hit` on T4's movement reports a hit within 0.05 m; `--stiffness-matrix symmetric`
    changes L*;
 3. `sensitivity` on a capped budget writes the table and the figure, and direct evaluations at one
-   interval's edges agree: the last hitting value hits, the first missing one misses;
+   interval's edges agree: the last hitting value hits, the first missing one misses; 1 and 2
+   threads write the same table;
 4. bad input (target index 7, an unknown stiffness matrix, --vary of no parameter) exits 2 with one line.
 
 Usage: cli_authors.py WHIP DATA_DIR
@@ -82,6 +83,12 @@ with tempfile.TemporaryDirectory() as tmp:
                              "--params=" + ",".join(repr(x) for x in edge))
                 check(e["hit"] is False, f"{side} first miss phi_4f = {edge[7]!r}: misses ({e['hit_distance']:.6f} m)")
         check(j["rows"][0]["lower"] == float(row["lower"]), "JSON and CSV agree")
+        out1 = os.path.join(tmp, "sens1")
+        rc, _, err = run("sensitivity", "--target-index", "4", "--params", "authors", "--node-radius", "0.02",
+                         "--vary", "phi_4f", "--step", "0.01", "--max-steps", "8", "--threads", "1",
+                         "--out", out1, "--no-plot", "--quiet")
+        same = rc == 0 and open(os.path.join(out1, "sensitivity.csv")).read() == open(os.path.join(out, "sensitivity.csv")).read()
+        check(same, "sensitivity.csv: the same bytes on 1 and 2 threads")
 
 for args, fragment in ((["evaluate", "--task", "spatial", "--target-index", "7", "--params", "authors"], "target index 7"),
                        (["evaluate", "--task", "spatial", "--params", "authors", "--stiffness-matrix", "sym"],
