@@ -9,7 +9,8 @@
 3. `sensitivity` on a capped budget writes the table and the figure, and direct evaluations at one
    interval's edges agree: the last hitting value hits, the first missing one misses; 1 and 2
    threads write the same table;
-4. bad input (target index 7, an unknown stiffness matrix, --vary of no parameter) exits 2 with one line.
+4. bad input (target index 7, an unknown stiffness matrix, --vary of no parameter, --step 0, ...) exits 2
+   with one line and writes nothing.
 
 Usage: cli_authors.py WHIP DATA_DIR
 """
@@ -20,12 +21,12 @@ import subprocess
 import sys
 import tempfile
 
-whip, data = sys.argv[1], sys.argv[2]
+whip, data = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
 failures = []
 
 
-def run(*args):
-    p = subprocess.run([whip, *args], capture_output=True, text=True)
+def run(*args, cwd=None):
+    p = subprocess.run([whip, *args], capture_output=True, text=True, cwd=cwd)
     return p.returncode, p.stdout, p.stderr
 
 
@@ -95,9 +96,17 @@ for args, fragment in ((["evaluate", "--task", "spatial", "--target-index", "7",
                         "stiffness matrix 'sym'"),
                        (["evaluate", "--task", "planar", "--params", "authors"], "expected --task spatial"),
                        (["sensitivity", "--params", "authors", "--target-index", "4", "--vary", "phi_9f", "--no-plot"],
-                        "--vary 'phi_9f'")):
-    rc, out, err = run(*args)
-    check(rc == 2 and len(err.strip().splitlines()) == 1 and fragment in err, f"{' '.join(args[:1] + args[-2:])}: exit 2, '{fragment}'")
+                        "--vary 'phi_9f'"),
+                       (["sensitivity", "--params", "authors", "--target-index", "4", "--no-plot", "--step", "0"],
+                        "--step 0"),
+                       (["sensitivity", "--params", "authors", "--target-index", "4", "--no-plot", "--max-steps", "0"],
+                        "--max-steps 0"),
+                       (["evaluate", "--task", "spatial", "--params", "authors", "--objective", "hitt"], "objective 'hitt'")):
+    with tempfile.TemporaryDirectory() as cwd:  # bad input leaves no output behind (not even out/sensitivity)
+        rc, out, err = run(*args, cwd=cwd)
+        left = os.listdir(cwd)
+    check(rc == 2 and len(err.strip().splitlines()) == 1 and fragment in err and not left,
+          f"{' '.join(args[:1] + args[-2:])}: exit 2, '{fragment}', nothing written {left}")
 
 if failures:
     sys.exit(f"{len(failures)} check(s) failed")

@@ -59,6 +59,8 @@ void run_sensitivity_command(SensitivityCliOptions o) {
   const WhipTask& task = *r.task;
   const TaskParams tp = task_params(o.params, task, o.task);
   o.study.parameters = parameter_indices(o.vary, task);
+  const FlagNames flags = {{"sensitivity step", "--step"}, {"sensitivity max steps", "--max-steps"}};
+  with_flags(flags, [&] { studies::check_sensitivity(task, tp.params, o.study); });  // before any output
   create_output_folder(o.out);
   const std::filesystem::path dir = o.out;
   const std::string csv = (dir / "sensitivity.csv").string();
@@ -67,9 +69,8 @@ void run_sensitivity_command(SensitivityCliOptions o) {
   ProgressLine progress("sensitivity: evaluation (of at most)", 1 + 2L * static_cast<long>(varied) * o.study.max_steps,
                         !o.quiet);
   o.study.progress = [&](int done) { progress.update(done); };
-  const studies::SensitivityResult res = with_flags(
-      {{"sensitivity step", "--step"}, {"sensitivity max steps", "--max-steps"}},
-      [&] { return studies::run_sensitivity(task, tp.params, o.study); });
+  const studies::SensitivityResult res =
+      with_flags(flags, [&] { return studies::run_sensitivity(task, tp.params, o.study); });
   progress.finish();
   studies::write_sensitivity_csv(csv, task, res);
   if (!figure.empty()) run_plot_script("plot_sensitivity.py", {csv, "--out", figure}, {figure});

@@ -60,9 +60,13 @@ SensitivitySearch search(const WhipTask& task, const Eigen::VectorXd& base, int 
 
 }  // namespace
 
-SensitivityResult run_sensitivity(const WhipTask& task, const Eigen::VectorXd& params, const SensitivityOptions& o) {
+void check_sensitivity(const WhipTask& task, const Eigen::VectorXd& params, const SensitivityOptions& o) {
   check(task, o);
   task.check_parameters(params);
+}
+
+SensitivityResult run_sensitivity(const WhipTask& task, const Eigen::VectorXd& params, const SensitivityOptions& o) {
+  check_sensitivity(task, params, o);
   const auto start = std::chrono::steady_clock::now();
   const InterruptPolling polling;
   SensitivityResult r;

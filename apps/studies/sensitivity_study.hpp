@@ -65,6 +65,8 @@ struct SensitivityResult {
 // hits), for a step that is not finite and > 0, max_steps < 1 or a parameter
 // index out of range. Interrupts (core/interrupt.hpp) stop it between evaluations.
 SensitivityResult run_sensitivity(const WhipTask& task, const Eigen::VectorXd& params, const SensitivityOptions& options);
+// The same checks alone (before a command creates its output folder).
+void check_sensitivity(const WhipTask& task, const Eigen::VectorXd& params, const SensitivityOptions& options);
 
 // The table, one row per parameter, with the task's provenance line:
 // parameter,base,lower,upper,lower_offset,upper_offset,lower_miss,upper_miss,
