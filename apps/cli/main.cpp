@@ -64,6 +64,7 @@ void register_commands(CLI::App& app) {
   register_results(app);
   register_animate(app);
   register_sweep(app);
+  register_sensitivity(app);
 }
 
 // No option takes an empty value (`--out ""` would write nothing and say nothing): the option given one, or "".
