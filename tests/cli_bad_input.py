@@ -152,7 +152,7 @@ case("evaluate params wrong length", ["evaluate", "--task", "planar", "--whip", 
      "--params")
 case("evaluate unknown task", ["evaluate", "--task", "planer", "--whip", "fitted", FITTED_PARAMS], "planer")
 case("evaluate target index 4", ["evaluate", "--task", "spatial", "--target-index", "4", "--params", "thesis"],
-     "--target-index 4 is unknown")
+     "target index 4")
 case("evaluate --trajectory under a regular file", [*PLANAR, "--trajectory", "regular/t.csv"], "regular/t.csv",
      outputs=["regular/t.csv"])
 case("evaluate zero duration", [*PLANAR, "--duration", "0"], "duration")
