@@ -14,7 +14,7 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DATA = os.path.join(ROOT, "data", "movements", "best_known.json")
 WHIP = os.path.join(ROOT, os.environ.get("WHIP_BUILD_DIR", "build"), "whip")
-ORDER = ["short", "medium", "long", "fitted", "t1", "t2", "t3"]
+ORDER = ["short", "medium", "long", "fitted", "t1", "t2", "t3", "t4", "t5", "t6"]
 FAMILIES = ["single", "two", "oscillation"]
 
 
