@@ -91,7 +91,7 @@ with tempfile.TemporaryDirectory() as tmp:
         same = rc == 0 and open(os.path.join(out1, "sensitivity.csv")).read() == open(os.path.join(out, "sensitivity.csv")).read()
         check(same, "sensitivity.csv: the same bytes on 1 and 2 threads")
 
-for args, fragment in ((["evaluate", "--task", "spatial", "--target-index", "7", "--params", "authors"], "target index 7"),
+for args, fragment in ((["evaluate", "--task", "spatial", "--target-index", "7", "--params", "authors"], "--target-index 7"),
                        (["evaluate", "--task", "spatial", "--params", "authors", "--stiffness-matrix", "sym"],
                         "stiffness matrix 'sym'"),
                        (["evaluate", "--task", "planar", "--params", "authors"], "expected --task spatial"),
