@@ -2,6 +2,7 @@
 // and modes on numpy arrays. Sizes are checked by the passes (ValueError naming
 // the argument: "aba: q has size 3: expected model.nq = 2"); q has nq numbers,
 // qd, qdd and tau nv.
+#include <cmath>
 #include <optional>
 
 #include <fmt/format.h>
@@ -11,6 +12,7 @@
 #include "apps/python/module.hpp"
 #include <whip/core/error.hpp>
 #include <whip/dynamics/aba.hpp>
+#include <whip/dynamics/configuration.hpp>
 #include <whip/dynamics/crba.hpp>
 #include <whip/dynamics/energy.hpp>
 #include <whip/dynamics/kinematics.hpp>
@@ -26,8 +28,21 @@ Vector zeros_if_none(const std::optional<Vector>& v, const Model& model) {
   return v ? *v : Vector::Zero(model.nv);
 }
 
+}  // namespace
+
+void check_state_values(const Vector& v, const char* what) {
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (!(std::abs(v[i]) <= 1e9))
+      throw InputError(fmt::format("{} holds {} at entry {}: expected finite numbers |x| <= 1e9", what, v[i], i + 1));
+}
+
+namespace {
+
 Vector forward(PyModel& p, const Vector& q, const Vector& qd, const std::optional<Vector>& tau) {
   const Vector t = zeros_if_none(tau, p.model);
+  check_state_values(q, "q");
+  check_state_values(qd, "qd");
+  check_state_values(t, "tau");
   if (aba(p.model, p.data, q, qd, t) != Status::ok) {
     const int j = p.data.singular_joint;
     throw NumericalError(fmt::format("forward: singular articulated inertia at joint '{}'",
@@ -70,16 +85,25 @@ void bind_dynamics(py::module_& m) {
   m.def(
       "inverse",
       [](PyModel& p, const Vector& q, const Vector& qd, const Vector& qdd) -> Vector {
+        check_state_values(q, "q");
+        check_state_values(qd, "qd");
+        check_state_values(qdd, "qdd");
         return rnea(p.model, p.data, q, qd, qdd);
       },
       py::arg("model"), py::arg("q"), py::arg("qd"), py::arg("qdd"),
       "Inverse dynamics (RNEA): tau = M qdd + h(q, qd) + K q + B qd.");
   m.def(
-      "mass_matrix", [](PyModel& p, const Vector& q) -> Eigen::MatrixXd { return crba(p.model, p.data, q); },
+      "mass_matrix",
+      [](PyModel& p, const Vector& q) -> Eigen::MatrixXd {
+        check_state_values(q, "q");
+        return crba(p.model, p.data, q);
+      },
       py::arg("model"), py::arg("q"), "The joint-space mass matrix M(q) (CRBA).");
   m.def(
       "energy",
       [](PyModel& p, const Vector& q, const Vector& qd) {
+        check_state_values(q, "q");
+        check_state_values(qd, "qd");
         const Energy e = whip::energy(p.model, p.data, q, qd);
         py::dict d;
         d["kinetic"] = e.kinetic;
@@ -95,6 +119,8 @@ void bind_dynamics(py::module_& m) {
       [](PyModel& p, const Vector& q) -> Vector {
         if (q.size() != p.model.nq)
           throw InputError(fmt::format("tip_position: q has size {}: expected nq = {}", q.size(), p.model.nq));
+        check_state_values(q, "q");
+        check_configuration(p.model, q, "q");  // a zero quaternion is no rotation
         forward_kinematics(p.model, p.data, q);
         return tip_position(p.model, p.data);
       },

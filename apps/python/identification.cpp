@@ -19,6 +19,7 @@ namespace {
 
 py::list identify(double frequency_hz, double decay_time_s, const std::vector<int>& node_counts,
                   double total_length, double total_mass) {
+  if (node_counts.empty()) throw InputError("node_counts is empty: expected a list of whip node counts N >= 1");
   studies::IdentificationOptions o;
   o.target.frequency_hz = frequency_hz;
   o.target.decay_time_s = decay_time_s;

@@ -3,6 +3,7 @@
 #include <memory>
 #include <string>
 
+#include <Eigen/Core>
 #include <pybind11/pybind11.h>
 
 #include <whip/core/data.hpp>
@@ -27,6 +28,10 @@ struct PyModel {
 
 // "semi-implicit-euler", ... with the step and tolerances; InputError names a bad one.
 IntegratorOptions integrator_options(const std::string& kind, double dt, double rtol, double atol);
+
+// A state argument (q, qd, qdd, tau) of finite numbers |x| <= 1e9, or InputError (ValueError) naming the
+// argument, the entry and the value: bad input never comes back as a NaN array.
+void check_state_values(const Eigen::VectorXd& v, const char* what);
 
 // A whip.Result (result.cpp) named `kind` holding `items`, in their order.
 py::object make_result(const std::string& kind, py::dict items);

@@ -181,7 +181,7 @@ void check_start(const MovementSpace& space, const Eigen::VectorXd& x0) {
     throw InputError(fmt::format("start point has {} values: expected {} ({})", x0.size(), space.size(),
                                  fmt::join(space.names, ",")));
   for (Eigen::Index i = 0; i < x0.size(); ++i)
-    if (x0[i] < space.lower[i] || x0[i] > space.upper[i])
+    if (!(x0[i] >= space.lower[i] && x0[i] <= space.upper[i]))  // NaN too
       throw InputError(fmt::format("start point: {} = {} lies outside its bounds [{}, {}]",
                                    space.names[static_cast<std::size_t>(i)], x0[i], space.lower[i], space.upper[i]));
 }
