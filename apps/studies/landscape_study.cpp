@@ -71,7 +71,6 @@ std::string joined(const std::vector<std::string>& lines) {
 std::vector<std::string> open_csv(std::optional<OutputFile>& csv, const std::string& path, const std::string& header,
                                   const std::vector<std::string>& settings, const LandscapeStudyOptions& o) {
   const std::filesystem::path p = path;
-  if (p.has_parent_path()) create_output_folder(p.parent_path());
   std::vector<std::string> rows;
   std::string kept;
   const bool exists = std::filesystem::exists(p);
