@@ -7,5 +7,8 @@
 compiler_cache=()
 if [ "${WHIP_CCACHE:-1}" != 0 ] && command -v ccache > /dev/null 2>&1; then
   export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
+  # The sanitizer tree has line tables (-g...), for which ccache would also hash the build folder's absolute path
+  # and so miss in every new clone; the line tables then name the first clone's folder, a cosmetic difference.
+  export CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-1}"
   compiler_cache=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 fi
