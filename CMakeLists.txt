@@ -155,29 +155,40 @@ if(WHIP_BUILD_BENCH)
   endif()
 endif()
 
+# The fuzz targets (tests/fuzz/fuzz_<name>.cpp), replayed by ctest and fuzzed by scripts/fuzz.sh.
+set(WHIP_FUZZ_TARGETS model_json model_mjcf sweep_spec evaluations_csv trajectory_csv)
 if(WHIP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
 
 # ---- the libFuzzer targets (clang only; scripts/fuzz.sh) ---------------------
-# The model-file parsers with the core sources they need, all instrumented:
-# the core is compiled once (an object library) for both targets. It may share
-# a build folder with WHIP_SANITIZE (scripts/test-sanitizers.sh builds both).
-option(WHIP_BUILD_FUZZER "Build the libFuzzer targets whip_fuzz_model_json and _mjcf (needs clang)" OFF)
+# The five parsers of files a user hands over: model files (JSON, MJCF), sweep
+# specs, an optimisation's evaluations.csv (the resume replay) and trajectory
+# CSVs. Their library code is compiled once more, instrumented for libFuzzer,
+# as one static library the targets link (only the objects they use). It may
+# share a build folder with WHIP_SANITIZE (scripts/test-sanitizers.sh builds both).
+option(WHIP_BUILD_FUZZER "Build the libFuzzer targets whip_fuzz_* (needs clang)" OFF)
 if(WHIP_BUILD_FUZZER)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "WHIP_BUILD_FUZZER needs clang (CXX=clang++), not ${CMAKE_CXX_COMPILER_ID}")
   endif()
-  add_library(whip_fuzz_core OBJECT ${WHIP_CORE_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_presets.cpp
-              ${WHIP_BUILD_INFO})
-  add_dependencies(whip_fuzz_core whip_build_info)
-  target_include_directories(whip_fuzz_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(whip_fuzz_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt tinyxml2::tinyxml2)
-  target_compile_options(whip_fuzz_core PUBLIC -g -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
-  foreach(_format json mjcf)
-    add_executable(whip_fuzz_model_${_format} tests/fuzz/fuzz_model_${_format}.cpp)
-    target_link_libraries(whip_fuzz_model_${_format} PRIVATE whip_fuzz_core)
-    target_link_options(whip_fuzz_model_${_format} PRIVATE -fsanitize=fuzzer,address,undefined)
+  add_library(whip_fuzz_lib STATIC
+    ${WHIP_CORE_SOURCES} ${WHIP_DYNAMICS_SOURCES} ${WHIP_INTEGRATOR_SOURCES} ${WHIP_CONTROL_SOURCES}
+    ${WHIP_OPTIMIZE_SOURCES} ${WHIP_STUDY_SOURCES}
+    ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_presets.cpp
+    ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_thesis_data.cpp
+    ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_movement_data.cpp
+    ${WHIP_BUILD_INFO})
+  add_dependencies(whip_fuzz_lib whip_build_info)
+  target_include_directories(whip_fuzz_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(whip_fuzz_lib PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt tinyxml2::tinyxml2
+                        NLopt::nlopt_cxx Threads::Threads SUNDIALS::cvode SUNDIALS::nvecserial
+                        SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense)
+  target_compile_options(whip_fuzz_lib PUBLIC -g -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
+  foreach(_target ${WHIP_FUZZ_TARGETS})
+    add_executable(whip_fuzz_${_target} tests/fuzz/fuzz_${_target}.cpp)
+    target_link_libraries(whip_fuzz_${_target} PRIVATE whip_fuzz_lib)
+    target_link_options(whip_fuzz_${_target} PRIVATE -fsanitize=fuzzer,address,undefined)
   endforeach()
 endif()

@@ -14,6 +14,16 @@ namespace whip {
 
 namespace {
 
+const char* special_file_kind(const std::filesystem::file_status& status) {
+  switch (status.type()) {
+    case std::filesystem::file_type::character: return "a character device";
+    case std::filesystem::file_type::block: return "a block device";
+    case std::filesystem::file_type::fifo: return "a FIFO";
+    case std::filesystem::file_type::socket: return "a socket";
+    default: return "not a regular file";
+  }
+}
+
 std::string os_message(int error) { return std::generic_category().message(error); }
 
 std::filesystem::path temporary_name(const std::filesystem::path& path) {
@@ -52,8 +62,14 @@ void OutputFile::forget_temporary() noexcept {
 OutputFile::OutputFile(std::filesystem::path path, Mode mode) : path_(std::move(path)), mode_(mode) {
   if (path_.empty()) throw InputError("output file name is empty: expected a path");
   std::error_code ec;
-  if (std::filesystem::is_directory(path_, ec))
+  const std::filesystem::file_status status = std::filesystem::status(path_, ec);
+  if (std::filesystem::is_directory(status))
     throw InputError("output file '" + path_.string() + "' is a folder: expected a file path");
+  check_output_parent(path_);
+  // A device, a FIFO or a socket is never replaced by the rename, nor opened (a FIFO would block).
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw InputError("output file '" + path_.string() + "' is " + special_file_kind(status) +
+                     ": expected a regular file or a new path");
   temporary_ = mode_ == Mode::result ? temporary_name(path_) : path_;
   if (mode_ == Mode::result) {
     const std::string& t = temporary_.native();
@@ -173,6 +189,15 @@ void write_file(const std::filesystem::path& path, std::string_view content) {
   OutputFile f(path, OutputFile::Mode::result);
   f.write(content);
   f.commit();
+}
+
+void check_output_parent(const std::filesystem::path& file) {
+  const std::filesystem::path parent = file.parent_path();
+  std::error_code ec;
+  if (!parent.empty() && !std::filesystem::is_directory(parent, ec))
+    throw InputError("output file '" + file.string() + "': its folder '" + parent.string() +
+                     "' does not exist: expected an existing folder (files are not given new folders; output "
+                     "folders are)");
 }
 
 }  // namespace whip

@@ -76,6 +76,10 @@ void remove_output_temporaries() noexcept;
 // at a regular file, or one that cannot be made, is bad input (InputError).
 void create_output_folder(const std::filesystem::path& dir);
 
+// A file's folder must exist (InputError naming both otherwise); an output folder
+// (--out DIR) is created with its parents by create_output_folder instead.
+void check_output_parent(const std::filesystem::path& file);
+
 // A result file written at once (see OutputFile): `content` or nothing.
 void write_file(const std::filesystem::path& path, std::string_view content);
 

@@ -26,6 +26,12 @@ constexpr double max_model_value = 1e9;
 // The smallest non-zero model value: a denormal or tiny mass (1e-320 kg) or
 // length would make the derived constants underflow or the step loop crawl.
 constexpr double min_model_value = 1e-9;
+// The largest joint angle [rad] or rate [rad/s] of an initial state, and the
+// largest applied torque [N m]: an input beyond it is a typo, not a state.
+constexpr double max_state_value = 1e9;
+// The largest movement parameter (an angle [rad], a duration [s], an amplitude
+// or a frequency): beyond it the movement means nothing physical.
+constexpr double max_movement_value = 1e3;
 // The most fixed steps of one simulated run.
 constexpr std::int64_t max_run_steps = 1'000'000'000;
 // The most work of one study, summed over its runs: DOF x steps (about 30 min

@@ -13,8 +13,10 @@ namespace whip {
 
 PivotExcitation::PivotExcitation(double amplitude, double start, double width, const Vec3& direction)
     : A_(amplitude), t0_(start), w_(width), dir_(direction) {
-  if (!std::isfinite(amplitude)) throw InputError(fmt::format("amplitude = {}: expected a finite number", amplitude));
-  if (!std::isfinite(start)) throw InputError(fmt::format("start = {}: expected a finite number", start));
+  if (!(std::abs(amplitude) <= 1e3))
+    throw InputError(fmt::format("amplitude = {}: expected a finite number |A| <= 1000 m", amplitude));
+  if (!std::isfinite(start) || start < 0.0)
+    throw InputError(fmt::format("start = {}: expected a finite time >= 0", start));
   if (!std::isfinite(width) || width <= 0.0)
     throw InputError(fmt::format("width = {}: expected a finite number > 0", width));
   if (!direction.allFinite() || std::abs(direction.norm() - 1.0) > 1e-12)

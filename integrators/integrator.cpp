@@ -38,6 +38,8 @@ void IntegratorOptions::validate() const {
   positive(dt, "dt");
   positive(rtol, "rtol");
   positive(atol, "atol");
+  if (!(rtol < 1.0)) throw InputError(fmt::format("rtol = {}: expected a relative tolerance < 1", rtol));
+  if (!(atol <= 1.0)) throw InputError(fmt::format("atol = {}: expected an absolute tolerance <= 1", atol));
   divergence.validate();
   if (!std::isfinite(max_step) || max_step < 0.0)
     throw InputError(fmt::format("max step = {}: expected a finite number >= 0", max_step));
@@ -47,7 +49,9 @@ void IntegratorOptions::validate() const {
 void DivergencePolicy::validate() const {
   if (!std::isfinite(max_velocity) || max_velocity <= 0.0)
     throw InputError(fmt::format("max velocity = {}: expected a finite number > 0", max_velocity));
-  if (std::isnan(energy_tolerance)) throw InputError("energy tolerance = nan: expected a number");
+  if (!(energy_tolerance >= 0.0) || !std::isfinite(energy_tolerance))
+    throw InputError(fmt::format("energy tolerance = {}: expected a finite number >= 0 (0: the check is off)",
+                                 energy_tolerance));
   if (!std::isfinite(balance_interval) || balance_interval < 0.0)
     throw InputError(fmt::format("energy-balance interval = {}: expected a finite number >= 0", balance_interval));
 }

@@ -24,7 +24,7 @@ namespace whip {
 // A singular pivot or a failed solve is always a failure.
 struct DivergencePolicy {
   double max_velocity = 1e6;       // rad/s
-  double energy_tolerance = 0.05;  // <= 0 disables the energy-balance check
+  double energy_tolerance = 0.05;  // 0 disables the energy-balance check; >= 0
   double balance_interval = 0.01;  // s
   void validate() const;           // throws InputError naming the value
 };

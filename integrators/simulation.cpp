@@ -83,8 +83,21 @@ class TrajectoryRecorder final : public RunObserver {
 
 }  // namespace
 
+namespace {
+
+void check_initial(const VectorRef& v, const char* what) {
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (!(std::abs(v[i]) <= max_state_value))
+      throw InputError(fmt::format("initial {} holds {} at entry {}: expected finite numbers |x| <= {:g}", what, v[i],
+                                   i + 1, max_state_value));
+}
+
+}  // namespace
+
 SimulationResult Simulator::run(const VectorRef& q0, const VectorRef& qd0, const SimulationOptions& opt) {
   opt.validate();
+  check_initial(q0, "configuration q");
+  check_initial(qd0, "velocity qd");
   check_step_budget(*integrator_, opt.duration);  // the size budget (core/size_budget.hpp), before any allocation
   check_memory(checked_intervals(opt.duration, 1.0 / opt.sample_rate, "samples (duration / sample period)", max_samples) + 2,
                8 + model_->nq + model_->nv, sizeof(double), "the trajectory");

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/size_budget.hpp"
 
 namespace whip {
 namespace {
@@ -72,6 +73,10 @@ void MovementSpace::check(const Eigen::VectorXd& p) const {
                                  to_string(family), kind == TaskKind::planar ? "planar" : "spatial", size(),
                                  fmt::join(names, ", ")));
   if (!p.allFinite()) throw InputError("a movement parameter is not finite: expected finite numbers");
+  for (Eigen::Index i = 0; i < p.size(); ++i)
+    if (!(std::abs(p[i]) <= max_movement_value))
+      throw InputError(fmt::format("{} = {}: expected |{}| <= {:g} (rad or s)", names[static_cast<std::size_t>(i)],
+                                   p[i], names[static_cast<std::size_t>(i)], max_movement_value));
   const int n = arm_dof();
   auto positive = [&](int i) {
     if (!(p[i] > 0.0)) throw InputError(fmt::format("{} = {}: expected a duration > 0", names[i], p[i]));

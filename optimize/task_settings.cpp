@@ -41,16 +41,19 @@ std::string model_settings_text(const Model& model) {
   return s;
 }
 
+std::string integrator_settings_text(const IntegratorOptions& i) {
+  return fmt::format("integrator {} dt {} explicit_damping {} rtol {} atol {} adams {} max_step {} max_steps {} "
+                     "max_velocity {} energy_tolerance {} balance_interval {}\n",
+                     to_string(i.kind), i.dt, i.explicit_damping, i.rtol, i.atol, i.adams, i.max_step, i.max_steps,
+                     i.divergence.max_velocity, i.divergence.energy_tolerance, i.divergence.balance_interval);
+}
+
 std::string task_settings_text(const WhipTask& task) {
   const TaskOptions& o = task.options();
-  const IntegratorOptions& i = o.integrator;
   std::string s = model_settings_text(task.model());
   s += fmt::format("task {}\nt0 {}\nT {}\ntarget {} {} {}\nK {}\nB {}\n", to_string(task.kind()), o.activation_time,
                    o.duration, o.target.x(), o.target.y(), o.target.z(), matrix_text(o.gains.K), matrix_text(o.gains.B));
-  s += fmt::format("integrator {} dt {} explicit_damping {} rtol {} atol {} adams {} max_step {} max_steps {} "
-                   "max_velocity {} energy_tolerance {} balance_interval {}\n",
-                   to_string(i.kind), i.dt, i.explicit_damping, i.rtol, i.atol, i.adams, i.max_step, i.max_steps,
-                   i.divergence.max_velocity, i.divergence.energy_tolerance, i.divergence.balance_interval);
+  s += integrator_settings_text(o.integrator);
   if (task.space().family != MovementFamily::single) s += fmt::format("movement {}\n", to_string(task.space().family));
   if (o.objective != TaskObjectiveKind::L_star) s += fmt::format("objective {}\n", to_string(o.objective));
   if (o.measures_hit()) s += fmt::format("hit nodes {} radius {:.17g}\n", o.hit.nodes, o.hit.radius);

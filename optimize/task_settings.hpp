@@ -12,6 +12,8 @@
 namespace whip {
 
 std::string model_settings_text(const Model& model);
+// One line: the integrator, its step or tolerances and its divergence policy.
+std::string integrator_settings_text(const IntegratorOptions& integrator);
 std::string task_settings_text(const WhipTask& task);
 // The task and the optimiser's algorithm and seed. The evaluation budget is
 // left out on purpose: a resumed run may continue with a larger one.

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Fuzzes the JSON and MJCF model-file parsers with libFuzzer, WHIP_FUZZ_SECONDS
+# Fuzzes the five parsers of user files with libFuzzer (the JSON and MJCF model
+# files, sweep specs, evaluations.csv replay, trajectory CSVs), WHIP_FUZZ_SECONDS
 # (default 60) seconds each, starting from tests/fuzz/corpus*, in its own build
 # folder (build-fuzz, clang with address and undefined-behaviour sanitizers).
 # A crash fails the script and prints the crashing input in base64, to be added
@@ -20,7 +21,8 @@ if ! grep -qs '^WHIP_BUILD_FUZZER:BOOL=ON' "$build_dir/CMakeCache.txt"; then
     exit 1
   }
 fi
-cmake --build "$build_dir" -j"${WHIP_JOBS:-$(nproc)}" --target whip_fuzz_model_json whip_fuzz_model_mjcf
+targets="model_json model_mjcf sweep_spec evaluations_csv trajectory_csv"
+cmake --build "$build_dir" -j"${WHIP_JOBS:-$(nproc)}" --target $(for t in $targets; do printf 'whip_fuzz_%s ' "$t"; done)
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -30,7 +32,7 @@ fuzz() {
   local format=$1 seeds=$2 corpus="$work/$1" log="$build_dir/fuzz_$1.log"
   mkdir -p "$corpus" "$work/artifacts_$1"
   cp "$seeds"/* "$corpus/"
-  if "$build_dir/whip_fuzz_model_$format" "$corpus" -max_total_time=$seconds -max_len=4096 -timeout=10 \
+  if "$build_dir/whip_fuzz_$format" "$corpus" -max_total_time=$seconds -max_len=4096 -timeout=10 \
       -rss_limit_mb=2048 -artifact_prefix="$work/artifacts_$1/" > "$log" 2>&1; then
     echo "fuzz $format: no crash in $seconds s: $(grep -E '^#[0-9]+' "$log" | tail -n 1)"
     echo "fuzz $format: $(ls "$seeds" | wc -l) seed files, $(ls "$corpus" | wc -l) in the corpus after the run"
@@ -45,6 +47,9 @@ fuzz() {
     done
   fi
 }
-fuzz json tests/fuzz/corpus
-fuzz mjcf tests/fuzz/corpus_mjcf
+fuzz model_json tests/fuzz/corpus
+fuzz model_mjcf tests/fuzz/corpus_mjcf
+fuzz sweep_spec tests/fuzz/corpus_sweep
+fuzz evaluations_csv tests/fuzz/corpus_evaluations
+fuzz trajectory_csv tests/fuzz/corpus_trajectory
 exit $status

@@ -30,17 +30,17 @@ plot_into_figures() {  # NAME COMMAND...: COMMAND --plot $data/NAME.png (its dat
 # ---- groups: one function each; the comment line is --list's text ----
 
 group_energy() {  # energy_release_*, energy_excite_*: chapter 4 (about 15 min)
-  local release=(--method release --node-counts 1,5,10,15,20 --quiet --json)
+  local release=(--method release --node-counts 1,5,10,15,20 --quiet --json --resume)
   "$whip" energy "${release[@]}" --integrator semi-implicit-euler --dt 1e-4 --out "$data/release_euler_1e-4" >/dev/null
   "$whip" energy "${release[@]}" --integrator semi-implicit-euler --dt 1e-3 --out "$data/release_euler_1e-3" >/dev/null
   "$whip" energy "${release[@]}" --integrator symplectic --dt 1e-4 --out "$data/release_sym_1e-4" >/dev/null
   "$whip" energy "${release[@]}" --integrator symplectic --dt 1e-4 --duration 300 --out "$data/release_sym_1e-4_300" >/dev/null
   for i in semi-implicit-euler rk4 symplectic; do
     "$whip" energy --method excite --node-counts 1,3,5,10,15,20 --integrator $i --dt 1e-4 --quiet --json \
-      --out "$data/excite_$i" >/dev/null
+      --resume --out "$data/excite_$i" >/dev/null
   done
   "$whip" energy --method excite --node-counts 1,3,5,10,15,20 --integrator cvode --rtol 1e-10 --atol 1e-12 --quiet \
-    --json --out "$data/excite_cvode" >/dev/null
+    --json --resume --out "$data/excite_cvode" >/dev/null
   "$py" $plots/plot_energy.py "$data/release_euler_1e-4" --out $fig/energy_release_euler_1e-4.png --title "release, semi-implicit Euler, h = 1e-4 (cf. figure 4-4)"
   "$py" $plots/plot_energy.py "$data/release_euler_1e-3" --out $fig/energy_release_euler_1e-3.png --title "release, semi-implicit Euler, h = 1e-3"
   "$py" $plots/plot_energy.py "$data/release_sym_1e-4" --panels --out $fig/energy_release_symplectic_1e-4.png --title "release, symplectic, h = 1e-4, 60 s"

@@ -65,6 +65,16 @@ if(TARGET whip)
   set_tests_properties(cli_interrupt PROPERTIES TIMEOUT 600)
   add_test(NAME cli_landscape_resume COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_landscape_resume.sh $<TARGET_FILE:whip>)
   set_tests_properties(cli_landscape_resume PROPERTIES TIMEOUT 600)
+  # energy --resume (issue 33): kill -9 after half the runs, resume: the files of an uninterrupted study.
+  add_test(NAME cli_energy_resume COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_energy_resume.sh $<TARGET_FILE:whip>)
+  set_tests_properties(cli_energy_resume PROPERTIES TIMEOUT 600)
+  # Every option of every command with "", nan, inf, -1, 1e308, 4.9e-324, abc, bad lists and bad paths (issue 33).
+  if(WHIP_SANITIZE)  # every 7th case: each run is ~20x slower under the sanitizers
+    set(_probe_args --stride 7)
+  endif()
+  add_test(NAME cli_option_probe COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_option_probe.py $<TARGET_FILE:whip>
+                                         ${_probe_args})
+  set_tests_properties(cli_option_probe PROPERTIES TIMEOUT 1800)
   # Determinism (issue 23): same bytes across two runs and 1, 2, 3 threads, timings apart.
   add_test(NAME cli_determinism COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_determinism.sh $<TARGET_FILE:whip>)
   set_tests_properties(cli_determinism PROPERTIES TIMEOUT 600)
@@ -199,12 +209,17 @@ else()
                    $<TARGET_FILE:whip>)
 endif()
 
-# The fuzz target's seed corpus, replayed in every build (tests/fuzz). The
+# The fuzz targets' seed corpora, replayed in every build (tests/fuzz). The
 # libFuzzer build itself is scripts/fuzz.sh (clang, -DWHIP_BUILD_FUZZER=ON).
-foreach(_format json mjcf)
-  add_executable(whip_fuzz_replay_${_format} fuzz/fuzz_replay.cpp fuzz/fuzz_model_${_format}.cpp)
-  target_link_libraries(whip_fuzz_replay_${_format} PRIVATE whip::whip)
-  whip_set_warnings(whip_fuzz_replay_${_format})
+set(_corpus_model_json corpus)
+set(_corpus_model_mjcf corpus_mjcf)
+set(_corpus_sweep_spec corpus_sweep)
+set(_corpus_evaluations_csv corpus_evaluations)
+set(_corpus_trajectory_csv corpus_trajectory)
+foreach(_target ${WHIP_FUZZ_TARGETS})
+  add_executable(whip_fuzz_replay_${_target} fuzz/fuzz_replay.cpp fuzz/fuzz_${_target}.cpp)
+  target_link_libraries(whip_fuzz_replay_${_target} PRIVATE whip::studies)
+  whip_set_warnings(whip_fuzz_replay_${_target})
+  add_test(NAME fuzz_corpus_replay_${_target}
+           COMMAND whip_fuzz_replay_${_target} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${_corpus_${_target}})
 endforeach()
-add_test(NAME fuzz_corpus_replay_json COMMAND whip_fuzz_replay_json ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
-add_test(NAME fuzz_corpus_replay_mjcf COMMAND whip_fuzz_replay_mjcf ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus_mjcf)

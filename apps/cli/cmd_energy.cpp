@@ -2,6 +2,7 @@
 // for several N: a lossless planar chain on a fixed pivot released from an
 // angle (method 1) or excited by the pivot motion of eq. 4.1 (method 2).
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <optional>
 
@@ -82,6 +83,12 @@ void run_energy(EnergyOptions o) {
   if (!o.node_counts.empty() && o.model.nodes)
     throw InputError("--nodes with --node-counts: expected one of them (--node-counts gives every N)");
   s.integrator = resolve_integrator(o.integrator);
+  if ((s.resume || s.force) && s.series_dir.empty())
+    throw InputError(fmt::format("{} without --out: expected --out DIR, the folder of the study", s.resume ? "--resume" : "--force"));
+  if (!s.resume && !s.force && !s.series_dir.empty() &&
+      std::filesystem::exists(std::filesystem::path(s.series_dir) / "energy_settings.txt"))
+    throw InputError(fmt::format("--out {}: the folder already holds an energy study: expected --resume to continue "
+                                 "it, --force to replace it, or another folder", s.series_dir));
   const FlagNames flags = {{"duration", "--duration"}, {"pulse start", "--start"}, {"output directory", "--out"}};
   ProgressLine progress("energy: run", static_cast<long>(s.node_counts.size()), !o.quiet);
   progress.update(0);
@@ -115,7 +122,11 @@ void register_energy(CLI::App& app) {
   number("--width", s.width, "excite: w [s] (default 0.1)");
   number("--duration", s.duration, "Simulated time [s] (default 60 release, 300 excite)");
   add_integrator_options(*sub, o->integrator);
-  sub->add_option("--out", s.series_dir, "Write each energy series as DIR/energy_<method>_N<N>.csv")->type_name("DIR");
+  sub->add_option("--out", s.series_dir, "Write each energy series as DIR/energy_<method>_N<N>.csv, and its summary as "
+                  "DIR/energy_<method>_N<N>.json")->type_name("DIR");
+  sub->add_flag("--resume", s.resume, "Continue the --out DIR of a killed study: the N with a summary are replayed, "
+                "the others run; its settings (DIR/energy_settings.txt) must be this study's");
+  sub->add_flag("--force", s.force, "Replace the energy files already in --out DIR instead of refusing");
   add_json_flag(*sub, o->json, "{method, integrator, runs: [{nodes, E0, drift_rel, ...}]}");
   add_quiet_flag(*sub, o->quiet);
   sub->footer("The chain: a uniform planar whip on a fixed pivot; --whip/--model take node 1's l, m, k, b of a uniform "

@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include "apps/cli/commands.hpp"
@@ -15,8 +16,10 @@
 #include "apps/cli/model_options.hpp"
 #include "apps/cli/number_option.hpp"
 #include "apps/cli/output_flags.hpp"
+#include "apps/cli/simulate_setup.hpp"
 #include "core/direction_node.hpp"
 #include "core/error.hpp"
+#include "core/size_budget.hpp"
 #include "core/output_file.hpp"
 #include "core/provenance.hpp"
 #include "dynamics/configuration.hpp"
@@ -25,36 +28,6 @@
 
 namespace whip::cli {
 namespace {
-
-struct SimulateOptions {
-  ModelOptions model;
-  IntegratorCliOptions integrator;
-  std::optional<double> angle;
-  std::string q, qd;
-  double duration = 0.0;
-  double sample_rate = SimulationOptions{}.sample_rate;
-  std::optional<double> amplitude;
-  double start = 1.5, width = 0.1;
-  std::string out;
-  bool json = false;
-  bool quiet = false;
-};
-
-// --angle A: the straight chain rotated by A about the fixed pivot in the x-z plane.
-Eigen::VectorXd initial_angles(const SimulateOptions& o, const Model& model) {
-  if (o.angle && !o.q.empty()) throw InputError("--angle and --q both given: expected one of them");
-  Eigen::VectorXd q = o.q.empty() ? neutral_configuration(model) : parse_vector(o.q, "--q", model.nq);
-  if (!o.q.empty()) check_configuration(model, q, "--q");
-  if (!o.q.empty() || !o.angle) return q;
-  if (!std::isfinite(*o.angle)) throw InputError(fmt::format("--angle {}: expected a finite number", *o.angle));
-  if (model.summary.arm_dof > 0)
-    throw InputError("--angle with an arm: expected --q LIST (the arm's and whip's joint angles)");
-  if (model.summary.direction_nodes)  // node 1 turned by A towards +x: by A about -y
-    q.segment<4>(model.joint[0].iq) = direction_quaternion(Vec3(std::sin(*o.angle), 0.0, -std::cos(*o.angle)));
-  else
-    q[model.summary.spatial_whip ? 1 : 0] = *o.angle;  // node 1's (0, -1, 0) hinge
-  return q;
-}
 
 void run_simulate(const SimulateOptions& o) {
   const Model model = resolve_model(o.model).build();
@@ -68,7 +41,7 @@ void run_simulate(const SimulateOptions& o) {
     throw InputError(fmt::format("--duration {}: expected a finite number > 0", o.duration));
   so.validate();
   Inputs inputs;
-  if (o.amplitude) inputs.base = std::make_shared<PivotExcitation>(*o.amplitude, o.start, o.width);
+  inputs.base = pivot_excitation(o);
   std::optional<OutputFile> csv;
   if (!o.out.empty()) csv.emplace(o.out);  // created now: a bad path is bad input (exit 2)
 
@@ -77,7 +50,7 @@ void run_simulate(const SimulateOptions& o) {
   if (csv) {  // only the samples before a divergence
     std::ostringstream text;
     write_csv(text, r.trajectory);
-    *csv << csv_provenance_line(make_provenance(model_settings_text(model) + command_line())) << text.str();
+    *csv << csv_provenance_line(make_provenance(simulate_settings(o, model, io, q0, qd0))) << text.str();
     csv->commit();
   }
 
@@ -85,9 +58,7 @@ void run_simulate(const SimulateOptions& o) {
   const bool any = tr.rows > 0;
   const double e0 = any ? tr.total_energy(0) : NAN, e1 = any ? tr.total_energy(tr.rows - 1) : NAN;
   const std::string cause = r.ok() ? "ok" : r.failure->cause;
-  const char* status = cause == "ok" || cause == "singular" ? cause.c_str()
-                       : cause == "solver failure"          ? "solver_failure"
-                                                            : "diverged";
+  const char* status = cause == "ok" || cause == "singular" ? cause.c_str() : cause == "solver failure" ? "solver_failure" : "diverged";
   if (o.json) {
     nlohmann::json j = {{"status", status},
                         {"integrator", to_string(io.kind)},

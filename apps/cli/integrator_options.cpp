@@ -1,9 +1,14 @@
 #include "apps/cli/integrator_options.hpp"
 
+#include <utility>
+
+#include <fmt/format.h>
+
 #include <CLI/CLI.hpp>
 
 #include "apps/cli/list_parse.hpp"
 #include "apps/cli/number_option.hpp"
+#include "core/error.hpp"
 
 namespace whip::cli {
 
@@ -29,6 +34,16 @@ void add_integrator_options(CLI::App& app, IntegratorCliOptions& o) {
 IntegratorOptions resolve_integrator(const IntegratorCliOptions& o, double grid_dt) {
   IntegratorOptions io;
   io.kind = parse_integrator(o.integrator);
+  const bool cvode = io.kind == IntegratorKind::cvode;
+  for (const auto& [given, flag] : {std::pair{o.rtol.has_value(), "--rtol"}, {o.atol.has_value(), "--atol"},
+                                    {o.adams, "--adams"}})
+    if (given && !cvode)
+      throw InputError(fmt::format("{} with --integrator {}: expected it only with --integrator cvode (it would have "
+                                   "no effect)",
+                                   flag, o.integrator));
+  if (o.explicit_damping && io.kind != IntegratorKind::semi_implicit_euler)
+    throw InputError(fmt::format("--explicit-damping with --integrator {}: expected it only with semi-implicit-euler",
+                                 o.integrator));
   io.dt = o.dt.value_or(grid_dt);
   if (io.kind == IntegratorKind::cvode && o.dt) io.max_step = *o.dt;
   if (o.rtol) io.rtol = *o.rtol;

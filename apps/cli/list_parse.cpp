@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -27,6 +28,9 @@ double parse_number(const std::string& text, const std::string& what) {
   double value = 0.0;
   if (!parse_item(trim(text), value) || !std::isfinite(value))
     throw InputError(fmt::format("{} '{}' is not a number: expected a finite number", what, text));
+  if (std::fpclassify(value) == FP_SUBNORMAL)
+    throw InputError(fmt::format("{} {} is subnormal: expected 0 or a number of magnitude at least {:g}", what,
+                                 text, std::numeric_limits<double>::min()));
   return value;
 }
 
@@ -52,6 +56,9 @@ std::vector<double> parse_list(const std::string& text, const std::string& what)
                                    index, item));
     if (!std::isfinite(value))
       throw InputError(fmt::format("{} item {} '{}' is not finite: expected finite numbers", what, index, item));
+    if (std::fpclassify(value) == FP_SUBNORMAL)
+      throw InputError(fmt::format("{} item {} '{}' is subnormal: expected 0 or a number of magnitude at least {:g}",
+                                   what, index, item, std::numeric_limits<double>::min()));
     out.push_back(value);
     if (comma == std::string::npos) break;
     start = comma + 1;

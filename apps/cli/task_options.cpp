@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "apps/cli/list_parse.hpp"
+#include "apps/cli/number_option.hpp"
 #include "core/error.hpp"
 
 namespace whip::cli {
@@ -13,11 +14,19 @@ void add_task_options(CLI::App& app, TaskCliOptions& o) {
   app.add_option("--target", o.target, "Target X,Y,Z [m] (default: 0.01 m beyond the reach along +x)")
       ->type_name("X,Y,Z")
       ->group("Task");
-  app.add_option("--target-index", o.target_index,
-                 "Spatial target 1, 2 or 3 (table 8.2), or the authors' later 4, 5, 6 (at full reach)")
+  app.add_option_function<std::string>(
+         "--target-index",
+         [&o](const std::string& v) {
+           o.target_index = parse_integer(v, "--target-index");
+           o.target_index_given = true;
+         },
+         "Spatial target 1, 2 or 3 (table 8.2), or the authors' later 4, 5, 6 (at full reach)")
+      ->type_name("INT")
       ->group("Task");
-  app.add_option("--duration", o.duration, "Simulated time T [s] (default 3)")->group("Task");
-  app.add_option("--t0", o.activation_time, "Movement start t0 [s]; before it only gravity compensation acts (default 0.1)")
+  add_number_option(app, "--duration", o.duration, "Simulated time T [s] (default 3)")->type_name("FLOAT")->group("Task");
+  add_number_option(app, "--t0", o.activation_time,
+                    "Movement start t0 [s]; before it only gravity compensation acts (default 0.1)")
+      ->type_name("FLOAT")
       ->group("Task");
   app.add_option("--movement", o.movement,
                  "Movement family: single (default; phi_i, phi_f, D), two (eq. 2.2, m = 2: phi_i, phi_m, phi_f, D1, "
@@ -76,6 +85,12 @@ studies::TaskSetupOptions timing_options(const TaskCliOptions& o) {
   s.integrator = resolve_integrator(o.integrator);
   if (!o.target.empty()) s.target = Vec3(parse_vector(o.target, "--target", 3, "X,Y,Z"));
   s.target_index = o.target_index;
+  if (o.target_index_given && s.kind != TaskKind::spatial)
+    throw InputError(fmt::format("--target-index {} with --task {}: expected it only with --task spatial (the planar "
+                                 "target is --target)",
+                                 o.target_index, o.task));
+  if (o.target_index_given && !o.target.empty())
+    throw InputError("--target-index with --target: expected one of them (--target gives the target itself)");
   s.duration = o.duration;
   s.activation_time = o.activation_time;
   s.movement = parse_movement_family(o.movement);

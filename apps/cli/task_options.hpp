@@ -25,6 +25,7 @@ struct TaskCliOptions {
   IntegratorCliOptions integrator;
   std::string target;  // X,Y,Z
   int target_index = 1;
+  bool target_index_given = false;  // --target-index was on the command line
   double duration = 3.0;
   double activation_time = 0.1;
   std::string movement = "single";  // single | two | oscillation (optimize/movement.hpp)

@@ -3,15 +3,19 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include <fmt/format.h>
 
+#include "apps/studies/energy_records.hpp"
 #include "core/builders.hpp"
+#include "core/folder_lock.hpp"
 #include "core/error.hpp"
 #include "core/output_file.hpp"
 #include "core/provenance.hpp"
 #include "core/size_budget.hpp"
 #include "dynamics/energy.hpp"
+#include "optimize/task_settings.hpp"
 
 namespace whip::studies {
 namespace {
@@ -49,10 +53,11 @@ void summarise(const Trajectory& tr, int first, EnergyRun& s) {
   s.trend_stderr_rel = std::sqrt(ss / (n - 2) / sxx) * span / scale;
 }
 
-void write_series(const std::string& dir, const char* method, const Trajectory& tr, int nodes, double rest) {
+void write_series(const std::string& dir, const char* method, const Trajectory& tr, int nodes, double rest,
+                  const std::string& settings) {
   const std::string path = (std::filesystem::path(dir) / fmt::format("energy_{}_N{}.csv", method, nodes)).string();
   OutputFile f(path);
-  f << csv_provenance_line(make_provenance(command_line()));
+  f << csv_provenance_line(make_provenance(settings));
   f << "t,kinetic,gravity,spring,total,rest\n";  // rest: E of the chain hanging at rest
   for (int r = 0; r < tr.rows; ++r)
     f << fmt::format("{:.6f},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", tr.t(r), tr.samples(r, tr.col_kinetic()),
@@ -101,9 +106,31 @@ EnergyStudyResult run_energy_study(const EnergyStudyOptions& o, const std::funct
   const double T = o.duration.value_or(excite ? 300.0 : 60.0);
   const double A = o.amplitude.value_or(0.02), t0 = o.start.value_or(1.5), w = o.width.value_or(0.1);
   check_options(o, T, t0, w);
-  if (!o.series_dir.empty()) create_output_folder(o.series_dir);
+  if ((o.resume || o.force) && o.series_dir.empty())
+    throw InputError("resume or force without an output directory: expected the folder of the study");
+  // The settings that change a run's results (not the node counts: each N is its own record).
+  const std::string settings =
+      fmt::format("# setting method {}\n# setting chain l {} m {} k {} b {}\n# setting T {}\n", to_string(o.method), l,
+                  m, k, b, T) +
+      (excite ? fmt::format("# setting pulse A {} t0 {} w {}\n", A, t0, w)
+              : fmt::format("# setting angle {}\n", o.angle.value_or(0.3))) +
+      "# setting " + integrator_settings_text(o.integrator);
+  std::optional<FolderLock> lock;
+  if (!o.series_dir.empty()) {
+    create_output_folder(o.series_dir);
+    lock.emplace(o.series_dir);  // against a second study writing into the folder
+    open_energy_folder(o.series_dir, settings, o.resume, o.force);
+  }
   EnergyStudyResult result{o.method, o.integrator, T, {}};
   for (int N : o.node_counts) {
+    const std::string record = o.series_dir.empty() ? "" : energy_record_path(o.series_dir, o.method, N);
+    if (o.resume) {
+      if (const std::optional<EnergyRun> done = read_energy_record(record, settings)) {
+        if (on_run) on_run(*done);
+        result.runs.push_back(*done);
+        continue;
+      }
+    }
     const Model model = build_model(WhipSpec::uniform(N, l, m, k, b), ArmKind::none);
     Inputs inputs;
     if (excite) inputs.base = std::make_shared<PivotExcitation>(A, t0, w);
@@ -127,7 +154,10 @@ EnergyStudyResult run_energy_study(const EnergyStudyOptions& o, const std::funct
       s.message = r.failure->message;
     }
     if (r.trajectory.rows > first + 1) summarise(r.trajectory, first, s);
-    if (!o.series_dir.empty()) write_series(o.series_dir, to_string(o.method), r.trajectory, N, s.E_rest);
+    if (!o.series_dir.empty()) {
+      write_series(o.series_dir, to_string(o.method), r.trajectory, N, s.E_rest, settings);
+      write_energy_record(record, s, settings);  // after the series: a record means the run is complete
+    }
     if (on_run) on_run(s);
     result.runs.push_back(s);
   }

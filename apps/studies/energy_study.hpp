@@ -28,7 +28,9 @@ struct EnergyStudyOptions {
   std::vector<int> node_counts;  // N of each run, 1 <= N
   std::optional<double> length, mass, stiffness, damping, angle, amplitude, start, width, duration;
   IntegratorOptions integrator;
-  std::string series_dir;          // when set: DIR/energy_<method>_N<N>.csv per run
+  std::string series_dir;          // when set: DIR/energy_<method>_N<N>.csv per run (apps/studies/energy_records.hpp)
+  bool resume = false;             // continue series_dir: the runs with a record are replayed, not simulated
+  bool force = false;              // replace the energy files already in series_dir
 };
 
 struct EnergyRun {

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -75,8 +76,12 @@ ResumedLog read_log_for_resume(const std::string& dir) {
   if (!in) throw InputError(fmt::format("'{}' cannot be read: expected the log of the run to resume", p.string()));
   std::stringstream ss;
   ss << in.rdbuf();
+  return parse_log_for_resume(ss.str(), fmt::format("'{}'", p.string()));
+}
+
+ResumedLog parse_log_for_resume(std::string text, const std::string& source) {
   ResumedLog r;
-  r.text = ss.str();
+  r.text = std::move(text);
   r.text.erase(r.text.find_last_of('\n') == std::string::npos ? 0 : r.text.find_last_of('\n') + 1);
   const auto mark = r.text.find("settings=");
   if (r.text.rfind('#', 0) == 0 && mark != std::string::npos)
@@ -91,7 +96,7 @@ ResumedLog read_log_for_resume(const std::string& dir) {
   }
   complete.clear();
   complete.seekg(0);
-  r.records = parse_evaluations_csv(complete, fmt::format("'{}'", p.string()));
+  r.records = parse_evaluations_csv(complete, source);
   return r;
 }
 

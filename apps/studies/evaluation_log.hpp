@@ -48,5 +48,7 @@ struct ResumedLog {
   std::string settings_hash;
 };
 ResumedLog read_log_for_resume(const std::string& dir);
+// The same from the log's text (tests/fuzz/fuzz_evaluations_csv.cpp fuzzes it).
+ResumedLog parse_log_for_resume(std::string text, const std::string& source);
 
 }  // namespace whip::studies

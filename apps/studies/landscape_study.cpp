@@ -230,7 +230,7 @@ LandscapeStudyResult run_landscape_study(const LandscapeStudyOptions& o) {
   if (!o.csv_path.empty()) {
     if (o.resume && o.force) throw InputError("resume with force: expected at most one of them");
     const std::filesystem::path p = o.csv_path;
-    if (p.has_parent_path()) create_output_folder(p.parent_path());
+    check_output_parent(p);
     lock.emplace(p, FolderLock::ForFile{});
     kept = open_csv(csv, o.csv_path, csv_header(name_a, name_b), landscape_settings(o, r.grid, r.names, dampings), o);
   }
