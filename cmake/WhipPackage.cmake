@@ -45,7 +45,7 @@ install(CODE "
   set(_apps \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_INCLUDEDIR}/whip/apps\")
   file(MAKE_DIRECTORY \"\${_apps}\")
   file(CREATE_LINK ../studies \"\${_apps}/studies\" SYMBOLIC)")
-install(DIRECTORY apps/plots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/whip/plots FILES_MATCHING PATTERN "*.py")
+install(DIRECTORY apps/plots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/whip/plots FILES_MATCHING PATTERN "*.py" PATTERN "viewer.html" PATTERN "viewer.js")
 install(DIRECTORY data/presets data/thesis data/movements DESTINATION ${CMAKE_INSTALL_DATADIR}/whip/data)
 # The licence (BSD-3-Clause), the README, the changelog and the citation: share/doc/whip.
 install(FILES LICENSE README.md CHANGELOG.md CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR})

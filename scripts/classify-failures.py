@@ -65,8 +65,8 @@ def main():
                 print(f"{r[0]:>5} not reproduced: exit {e.returncode} {e.stderr.strip()[:120]}")
                 continue
             t_f, why = float(m.group(1)), m.group(2).strip()
-            subprocess.run(cmd + ["--duration", f"{max(t_f - 0.003, 0.001):.4f}", "--trajectory", trajectory,
-                                  "--trajectory-rate", "1000"], capture_output=True, text=True)
+            subprocess.run(cmd + ["--duration", f"{max(t_f - 0.003, 0.001):.4f}", "--out", trajectory,
+                                  "--sample-rate", "1000"], capture_output=True, text=True)
             theta_2 = math.nan
             if os.path.isfile(trajectory):
                 t = rows_of(trajectory)

@@ -8,7 +8,9 @@
 # Debian's mujocoConfig.cmake names, and the OpenGL headers its
 # find_dependency(OpenGL) needs), OpenMPI for the sweeps, pybind11/numpy/pytest
 # for the Python module, Pillow for the animations, clang with libFuzzer's
-# runtime (libclang-rt-14-dev is only a Recommends of clang, so it is named).
+# runtime (libclang-rt-14-dev is only a Recommends of clang, so it is named),
+# three.js (libjs-three, inlined into `whip animate --out FILE.html`) and headless
+# chromium for the viewer's ctest, help2man for the man page.
 # Optional: ffmpeg (MP4 animations), installed when the distribution has it.
 #
 # The apt output goes to a log file (WHIP_APT_LOG, default
@@ -25,6 +27,7 @@ packages=(
   pybind11-dev python3-dev python3-numpy python3-pytest python3-venv python3-nbconvert python3-ipykernel
   python3-matplotlib python3-pil
   clang libclang-rt-14-dev
+  libjs-three chromium help2man
 )
 optional=(ffmpeg)
 

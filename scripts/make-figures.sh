@@ -101,13 +101,13 @@ group_convergence() {  # convergence_direct_l, convergence_short_threshold: figu
 
 group_timelapse() {  # timelapse_short, timelapse_short_strip, timelapse_fitted: figures 7-9, 7-14 (seconds)
   "$whip" evaluate --task planar --whip short --params=-1.312,1.670,1.565,0.000,0.667 \
-    --trajectory "$data/traj_short.csv" --trajectory-rate 200 --json >"$data/traj_short.json"
+    --out "$data/traj_short.csv" --sample-rate 200 --json >"$data/traj_short.json"
   "$py" $plots/plot_timelapse.py "$data/traj_short.csv" --title "short whip, thesis optimum (table 7.3)" \
     --out $fig/timelapse_short.png
   "$py" $plots/plot_timelapse.py "$data/traj_short.csv" --strip --count 10 \
     --title "short whip, thesis optimum (table 7.3)" --out $fig/timelapse_short_strip.png
   "$whip" evaluate --task planar --whip fitted --params=-1.367,0.015,1.571,0.054,0.810 \
-    --trajectory "$data/traj_fitted.csv" --trajectory-rate 200 --json >"$data/traj_fitted.json"
+    --out "$data/traj_fitted.csv" --sample-rate 200 --json >"$data/traj_fitted.json"
   "$py" $plots/plot_timelapse.py "$data/traj_fitted.csv" --title "fitted whip, thesis optimum (table 7.5)" \
     --out $fig/timelapse_fitted.png
 }
@@ -115,13 +115,13 @@ group_timelapse() {  # timelapse_short, timelapse_short_strip, timelapse_fitted:
 group_animate_frame() {  # animate_frame: whip animate --frame, fitted whip at table 7.5's optimum (about 30 s)
   mkdir -p "$data/anim"
   "$whip" evaluate --task planar --whip fitted --params=-1.367,0.015,1.571,0.054,0.810 \
-    --trajectory "$data/anim/trajectory.csv" --trajectory-rate 200 >/dev/null
+    --out "$data/anim/trajectory.csv" --sample-rate 200 >/dev/null
   "$whip" animate "$data/anim/trajectory.csv" --out "$data/anim/movie.gif" --slow 2 --frame $fig/animate_frame.png >/dev/null
 }
 
 group_spatial() {  # spatial_motion_t{1,2,3}, spatial_arm_paths_t{1,2,3}: figures 8-4..8-9 at table 8.2 (seconds)
   for t in 1 2 3; do
-    "$whip" evaluate --task spatial --target-index $t --params thesis --trajectory "$data/t$t.csv" --trajectory-rate 200 >/dev/null
+    "$whip" evaluate --task spatial --target-index $t --params thesis --out "$data/t$t.csv" --sample-rate 200 >/dev/null
     "$py" $plots/plot_spatial.py "$data/t$t.csv" --target-index $t --dpi 80 --out $fig/spatial_motion_t$t.png
     "$py" $plots/plot_spatial.py "$data/t$t.csv" --target-index $t --arm-paths --dpi 80 --out $fig/spatial_arm_paths_t$t.png
   done
@@ -143,8 +143,8 @@ group_spatial_direct() {  # spatial_direct_{motion,arm_paths}_t1, spatial_direct
 group_long_two() {  # long_two_submovements, long_two_timelapse: docs/results.md (issue 16), long whip, two submovements (seconds)
   local p
   p=$("$py" -c "import json; r=[r for r in json.load(open('data/movements/best_known.json'))['results'] if r['whip']=='long' and r['movement']=='two'][0]; print(','.join(map(repr, r['params'])))")
-  "$whip" evaluate --task planar --whip long --movement two --params="$p" --trajectory "$data/long_two.csv" \
-    --trajectory-rate 500 >/dev/null
+  "$whip" evaluate --task planar --whip long --movement two --params="$p" --out "$data/long_two.csv" \
+    --sample-rate 500 >/dev/null
   "$py" $plots/plot_submovements.py "$data/long_two.csv" --params="$p" --out $fig/long_two_submovements.png
   "$py" $plots/plot_timelapse.py "$data/long_two.csv" --out $fig/long_two_timelapse.png
 }

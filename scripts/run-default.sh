@@ -22,7 +22,7 @@ python=/usr/bin/python3
 
 "$whip" optimize --task planar --whip fitted --algorithm direct-l --evals 600 --out "$out" --resume
 params=$("$python" -c 'import json,sys; print(",".join(repr(x) for x in json.load(open(sys.argv[1]))["params"]))' "$out/best.json")
-"$whip" evaluate --task planar --whip fitted --params="$params" --trajectory "$out/trajectory.csv" --trajectory-rate 200 \
+"$whip" evaluate --task planar --whip fitted --params="$params" --out "$out/trajectory.csv" --sample-rate 200 \
   --json > "$out/evaluate.json"
 "$python" -c 'import json,sys; r=json.load(open(sys.argv[1])); print("L* = %.6f m at t* = %.4f s" % (r["L_star"], r["t_star"]))' "$out/evaluate.json"
 # The convergence on a log L axis (0.045 -> 0.016 m is the improvement that matters), titled with task and whip;

@@ -20,8 +20,8 @@ task=(--task spatial --whip fitted --target-index "$target")
 
 "$whip" optimize "${task[@]}" --algorithm direct-l --evals "$evals" --out "$out"
 params=$("$python" -c 'import json,sys; print(",".join(repr(x) for x in json.load(open(sys.argv[1]))["params"]))' "$out/best.json")
-"$whip" evaluate "${task[@]}" --params="$params" --trajectory "$out/trajectory.csv" --trajectory-rate 200
-"$whip" evaluate "${task[@]}" --params thesis --trajectory "$out/thesis_trajectory.csv" --trajectory-rate 200
+"$whip" evaluate "${task[@]}" --params="$params" --out "$out/trajectory.csv" --sample-rate 200
+"$whip" evaluate "${task[@]}" --params thesis --out "$out/thesis_trajectory.csv" --sample-rate 200
 "$python" apps/plots/plot_convergence.py "$out" --out "$out/convergence.png"
 for run in trajectory thesis_trajectory; do
   "$python" apps/plots/plot_spatial.py "$out/$run.csv" --target-index "$target" --out "$out/${run%trajectory}motion.png"

@@ -104,6 +104,21 @@ if(TARGET whip)
   # MJCF import and `whip animate` (python3-matplotlib, python3-pil; ffmpeg optional).
   add_test(NAME cli_mjcf_animate
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_mjcf_animate.sh $<TARGET_FILE:whip> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  # The browser viewer (`whip animate --out FILE.html`) in headless Chromium: the page's time and tip at t*
+  # against the CSV, through JavaScript (Debian chromium, libjs-three: a missing one fails the configure).
+  # Its twin loads a copy whose embedded samples were shifted by one step, and must fail.
+  find_program(WHIP_CHROMIUM NAMES chromium chromium-browser)
+  find_file(WHIP_THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH)
+  if(NOT WHIP_CHROMIUM OR NOT WHIP_THREE_JS)
+    message(FATAL_ERROR "the viewer tests need Debian chromium and libjs-three (chromium: '${WHIP_CHROMIUM}', "
+                        "three.min.js: '${WHIP_THREE_JS}'): run scripts/install-deps.sh")
+  endif()
+  add_test(NAME viewer_chromium COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer_chromium.py
+                                        $<TARGET_FILE:whip> ${WHIP_CHROMIUM})
+  add_test(NAME viewer_chromium_shifted COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer_chromium.py
+                                                $<TARGET_FILE:whip> ${WHIP_CHROMIUM} --shift)
+  set_tests_properties(viewer_chromium viewer_chromium_shifted PROPERTIES LABELS browser TIMEOUT 300)
+  set_tests_properties(viewer_chromium_shifted PROPERTIES WILL_FAIL TRUE)
   # The authors' targets T4-T6, --params authors, --objective hit and whip sensitivity (issue 38).
   add_test(NAME cli_authors COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_authors.py $<TARGET_FILE:whip>
                                     ${CMAKE_CURRENT_SOURCE_DIR}/data)

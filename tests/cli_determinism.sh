@@ -21,11 +21,11 @@ same() {  # same WHAT A B
 for k in 1 2; do
   "$whip" simulate --whip short --duration 0.5 --out "$dir/sim$k.csv" >/dev/null || fail "simulate: exit $?"
   "$whip" evaluate --task planar --whip fitted --params=-1.367,0.015,1.571,0.054,0.810 --duration 1.5 \
-    --trajectory "$dir/traj$k.csv" >/dev/null || fail "evaluate: exit $?"
+    --out "$dir/traj$k.csv" >/dev/null || fail "evaluate: exit $?"
   "$whip" optimize --task planar --whip fitted --quiet --evals 40 --out "$dir/opt$k" >/dev/null || fail "optimize: exit $?"
 done
 same "simulate, two runs" "$dir/sim1.csv" "$dir/sim2.csv"
-same "evaluate --trajectory, two runs" "$dir/traj1.csv" "$dir/traj2.csv"
+same "evaluate --out, two runs" "$dir/traj1.csv" "$dir/traj2.csv"
 # evaluations.csv without the wall_s column (found by name in the header).
 for k in 1 2; do
   strip "$dir/opt$k/evaluations.csv" | awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "wall_s") w = i }

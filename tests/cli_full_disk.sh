@@ -40,7 +40,7 @@ limited simulate "full/sim.csv" -- "$whip" simulate --whip short --duration 2 --
 absent simulate "$dir/full/sim.csv"
 
 limited evaluate "traj.csv" -- "$whip" evaluate --task planar --whip fitted --duration 0.5 \
-  --params=-1.367,0.015,1.571,0.054,0.810 --trajectory "$dir/full/traj.csv"
+  --params=-1.367,0.015,1.571,0.054,0.810 --out "$dir/full/traj.csv"
 absent evaluate "$dir/full/traj.csv"
 
 limited optimize "opt/" -- "$whip" optimize --task planar --whip short --evals 20 --quiet --out "$dir/opt"
@@ -83,7 +83,7 @@ done
 
 # animate: the plot script (Pillow) hits the limit; no movie under its final name.
 "$whip" evaluate --task planar --whip fitted --duration 0.3 --params=-1.367,0.015,1.571,0.054,0.810 \
-  --trajectory "$dir/traj.csv" >/dev/null || fail "evaluate --trajectory for animate"
+  --out "$dir/traj.csv" >/dev/null || fail "evaluate --out for animate"
 mkdir -p "$dir/movie"
 limited animate "movie/m.gif" -- "$whip" animate "$dir/traj.csv" --out "$dir/movie/m.gif"
 [ -z "$(ls "$dir/movie")" ] || fail "animate on a full device left $(ls "$dir/movie")"

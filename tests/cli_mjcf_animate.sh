@@ -2,8 +2,9 @@
 # MJCF import and `whip animate` at the command line (run by ctest with the whip
 # binary and tests/data): the authors' file loads with one warning line about
 # its contacts (--strict: exit 2), bad MJCF exits 2 naming the element, the
-# trajectory carries every joint angle, and the GIF (and MP4 when ffmpeg is
-# present) has duration x slow x fps frames (Pillow, ffprobe).
+# trajectory carries every joint angle, and the --steady GIF (and MP4 when ffmpeg is
+# present) has duration x slow x fps frames (Pillow, ffprobe); without --steady the
+# fast phase adds frames; an existing --out is refused without --force.
 whip="$1"
 data="$2"
 python=/usr/bin/python3
@@ -39,15 +40,22 @@ Lb=$(printf '%s' "$b" | sed -n 's/.*"L_star":\([0-9.eE+-]*\).*/\1/p')
 
 # The authors' N10 at the table 7.3 optimum, 1.5 s, and its movie.
 "$whip" evaluate --task planar --model "$data/1_2D_model_w_N10.xml" --params=$p --duration 1.5 \
-  --trajectory "$dir/traj.csv" --trajectory-rate 100 >/dev/null 2>&1 || fail "evaluate N10 trajectory"
+  --out "$dir/traj.csv" --sample-rate 100 >/dev/null 2>&1 || fail "evaluate N10 trajectory"
 grep -v "^#" "$dir/traj.csv" | head -1 | grep -q ",target_x,target_y,target_z,q_1,q_2,.*,q_12$" || fail "trajectory header: $(head -1 "$dir/traj.csv")"
-"$whip" animate "$dir/traj.csv" --out "$dir/movie.gif" --fps 10 --slow 2 --frame "$dir/frame.png" >/dev/null ||
+"$whip" animate "$dir/traj.csv" --out "$dir/movie.gif" --fps 10 --slow 2 --steady --frame "$dir/frame.png" >/dev/null ||
   fail "animate gif"
 [ -s "$dir/frame.png" ] || fail "no frame PNG"
 frames=$("$python" -c 'import sys; from PIL import Image; print(Image.open(sys.argv[1]).n_frames)' "$dir/movie.gif")
 [ "$frames" = 30 ] || fail "GIF frames $frames, expected 1.5 s x 2 x 10 fps = 30"
+# Without --steady the fast phase is slowed further: more frames than the steady movie's.
+"$whip" animate "$dir/traj.csv" --out "$dir/slowed.gif" --fps 10 --slow 2 >/dev/null || fail "animate slowed gif"
+slowed=$("$python" -c 'import sys; from PIL import Image; print(Image.open(sys.argv[1]).n_frames)' "$dir/slowed.gif")
+[ "$slowed" -gt 30 ] || fail "slowed GIF frames $slowed, expected more than the steady 30"
+"$whip" animate "$dir/traj.csv" --out "$dir/movie.gif" --fps 10 >/dev/null 2>"$dir/err"
+[ $? -eq 2 ] && grep -q "already exists: expected --force" "$dir/err" || fail "existing --out: '$(cat "$dir/err")'"
+"$whip" animate "$dir/traj.csv" --out "$dir/movie.gif" --fps 10 --slow 2 --steady --force >/dev/null || fail "--force"
 if command -v ffmpeg >/dev/null && command -v ffprobe >/dev/null; then
-  "$whip" animate "$dir/traj.csv" --out "$dir/movie.mp4" --fps 10 >/dev/null || fail "animate mp4"
+  "$whip" animate "$dir/traj.csv" --out "$dir/movie.mp4" --fps 10 --steady >/dev/null || fail "animate mp4"
   n=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$dir/movie.mp4")
   [ "$n" = 15 ] || fail "MP4 frames $n, expected 1.5 s x 10 fps = 15"
 else
@@ -55,13 +63,13 @@ else
 fi
 # Spatial: the authors' T1 file, its target from the file, a 3-D movie.
 "$whip" evaluate --task spatial --model "$data/1_3D_model_w_N25_T1.xml" --params thesis --duration 0.4 \
-  --trajectory "$dir/spatial.csv" --trajectory-rate 100 >/dev/null 2>&1 || fail "evaluate T1 trajectory"
+  --out "$dir/spatial.csv" --sample-rate 100 >/dev/null 2>&1 || fail "evaluate T1 trajectory"
 grep -v "^#" "$dir/spatial.csv" | head -1 | grep -q ",theta_4,.*,q_54$" || fail "spatial header: $(head -1 "$dir/spatial.csv")"
-"$whip" animate "$dir/spatial.csv" --out "$dir/spatial.gif" --fps 10 >/dev/null || fail "animate spatial"
+"$whip" animate "$dir/spatial.csv" --out "$dir/spatial.gif" --fps 10 --steady >/dev/null || fail "animate spatial"
 frames=$("$python" -c 'import sys; from PIL import Image; print(Image.open(sys.argv[1]).n_frames)' "$dir/spatial.gif")
 [ "$frames" = 4 ] || fail "spatial GIF frames $frames, expected 0.4 s x 10 fps = 4"
 "$whip" animate "$dir/traj.csv" --out "$dir/movie.avi" >/dev/null 2>"$dir/err"
-[ $? -eq 2 ] && grep -q "expected FILE.gif or FILE.mp4" "$dir/err" || fail "--out .avi: '$(cat "$dir/err")'"
+[ $? -eq 2 ] && grep -q "expected FILE.gif, FILE.mp4 or FILE.html" "$dir/err" || fail "--out .avi: '$(cat "$dir/err")'"
 "$whip" animate "$dir/traj.csv" --out "$dir/m.gif" --slow 0 >/dev/null 2>"$dir/err"
 [ $? -eq 2 ] || fail "--slow 0 accepted"
 echo "cli_mjcf_animate: ok"

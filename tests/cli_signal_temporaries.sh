@@ -33,4 +33,4 @@ signal_during_write simulate INT 130 "$dir/sim.csv" -- \
   "$whip" simulate --whip fitted --duration 100 --sample-rate 3000 --angle 0.3 --out "$dir/sim.csv"
 signal_during_write evaluate TERM 143 "$dir/traj.csv" -- \
   "$whip" evaluate --task planar --whip fitted --params=-1.367,0.015,1.571,0.054,0.810 --duration 200 \
-  --trajectory "$dir/traj.csv" --trajectory-rate 5000
+  --out "$dir/traj.csv" --sample-rate 5000

@@ -1,7 +1,7 @@
 // `whip evaluate`: one whip-task simulation for given movement parameters
 // (or, spatial, table 8.2's optimum for the target: --params thesis; the
 // authors' movement: --params authors): L*, t* and the tip at the minimum, the
-// hit with --objective hit; optionally the trajectory as CSV.
+// hit with --objective hit; optionally the trajectory as CSV (--out, --sample-rate).
 #include <memory>
 
 #include <CLI/CLI.hpp>
@@ -122,8 +122,10 @@ void register_evaluate(CLI::App& app) {
                   "for --target-index 1..6 (spatial)")
       ->type_name("LIST")
       ->required();
-  sub->add_option("--trajectory", o->trajectory, "Write the trajectory CSV here")->type_name("FILE.csv");
-  sub->add_option("--trajectory-rate", o->trajectory_rate, "Trajectory sample rate [Hz] (default 100)");
+  sub->add_option("--out", o->trajectory, "Write the trajectory CSV here (for `whip animate`)")->type_name("FILE.csv");
+  sub->add_option("--sample-rate", o->trajectory_rate, "Trajectory samples per second [Hz] (default 100)");
+  sub->add_option("--trajectory", o->trajectory)->group("");  // the old name of --out, hidden, until 0.3.0
+  sub->add_option("--trajectory-rate", o->trajectory_rate)->group("");  // the old --sample-rate, hidden, until 0.3.0
   add_json_flag(*sub, o->json, "{L_star, t_star, tip_at_min, ...}");
   add_quiet_flag(*sub, o->quiet);
   sub->callback([o] { run_evaluate(*o); });

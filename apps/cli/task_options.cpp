@@ -45,8 +45,8 @@ void add_objective_option(CLI::App& app, TaskCliOptions& o) {
 const FlagNames& task_flag_names() {
   static const FlagNames names = {{"duration", "--duration"},
                                   {"activation time", "--t0"},
-                                  {"trajectory file", "--trajectory"},
-                                  {"trajectory rate", "--trajectory-rate"},
+                                  {"trajectory file", "--out"},
+                                  {"trajectory rate", "--sample-rate"},
                                   {"output directory", "--out"},
                                   {"output file", "--out"},
                                   {"target index", "--target-index"},

@@ -2,7 +2,7 @@
 """The spatial whip task's motion: thesis figures 8-4 to 8-6, from a trajectory CSV.
 
     whip evaluate --task spatial --target-index 1 --params thesis \\
-        --trajectory out/spatial_t1.csv --trajectory-rate 200
+        --out out/spatial_t1.csv --sample-rate 200
     /usr/bin/python3 apps/plots/plot_spatial.py out/spatial_t1.csv --target-index 1 --out motion.png
     /usr/bin/python3 apps/plots/plot_spatial.py out/spatial_t1.csv --target-index 1 --arm-paths --out paths.png
 
@@ -78,7 +78,7 @@ def plot_each(ax3, flat, pts, *args, **kw):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("trajectory", help="CSV from whip evaluate --task spatial --trajectory")
+    p.add_argument("trajectory", help="CSV from whip evaluate --task spatial --out")
     p.add_argument("--out", default="spatial.png", help="PNG to write (default spatial.png)")
     p.add_argument("--target", help="target X,Y,Z [m]")
     p.add_argument("--target-index", type=int, choices=(1, 2, 3), help="spatial target 1, 2 or 3 (default 1)")

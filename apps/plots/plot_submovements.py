@@ -3,7 +3,7 @@
 submovements dashed, as in thesis figure 2-2 (eq. 2.2, m = 2).
 
     whip evaluate --task planar --whip long --movement two --params=P \\
-        --trajectory out/long_two.csv --trajectory-rate 500
+        --out out/long_two.csv --sample-rate 500
     /usr/bin/python3 apps/plots/plot_submovements.py out/long_two.csv --params=P --out two.png
 
 Top row: phi_j(t) per joint (solid, from the CSV's phi_j columns) and each
@@ -34,7 +34,7 @@ def ds(u):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("csv", help="trajectory CSV of whip evaluate --trajectory")
+    p.add_argument("csv", help="trajectory CSV of whip evaluate --out")
     p.add_argument("--params", required=True, help="the two movement's parameters, comma-separated")
     p.add_argument("--t0", type=float, default=0.1)
     p.add_argument("--end", type=float, default=None, help="last time shown (default: 0.3 s after the movement)")

@@ -2,15 +2,15 @@
 """Time-lapse of the arm and the whip: thesis figures 7-9 and 7-14, from a trajectory CSV.
 
     whip evaluate --task planar --whip short --params=-1.312,1.670,1.565,0.000,0.667 \\
-        --trajectory out/short_traj.csv --trajectory-rate 200
+        --out out/short_traj.csv --sample-rate 200
     /usr/bin/python3 apps/plots/plot_timelapse.py out/short_traj.csv --out out/timelapse.png
 
 With --result (the JSON `whip evaluate --json` printed, or a best.json) the title names the
 task and the whip and gives the exact L* and t* of that result; without it, the L* sampled
-from the CSV (at its --trajectory-rate) is shown and said to be sampled.
+from the CSV (at its --sample-rate) is shown and said to be sampled.
 
 The CSV has the columns t, theta_j, phi_j, tau_j, elbow_{x,y,z}, hand_{x,y,z},
-node{k}_{x,y,z}, tip_{x,y,z} (`whip evaluate --trajectory`; apps/plots/whip_trajectory.py
+node{k}_{x,y,z}, tip_{x,y,z} (`whip evaluate --out`; apps/plots/whip_trajectory.py
 reads it). The arm is drawn from the elbow and hand columns (or, with
 --upper/--fore, rebuilt from theta_j), planar (2 joints) or spatial (4 joints,
 shown projected on --plane; apps/plots/plot_spatial.py draws the 3-D views). Snapshots
@@ -38,7 +38,7 @@ PLANES = {"xz": (0, 2), "xy": (0, 1), "yz": (1, 2)}
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("trajectory", help="CSV from whip evaluate --trajectory")
+    p.add_argument("trajectory", help="CSV from whip evaluate --out")
     p.add_argument("--out", default="timelapse.png", help="PNG to write (default timelapse.png)")
     p.add_argument("--start", type=float, default=0.1, help="first snapshot [s] (default t0 = 0.1)")
     p.add_argument("--end", type=float, help="last snapshot [s] (default t*, the closest approach)")

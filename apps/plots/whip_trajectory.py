@@ -1,4 +1,4 @@
-"""Reading a `whip evaluate --trajectory` CSV, shared by the plot scripts.
+"""Reading a `whip evaluate --out` CSV, shared by the plot scripts.
 
 Columns: t, theta_j, phi_j, tau_j, elbow_{x,y,z}, hand_{x,y,z}, node{k}_{x,y,z},
 tip_{x,y,z}, target_{x,y,z}, q_1..q_n (every joint angle). Lines starting with '#' are skipped. CSVs written before the elbow and hand columns existed are read
@@ -36,8 +36,8 @@ def arm_points(theta, upper=UPPER, fore=FORE):
 
 
 class Trajectory:
-    """t (n), theta (n x arm), elbow, hand, tip (n x 3), nodes (n x N x 3), whip_length,
-    movement_end (the first sample with phi = phi_f)."""
+    """t (n), theta (n x arm), elbow, hand, tip (n x 3), tip_velocity (n x 3, or None when the CSV has no
+    tip_v columns), nodes (n x N x 3), whip_length, movement_end (the first sample with phi = phi_f)."""
 
     def __init__(self, path, upper=None, fore=None):
         with open(path) as f:
@@ -60,6 +60,7 @@ class Trajectory:
         self.movement_end = float(self.t[min(moving[-1] + 1, len(self.t) - 1)]) if moving.size else float(self.t[0])
         self.nodes = np.stack([xyz(f"node{k + 1}") for k in range(n_nodes)], axis=1)
         self.tip = xyz("tip")
+        self.tip_velocity = data[:, [col[f"tip_v{c}"] for c in "xyz"]] if "tip_vx" in col else None
         # The task's target and every joint angle q_i, where the CSV has them (whip evaluate writes both).
         self.target = xyz("target")[0] if "target_x" in col else None
         n_q = sum(1 for h in header if h.startswith("q_"))

@@ -192,7 +192,7 @@ void bind_task(py::module_& m) {
            "One movement: a Result with L_star [m] (closest tip-to-target distance), t_star [s], "
            "L_star_continuous, t_star_continuous, tip_at_min, ok, message, cause, failure_time, steps. With "
            "trajectory=True also `trajectory`: the motion sampled at trajectory_rate Hz, a Result mapping each "
-           "column of `whip evaluate --trajectory`'s CSV (t, theta_j, phi_j, tau_j, elbow_x, ..., tip_x, tip_vx, "
+           "column of `whip evaluate --out`'s CSV (t, theta_j, phi_j, tau_j, elbow_x, ..., tip_x, tip_vx, "
            "target_x, q_1, ...) to a numpy array (up to the failure when it fails).")
       .def("optimize", &optimize, py::arg("evaluations") = 600, py::arg("algorithm") = "direct-l",
            py::arg("seed") = 0u, py::arg("x0") = py::none(), py::arg("polish") = "", py::arg("polish_evaluations") = 0,

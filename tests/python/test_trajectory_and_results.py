@@ -1,4 +1,4 @@
-"""Task.evaluate(params, trajectory=True) against `whip evaluate --trajectory`'s
+"""Task.evaluate(params, trajectory=True) against `whip evaluate --out`'s
 CSV, and the result objects (whip.Result: mappings with a repr)."""
 import collections.abc
 import json
@@ -28,7 +28,7 @@ def test_trajectory_arrays_equal_the_csv(tmp_path, kind, extra):
     out = tmp_path / "trajectory.csv"
     ref = json.loads(subprocess.run([WHIP_EXE, "evaluate", "--task", kind, *extra,
                                      "--params=" + ",".join(f"{x:.17g}" for x in params),
-                                     "--trajectory", str(out), "--trajectory-rate", "50", "--json"],
+                                     "--out", str(out), "--sample-rate", "50", "--json"],
                                     check=True, capture_output=True, text=True).stdout)
     task = whip.Task(kind, duration=1.0 if extra else 3.0)
     e = task.evaluate(params, trajectory=True, trajectory_rate=50)
