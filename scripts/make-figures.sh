@@ -116,7 +116,17 @@ group_animate_frame() {  # animate_frame: whip animate --frame, fitted whip at t
   mkdir -p "$data/anim"
   "$whip" evaluate --task planar --whip fitted --params=-1.367,0.015,1.571,0.054,0.810 \
     --out "$data/anim/trajectory.csv" --sample-rate 200 >/dev/null
-  "$whip" animate "$data/anim/trajectory.csv" --out "$data/anim/movie.gif" --slow 2 --frame $fig/animate_frame.png >/dev/null
+  "$whip" animate "$data/anim/trajectory.csv" --out "$data/anim/movie.gif" --slow 2 --frame $fig/animate_frame.png \
+    --force >/dev/null
+}
+
+group_viewer() {  # viewer: whip animate --out FILE.html in headless Chromium at t*, fitted whip at table 7.5's optimum (seconds)
+  mkdir -p "$data/viewer"
+  "$whip" evaluate --task planar --whip fitted --params=-1.367,0.015,1.571,0.054,0.810 \
+    --out "$data/viewer/trajectory.csv" --sample-rate 200 >/dev/null
+  "$whip" animate "$data/viewer/trajectory.csv" --out "$data/viewer/movie.html" --force >/dev/null
+  chromium --headless --no-sandbox --user-data-dir="$data/viewer/profile" --window-size=1200,760 --hide-scrollbars \
+    --virtual-time-budget=2000 --screenshot="$PWD/$fig/viewer.png" "file://$PWD/$data/viewer/movie.html#t=star" 2>/dev/null
 }
 
 group_spatial() {  # spatial_motion_t{1,2,3}, spatial_arm_paths_t{1,2,3}: figures 8-4..8-9 at table 8.2 (seconds)

@@ -2,7 +2,7 @@
 # Fresh Debian 12 machine to the flagship result: installs what is missing,
 # builds, and runs the main job: the planar whip-targeting optimisation of the
 # fitted whip (thesis ch. 7), 600 DIRECT-L evaluations, with its live progress
-# line, result, convergence plot, a time-lapse and a movie (movie.gif) of the best movement.
+# line, result, convergence plot, a time-lapse, a movie (movie.gif) and the browser viewer (movie.html) of the best movement.
 # WHIP_OUT overrides the output folder (default out/fitted).
 # A rerun never loses the first run's results: the optimisation runs with
 # --resume, so a finished run with the same settings is replayed from its
@@ -29,5 +29,7 @@ params=$("$python" -c 'import json,sys; print(",".join(repr(x) for x in json.loa
 # the time-lapse titled with the exact L* and t* of evaluate.json (not the 200 Hz samples').
 "$python" apps/plots/plot_convergence.py "$out" --log --out "$out/convergence.png"
 "$python" apps/plots/plot_timelapse.py "$out/trajectory.csv" --result "$out/evaluate.json" --out "$out/timelapse.png"
-"$whip" animate "$out/trajectory.csv" --out "$out/movie.gif"
-echo "results in $out: evaluations.csv, best.json, evaluate.json, trajectory.csv, convergence.png, timelapse.png, movie.gif"
+"$whip" animate "$out/trajectory.csv" --out "$out/movie.gif" --force
+"$whip" animate "$out/trajectory.csv" --out "$out/movie.html" --force
+echo "results in $out: evaluations.csv, best.json, evaluate.json, trajectory.csv, convergence.png, timelapse.png, movie.gif,"
+echo "  movie.html (open it in a browser: play, scrub, orbit; #t=star opens at t*)"

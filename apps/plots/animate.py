@@ -65,13 +65,15 @@ def legend(ax, spatial):
                Line2D([], [], color="saddlebrown", lw=1.5, label="whip"),
                Line2D([], [], color="red", marker="x", lw=0, ms=8, mew=2, label="target"),
                Line2D([], [], color="blue", marker="o", lw=0, ms=3, label=f"tip trace (last {TRACE_S:g} s)")]
-    ax.legend(handles=handles, loc="upper left", fontsize=8, framealpha=0.8)
+    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=8, framealpha=0.8,
+              borderaxespad=0.0)
 
 
 class Scene:
     def __init__(self, traj, target, spatial):
         self.traj, self.target, self.spatial = traj, target, spatial
-        self.fig = plt.figure(figsize=(6.4, 4.8), dpi=80)
+        self.fig = plt.figure(figsize=(7.2, 4.8), dpi=80)
+        self.fig.subplots_adjust(left=0.1, right=0.72)
         pts = np.concatenate([traj.elbow, traj.hand, traj.nodes.reshape(-1, 3), traj.tip, target[None, :],
                               np.zeros((1, 3))])
         lo, hi = pts.min(axis=0), pts.max(axis=0)

@@ -1,6 +1,6 @@
 // The whip viewer's page script (apps/plots/viewer.html, filled in by whip_viewer.py).
 // State for scripts: window.whipViewer = {time, sample, tip, tStar, LStar, playing, speed, slowFactor,
-// webgl, seek(t), play(), pause()}. The 3-D view needs WebGL; without it the clock, the scrubber
+// webgl, seek(t), play(), pause()}; FILE.html#t=T (or #t=star) opens at time T (t*). The 3-D view needs WebGL; without it the clock, the scrubber
 // and the state still work, and the page says the view is off.
 (function () {
   "use strict";
@@ -222,7 +222,9 @@
   el("speed").addEventListener("change", function () { state.speed = +el("speed").value; });
   el("auto-slow").addEventListener("change", function () { state.autoSlow = el("auto-slow").checked; });
   el("title").textContent = data.title;
+  // FILE.html#t=1.2 opens at t = 1.2 s, FILE.html#t=star at t*.
+  var start = /[#&]t=([^&]+)/.exec(window.location.hash);
   state.clock = t[0];
-  show(0);
+  if (start) seek(start[1] === "star" ? data.t_star : +start[1]); else show(0);
   window.requestAnimationFrame(tick);
 })();
