@@ -47,6 +47,18 @@ install(CODE "
   file(CREATE_LINK ../studies \"\${_apps}/studies\" SYMBOLIC)")
 install(DIRECTORY apps/plots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/whip/plots FILES_MATCHING PATTERN "*.py" PATTERN "viewer.html" PATTERN "viewer.js")
 install(DIRECTORY data/presets data/thesis data/movements DESTINATION ${CMAKE_INSTALL_DATADIR}/whip/data)
+# whip(1), made by help2man from whip's own --help each time whip is linked (scripts/make-man.sh),
+# and the bash completion, which reads the installed whip's --help: `man whip`, `whip <TAB>`.
+find_program(WHIP_HELP2MAN help2man)
+if(NOT WHIP_HELP2MAN)
+  message(FATAL_ERROR "help2man not found: the man page needs Debian help2man (run scripts/install-deps.sh)")
+endif()
+add_custom_command(TARGET whip POST_BUILD
+                   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/scripts/make-man.sh $<TARGET_FILE:whip>
+                           ${CMAKE_CURRENT_BINARY_DIR}/share/man/man1/whip.1
+                   COMMENT "whip.1 (help2man)" VERBATIM)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/share/man/man1/whip.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES apps/cli/completion.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME whip)
 # The licence (BSD-3-Clause), the README, the changelog and the citation: share/doc/whip.
 install(FILES LICENSE README.md CHANGELOG.md CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR})
 # The docs and the examples (the C++ program with its CMakeLists.txt, the notebook): share/doc/whip.

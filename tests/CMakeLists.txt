@@ -104,6 +104,8 @@ if(TARGET whip)
   # MJCF import and `whip animate` (python3-matplotlib, python3-pil; ffmpeg optional).
   add_test(NAME cli_mjcf_animate
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_mjcf_animate.sh $<TARGET_FILE:whip> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  # "did you mean", conversion errors naming the type, errors pointing at the command's --help, old aliases.
+  add_test(NAME cli_suggestions COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_suggestions.py $<TARGET_FILE:whip>)
   # The browser viewer (`whip animate --out FILE.html`) in headless Chromium: the page's time and tip at t*
   # against the CSV, through JavaScript (Debian chromium, libjs-three: a missing one fails the configure).
   # Its twin loads a copy whose embedded samples were shifted by one step, and must fail.

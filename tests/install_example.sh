@@ -1,8 +1,9 @@
 #!/bin/sh
 # Installs the build tree to a temporary prefix, then configures, builds and
 # runs examples/ against it with find_package(whip CONFIG REQUIRED), and checks
-# that the installed whip executable, its plot scripts and the Python module
-# are where the package says (ctest install_example).
+# that the installed whip executable, its plot scripts, the Python module, the
+# man page (man whip) and the bash completion (whip <TAB>) are where the package
+# says and work (ctest install_example).
 #   install_example.sh CMAKE BUILD_DIR SOURCE_DIR PYTHON PYTHON_INSTALL_DIR [LDFLAGS]
 # (PYTHON '-': no module to check; LDFLAGS: the example's link flags, e.g. the sanitizers')
 set -eu
@@ -16,7 +17,8 @@ for f in include/whip/dynamics/aba.hpp include/whip/studies/task_study.hpp lib/c
          lib/cmake/whip/whipConfigVersion.cmake bin/whip share/whip/plots/plot_energy.py \
          share/whip/data/presets/fitted.json share/doc/whip/LICENSE share/doc/whip/README.md share/doc/whip/CHANGELOG.md \
          share/doc/whip/docs/python.md share/doc/whip/examples/whip_example.cpp \
-         share/doc/whip/examples/notebooks/whip_task.ipynb; do
+         share/doc/whip/examples/notebooks/whip_task.ipynb share/whip/plots/viewer.html share/whip/plots/viewer.js \
+         share/man/man1/whip.1 share/bash-completion/completions/whip; do
   test -e "$prefix/$f" || { echo "install_example: $prefix/$f is missing"; exit 1; }
 done
 # Nothing of the build machine leaks into the exported targets.
@@ -39,6 +41,21 @@ echo "$out" | grep -q "^L\* = 0.015216 m" || { echo "install_example: expected L
 cd "$tmp"
 "$prefix/bin/whip" modes --whip short --plot "$tmp/plots" > /dev/null
 test -s "$tmp/plots/modes.png" || { echo "install_example: whip modes --plot drew nothing"; exit 1; }
+
+# man whip: the installed page (help2man) names the commands and their options.
+MANPATH="$prefix/share/man" man whip 2>/dev/null > "$tmp/man.txt" || { echo "install_example: man whip failed"; exit 1; }
+for w in "whip optimize" "--evals" "whip animate" "FILE.html"; do
+  grep -q -- "$w" "$tmp/man.txt" || { echo "install_example: man whip does not mention '$w'"; exit 1; }
+done
+# whip <TAB>: the installed bash completion completes commands and a command's options.
+complete_words() {  # WORD... : what <TAB> after them offers, one line
+  PATH="$prefix/bin:$PATH" bash -c '. "$1"; shift; COMP_WORDS=("$@"); COMP_CWORD=$(($# - 1)); _whip; echo "${COMPREPLY[*]}"' \
+    - "$prefix/share/bash-completion/completions/whip" "$@"
+}
+[ "$(complete_words whip optim)" = "optimize" ] || { echo "install_example: whip optim<TAB>: '$(complete_words whip optim)'"; exit 1; }
+[ "$(complete_words whip optimize --ev)" = "--evals" ] ||
+  { echo "install_example: whip optimize --ev<TAB>: '$(complete_words whip optimize --ev)'"; exit 1; }
+complete_words whip an | grep -qx animate || { echo "install_example: whip an<TAB>: '$(complete_words whip an)'"; exit 1; }
 
 # The installed Python module.
 [ "$python" = "-" ] || PYTHONPATH="$prefix/$pydir" "$python" -c "import whip, sys; assert whip.__file__.startswith('$prefix'), whip.__file__; print('python:', whip.__file__)"

@@ -15,6 +15,7 @@
 
 #include "apps/cli/commands.hpp"
 #include "apps/cli/exit_codes.hpp"
+#include "apps/cli/parse_errors.hpp"
 #include "apps/cli/signals.hpp"
 #include "apps/cli/standard_output.hpp"
 #include "core/error.hpp"
@@ -82,7 +83,7 @@ int run_whip(int argc, char** argv) {
   whip::set_command_line(argc, argv);
   install_signal_handlers();  // apps/cli/signals.hpp
   try {
-    CLI::App app{"whip: a human arm holding a whip, modelled as a chain of point-mass pendula"};
+    CLI::App app{"whip: a human arm holding a whip, modelled as a chain of point-mass pendula", "whip"};
     app.set_version_flag("--version", version_text());
     app.require_subcommand(1);
     app.footer(std::string(exit_code_table) + "\nRun 'whip <command> --help' for a command's options.");
@@ -104,15 +105,14 @@ int run_whip(int argc, char** argv) {
                                               first, fmt::join(commands, ", ")));
     if (first.empty() || first[0] != '-') {
       if (std::find(commands.begin(), commands.end(), first) == commands.end())
-        return fail(exit_bad_input, fmt::format("command '{}' is unknown: expected one of {} (run 'whip --help')",
-                                                first, fmt::join(commands, ", ")));
+        return fail(exit_bad_input, unknown_command_message(first, commands));  // apps/cli/parse_errors.hpp
     }
 
     try {
       app.parse(argc, argv);  // the chosen subcommand's callback runs here
     } catch (const CLI::ParseError& e) {
       if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);  // --help, --version
-      return fail(exit_bad_input, std::string(e.what()) + " (run 'whip --help')");
+      return fail(exit_bad_input, parse_error_message(app, e, argc, argv));
     }
     return exit_ok;
   } catch (const whip::Interrupted& e) {
