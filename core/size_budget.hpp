@@ -1,7 +1,7 @@
 // The size budget (issue 23): what a run will need, computed and checked
 // before it starts, so that a huge or tiny number is refused with one line
 // naming the quantity and the limit (whip::InputError, exit 2), never a
-// bad_alloc, a wrapped integer or a crash. The limits (README.md, "Limits"):
+// bad_alloc, a wrapped integer or a crash. The limits (docs/cli.md, "Limits"):
 //   - whip nodes: 1 <= N <= max_whip_nodes, for the CLI and the model files alike;
 //   - model values (lengths, masses, springs, dampers, radii): at most max_model_value;
 //   - steps of one run (duration / dt): at most max_run_steps (about 40 min for

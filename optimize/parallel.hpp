@@ -11,7 +11,7 @@ namespace whip {
 // The number of hardware threads (at least 1).
 int hardware_threads();
 
-// The most worker threads one run starts (README.md, "Limits").
+// The most worker threads one run starts (docs/cli.md, "Limits").
 constexpr int max_worker_threads = 1024;
 // The threads a run of `work` independent items uses: `requested` (<= 0: all
 // hardware threads) clamped to 1 <= threads <= min(work, max_worker_threads),

@@ -120,6 +120,11 @@ group_animate_frame() {  # animate_frame: whip animate --frame, fitted whip at t
     --force >/dev/null
 }
 
+group_main_job() {  # main_job: the README's picture, the time-lapse of scripts/run-default.sh's result (about 1 min)
+  WHIP_OUT="$data/fitted" ./scripts/run-default.sh >/dev/null
+  cp "$data/fitted/timelapse.png" $fig/main_job.png
+}
+
 group_viewer() {  # viewer: whip animate --out FILE.html in headless Chromium at t*, fitted whip at table 7.5's optimum (seconds)
   mkdir -p "$data/viewer"
   "$whip" evaluate --task planar --whip fitted --params=-1.367,0.015,1.571,0.054,0.810 \

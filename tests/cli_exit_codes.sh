@@ -1,5 +1,5 @@
 #!/bin/sh
-# The exit-code table (README.md, apps/cli/exit_codes.hpp) at the command line, and
+# The exit-code table (docs/cli.md, apps/cli/exit_codes.hpp) at the command line, and
 # the provenance of result files. Run by ctest: cli_exit_codes.sh WHIP [mujoco]
 #   0 success, 2 bad input, 4 a write that fails during the run (a file-size
 #   limit, `ulimit -f`, makes writes fail with EFBIG as a full disk would, for

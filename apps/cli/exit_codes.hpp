@@ -1,4 +1,4 @@
-// The exit codes of the `whip` command: the one table (also in README.md and
+// The exit codes of the `whip` command: the one table (also in docs/cli.md and
 // `whip --help`). apps/main.cpp maps the library's errors (core/error.hpp) to
 // them in one place.
 #pragma once

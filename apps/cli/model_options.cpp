@@ -22,7 +22,7 @@ void add_model_options(CLI::App& app, ModelOptions& o) {
     add_number_option(app, name, out, help)->group(group);
   };
   text("--whip", o.preset, "NAME", "Whip preset: short, medium, long (table 7.1) or fitted (table 6.1)");
-  text("--model", o.model_file, "FILE", "Model file: JSON (see README.md) or MJCF (told apart by the content, docs/mjcf-import.md); not with --whip");
+  text("--model", o.model_file, "FILE", "Model file: JSON (see docs/models.md) or MJCF (told apart by the content, docs/mjcf-import.md); not with --whip");
   app.add_option_function<std::string>(
          "--arm-joints", [&o](const std::string& v) { o.arm_joints = parse_integer(v, "--arm-joints"); },
          "MJCF: the hinges before the whip (0, 2 or 4; default: those of bodies named like an arm)")
