@@ -38,7 +38,7 @@ SKIP = [
     (r"^srun ", "needs a Slurm cluster"),
     (r"venv --system-site-packages|whip-venv/bin/", "the pip install in a venv and its use (minutes; ctest "
      "python_pip_install runs it: tests/python/pip_install.sh)"),
-    (r"whip_bench ", "the kernel benchmark (minutes; README's Performance section)"),
+    (r"whip_bench ", "the kernel benchmark (minutes; docs/performance.md)"),
     (r"whip_tests ", "the Catch2 suite (ctest runs it)"),
     (r"scripts/results-(runs|polish)\.sh|scripts/results-collect\.py", "issue 16's result runs (hours)"),
     (r"--markdown docs/", "rewrites docs/results.md by design"),

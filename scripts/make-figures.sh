@@ -77,7 +77,7 @@ group_landscape_short() {  # landscape_short: table 7.4's grid, short whip, b = 
 group_landscape_sweep() {  # landscape_damping_sweep{,_view}: figure 7-13, four dampings (about 12 min)
   "$whip" landscape --whip short --ranges thesis --damping-sweep --threads "$threads" --quiet --force \
     --out "$data/landscape_sweep.csv" >/dev/null
-  "$py" $plots/plot_landscape.py "$data/landscape_sweep.csv" --out $fig/landscape_damping_sweep.png
+  "$py" $plots/plot_landscape.py "$data/landscape_sweep.csv" --style map --out $fig/landscape_damping_sweep.png
   "$py" $plots/plot_landscape.py "$data/landscape_sweep.csv" --style surface --thesis-view \
     --out $fig/landscape_damping_sweep_view.png
 }
@@ -137,8 +137,8 @@ group_viewer() {  # viewer: whip animate --out FILE.html in headless Chromium at
 group_spatial() {  # spatial_motion_t{1,2,3}, spatial_arm_paths_t{1,2,3}: figures 8-4..8-9 at table 8.2 (seconds)
   for t in 1 2 3; do
     "$whip" evaluate --task spatial --target-index $t --params thesis --out "$data/t$t.csv" --sample-rate 200 >/dev/null
-    "$py" $plots/plot_spatial.py "$data/t$t.csv" --target-index $t --dpi 80 --out $fig/spatial_motion_t$t.png
-    "$py" $plots/plot_spatial.py "$data/t$t.csv" --target-index $t --arm-paths --dpi 80 --out $fig/spatial_arm_paths_t$t.png
+    "$py" $plots/plot_spatial.py "$data/t$t.csv" --target-index $t --out $fig/spatial_motion_t$t.png
+    "$py" $plots/plot_spatial.py "$data/t$t.csv" --target-index $t --arm-paths --out $fig/spatial_arm_paths_t$t.png
   done
 }
 

@@ -22,7 +22,7 @@ task=(--task spatial --whip fitted --target-index "$target")
 params=$("$python" -c 'import json,sys; print(",".join(repr(x) for x in json.load(open(sys.argv[1]))["params"]))' "$out/best.json")
 "$whip" evaluate "${task[@]}" --params="$params" --out "$out/trajectory.csv" --sample-rate 200
 "$whip" evaluate "${task[@]}" --params thesis --out "$out/thesis_trajectory.csv" --sample-rate 200
-"$python" apps/plots/plot_convergence.py "$out" --out "$out/convergence.png"
+"$python" apps/plots/plot_convergence.py "$out" --log --out "$out/convergence.png"  # log L: the last 0.1 m matter
 for run in trajectory thesis_trajectory; do
   "$python" apps/plots/plot_spatial.py "$out/$run.csv" --target-index "$target" --out "$out/${run%trajectory}motion.png"
   "$python" apps/plots/plot_spatial.py "$out/$run.csv" --target-index "$target" --arm-paths --out "$out/${run%trajectory}arm_paths.png"

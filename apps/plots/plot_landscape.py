@@ -7,8 +7,8 @@
     whip landscape --whip short --ranges thesis --damping-sweep --out out/landscape_sweep.csv
     /usr/bin/python3 apps/plots/plot_landscape.py out/landscape_sweep.csv --out landscape_sweep.png
 
-The CSV has the columns damping,<param_a>,<param_b>,L,t_star,ok. One row of
-panels per damping value: a 3-D surface of L* over the two parameters and a
+The CSV has the columns damping,<param_a>,<param_b>,L,t_star,ok. One column of
+panels per damping value: a 3-D surface of L* over the two parameters above a
 top-down map with the grid's minimum marked (--style surface|map|both, default
 both; with one style the panels go two to a row). --view AZ,EL sets the
 surface camera in matplotlib's convention; --thesis-view uses the camera of
@@ -63,51 +63,58 @@ def main():
     p.add_argument("--thesis-view", action="store_true",
                    help="figure 7-13 (right)'s camera: MATLAB view(44.3242, 29.3597)")
     p.add_argument("--zmax", type=float, help="upper limit of the L* axis / colour scale")
-    p.add_argument("--dpi", type=int, default=120)
+    p.add_argument("--dpi", type=int, default=100)
     args = p.parse_args()
 
     name_a, name_b, grids = read(args.csv)
     az, el = (float(v) for v in args.view.split(","))
     if args.thesis_view:
         az, el = 44.3242 - 90.0, 29.3597  # MATLAB's azimuth is measured from -y, matplotlib's from +x
-    per = 2 if args.style == "both" else 1  # panels per damping value
-    cols = 2 if args.style == "both" or len(grids) > 1 else 1
-    rows = (len(grids) * per + cols - 1) // cols
-    fig = plt.figure(figsize=(6.2 * cols, 4.8 * rows))
+    # One column per damping value: the surface above its map (--style both), or one panel each, two to a row.
+    n = len(grids)
+    if args.style == "both":
+        rows, cols = 2, n
+    else:
+        cols = min(2, n)
+        rows = (n + cols - 1) // cols
+    fig = plt.figure(figsize=(5.2 * cols, 4.6 * rows))
     zmax = args.zmax or max(np.nanmax(Z) for _, _, Z in grids.values())
     zmin = min(np.nanmin(Z) for _, _, Z in grids.values())
     for r, (b, (A, B, Z)) in enumerate(grids.items()):
         BB, AA = np.meshgrid(B, A)
         k = np.nanargmin(Z)
         ka, kb = np.unravel_index(k, Z.shape)
-        label = (f"b = {b} N m s/rad: {Z.shape[0]} x {Z.shape[1]} = {Z.size} points\n"
-                 f"min L* {Z[ka, kb]:.4f} m at ({A[ka]:.3f}, {B[kb]:.3f})")
-        c = r * per + 1
+        label = f"b = {b} N m s/rad\nmin L* {Z[ka, kb]:.4f} m at ({A[ka]:.3f}, {B[kb]:.3f})"
+        surface_at, map_at = (r + 1, r + 1 + n) if args.style == "both" else (r + 1, r + 1)
         if args.style in ("surface", "both"):
-            ax = fig.add_subplot(rows, cols, c, projection="3d")
+            ax = fig.add_subplot(rows, cols, surface_at, projection="3d")
             ax.plot_surface(AA, BB, np.minimum(Z, zmax), cmap="viridis", vmin=zmin, vmax=zmax, linewidth=0,
                             antialiased=True, rstride=1, cstride=1)
-            ax.set_xlabel(PRETTY.get(name_a, name_a))
-            ax.set_ylabel(PRETTY.get(name_b, name_b))
-            ax.set_zlabel(r"$L^*$ [m]")
-            for axis in (ax.xaxis, ax.yaxis, ax.zaxis):  # four small ticks per axis: the labels collided
+            ax.set_xlabel(PRETTY.get(name_a, name_a), fontsize=10)
+            ax.set_ylabel(PRETTY.get(name_b, name_b), fontsize=10)
+            ax.set_zlabel(r"$L^*$ [m]", fontsize=10)
+            for axis in (ax.xaxis, ax.yaxis, ax.zaxis):  # four ticks per axis: the labels collided
                 axis.set_major_locator(MaxNLocator(4))
-                axis.set_tick_params(labelsize=7, pad=1)
+                axis.set_tick_params(labelsize=9, pad=1)
             ax.set_zlim(zmin, zmax)
             ax.view_init(elev=el, azim=az)
-            ax.set_title(label, fontsize=8)
-            c += 1
+            ax.set_title(label, fontsize=11)
         if args.style in ("map", "both"):
-            ax = fig.add_subplot(rows, cols, c)
+            ax = fig.add_subplot(rows, cols, map_at)
             # The same axes as the surface: the first parameter across, the second up.
             im = ax.pcolormesh(A, B, Z.T, shading="nearest", cmap="viridis", vmin=zmin, vmax=zmax)
             ax.plot(A[ka], B[kb], "r*", ms=12, label=f"grid minimum {Z[ka, kb]:.4f} m")
-            ax.set_xlabel(PRETTY.get(name_a, name_a))
-            ax.set_ylabel(PRETTY.get(name_b, name_b))
-            ax.legend(fontsize=8, loc="upper right")
+            ax.set_xlabel(PRETTY.get(name_a, name_a), fontsize=10)
+            ax.set_ylabel(PRETTY.get(name_b, name_b), fontsize=10)
+            ax.tick_params(labelsize=9)
+            ax.legend(fontsize=9, loc="upper right")
             fig.colorbar(im, ax=ax, label=r"$L^*$ [m]")
             if args.style == "map":
-                ax.set_title(label, fontsize=8)
+                ax.set_title(label, fontsize=11)
+    first = next(iter(grids.values()))[2]
+    fig.suptitle(f"L* over {name_a} x {name_b}: {first.shape[0]} x {first.shape[1]} = {first.size} points per "
+                 f"damping b" + ("" if args.style == "map" else f"; surface camera azimuth {az:.0f}, elevation "
+                                 f"{el:.0f} deg"), fontsize=12)
     fig.tight_layout()
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)  # out/... need not exist
     fig.savefig(args.out, dpi=args.dpi)

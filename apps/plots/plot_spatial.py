@@ -32,38 +32,54 @@ from whip_trajectory import (Trajectory, closest_approach, load_result, run_desc
                              snapshot_indices, target_point)
 
 PLANES = [("xz", 0, 2), ("xy", 0, 1), ("yz", 1, 2)]
+THESIS_VIEW = "44.353,7.4481"  # figures 8-4 to 8-6's camera [deg]
 
 
 def same_limits(ax3, flat, points):
-    """One cube around `points` for the 3-D panel, its squares for the projections."""
+    """One cube around `points` for the 3-D panel. Each projection fills its square panel: when one of
+    its coordinates spans under 2/3 of the other (yz: the motion is mostly in x), that one is drawn
+    stretched by a round factor, and the panel's title says so."""
     lo, hi = points.min(axis=0), points.max(axis=0)
     centre, half = (lo + hi) / 2, max(hi - lo) / 2 * 1.05
     for set_lim, c in zip((ax3.set_xlim, ax3.set_ylim, ax3.set_zlim), centre):
         set_lim(c - half, c + half)
     ax3.set_box_aspect((1, 1, 1))
     for ax, i, j in flat:
-        ax.set_xlim(centre[i] - half, centre[i] + half)
-        ax.set_ylim(centre[j] - half, centre[j] + half)
+        span = np.maximum(hi - lo, 1e-9)
+        h = max(span[i], span[j]) / 2 * 1.08
+        stretch = max(span[i], span[j]) / min(span[i], span[j])
+        stretch = float(np.floor(stretch * 2) / 2) if stretch >= 1.5 else 1.0  # a round factor: 2, 2.5, 3, ...
+        hi_, hj = (h / stretch, h) if span[i] < span[j] else (h, h / stretch)
+        ax.set_xlim(centre[i] - hi_, centre[i] + hi_)
+        ax.set_ylim(centre[j] - hj, centre[j] + hj)
+        ax.set_aspect(hi_ / hj, adjustable="box")
+        if stretch > 1.0:
+            name = "xyz"[i] if span[i] < span[j] else "xyz"[j]
+            ax.set_title(f"{ax.get_title()} ({name} stretched {stretch:g}x)", fontsize=12)
 
 
-def panels(view):
+def panels(view, thesis_view):
     fig = plt.figure(figsize=(11, 10))
     ax3 = fig.add_subplot(2, 2, 1, projection="3d")
     ax3.view_init(elev=view[1], azim=view[0])
-    # Four ticks per 3-D axis, small, and the labels pushed clear of them (they collided).
+    # Four ticks per 3-D axis and the labels pushed clear of them (they collided). The z label is not
+    # rotated with the view: at the thesis's camera matplotlib turned it upside down ("[ɯ] z").
+    ax3.zaxis.set_rotate_label(False)
     for axis, name in ((ax3.xaxis, "x"), (ax3.yaxis, "y"), (ax3.zaxis, "z")):
         axis.set_major_locator(MaxNLocator(4))
-        axis.set_tick_params(labelsize=7, pad=1)
-        axis.set_label_text(f"{name} [m]")
-        axis.labelpad = 6
-    ax3.set_title(f"3-D view (azimuth {view[0]:g}, elevation {view[1]:g} deg)", fontsize=9)
+        axis.set_tick_params(labelsize=10, pad=2)
+        axis.set_label_text(f"{name} [m]", fontsize=11)
+        axis.labelpad = 10
+    ax3.zaxis.label.set_rotation(90)
+    camera = "the thesis's camera" if thesis_view else f"camera azimuth {view[0]:.0f}, elevation {view[1]:.0f} deg"
+    ax3.set_title(f"3-D view ({camera})", fontsize=12)
     flat = []
     for n, (name, i, j) in enumerate(PLANES):
         ax = fig.add_subplot(2, 2, n + 2)
-        ax.set_aspect("equal")
-        ax.set_xlabel(f"{name[0]} [m]")
-        ax.set_ylabel(f"{name[1]} [m]")
-        ax.set_title(f"{name}-plane view", fontsize=9)
+        ax.set_xlabel(f"{name[0]} [m]", fontsize=11)
+        ax.set_ylabel(f"{name[1]} [m]", fontsize=11)
+        ax.tick_params(labelsize=10)
+        ax.set_title(f"{name}-plane view", fontsize=12)
         ax.grid(alpha=0.3)
         flat.append((ax, i, j))
     return fig, ax3, flat
@@ -85,11 +101,11 @@ def main():
     p.add_argument("--start", type=float, default=0.1, help="first snapshot [s] (default t0 = 0.1)")
     p.add_argument("--end", type=float, help="last snapshot [s] (default t*; --arm-paths: max(t0 + D, t*))")
     p.add_argument("--count", type=int, default=12, help="number of snapshots (default 12)")
-    p.add_argument("--view", default="44.353,7.4481", help="3-D camera AZIMUTH,ELEVATION [deg]")
+    p.add_argument("--view", default=THESIS_VIEW, help="3-D camera AZIMUTH,ELEVATION [deg] (default: the thesis's)")
     p.add_argument("--arm-paths", action="store_true", help="figures 8-7 to 8-9: elbow and hand paths")
     p.add_argument("--result", help="JSON of `whip evaluate --json` (or best.json): the title's exact L* and t*")
     p.add_argument("--title", default=None, help="title (default: task, target and L*; never a file path)")
-    p.add_argument("--dpi", type=int, default=110)
+    p.add_argument("--dpi", type=int, default=130)
     args = p.parse_args()
 
     traj = Trajectory(args.trajectory)
@@ -99,7 +115,7 @@ def main():
     target = target_point(traj, args.target, args.target_index)
     k_star, L_sampled = closest_approach(traj, target)
     t = traj.t
-    fig, ax3, flat = panels(view)
+    fig, ax3, flat = panels(view, args.view == THESIS_VIEW)
     extent = [np.zeros((1, 3))]
     if args.arm_paths:
         end = args.end if args.end is not None else max(traj.movement_end, t[k_star])
@@ -126,7 +142,7 @@ def main():
         extent.append(target[None, :])
         what = f"{len(ks)} snapshots {t[ks[0]]:.2f} to {t[ks[-1]]:.2f} s"
     same_limits(ax3, flat, np.vstack(extent))
-    flat[0][0].legend(loc="lower left", fontsize=8)
+    flat[0][0].legend(loc="lower left", fontsize=10)
     rate = (len(t) - 1) / (t[-1] - t[0]) if len(t) > 1 and t[-1] > t[0] else 0.0
     if args.result:
         r = load_result(args.result)
@@ -134,7 +150,7 @@ def main():
     else:
         best = (f"spatial task, target {args.target_index or 1}: L* = {L_sampled:.4f} m at t* = {t[k_star]:.3f} s "
                 f"(sampled at {rate:.0f} Hz)")
-    fig.suptitle(args.title or f"{best}\n{what}", fontsize=10)
+    fig.suptitle(args.title or f"{best}\n{what}", fontsize=13)
     fig.tight_layout()
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)  # out/... need not exist
     fig.savefig(args.out, dpi=args.dpi)
