@@ -25,6 +25,7 @@ struct EvaluateOptions {
   std::string params;
   std::string trajectory;
   double trajectory_rate = 100.0;
+  bool old_names = false;  // --trajectory or --trajectory-rate given: errors name the options as typed
   bool json = false;
   bool quiet = false;
 };
@@ -97,7 +98,9 @@ void run_evaluate(const EvaluateOptions& o) {
   const ResolvedTask r = with_flags(task_flag_names(), [&] { return studies::make_task(setup); });
   const WhipTask& task = *r.task;
   const TaskParams tp = task_params(o.params, task, o.task);
-  const studies::TaskRun run = with_flags(task_flag_names(), [&] {
+  FlagNames flags = task_flag_names();
+  if (o.old_names) flags.insert(flags.begin(), {{"trajectory file", "--trajectory"}, {"trajectory rate", "--trajectory-rate"}});
+  const studies::TaskRun run = with_flags(flags, [&] {
     return studies::evaluate_task(task, tp.params, o.trajectory, o.trajectory_rate);
   });
   const TaskEvaluation& e = run.evaluation;
@@ -124,8 +127,9 @@ void register_evaluate(CLI::App& app) {
       ->required();
   sub->add_option("--out", o->trajectory, "Write the trajectory CSV here (for `whip animate`)")->type_name("FILE.csv");
   sub->add_option("--sample-rate", o->trajectory_rate, "Trajectory samples per second [Hz] (default 100)");
-  sub->add_option("--trajectory", o->trajectory)->group("");  // the old name of --out, hidden, until 0.3.0
-  sub->add_option("--trajectory-rate", o->trajectory_rate)->group("");  // the old --sample-rate, hidden, until 0.3.0
+  // The old names of --out and --sample-rate, hidden, until 0.3.0 (CHANGELOG.md).
+  sub->add_option("--trajectory", o->trajectory)->group("")->each([o](const std::string&) { o->old_names = true; });
+  sub->add_option("--trajectory-rate", o->trajectory_rate)->group("")->each([o](const std::string&) { o->old_names = true; });
   add_json_flag(*sub, o->json, "{L_star, t_star, tip_at_min, ...}");
   add_quiet_flag(*sub, o->quiet);
   sub->callback([o] { run_evaluate(*o); });
