@@ -51,6 +51,24 @@ frames=$("$python" -c 'import sys; from PIL import Image; print(Image.open(sys.a
 "$whip" animate "$dir/traj.csv" --out "$dir/slowed.gif" --fps 10 --slow 2 >/dev/null || fail "animate slowed gif"
 slowed=$("$python" -c 'import sys; from PIL import Image; print(Image.open(sys.argv[1]).n_frames)' "$dir/slowed.gif")
 [ "$slowed" -gt 30 ] || fail "slowed GIF frames $slowed, expected more than the steady 30"
+# The frame schedule (apps/plots/animate.py): the t* sample is shown exactly, steady or slowed, and the
+# steady schedule has duration x slow x fps frames.
+PYTHONPATH="$data/../../apps/plots" "$python" - "$dir/traj.csv" <<'EOF' || fail "frame schedule"
+import sys
+import numpy as np
+from animate import frame_schedule
+from whip_trajectory import Trajectory, closest_approach, target_point
+from whip_viewer import tip_speed
+traj = Trajectory(sys.argv[1])
+k_star = closest_approach(traj, target_point(traj))[0]
+v = tip_speed(traj)
+steady, f1 = frame_schedule(traj.t, v, 2, 10, None, k_star)
+slowed, f2 = frame_schedule(traj.t, v, 2, 10, 0.05, k_star)
+assert k_star in steady and k_star in slowed, (k_star, steady, slowed)
+assert len(steady) == 30 and np.all(f1 == 1), (len(steady), f1.max())
+assert len(slowed) > 30 and f2.max() > 1.5, (len(slowed), f2.max())
+print(f"frame schedule: t* sample {k_star} shown; slowed up to {2 * f2.max():.0f}x in {len(slowed)} frames")
+EOF
 "$whip" animate "$dir/traj.csv" --out "$dir/movie.gif" --fps 10 >/dev/null 2>"$dir/err"
 [ $? -eq 2 ] && grep -q "already exists: expected --force" "$dir/err" || fail "existing --out: '$(cat "$dir/err")'"
 "$whip" animate "$dir/traj.csv" --out "$dir/movie.gif" --fps 10 --slow 2 --steady --force >/dev/null || fail "--force"

@@ -71,6 +71,10 @@
     controls.target.copy(c);
     controls.update();
     scene.add(new THREE.AxesHelper(radius * 0.15));
+    var floor = new THREE.GridHelper(2 * radius, 20, 0xbbbbbb, 0xdddddd);  // the x-y plane under everything
+    floor.rotation.x = Math.PI / 2;
+    floor.position.set(centre[0], centre[1], lo[2]);
+    scene.add(floor);
 
     var sphere = function (r, colour) {
       var m = new THREE.Mesh(new THREE.SphereBufferGeometry(r, 16, 12), new THREE.MeshPhongMaterial({ color: colour }));
