@@ -4,6 +4,8 @@
 # (CMakeLists.txt), installed by cmake --install as share/man/man1/whip.1.
 #   scripts/make-man.sh WHIP OUT.1
 set -eu
+# A sanitizer build's whip runs here too: its leak report at exit (third-party, scripts/lsan.supp) is not the page's business.
+export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
 whip=$1
 out=$2
 include=$(mktemp)
