@@ -73,7 +73,7 @@ def main():
     # One column per damping value: the surface above its map (--style both), or one panel each, two to a row.
     n = len(grids)
     if args.style == "both":
-        rows, cols = 2, n
+        rows, cols = (1, 2) if n == 1 else (2, n)
     else:
         cols = min(2, n)
         rows = (n + cols - 1) // cols
@@ -112,7 +112,7 @@ def main():
             if args.style == "map":
                 ax.set_title(label, fontsize=11)
     first = next(iter(grids.values()))[2]
-    fig.suptitle(f"L* over {name_a} x {name_b}: {first.shape[0]} x {first.shape[1]} = {first.size} points per "
+    fig.suptitle(f"L* over {name_a}, {name_b}: {first.shape[0]} x {first.shape[1]} = {first.size} points per "
                  f"damping b" + ("" if args.style == "map" else f"; surface camera azimuth {az:.0f}, elevation "
                                  f"{el:.0f} deg"), fontsize=12)
     fig.tight_layout()
