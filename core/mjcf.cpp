@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include <fmt/format.h>
+#include <tinyxml2.h>
 
 #include "core/error.hpp"
 
@@ -194,7 +195,20 @@ std::vector<MjcfBody> mjcf_bodies(const Model& model) {
 std::string write_mjcf(const Model& model, const MjcfOptions& options) {
   check_exportable(model);
   options.validate();
-  return Writer(model, options).document();
+  std::string xml = Writer(model, options).document();
+  // The reader (tinyxml2, also in mjcf_import) refuses elements nested deeper than its limit: a file this
+  // program writes must read back (mujoco > worldbody > the body chain > its joint, geom and site elements).
+  int depth = 0, deepest = 0;
+  for (std::size_t i = 0; i < xml.size(); ++i) {
+    if (xml.compare(i, 6, "<body ") == 0) deepest = std::max(deepest, ++depth);
+    if (xml.compare(i, 7, "</body>") == 0) depth -= 1;
+  }
+  if (deepest + 3 >= TINYXML2_MAX_ELEMENT_DEPTH)
+    throw InputError(fmt::format("the model's MJCF nests {} bodies: expected at most {} (the XML reader's depth limit "
+                                 "{}, so that the file reads back; a planar whip on a fixed pivot of at most {} nodes)",
+                                 deepest, TINYXML2_MAX_ELEMENT_DEPTH - 4,
+                                 TINYXML2_MAX_ELEMENT_DEPTH, TINYXML2_MAX_ELEMENT_DEPTH - 4));
+  return xml;
 }
 
 }  // namespace whip

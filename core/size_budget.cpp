@@ -41,6 +41,14 @@ std::int64_t checked_intervals(double span, double step, const std::string& quan
   return static_cast<std::int64_t>(count);
 }
 
+std::int64_t checked_samples(double duration, double rate, const std::string& quantity, std::int64_t limit) {
+  const double count = std::floor(duration * rate + 1e-9);
+  if (!(count >= 0.0) || !(count <= static_cast<double>(limit)))
+    throw InputError(fmt::format("{} = {:g} s x {:g} Hz = {:g}: expected at most {} (the size budget)", quantity,
+                                 duration, rate, duration * rate, limit));
+  return static_cast<std::int64_t>(count);
+}
+
 std::int64_t checked_product(std::int64_t a, std::int64_t b, const std::string& quantity) {
   std::int64_t out = 0;
   if (a < 0 || b < 0 || __builtin_mul_overflow(a, b, &out))

@@ -59,6 +59,8 @@ int checked_node_count(const std::string& text, const std::string& what);
 // `quantity` ("steps (duration / dt)") with span and step unless the count is
 // finite and at most `limit`.
 std::int64_t checked_intervals(double span, double step, const std::string& quantity, std::int64_t limit);
+// The same for samples at `rate` per second over `duration`: the message names the rate.
+std::int64_t checked_samples(double duration, double rate, const std::string& quantity, std::int64_t limit);
 
 // a * b without overflow, or InputError naming `quantity`.
 std::int64_t checked_product(std::int64_t a, std::int64_t b, const std::string& quantity);

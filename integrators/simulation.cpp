@@ -99,7 +99,7 @@ SimulationResult Simulator::run(const VectorRef& q0, const VectorRef& qd0, const
   check_initial(q0, "configuration q");
   check_initial(qd0, "velocity qd");
   check_step_budget(*integrator_, opt.duration);  // the size budget (core/size_budget.hpp), before any allocation
-  check_memory(checked_intervals(opt.duration, 1.0 / opt.sample_rate, "samples (duration / sample period)", max_samples) + 2,
+  check_memory(checked_samples(opt.duration, opt.sample_rate, "samples (duration x sample rate)", max_samples) + 2,
                8 + model_->nq + model_->nv, sizeof(double), "the trajectory");
   const auto start = std::chrono::steady_clock::now();
   const Model& model = *model_;

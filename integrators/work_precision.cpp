@@ -8,6 +8,7 @@
 
 #include "core/builders.hpp"
 #include "core/error.hpp"
+#include "core/size_budget.hpp"
 #include "dynamics/energy.hpp"
 #include "dynamics/kinematics.hpp"
 #include "integrators/run_loop.hpp"
@@ -17,7 +18,8 @@ namespace whip {
 
 void WorkPrecisionCase::validate() const {
   if (nodes < 1) throw InputError(fmt::format("nodes = {}: expected an integer >= 1", nodes));
-  if (!std::isfinite(angle)) throw InputError(fmt::format("angle = {}: expected a finite number", angle));
+  if (!(std::abs(angle) <= max_state_value))
+    throw InputError(fmt::format("angle = {}: expected a finite angle |A| <= {:g} rad", angle, max_state_value));
   if (!(duration > 0.0) || !std::isfinite(duration))
     throw InputError(fmt::format("duration = {}: expected a finite number > 0", duration));
   if (!(sample_rate > 0.0) || !std::isfinite(sample_rate))

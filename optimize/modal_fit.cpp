@@ -10,7 +10,10 @@
 #include <unsupported/Eigen/NonLinearOptimization>
 #include <unsupported/Eigen/NumericalDiff>
 
+#include <fmt/format.h>
+
 #include "core/error.hpp"
+#include "core/size_budget.hpp"
 #include "dynamics/linearization.hpp"
 
 namespace whip {
@@ -68,6 +71,15 @@ void ModalFitTarget::validate() const {
   check_positive(total_length, "total length");
   check_positive(total_mass, "total mass");
   check_positive(gravity, "gravity");
+  // A whip's lowest mode: the measured values of a physical whip, and model values each node can hold.
+  const auto at_most = [](double x, double limit, const char* what, const char* unit) {
+    if (!(x <= limit))
+      throw InputError(fmt::format("{} {}: expected at most {:g} {} (a measured whip's)", what, x, limit, unit));
+  };
+  at_most(frequency_hz, 1e3, "frequency", "Hz");
+  at_most(decay_time_s, 1e6, "decay time", "s");
+  at_most(total_length, max_model_value, "total length", "m");
+  at_most(total_mass, max_model_value, "total mass", "kg");
 }
 
 bool lowest_mode(const WhipSpec& whip, double gravity, double& frequency_hz, double& decay_time_s) {

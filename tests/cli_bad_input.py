@@ -233,6 +233,42 @@ case("resume without out", ["optimize", "--task", "planar", "--whip", "fitted", 
      "--resume without --out")
 case("polish-evals without polish", ["optimize", "--task", "planar", "--whip", "fitted", "--evals", "3",
                                      "--polish-evals", "10"], "--polish-evals 10 without --polish")
+# ---- issue 33, round 3: outputs that are not regular files, options with no effect, sizes that do not read back ----
+case("simulate --out /dev/full", ["simulate", *SHORT, "--duration", "0.01", "--out", "/dev/full"],
+     "'/dev/full' is a character device")
+case("simulate --out a FIFO", ["simulate", *SHORT, "--duration", "0.01", "--out", "fifo"], "'fifo' is a FIFO")
+case("evaluate --out a folder", [*PLANAR, "--duration", "0.3", "--out", "."], "is a folder")
+case("landscape --out in a missing folder", ["landscape", "--task", "planar", "--whip", "short", "--duration", "0.3",
+     "--around=-1.367,0.015,1.571,0.054,0.810", "--vary", "phi_1f,D", "--half-width", "0.01", "--out", "nodir/l.csv"],
+     "its folder 'nodir' does not exist", outputs=["nodir"])
+case("target-index on the planar task", [*PLANAR, "--target-index", "2"], "--target-index 2 with --task planar")
+case("rtol without CVODE", [*PLANAR, "--rtol", "1e-9"], "--rtol with --integrator semi-implicit-euler")
+case("start without amplitude", ["simulate", *SHORT, "--duration", "0.1", "--start", "0.5"],
+     "--start without --amplitude")
+case("landscape threshold nan", ["landscape", "--task", "planar", "--whip", "short", "--from", "regular",
+     "--threshold", "nan"], "--threshold 'nan'")
+case("landscape threshold without --from", ["landscape", "--task", "planar", "--whip", "short", "--ranges", "thesis",
+     "--threshold", "0.1"], "--threshold without --from")
+case("dampings empty", ["landscape", "--task", "planar", "--whip", "short", "--ranges", "thesis", "--dampings", ""],
+     "--dampings: an empty value")
+case("dampings repeated", ["modes", "--whip", "short", "--dampings", "0.001,0.001"], "--dampings repeats 0.001")
+case("node counts repeated", ["energy", "--method", "release", "--node-counts", "1,1", "--duration", "0.1"],
+     "--node-counts repeats 1")
+case("rtols without a CVODE scheme", ["integrators", "--integrators", "rk4", "--rtols", "0"], "--rtols with")
+case("version extra", ["--version", "extra"], "--version with 'extra'")
+case("length subnormal", ["info", "--nodes", "3", "--length", "4.9e-324", "--mass", "0.1"], "--length 4.9e-324")
+case("simulate angle 1e308", ["simulate", *SHORT, "--duration", "0.1", "--angle", "1e308"], "--angle 1e+308")
+case("evaluate params 1e308", ["evaluate", "--task", "planar", "--whip", "fitted", "--params=1e308,0,0,0,0.8"],
+     "phi_1i = 1e+308")
+case("export-mjcf 97 nodes (not readable back)", ["export-mjcf", "--nodes", "97", "--length", "0.01", "--mass",
+     "0.01", "--out", "m.xml"], "nests 97 bodies: expected at most 96", outputs=["m.xml"])
+case("a 60,000-number list is cut", ["landscape", "--task", "planar", "--whip", "short",
+     "--around=-1.367,0.015,1.571,0.054,0.810", "--vary", ",".join(["1"] * 60000)], "characters cut")
+case("crosscheck task option without --task", ["crosscheck", "--whip", "short", "--movement", "two"],
+     "--movement without --task")
+case("fit frequency 1e308", ["fit", "--frequency", "1e308", "--decay-time", "2", "--total-length", "1",
+     "--total-mass", "0.1", "--nodes", "3"], "--frequency 1e+308")
+
 
 def run_case(root, name, args, code, text, outputs, budget):
     folder = tempfile.mkdtemp(dir=root)
@@ -240,6 +276,7 @@ def run_case(root, name, args, code, text, outputs, budget):
         with open(os.path.join(folder, file_name), "wb") as f:
             f.write(data)
     open(os.path.join(folder, "regular"), "w").close()
+    os.mkfifo(os.path.join(folder, "fifo"))
     start = time.monotonic()
     try:
         p = subprocess.run([WHIP, *args], cwd=folder, capture_output=True, timeout=60)
@@ -252,13 +289,16 @@ def run_case(root, name, args, code, text, outputs, budget):
         problems.append(f"exit {p.returncode}, expected {code}")
     if len(lines) != 1 or not lines[0].startswith("whip: error:"):
         problems.append(f"expected one 'whip: error:' line, got {len(lines)}: {lines[:3]}")
+    elif len(lines[0]) > 300:
+        problems.append(f"an error line of {len(lines[0])} characters: expected at most 300")
     elif text not in lines[0]:
         problems.append(f"the error line does not name '{text}': {lines[0]}")
     for out in outputs:
         if os.path.lexists(os.path.join(folder, out)):
             problems.append(f"output '{out}' left behind")
     shutil.rmtree(folder)
-    return [f"{name} (whip {' '.join(args)}): {p}" for p in problems], elapsed
+    shown = " ".join(a if len(a) < 80 else a[:40] + "..." for a in args)
+    return [f"{name} (whip {shown}): {p}" for p in problems], elapsed
 
 
 def main():

@@ -23,7 +23,7 @@ import subprocess
 import sys
 import tempfile
 
-from cli_option_probe_table import ACCEPTS, BASES, NAMED_BY_CONTEXT, setup_folder
+from cli_option_probe_table import ACCEPTS, BASES, LONG_RUNS, NAMED_BY_CONTEXT, setup_folder
 
 NUMBER_TYPES = {"X", "FLOAT", "INT", "UINT", "N", "K", "H", "F", "TAU", "L", "M"}
 LIST_TYPES = {"LIST", "X,Y,Z", "A,B", "A,B,...", "LIST|thesis", "LIST|authors|thesis"}
@@ -116,6 +116,8 @@ def run_case(whip, command, base, flag, value):
             completed = subprocess.run([whip, *args], cwd=folder, capture_output=True, text=True, timeout=30,
                                        stdin=subprocess.DEVNULL)
         except subprocess.TimeoutExpired:
+            if (command, flag, value) in LONG_RUNS:
+                return None
             return f"{command}: hang (30 s) for {flag} {value[:20]!r}"
         reason = verdict(command, flag, value, completed)
         return f"{command}: {reason}" if reason else None

@@ -10,7 +10,7 @@ PLANAR = ["--task", "planar", "--whip", "short", "--duration", "0.3"]
 BASES = {
     "info": ["info", "--whip", "short"],
     "forward": ["forward", "--whip", "short", "--q", "0.1,0.2,0,0,0,0,0,0,0,0", "--qd", "0,0,0,0,0,0,0,0,0,0"],
-    "evaluate": ["evaluate", *PLANAR, PARAMS, "--trajectory", "t.csv"],
+    "evaluate": ["evaluate", *PLANAR, PARAMS, "--out", "t.csv"],
     "optimize": ["optimize", *PLANAR, "--evals", "3", "--out", "o"],
     "simulate": ["simulate", "--whip", "short", "--duration", "0.02", "--out", "s.csv"],
     "energy": ["energy", "--method", "release", "--node-counts", "2", "--duration", "0.02", "--out", "e"],
@@ -23,7 +23,7 @@ BASES = {
                            "--evals", "3", "--seeds", "1", "--threads", "1", "--out", "c"],
     "modes": ["modes", "--whip", "short"],
     "fit": ["fit", "--frequency", "1.5", "--decay-time", "2", "--total-length", "1", "--total-mass", "0.1", "--nodes", "3"],
-    "spectrum": ["spectrum", "--whip", "short", "--duration", "0.5", "--sample-rate", "200", "--segment-start", "0.1", "--segment-end", "0.4", "--pad-to", "1024"],
+    "spectrum": ["spectrum", "--whip", "short", "--duration", "0.5", "--sample-rate", "200", "--segment-start", "0.1", "--segment-end", "0.4", "--pad-to", "1024", "--start", "0.05", "--width", "0.05"],
     "decay-fit": ["decay-fit", "--duration", "0.5"],
     "export-mjcf": ["export-mjcf", "--whip", "short", "--out", "m.xml"],
     "crosscheck": ["crosscheck", "--whip", "short", "--states", "2", "--repeats", "1",
@@ -66,11 +66,15 @@ for command in ["crosscheck"]:
 for command in ["optimize", "energy", "compare-optimizers", "sweep", "sensitivity"]:
     for value in ["nodir/x", "."]:
         ACCEPTS.add((command, "--out", value))
+# An energy tolerance so large that the check never fires is the check off, as 0 is.
+ACCEPTS.add(("*", "--energy-tolerance", "1e308"))
 # Thresholds and limits where "no limit" is meaningful.
 for flag in ["--max-cond", "--tolerance", "--tip-tolerance"]:
     ACCEPTS.add(("*", flag, "1e308"))
-ACCEPTS.add(("landscape", "--threshold", "1e308"))
 ACCEPTS.add(("results", "--tolerance", "1e308"))
 
 # Errors whose line names the setting in words rather than by its flag (checked by eye, listed here).
 NAMED_BY_CONTEXT = set()
+
+# Meaningful values that make a long run (the probe's 30 s): a half-width clipped to the whole bounds.
+LONG_RUNS = {("landscape", "--half-width", "1e308")}

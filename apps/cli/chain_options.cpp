@@ -27,6 +27,8 @@ ChainValues chain_values(const ModelOptions& o, const std::string& command) {
   refuse(o.node_joint.has_value(), "--node-joint", command);
   refuse(o.arm && *o.arm != "none", "--arm", command);
   refuse(o.node_radius && *o.node_radius != 0.0, "--node-radius", command);
+  refuse(o.taper.has_value(), "--taper", command);
+  refuse(o.taper_stiffness.has_value(), "--taper-stiffness", command);
   ChainValues c{o.nodes, o.length, o.mass, o.stiffness, o.damping};
   if (!o.preset && !o.model_file) {
     refuse(o.arm_joints.has_value(), "--arm-joints", command);

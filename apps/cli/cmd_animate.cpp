@@ -17,8 +17,10 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/cli/commands.hpp"
+#include "apps/cli/number_option.hpp"
 #include "apps/cli/output_flags.hpp"
 #include "apps/cli/plot_script.hpp"
+#include "apps/studies/trajectory_csv.hpp"
 #include "core/error.hpp"
 
 namespace whip::cli {
@@ -55,12 +57,7 @@ std::string extension(const std::string& path) {
 }
 
 void run_animate(const AnimateOptions& o) {
-  std::ifstream in(o.trajectory);
-  std::string header;
-  while (in && std::getline(in, header) && !header.empty() && header[0] == '#') {
-  }
-  if (!in || header.rfind("t,", 0) != 0 || header.find(",tip_x,") == std::string::npos)
-    throw InputError(fmt::format("'{}': expected a trajectory CSV of `whip evaluate --out`", o.trajectory));
+  (void)studies::read_trajectory_csv(o.trajectory);  // every row checked before a plot script sees the file
   const std::string ext = extension(o.out);
   if (ext != ".gif" && ext != ".mp4" && ext != ".html")
     throw InputError(fmt::format("--out {}: expected FILE.gif, FILE.mp4 or FILE.html", o.out));
@@ -110,7 +107,7 @@ void register_animate(CLI::App& app) {
   sub->add_option("--out", o->out, "FILE.gif (Pillow), FILE.mp4 (ffmpeg) or FILE.html (one self-contained page)")
       ->required()
       ->type_name("FILE");
-  sub->add_option("--slow", o->slow, "Slow-motion factor X: the movie lasts X times the simulated time (default 1)");
+  add_number_option(*sub, "--slow", o->slow, "Slow-motion factor X: the movie lasts X times the simulated time (default 1)");
   sub->add_option("--fps", o->fps, "Frames per second (default 25): with --steady the movie has round(X T fps) frames");
   sub->add_flag("--steady", o->steady, "No extra slow motion while the tip moves over 2 % of the view per frame");
   sub->add_flag("--force", o->force, "Overwrite an existing --out or --frame file instead of refusing");

@@ -43,6 +43,7 @@ void run_compare(CompareCliOptions o) {
     progress.update(done, fmt::format("({}/{} runs done)", runs_done, runs));
   };
   const FlagNames flags = {{"the whip list", "--whips"}, {"the algorithm list", "--algorithms"},
+                           {"whip preset", "--whips item"}, {"algorithm", "--algorithms item"},
                            {"seeds", "--seeds"}, {"evaluations", "--evals"}, {"threads", "--threads"},
                            {"output directory", "--out"}};
   const studies::ComparisonStudyResult r = with_flags(flags, [&] {

@@ -7,10 +7,30 @@
 
 #include "apps/cli/commands.hpp"
 #include "apps/cli/crosscheck_cli.hpp"
+#include "apps/cli/list_parse.hpp"
+#include "apps/cli/number_option.hpp"
 #include "apps/cli/output_flags.hpp"
 #include "core/error.hpp"
 
 namespace whip::cli {
+
+namespace {
+
+// The task's options need --task; the release run's --angle needs its absence; the tip is compared at 1 s.
+void check_mode_options(const CrosscheckOptions& o, const CLI::App& sub, bool angle_given) {
+  for (const char* name : {"--target", "--target-index", "--t0", "--movement", "--stiffness-matrix", "--params"})
+    if (!o.task_given && sub.get_option(name)->count() > 0)
+      throw InputError(fmt::format("{} without --task: expected --task planar|spatial as well (no effect without it)",
+                                   name));
+  if (o.task_given && angle_given)
+    throw InputError("--angle with --task: expected it only without --task (the release run's angle)");
+  if (!o.task_given && o.duration_given && !(o.task.duration >= 1.0))
+    throw InputError(fmt::format("--duration {} without --task: expected at least 1 s (the tip is compared at 1 s)",
+                                 o.task.duration));
+  if (!(o.max_cond >= 1.0)) throw InputError(fmt::format("--max-cond {}: expected a number >= 1", o.max_cond));
+}
+
+}  // namespace
 
 void register_crosscheck(CLI::App& app) {
   auto o = std::make_shared<CrosscheckOptions>();
@@ -24,21 +44,38 @@ void register_crosscheck(CLI::App& app) {
       ->type_name("LIST")
       ->group(g);
   sub->add_option("--states", o->states, "Random states for qacc, M and energy (default 100)")->group(g);
-  sub->add_option("--seed", o->seed, "Seed of the random states (default 2022)")->group(g);
-  sub->add_option("--max-cond", o->max_cond, "Redraw states with cond(M) above this (default 1e8)")->group(g);
-  sub->add_option("--angle", o->angle, "Without --task: release angle of the first joint [rad] (default 0.3)")->group(g);
+  sub->add_option_function<std::string>(
+         "--seed",
+         [o](const std::string& v) {
+           const int seed = parse_integer(v, "--seed");
+           if (seed < 0) throw InputError(fmt::format("--seed {}: expected an integer >= 0", seed));
+           o->seed = static_cast<std::uint64_t>(seed);
+         },
+         "Seed of the random states (default 2022)")
+      ->type_name("UINT")
+      ->group(g);
+  add_number_option(*sub, "--max-cond", o->max_cond, "Redraw states with cond(M) above this (default 1e8)")
+      ->type_name("FLOAT")
+      ->group(g);
+  CLI::Option* angle = add_number_option(*sub, "--angle", o->angle,
+                                         "Without --task: release angle of the first joint [rad] (default 0.3)");
+  angle->type_name("FLOAT")->group(g);
   sub->add_option("--repeats", o->repeats, "Timing rounds, engines alternating; the median is reported (default 31)")->group(g);
   sub->add_option("--timing-steps", o->timing_steps, "Steps per timing round; rounds go on along the run (default 1000)")->group(g);
   sub->add_flag("--no-timing{false}", o->timing, "Skip the per-step timing")->group(g);
-  sub->add_option("--tolerance", o->tolerance, "Verdict: largest relative error of qacc and M (default 1e-9)")->group(g);
-  sub->add_option("--tip-tolerance", o->tip_tolerance, "Verdict: largest tip difference at 1 s [m] (default 1e-6)")
+  add_number_option(*sub, "--tolerance", o->tolerance, "Verdict: largest relative error of qacc and M (default 1e-9)")
+      ->type_name("FLOAT")
+      ->group(g);
+  add_number_option(*sub, "--tip-tolerance", o->tip_tolerance, "Verdict: largest tip difference at 1 s [m] (default 1e-6)")
+      ->type_name("FLOAT")
       ->group(g);
   sub->add_flag("--suite", o->suite, "Every acceptance case (models, release study, thesis optima, timing)")->group(g);
   add_json_flag(*sub, o->json, "{verdict, sections, ...}");
   add_quiet_flag(*sub, o->quiet);
-  sub->callback([o, task, duration] {
+  sub->callback([o, sub, task, duration, angle] {
     o->task_given = task->count() > 0;
     o->duration_given = duration->count() > 0;
+    check_mode_options(*o, *sub, angle->count() > 0);
     if (!(o->tolerance > 0.0) || !(o->tip_tolerance > 0.0))
       throw InputError(fmt::format("--tolerance {} / --tip-tolerance {}: expected numbers > 0", o->tolerance,
                                    o->tip_tolerance));

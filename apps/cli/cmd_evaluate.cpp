@@ -11,6 +11,7 @@
 
 #include "apps/cli/commands.hpp"
 #include "apps/cli/named_params.hpp"
+#include "apps/cli/number_option.hpp"
 #include "apps/cli/output_flags.hpp"
 #include "apps/cli/task_options.hpp"
 #include "core/error.hpp"
@@ -126,10 +127,14 @@ void register_evaluate(CLI::App& app) {
       ->type_name("LIST")
       ->required();
   sub->add_option("--out", o->trajectory, "Write the trajectory CSV here (for `whip animate`)")->type_name("FILE.csv");
-  sub->add_option("--sample-rate", o->trajectory_rate, "Trajectory samples per second [Hz] (default 100)");
+  add_number_option(*sub, "--sample-rate", o->trajectory_rate, "Trajectory samples per second [Hz] (default 100)")
+      ->type_name("FLOAT");
   // The old names of --out and --sample-rate, hidden, until 0.3.0 (CHANGELOG.md).
   sub->add_option("--trajectory", o->trajectory)->group("")->each([o](const std::string&) { o->old_names = true; });
-  sub->add_option("--trajectory-rate", o->trajectory_rate)->group("")->each([o](const std::string&) { o->old_names = true; });
+  sub->add_option_function<std::string>("--trajectory-rate", [o](const std::string& v) {
+       o->trajectory_rate = parse_number(v, "--trajectory-rate");
+       o->old_names = true;
+     })->group("");
   add_json_flag(*sub, o->json, "{L_star, t_star, tip_at_min, ...}");
   add_quiet_flag(*sub, o->quiet);
   sub->callback([o] { run_evaluate(*o); });

@@ -21,7 +21,7 @@ struct ExportOptions {
   ModelOptions model;
   std::string out, target;
   std::optional<double> dt;
-  int target_index = 1;
+  std::optional<int> target_index;  // spatial arm only; default 1
   bool no_geoms = false;
   bool json = false;
   bool quiet = false;
@@ -39,10 +39,15 @@ void run_export(const ExportOptions& o) {
   const Model model = config.build();
   MjcfOptions mo;
   mo.timestep = o.dt.value_or(1e-4);
-  if (!(mo.timestep > 0.0)) throw InputError(fmt::format("--dt {}: expected a finite number > 0", mo.timestep));
+  if (!(mo.timestep > 0.0 && mo.timestep <= 1.0))
+    throw InputError(fmt::format("--dt {}: expected a timestep 0 < h <= 1 s", mo.timestep));
+  if (o.target_index && (model.summary.arm_dof != 4 || !o.target.empty()))
+    throw InputError(fmt::format("--target-index {}: expected it only for a spatial arm and without --target (it picks "
+                                 "table 8.2's target)",
+                                 *o.target_index));
   mo.visual_geoms = !o.no_geoms;
   mo.description = config.description;
-  mo.target = o.target.empty() ? default_export_target(model, o.target_index)
+  mo.target = o.target.empty() ? default_export_target(model, o.target_index.value_or(1))
                                : Vec3(parse_vector(o.target, "--target", 3, "X,Y,Z"));
   const std::string xml = write_mjcf(model, mo);
   if (!o.out.empty()) write_file(o.out, xml);
@@ -72,7 +77,10 @@ void register_export_mjcf(CLI::App& app) {
       ->type_name("H");
   sub->add_option("--target", o->target, "Target site X,Y,Z [m] (default: the task's target, see README)")
       ->type_name("X,Y,Z");
-  sub->add_option("--target-index", o->target_index, "Spatial target 1, 2 or 3 (table 8.2) for the default target");
+  sub->add_option_function<std::string>(
+         "--target-index", [o](const std::string& v) { o->target_index = parse_integer(v, "--target-index"); },
+         "Spatial target 1, 2 or 3 (table 8.2), or the authors' 4, 5, 6, for the default target")
+      ->type_name("INT");
   sub->add_flag("--no-geoms", o->no_geoms, "Leave out the visual capsules and spheres (sites only)");
   add_json_flag(*sub, o->json, "{description, dof, target, timestep, out, bytes} (and xml without --out)");
   add_quiet_flag(*sub, o->quiet);

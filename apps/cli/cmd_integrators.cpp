@@ -3,6 +3,7 @@
 // scheme at several step sizes (CVODE: tolerances), against a converged
 // reference; a table, --json and a CSV (--out) that
 // apps/plots/plot_work_precision.py draws.
+#include <algorithm>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -48,7 +49,7 @@ const FlagNames& flags() {
   static const FlagNames f = {{"nodes", "--nodes"},          {"angle", "--angle"},
                               {"duration", "--duration"},    {"sample rate", "--sample-rate"},
                               {"repeats", "--repeats"},      {"atol ratio", "--atol-ratio"},
-                              {"target", "--tip-accuracy"},        {"the integrator list", "--integrators"},
+                              {"target", "--tip-accuracy"}, {"baseline step", "--baseline-dt"}, {"reference rtol", "--reference-rtol"},        {"the integrator list", "--integrators"},
                               {"integrator", "--integrators item"}, {"reference step", "--reference-dt"},
                               {"step", "--dts item"},        {"output file", "--out"}};
   return f;
@@ -73,8 +74,14 @@ void run_integrators(IntegratorsOptions o) {
   if (chain.damping) s.c.damping = *chain.damping;
   if (s.c.nodes > max_nodes) throw InputError(fmt::format("--nodes {}: expected at most {}", s.c.nodes, max_nodes));
   s.labels = split(o.labels);
-  if (!o.dts.empty()) s.dts = parse_list(o.dts, "--dts");
-  if (!o.rtols.empty()) s.rtols = parse_list(o.rtols, "--rtols");
+  if (!o.dts.empty()) s.dts = parse_distinct_list(o.dts, "--dts");
+  if (!o.rtols.empty()) s.rtols = parse_distinct_list(o.rtols, "--rtols");
+  const auto cvode = [](const std::string& l) { return l.rfind("cvode", 0) == 0; };
+  const long cvodes = std::count_if(s.labels.begin(), s.labels.end(), cvode);
+  if ((!o.rtols.empty() && cvodes == 0) || (!o.dts.empty() && cvodes == static_cast<long>(s.labels.size())))
+    throw InputError(fmt::format("{} with --integrators {}: expected {} in the list (it would have no effect)",
+                                 cvodes == 0 ? "--rtols" : "--dts", o.labels.empty() ? "(all)" : o.labels,
+                                 cvodes == 0 ? "a CVODE scheme" : "a fixed-step scheme"));
   ProgressLine progress("integrators: run", run_count(s), !o.quiet);
   progress.update(0);
   long done = 0;

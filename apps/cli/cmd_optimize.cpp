@@ -30,7 +30,8 @@ struct OptimizeCliOptions {
 
 const FlagNames& optimize_flag_names() {
   static const FlagNames names = [] {
-    FlagNames n = {{"start point", "--x0"}, {"polish", "--polish"}};
+    FlagNames n = {{"start point", "--x0"}, {"polish starts", "--polish-starts"},
+                   {"polish evaluations", "--polish-evals"}, {"polish", "--polish"}};
     for (const auto& f : task_flag_names()) n.push_back(f);
     return n;
   }();
@@ -51,10 +52,12 @@ void run_optimize(OptimizeCliOptions o) {
   if ((o.study.resume || o.study.force) && o.study.out_dir.empty())
     throw InputError(fmt::format("{} without --out: expected --out DIR, the folder of the run to {}",
                                  o.study.resume ? "--resume" : "--force", o.study.resume ? "continue" : "overwrite"));
-  if (o.study.polish.algorithm.empty() && o.study.polish.evaluations > 0)
-    throw InputError(fmt::format("--polish-evals {} without --polish: expected --polish bobyqa, sbplx or nelder-mead "
-                                 "as well (or no --polish-evals)",
-                                 o.study.polish.evaluations));
+  const PolishOptions& p = o.study.polish;
+  if (p.algorithm.empty() && (p.evaluations != 0 || p.starts != 1))
+    throw InputError(fmt::format("{} {} without --polish: expected --polish bobyqa, sbplx or nelder-mead as well (it "
+                                 "would have no effect)",
+                                 p.evaluations != 0 ? "--polish-evals" : "--polish-starts",
+                                 p.evaluations != 0 ? p.evaluations : p.starts));
   if (!o.study.polish.algorithm.empty() && o.study.polish.evaluations == 0)
     throw InputError("--polish: expected --polish-evals N as well (the local evaluation budget)");
   ProgressLine progress("evaluation", o.study.budget(), !o.quiet);

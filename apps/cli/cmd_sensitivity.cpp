@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/cli/commands.hpp"
+#include "apps/cli/number_option.hpp"
 #include "apps/cli/named_params.hpp"
 #include "apps/cli/output_flags.hpp"
 #include "apps/cli/plot_script.hpp"
@@ -59,7 +60,7 @@ void run_sensitivity_command(SensitivityCliOptions o) {
   const WhipTask& task = *r.task;
   const TaskParams tp = task_params(o.params, task, o.task);
   o.study.parameters = parameter_indices(o.vary, task);
-  const FlagNames flags = {{"sensitivity step", "--step"}, {"sensitivity max steps", "--max-steps"}};
+  const FlagNames flags = {{"sensitivity step", "--step"}, {"sensitivity max steps", "--max-steps"}, {"threads", "--threads"}};
   with_flags(flags, [&] { studies::check_sensitivity(task, tp.params, o.study); });  // before any output
   create_output_folder(o.out);
   const std::filesystem::path dir = o.out;
@@ -94,7 +95,7 @@ void register_sensitivity(CLI::App& app) {
       ->type_name("LIST|authors|thesis")
       ->required();
   sub->add_option("--vary", o->vary, "Only these parameters, e.g. phi_4f,D (default: every one)")->type_name("A,B,...");
-  sub->add_option("--step", o->study.step, "Offset per step [rad or s] (default 0.001)");
+  add_number_option(*sub, "--step", o->study.step, "Offset per step [rad or s] (default 0.001)")->type_name("FLOAT");
   sub->add_option("--max-steps", o->study.max_steps, "Steps per direction at most (default 500: +-0.5)");
   sub->add_option("--threads", o->study.threads, "Worker threads (default 0: all cores)");
   sub->add_option("--out", o->out, "Directory for sensitivity.csv and sensitivity.png (default out/sensitivity)")

@@ -10,6 +10,7 @@
 
 #include "apps/cli/commands.hpp"
 #include "apps/cli/list_parse.hpp"
+#include "apps/cli/number_option.hpp"
 #include "apps/cli/output_flags.hpp"
 #include "apps/cli/task_options.hpp"
 #include "apps/studies/wrist_study.hpp"
@@ -63,7 +64,9 @@ void run_locked(const WristOptions& o) {
   arm.hand_inertia *= o.inertia_scale;
   const Eigen::VectorXd p = o.params.empty() ? thesis_optimum("planar", preset, 1).params_vector()
                                              : parse_vector(o.params, "--params", 5, "the planar single movement's 5");
-  const std::vector<double> ks = parse_list(o.stiffness, "--wrist-stiffnesses");
+  const std::vector<double> ks = parse_distinct_list(o.stiffness, "--wrist-stiffnesses");
+  for (double k : ks)
+    if (!(k >= 0.0)) throw InputError(fmt::format("--wrist-stiffnesses item {}: expected a stiffness >= 0", k));
   const studies::LockedWrist r = studies::locked_wrist(base, preset, arm, ks, p);
   nlohmann::json rows = nlohmann::json::array();
   for (const auto& row : r.rows)
@@ -105,11 +108,15 @@ void register_wrist(CLI::App& app) {
       ->group(g);
   sub->add_option("--stiffness-list", o->stiffness)->group("");  // deprecated spelling of --wrist-stiffnesses, hidden
   sub->add_flag("--zero-hand", o->zero_hand, "--locked: a hand of zero length and mass (its inertia kept)")->group(g);
-  sub->add_option("--hand-inertia-scale", o->inertia_scale, "--locked: the hand's inertia about its COM times this")
+  add_number_option(*sub, "--hand-inertia-scale", o->inertia_scale, "--locked: the hand's inertia about its COM times this")
+      ->type_name("FLOAT")
       ->group(g);
   add_json_flag(*sub, o->json, "{L_star, t_star, shares, ...} ({L_star_welded, rows} with --locked)");
   add_quiet_flag(*sub, o->quiet);
-  sub->callback([o] {
+  sub->callback([o, sub] {
+    for (const char* name : {"--wrist-stiffnesses", "--stiffness-list", "--zero-hand", "--hand-inertia-scale"})
+      if (!o->locked && sub->get_option(name)->count() > 0)
+        throw InputError(fmt::format("{} without --locked: expected --locked as well (no effect without it)", name));
     if (o->locked)
       run_locked(*o);
     else

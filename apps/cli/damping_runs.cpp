@@ -15,7 +15,7 @@ void add_dampings_option(CLI::App& app, std::string& list) {
 }
 
 std::vector<studies::DampingRun> damping_runs(const ModelConfig& base, const std::string& list, bool plotting) {
-  const std::vector<double> values = list.empty() ? std::vector<double>{} : parse_list(list, "--dampings");
+  const std::vector<double> values = list.empty() ? std::vector<double>{} : parse_distinct_list(list, "--dampings");
   return with_flags({{"damping", "--dampings item"}}, [&] { return studies::damping_runs(base, values, plotting); });
 }
 

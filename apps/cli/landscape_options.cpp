@@ -25,12 +25,24 @@ void set_statistics_or_slice(const LandscapeCliOptions& o, studies::LandscapeStu
   if (!slice && o.from.empty() == o.ranges.empty())
     throw InputError(
         "expected exactly one of --from FILE (an evaluations.csv), --ranges thesis|FILE.json and --around LIST|thesis");
+  if (o.threshold && o.from.empty())
+    throw InputError("--threshold without --from: expected it only with --from (it selects the logged evaluations)");
+  if (o.half_width && !slice)
+    throw InputError("--half-width without --around: expected it only with --around (the slice's width)");
+  if (o.threshold && !(*o.threshold > 0.0))
+    throw InputError(fmt::format("--threshold {}: expected a distance > 0 m", *o.threshold));
   if (!slice) {
     s.statistics = with_flags(landscape_flag_names(), [&] {
-      return o.from.empty() ? studies::statistics_from_ranges(o.ranges) : studies::statistics_from_log(o.from, o.threshold);
+      return o.from.empty() ? studies::statistics_from_ranges(o.ranges)
+                            : studies::statistics_from_log(o.from, o.threshold.value_or(0.05));
     });
     return;
   }
+  const double half_width = o.half_width.value_or(0.1);
+  if (!(half_width > 0.0)) throw InputError(fmt::format("--half-width {}: expected a width > 0", half_width));
+  if (!(o.step <= 2.0 * half_width))
+    throw InputError(fmt::format("--step {}: expected at most the slice's width 2 x --half-width = {:g}", o.step,
+                                 2.0 * half_width));
   studies::LandscapeSlice sl;
   const MovementSpace space = movement_space(s.task.kind, s.task.movement, arm_dof(s.task.model.arm));
   if (o.around == "thesis") {
@@ -50,7 +62,7 @@ void set_statistics_or_slice(const LandscapeCliOptions& o, studies::LandscapeStu
     throw InputError(fmt::format("--vary '{}': expected two different parameter names, e.g. phi_1f,D", o.vary));
   sl.param_a = pair[0];
   sl.param_b = pair[1];
-  sl.half_width = o.half_width;
+  sl.half_width = half_width;
   s.slice = sl;
 }
 
@@ -58,7 +70,7 @@ std::vector<double> landscape_dampings(const LandscapeCliOptions& o) {
   if (!o.damping_values.empty() && o.damping_sweep)
     throw InputError("--dampings and --damping-sweep both given: expected at most one of them");
   std::vector<double> d = o.damping_sweep ? studies::default_damping_sweep() : std::vector<double>{};
-  if (!o.damping_values.empty()) d = parse_list(o.damping_values, "--dampings");
+  if (!o.damping_values.empty()) d = parse_distinct_list(o.damping_values, "--dampings");
   if (!d.empty() && o.task.model.damping)
     throw InputError("--damping with --dampings or --damping-sweep: expected only one way to set the damping");
   return d;

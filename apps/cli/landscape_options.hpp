@@ -1,6 +1,7 @@
 // The options of `whip landscape` and their translation into the landscape
 // study's (apps/studies/landscape_study.hpp).
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,7 +13,8 @@ namespace whip::cli {
 struct LandscapeCliOptions {
   TaskCliOptions task;
   std::string from, ranges, around, vary;  // evaluations.csv; thesis|FILE; slice centre; its two parameters
-  double half_width = 0.1, threshold = 0.05, step = 0.01;
+  std::optional<double> half_width, threshold;  // defaults 0.1 (with --around) and 0.05 m (with --from)
+  double step = 0.01;
   int threads = 0;
   std::string damping_values, out;
   bool damping_sweep = false, stats_only = false, json = false, quiet = false, resume = false, force = false;  // resume: continue the CSV; force: overwrite it

@@ -1,5 +1,6 @@
 #include "apps/cli/list_parse.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -86,7 +87,23 @@ std::vector<int> parse_node_counts(const std::string& text, const std::string& w
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
+  std::vector<double> values(out.begin(), out.end());
+  require_distinct(values, what);
   return out;
+}
+
+void require_distinct(const std::vector<double>& values, const std::string& what) {
+  std::vector<double> sorted = values;
+  std::sort(sorted.begin(), sorted.end());
+  const auto repeat = std::adjacent_find(sorted.begin(), sorted.end());
+  if (repeat != sorted.end())
+    throw InputError(fmt::format("{} repeats {:g}: expected distinct values (each is one run)", what, *repeat));
+}
+
+std::vector<double> parse_distinct_list(const std::string& text, const std::string& what) {
+  std::vector<double> values = parse_list(text, what);
+  require_distinct(values, what);
+  return values;
 }
 
 Eigen::VectorXd parse_vector(const std::string& text, const std::string& what, int expected,

@@ -12,6 +12,11 @@ namespace whip::cli {
 // item, e.g. "--q item 3 'abc' is not a number: expected a comma-separated list of numbers".
 std::vector<double> parse_list(const std::string& text, const std::string& what);
 
+// A list of runs (--dampings, --dts, --rtols): parse_list() with every value distinct.
+std::vector<double> parse_distinct_list(const std::string& text, const std::string& what);
+// InputError "--dampings repeats 0.001: expected distinct values" unless they are.
+void require_distinct(const std::vector<double>& values, const std::string& what);
+
 // One finite number, e.g. the value of --length: throws whip::InputError
 // "--length 'abc' is not a number: expected a finite number" otherwise.
 double parse_number(const std::string& text, const std::string& what);

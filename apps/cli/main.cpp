@@ -21,6 +21,7 @@
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "core/provenance.hpp"
+#include "core/text.hpp"
 
 namespace {
 
@@ -28,7 +29,7 @@ namespace {
 int fail(int code, std::string message) {
   for (char& c : message)
     if (c == '\n' || c == '\r') c = ' ';
-  fmt::print(stderr, "whip: error: {}\n", message);
+  fmt::print(stderr, "whip: error: {}\n", whip::shorten_message(message));
   return code;
 }
 
@@ -99,6 +100,8 @@ int run_whip(int argc, char** argv) {
     if (const std::string empty = empty_value(argc, argv); !empty.empty())
       return fail(exit_bad_input, fmt::format("{}: an empty value: expected a value (a path, a number or a list)", empty));
     const std::string first = argv[1];
+    if (first == "--version" && argc > 2)
+      return fail(exit_bad_input, fmt::format("--version with '{}': expected 'whip --version' alone", argv[2]));
     if (!first.empty() && first[0] == '-' && first != "-h" && first != "--help" && first != "--version")
       return fail(exit_bad_input, fmt::format("option '{}' is unknown before a command: expected a command ({}), "
                                               "--help or --version",

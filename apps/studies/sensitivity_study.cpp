@@ -19,8 +19,9 @@ namespace {
 void check(const WhipTask& task, const SensitivityOptions& o) {
   if (!task.options().measures_hit())
     throw InputError("the sensitivity study counts hits: expected a task with the hit objective");
-  if (!(o.step > 0.0) || !std::isfinite(o.step))
-    throw InputError(fmt::format("sensitivity step {}: expected a finite offset > 0", o.step));
+  if (!(o.step > 0.0 && o.step <= 1.0))
+    throw InputError(fmt::format("sensitivity step {}: expected an offset 0 < x <= 1 (rad or s)", o.step));
+  if (o.threads < 0) throw InputError(fmt::format("threads {}: expected >= 0 (0: all cores)", o.threads));
   if (o.max_steps < 1) throw InputError(fmt::format("sensitivity max steps {}: expected at least 1", o.max_steps));
   for (int i : o.parameters)
     if (i < 0 || i >= task.parameter_count())

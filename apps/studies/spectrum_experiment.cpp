@@ -34,6 +34,12 @@ void SpectrumExperimentOptions::validate() const {
   if (duration * sample_rate > max_record_samples)
     throw InputError(fmt::format("{} s at {} Hz is {:g} samples: expected at most {:g}", duration, sample_rate,
                                  duration * sample_rate, max_record_samples));
+  if (!(start >= 0.0 && start + width < duration))
+    throw InputError(fmt::format("excitation start {} s + width {} s: expected a pulse from t >= 0 that ends before "
+                                 "the duration {} s",
+                                 start, width, duration));
+  if (!(std::abs(amplitude) <= 1e3))
+    throw InputError(fmt::format("excitation amplitude {} m: expected |A| <= 1000 m", amplitude));
   require_finite(segment_start, "segment start");
   require_finite(segment_end, "segment end");
   if (segment_start < 0.0) throw InputError(fmt::format("segment start {} s: expected >= 0", segment_start));

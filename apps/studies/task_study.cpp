@@ -123,7 +123,7 @@ class TrajectoryCsv {
 int sample_every(const WhipTask& task, double trajectory_rate) {
   if (!(trajectory_rate > 0.0) || !std::isfinite(trajectory_rate))
     throw InputError(fmt::format("trajectory rate {}: expected a finite rate > 0 [Hz]", trajectory_rate));
-  checked_intervals(task.options().duration, 1.0 / trajectory_rate, "trajectory rows (duration x rate)", max_samples);
+  checked_samples(task.options().duration, trajectory_rate, "trajectory rows (duration x rate)", max_samples);
   return std::max(1, static_cast<int>(std::lround(1.0 / (trajectory_rate * task.options().integrator.dt))));
 }
 

@@ -18,8 +18,14 @@ bool is_cvode(const std::string& label) { return label.rfind("cvode", 0) == 0; }
 void check_options(const WorkPrecisionStudyOptions& o) {
   o.c.validate();
   if (o.repeats < 1) throw InputError(fmt::format("repeats {}: expected an integer >= 1", o.repeats));
-  if (!(o.atol_ratio > 0.0)) throw InputError(fmt::format("atol ratio {}: expected a number > 0", o.atol_ratio));
-  if (!(o.target > 0.0)) throw InputError(fmt::format("target {}: expected a number > 0", o.target));
+  if (!(o.atol_ratio > 0.0 && o.atol_ratio <= 1.0))
+    throw InputError(fmt::format("atol ratio {}: expected 0 < ratio <= 1 (atol at most rtol)", o.atol_ratio));
+  if (!(o.target > 0.0 && o.target <= 1.0)) throw InputError(fmt::format("target {}: expected 0 < x <= 1 m", o.target));
+  if (!(o.baseline_dt > 0.0 && o.baseline_dt <= o.c.duration))
+    throw InputError(fmt::format("baseline step {}: expected a step 0 < h <= the duration {}", o.baseline_dt,
+                                 o.c.duration));
+  if (!(o.reference_rtol > 0.0 && o.reference_rtol < 1.0))
+    throw InputError(fmt::format("reference rtol {}: expected 0 < rtol < 1", o.reference_rtol));
   if (o.labels.empty()) throw InputError("the integrator list is empty: expected a list of integrators");
   const auto& all = work_precision_labels();
   for (const std::string& l : o.labels)
