@@ -52,6 +52,7 @@ std::string task_settings_text(const WhipTask& task) {
                    to_string(i.kind), i.dt, i.explicit_damping, i.rtol, i.atol, i.adams, i.max_step, i.max_steps,
                    i.divergence.max_velocity, i.divergence.energy_tolerance, i.divergence.balance_interval);
   if (task.space().family != MovementFamily::single) s += fmt::format("movement {}\n", to_string(task.space().family));
+  if (o.accuracy != TaskAccuracy::thesis) s += fmt::format("accuracy {}\n", to_string(o.accuracy));
   if (o.objective != TaskObjectiveKind::L_star) s += fmt::format("objective {}\n", to_string(o.objective));
   if (o.measures_hit()) s += fmt::format("hit nodes {} radius {:.17g}\n", o.hit.nodes, o.hit.radius);
   return s;

@@ -14,6 +14,7 @@
 #include "dynamics/configuration.hpp"
 #include "dynamics/kinematics.hpp"
 #include "optimize/authors_data.hpp"
+#include "optimize/closest_approach.hpp"
 #include "optimize/hit.hpp"
 
 namespace whip {
@@ -127,6 +128,11 @@ WhipTask::WhipTask(const Model& model, TaskKind kind, TaskOptions options)
                                  kind == TaskKind::planar ? "2-DOF (planar) or 3-DOF (planar-wrist)" : "4-DOF",
                                  arm));
   options_.gains.validate(arm);
+  if (options_.accuracy == TaskAccuracy::converged) {
+    if (model.direction_nodes > 0)
+      throw InputError("the converged task needs hinge nodes: the model has direction nodes (expected hinge2 nodes)");
+    options_.integrator = converged_integrator(model, options_.integrator);
+  }
   if (options_.measures_hit()) validate(options_.hit);
   options_.integrator.validate();
   if (!(options_.duration > 0.0)) throw InputError(fmt::format("task duration {} must be > 0", options_.duration));
@@ -227,8 +233,13 @@ TaskEvaluation WhipTask::evaluate(const Eigen::VectorXd& params, const TaskSampl
   const OutputGrid grid = OutputGrid::steps(0.0, h, steps);
   std::optional<TipSpeedMaximum> speed;
   std::optional<NodeDistanceMinimum> hit;
-  std::optional<ObserverPair> with_speed, with_hit;
+  std::optional<ClosestApproach> approach;
+  std::optional<ObserverPair> with_approach, with_speed, with_hit;
   RunObserver* observer = &minimum;
+  if (options_.accuracy == TaskAccuracy::converged) {
+    approach.emplace(m, options_.target, h, reach_);
+    observer = &with_approach.emplace(*observer, *approach);
+  }
   if (options_.measures_tip_speed()) {
     speed.emplace(m, h);
     observer = &with_speed.emplace(*observer, *speed);
@@ -251,6 +262,11 @@ TaskEvaluation WhipTask::evaluate(const Eigen::VectorXd& params, const TaskSampl
   result.t_star = minimum.t_star;
   result.tip_at_min = minimum.tip_at_min;
   minimum.continuous_minimum(result.L_star_continuous, result.t_star_continuous);
+  if (approach) {  // converged: L* is the closest approach in continuous time
+    result.L_star = result.L_star_continuous = approach->L;
+    result.t_star = result.t_star_continuous = approach->t;
+    result.tip_at_min = approach->tip;
+  }
   if (speed) {  // only a run the divergence policy passed reaches here
     result.tip_speed_measured = true;
     result.tip_speed_max = speed->speed_max;

@@ -18,6 +18,7 @@
 #include "integrators/integrator.hpp"
 #include "optimize/authors_data.hpp"
 #include "optimize/movement.hpp"
+#include "optimize/task_accuracy.hpp"
 #include "optimize/task_minimum.hpp"
 #include "optimize/tip_speed.hpp"
 
@@ -69,6 +70,11 @@ struct TaskOptions {
   // The hit objective's criterion (optimize/hit.hpp), measured only for it.
   HitCriterion hit = authors_hit_criterion();
   bool measures_hit() const { return objective == TaskObjectiveKind::hit; }
+  // thesis: L* the minimum over the steps of `integrator` (the thesis's task);
+  // converged: L* the closest approach in continuous time on RK4 at
+  // converged_step(model) (optimize/task_accuracy.hpp): WhipTask replaces the
+  // integrator's kind and step, keeping its divergence policy. Hinge models only.
+  TaskAccuracy accuracy = TaskAccuracy::thesis;
 };
 
 // A task evaluation. A failed one (ok false) scores failed_evaluation_penalty:
@@ -80,11 +86,14 @@ struct TaskEvaluation {
   std::string message;  // why it failed
   std::string cause;    // the run's NumericalFailure cause, "initial posture" or "joint range"
   double failure_time = -1.0;
+  // The step minimum (thesis accuracy) or the closest approach in continuous
+  // time (converged accuracy, optimize/closest_approach.hpp).
   double L_star = failed_evaluation_penalty;
   double t_star = 0.0;
   // The closest approach between steps: the cubic through the tip positions of
   // the four steps around each interval next to the step minimum, minimised
-  // over the interval (<= L_star). Reported only; optimisers use L_star.
+  // over the interval (<= L_star). Reported only; optimisers use L_star. With
+  // converged accuracy it is L_star itself.
   double L_star_continuous = failed_evaluation_penalty;
   double t_star_continuous = 0.0;
   Vec3 tip_at_min = Vec3::Zero();

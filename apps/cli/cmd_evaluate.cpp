@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/cli/commands.hpp"
+#include "apps/cli/engine_evaluate.hpp"
 #include "apps/cli/named_params.hpp"
 #include "apps/cli/output_flags.hpp"
 #include "apps/cli/task_options.hpp"
@@ -24,6 +25,7 @@ struct EvaluateOptions {
   TaskCliOptions task;
   std::string params;
   std::string trajectory;
+  std::string engine = "ours";
   double trajectory_rate = 100.0;
   bool json = false;
   bool quiet = false;
@@ -55,6 +57,7 @@ void print_json(const WhipTask& task, const TaskParams& tp, const studies::TaskR
                       {"task", to_string(task.kind())},
                       {"integrator", to_string(task.options().integrator.kind)},
                       {"dt", task.options().integrator.dt},
+                      {"accuracy", to_string(task.options().accuracy)},
                       {"steps", e.steps},
                       {"wall_s", run.wall_s},
                       {"objective", to_string(task.options().objective)},
@@ -72,8 +75,10 @@ void print_text(const ResolvedTask& r, const studies::TaskRun& run, const TaskPa
   const WhipTask& task = *r.task;
   const TaskEvaluation& e = run.evaluation;
   const Vec3& target = task.options().target;
-  fmt::print("task {} ({}), {} at dt = {:g}\n", to_string(task.kind()), r.model_description,
-             to_string(task.options().integrator.kind), task.options().integrator.dt);
+  const bool converged = task.options().accuracy == TaskAccuracy::converged;
+  fmt::print("task {} ({}), {} at dt = {:g}{}\n", to_string(task.kind()), r.model_description,
+             to_string(task.options().integrator.kind), task.options().integrator.dt,
+             converged ? ", accuracy converged (L* in continuous time)" : "");
   fmt::print("L*  = {:.6f} m   (minimum tip-to-target distance)\n", e.L_star);
   if (tp.thesis_L_star) fmt::print("      table 8.2 gives {:.6f} m for target {}\n", *tp.thesis_L_star, target_index);
   fmt::print("t*  = {:.4f} s   (state after step k has time k*dt)\n", e.t_star);
@@ -97,6 +102,7 @@ void run_evaluate(const EvaluateOptions& o) {
   const ResolvedTask r = with_flags(task_flag_names(), [&] { return studies::make_task(setup); });
   const WhipTask& task = *r.task;
   const TaskParams tp = task_params(o.params, task, o.task);
+  if (mujoco_engine(o.engine, o.task)) return run_mujoco_evaluate(o.task, r, tp, o.json);
   const studies::TaskRun run = with_flags(task_flag_names(), [&] {
     return studies::evaluate_task(task, tp.params, o.trajectory, o.trajectory_rate);
   });
@@ -115,6 +121,7 @@ void register_evaluate(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("evaluate", "One whip-task simulation: L*, t* and the tip at the minimum");
   add_task_options(*sub, o->task);
   add_objective_option(*sub, o->task);
+  add_accuracy_option(*sub, o->task);
   sub->add_option("--params", o->params,
                   "Movement parameters (--movement single): planar phi_1i,phi_2i,phi_1f,phi_2f,D; spatial phi_i (4), "
                   "phi_f (4), D; the other families' in docs/results.md; or "
@@ -122,6 +129,9 @@ void register_evaluate(CLI::App& app) {
                   "for --target-index 1..6 (spatial)")
       ->type_name("LIST")
       ->required();
+  sub->add_option("--engine", o->engine,
+                  "ours (default) or mujoco: MuJoCo runs the --model MJCF file as it is, contacts on (docs/results.md)")
+      ->type_name("ours|mujoco");
   sub->add_option("--trajectory", o->trajectory, "Write the trajectory CSV here")->type_name("FILE.csv");
   sub->add_option("--trajectory-rate", o->trajectory_rate, "Trajectory sample rate [Hz] (default 100)");
   add_json_flag(*sub, o->json, "{L_star, t_star, tip_at_min, ...}");

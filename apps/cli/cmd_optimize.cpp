@@ -78,6 +78,7 @@ void register_optimize(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("optimize", "Optimise the arm movement that brings the whip tip to the target");
   add_task_options(*sub, o->task);
   add_objective_option(*sub, o->task);
+  add_accuracy_option(*sub, o->task);
   OptimizerOptions& opt = o->study.optimizer;
   PolishOptions& polish = o->study.polish;
   sub->add_option("--algorithm", opt.algorithm,

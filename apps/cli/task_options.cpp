@@ -42,6 +42,15 @@ void add_objective_option(CLI::App& app, TaskCliOptions& o) {
       ->group("Task");
 }
 
+void add_accuracy_option(CLI::App& app, TaskCliOptions& o) {
+  app.add_option("--accuracy", o.accuracy,
+                 "thesis (default: L* the minimum over the steps of the integrator) or converged (L* the closest "
+                 "approach in continuous time, RK4 at a step chosen for the model; within 0.05 mm of CVODE, "
+                 "docs/results.md)")
+      ->type_name("thesis|converged")
+      ->group("Task");
+}
+
 const FlagNames& task_flag_names() {
   static const FlagNames names = {{"duration", "--duration"},
                                   {"activation time", "--t0"},
@@ -74,6 +83,12 @@ studies::TaskSetupOptions timing_options(const TaskCliOptions& o) {
   studies::TaskSetupOptions s;
   s.kind = parse_task_kind(o.task);
   s.integrator = resolve_integrator(o.integrator);
+  s.accuracy = parse_task_accuracy(o.accuracy);
+  const IntegratorCliOptions defaults;
+  if (s.accuracy == TaskAccuracy::converged &&
+      (o.integrator.integrator != defaults.integrator || o.integrator.dt || o.integrator.explicit_damping))
+    throw InputError("--accuracy converged chooses its own integrator (RK4 at the model's converged step): "
+                     "expected no --integrator, --dt or --explicit-damping with it");
   if (!o.target.empty()) s.target = Vec3(parse_vector(o.target, "--target", 3, "X,Y,Z"));
   s.target_index = o.target_index;
   s.duration = o.duration;

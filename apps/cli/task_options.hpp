@@ -30,11 +30,14 @@ struct TaskCliOptions {
   std::string movement = "single";  // single | two | oscillation (optimize/movement.hpp)
   std::string objective = "L-star";  // L-star | tip-speed | hit (optimize/tip_speed.hpp, optimize/hit.hpp)
   std::string stiffness_matrix = "thesis";  // thesis | symmetric (optimize/whip_task.hpp)
+  std::string accuracy = "thesis";  // thesis | converged (optimize/task_accuracy.hpp)
 };
 
 void add_task_options(CLI::App& app, TaskCliOptions& options);
 // --objective L-star|tip-speed|hit (evaluate, optimize).
 void add_objective_option(CLI::App& app, TaskCliOptions& options);
+// --accuracy thesis|converged (evaluate, optimize).
+void add_accuracy_option(CLI::App& app, TaskCliOptions& options);
 
 // The model options resolved for the task: the fitted whip by default, the
 // task's arm (an --arm of another kind is an error).

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "apps/mujoco/mj_run.hpp"
+#include "apps/mujoco/mj_task.hpp"
 #include "core/error.hpp"
 #include "dynamics/aba.hpp"
 #include "dynamics/crba.hpp"
@@ -190,22 +191,12 @@ TaskCheck check_task(const WhipTask& task, const Eigen::VectorXd& params, const 
   c.L_star_ours = e.L_star;
   c.t_star_ours = e.t_star;
   Vec3 mj_1s = Vec3::Constant(std::nan(""));
-  for (long j = 0; j <= steps; ++j) {
-    if (j < steps) {
-      run.step();  // site_xpos is now the tip of state j
-    } else {
-      mj_kinematics(run.mj().m(), run.mj().d());
-    }
-    const Vec3 tip = run.mj().tip();
-    const double d = (tip - target).norm();
-    if (j == 0 || d < c.L_star_mujoco) {
-      c.L_star_mujoco = d;
-      c.t_star_mujoco = static_cast<double>(j) * h;
-    }
+  const StepMinimum s = run_step_minimum(run, target, steps, h, [&](long j, const Vec3& tip) {
     if (j == one_second) mj_1s = tip;
     if (j == steps) c.tip_diff_end_m = (tip - ours_end).norm();
-  }
-  check_warnings(run.mj());
+  });
+  c.L_star_mujoco = s.L_star;
+  c.t_star_mujoco = s.t_star;
   c.tip_diff_1s_m = (ours_1s - mj_1s).norm();
   return c;
 }

@@ -74,9 +74,10 @@ MjWhip::MjWhip(const Model& model, const MjcfOptions& options, bool exact_inerti
   if (exact_inertia) mj_setConst(m, d_.get());
 }
 
-MjWhip::MjWhip(const MjcfFile& file) : m_(load_file(file.path)), nv_(static_cast<int>(file.joints.size())) {
+MjWhip::MjWhip(const MjcfFile& file, bool contacts)
+    : m_(load_file(file.path)), nv_(static_cast<int>(file.joints.size())) {
   mjModel* m = m_.get();
-  m->opt.disableflags |= mjDSBL_CONTACT;
+  if (!contacts) m->opt.disableflags |= mjDSBL_CONTACT;
   d_.reset(mj_makeData(m));
   if (m->nv != nv_ || m->njnt != nv_)
     throw std::runtime_error(fmt::format("MuJoCo model '{}' has {} DOF: expected {}", file.path, m->nv, nv_));

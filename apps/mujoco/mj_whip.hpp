@@ -32,8 +32,10 @@ class MjWhip {
   // mj_setConst recomputes the derived constants. Throws InputError when
   // MuJoCo's compiler rejects the document.
   MjWhip(const Model& model, const MjcfOptions& options, bool exact_inertia = true);
-  // The file itself, with contacts disabled (mjDSBL_CONTACT): the engine models none.
-  explicit MjWhip(const MjcfFile& file);
+  // The file itself, with contacts disabled (mjDSBL_CONTACT: our engine models
+  // none), or with contacts = true as the file has them (the authors' files:
+  // collision="all", MuJoCo's default contact parameters).
+  explicit MjWhip(const MjcfFile& file, bool contacts = false);
 
   mjModel* m() { return m_.get(); }
   mjData* d() { return d_.get(); }

@@ -22,7 +22,8 @@ namespace {
 
 std::shared_ptr<PyTask> make(const std::string& kind_name, const std::shared_ptr<PyModel>& model,
                              std::optional<Vec3> target, int target_index, double duration, double activation_time,
-                             const std::string& integrator, double dt, const std::string& movement) {
+                             const std::string& integrator, double dt, const std::string& movement,
+                             const std::string& accuracy) {
   studies::TaskSetupOptions o;
   o.kind = parse_task_kind(kind_name);
   o.model = model ? model->config : studies::fitted_task_model(o.kind);
@@ -32,6 +33,10 @@ std::shared_ptr<PyTask> make(const std::string& kind_name, const std::shared_ptr
   o.activation_time = activation_time;
   o.integrator = integrator_options(integrator, dt, 1e-8, 1e-10);
   o.movement = parse_movement_family(movement);
+  o.accuracy = parse_task_accuracy(accuracy);
+  if (o.accuracy == TaskAccuracy::converged && (integrator != "semi-implicit-euler" || dt != 1e-4))
+    throw InputError("accuracy 'converged' chooses its own integrator (RK4 at the model's converged step): expected "
+                     "the default integrator and dt with it");
   auto t = std::make_shared<PyTask>();
   t->options = o;
   t->setup = studies::make_task(o);
@@ -164,9 +169,11 @@ void bind_task(py::module_& m) {
       .def(py::init(&make), py::arg("kind") = "planar", py::arg("model") = nullptr, py::arg("target") = py::none(),
            py::arg("target_index") = 1, py::arg("duration") = 3.0, py::arg("activation_time") = 0.1,
            py::arg("integrator") = "semi-implicit-euler", py::arg("dt") = 1e-4, py::arg("movement") = "single",
+           py::arg("accuracy") = "thesis",
            "kind 'planar' or 'spatial'; model: a Model with that arm (default: the fitted whip, table 6.1); target "
            "(x, y, z) [m] (default 0.01 m beyond full reach; spatial: table 8.2's target_index 1, 2, 3); T, t0 [s]; "
-           "movement 'single', 'two' or 'oscillation'.")
+           "movement 'single', 'two' or 'oscillation'; accuracy 'thesis' (L* the minimum over the steps) or "
+           "'converged' (L* in continuous time on RK4 at the model's converged step, within 0.05 mm of CVODE).")
       .def_property_readonly("parameter_names", [](const PyTask& t) { return t.task().parameter_names(); })
       .def_property_readonly("lower", [](const PyTask& t) { return t.task().space().lower; })
       .def_property_readonly("upper", [](const PyTask& t) { return t.task().space().upper; })
@@ -177,6 +184,7 @@ void bind_task(py::module_& m) {
       .def_property_readonly("duration", [](const PyTask& t) { return t.task().options().duration; })
       .def_property_readonly("activation_time", [](const PyTask& t) { return t.task().options().activation_time; })
       .def_property_readonly("dt", [](const PyTask& t) { return t.task().options().integrator.dt; })
+      .def_property_readonly("accuracy", [](const PyTask& t) { return std::string(to_string(t.task().options().accuracy)); })
       .def_property_readonly("integrator",
                              [](const PyTask& t) { return std::string(to_string(t.task().options().integrator.kind)); })
       .def("__repr__", [](const PyTask& t) {

@@ -277,6 +277,7 @@ TaskSetup make_task(const TaskSetupOptions& o) {
   to.movement = o.movement;
   to.objective = o.objective;
   to.track_tip_speed = o.track_tip_speed;
+  to.accuracy = o.accuracy;
   if (o.stiffness_matrix == StiffnessMatrix::symmetric) to.gains = symmetric_gains(to.gains);
   for (const auto& [what, scale] : {std::pair<const char*, double>{"gains scale", o.gains_scale},
                                     {"stiffness scale", o.stiffness_scale},

@@ -40,6 +40,8 @@ struct TaskSetupOptions {
   // eq. 8.2's K and B as printed, or their symmetric parts (optimize/whip_task.hpp).
   StiffnessMatrix stiffness_matrix = StiffnessMatrix::thesis;
   bool track_tip_speed = false;  // measure the peak tip speed with the L* objective too
+  // thesis, or converged: L* in continuous time on RK4 at the model's converged step (optimize/task_accuracy.hpp).
+  TaskAccuracy accuracy = TaskAccuracy::thesis;
 };
 
 // A preset whip (core/presets.hpp) held by the task's arm: planar, or made

@@ -1,0 +1,88 @@
+#!/usr/bin/env python3
+"""Recompute the verification columns of data/movements/best_known.json with the
+CLI (issue 34), so that none is typed by hand:
+
+  L_star_cvode            closest approach between outputs, CVODE rtol 1e-10, atol 1e-12
+                          (whip evaluate --integrator cvode --rtol 1e-10 --atol 1e-12: L_star_continuous)
+  L_star_converged        whip evaluate --accuracy converged (RK4, closest approach in continuous time)
+  L_star_r002             planar only: node spheres r = 0.02 m, the authors' planar radius
+                          (whip evaluate --node-radius 0.02, the thesis setting otherwise)
+  L_star_mujoco_contacts  whip evaluate --engine mujoco --model FILE: MuJoCo on the authors' MJCF file as it
+                          is, contacts on (tests/data; null where the project holds no file for the task)
+  converged               kept when present, else false (true only for an entry found in the converged task)
+
+Usage: scripts/verify-best-known.py [--columns cvode,converged,r002,mujoco] [--dry-run]
+(WHIP_BUILD_DIR: the build folder, default build; the MuJoCo column needs a MuJoCo build.)"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+DATA = os.path.join(ROOT, "data", "movements", "best_known.json")
+WHIP = os.path.join(ROOT, os.environ.get("WHIP_BUILD_DIR", "build"), "whip")
+PLANAR_FILES = {"short": "1_2D_model_w_N10.xml", "medium": "1_2D_model_w_N15.xml", "long": "1_2D_model_w_N20.xml",
+                "fitted": "1_2D_model_w_N25.xml"}
+SPATIAL_FILES = {1: "1_3D_model_w_N25_T1.xml", 4: "3D_model_w_whip_T4.xml", 5: "3D_model_w_whip_T5.xml",
+                 6: "3D_model_w_whip_T6.xml"}
+
+
+def task_args(e):
+    a = ["--task", e["task"], "--movement", e["movement"]]
+    if e["task"] == "spatial":
+        a += ["--target-index", str(e["target"])]
+    return a
+
+
+def evaluate(e, *extra, model=None):
+    base = ["--model", model] if model else ["--whip", e["whip"]]
+    cmd = [WHIP, "evaluate", "--quiet", *task_args(e), *base, "--params=" + ",".join(repr(x) for x in e["params"]),
+           "--json", *extra]
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    if p.returncode != 0:
+        sys.exit(f"{' '.join(cmd)}: exit {p.returncode}: {p.stderr.strip()}")
+    return json.loads(p.stdout)
+
+
+def mujoco_file(e):
+    name = PLANAR_FILES.get(e["whip"]) if e["task"] == "planar" else SPATIAL_FILES.get(e["target"])
+    return os.path.join(ROOT, "tests", "data", name) if name else None
+
+
+def verify(e, columns):
+    if "cvode" in columns:
+        e["L_star_cvode"] = evaluate(e, "--integrator", "cvode", "--rtol", "1e-10", "--atol", "1e-12")["L_star_continuous"]
+    if "converged" in columns:
+        e["L_star_converged"] = evaluate(e, "--accuracy", "converged")["L_star"]
+    if "r002" in columns and e["task"] == "planar":
+        e["L_star_r002"] = evaluate(e, "--node-radius", "0.02")["L_star"]
+    if "mujoco" in columns:
+        f = mujoco_file(e)
+        e["L_star_mujoco_contacts"] = evaluate(e, "--engine", "mujoco", model=f)["L_star"] if f else None
+    e.setdefault("converged", False)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--columns", default="cvode,converged,r002,mujoco")
+    ap.add_argument("--dry-run", action="store_true", help="print, do not write the file")
+    a = ap.parse_args()
+    columns = set(a.columns.split(","))
+    doc = json.load(open(DATA))
+    for e in doc["results"]:
+        verify(e, columns)
+        label = e["whip"] if e["task"] == "planar" else f"T{e['target']}"
+        print(f"{e['task']} {label} {e['movement']}: " + ", ".join(
+            f"{k} {e[k]:.6f}" for k in ("L_star", "L_star_cvode", "L_star_converged", "L_star_r002",
+                                         "L_star_mujoco_contacts") if e.get(k) is not None), flush=True)
+    if a.dry_run:
+        return
+    with open(DATA, "w") as f:
+        f.write('{\n  "description": ' + json.dumps(doc["description"]) + ',\n  "results": [\n')
+        f.write(",\n".join("    " + json.dumps(r) for r in doc["results"]))
+        f.write("\n  ]\n}\n")
+
+
+if __name__ == "__main__":
+    main()
