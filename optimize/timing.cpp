@@ -73,6 +73,22 @@ std::vector<double> time_alternately(const std::vector<Stepper*>& steppers, int 
   return out;
 }
 
+std::vector<double> time_evaluations(const std::vector<const WhipTask*>& tasks, const Eigen::VectorXd& params,
+                                     int rounds) {
+  if (rounds < 1) throw InputError(fmt::format("rounds {}: expected >= 1", rounds));
+  std::vector<std::vector<double>> wall(tasks.size());
+  for (int r = 0; r <= rounds; ++r)  // round 0 warms up
+    for (std::size_t i = 0; i < tasks.size(); ++i) {
+      const auto start = std::chrono::steady_clock::now();
+      const TaskEvaluation e = tasks[i]->evaluate(params);
+      if (!e.ok) throw NumericalError(fmt::format("the timed evaluation failed: {}", e.message), e.failure_time);
+      if (r > 0) wall[i].push_back(seconds_since(start));
+    }
+  std::vector<double> out;
+  for (auto& v : wall) out.push_back(median(v));
+  return out;
+}
+
 double aba_ns_per_dof(const Model& model, int repeats, long calls) {
   if (repeats < 1 || calls < 1) throw InputError(fmt::format("repeats {} and calls {}: expected >= 1", repeats, calls));
   Data data(model);

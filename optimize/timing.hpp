@@ -47,6 +47,14 @@ class IntegratorRun final : public Stepper {
 // One untimed warm-up round first.
 std::vector<double> time_alternately(const std::vector<Stepper*>& steppers, int rounds, long steps, long horizon);
 
+// Wall time [s] of one whole evaluation (WhipTask::evaluate) of each task at
+// `params`, the median over `rounds` rounds; in each round every task runs once
+// in turn, so all share the machine's load (one untimed warm-up round first).
+// A failed evaluation throws NumericalError. The cost of the converged task
+// against the thesis's (`whip bench`).
+std::vector<double> time_evaluations(const std::vector<const WhipTask*>& tasks, const Eigen::VectorXd& params,
+                                     int rounds);
+
 // ABA (forward dynamics) cost in ns per DOF at a fixed random state: the median
 // of `repeats` rounds of `calls` calls.
 double aba_ns_per_dof(const Model& model, int repeats, long calls);

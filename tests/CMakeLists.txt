@@ -92,6 +92,10 @@ if(TARGET whip)
   add_test(NAME cli_movement COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_movement.sh $<TARGET_FILE:whip>)
   # The results table (docs/results.md) reproduces from data/movements/best_known.json to 1e-9 m.
   add_test(NAME cli_results_reproduce COMMAND whip results --check --tolerance 1e-9)
+  # Issue 34: --accuracy converged within 0.05 mm of CVODE (rtol 1e-10) on every best-known entry, both run here.
+  add_test(NAME cli_converged COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_converged.py $<TARGET_FILE:whip>
+                                      ${PROJECT_SOURCE_DIR}/data/movements/best_known.json)
+  set_tests_properties(cli_converged PROPERTIES TIMEOUT 900)
   # The equal-budget comparison (docs/results.md) reproduces from data/movements/equal_budget.json to 1e-9 m,
   # and its scripts (results-runs.sh: same search per family, resume; results-equal-budget.py) on a tiny budget.
   add_test(NAME cli_results_equal_budget COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/results-equal-budget.py
@@ -167,6 +171,10 @@ if(TARGET whip)
   if(WHIP_HAVE_MUJOCO)
     add_test(NAME cli_exit_codes COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.sh $<TARGET_FILE:whip> mujoco)
     set_tests_properties(cli_exit_codes PROPERTIES LABELS mujoco)
+    # Issue 34: --engine mujoco on the authors' N15 file, contacts on, at the thesis's medium optimum.
+    add_test(NAME cli_mujoco_engine COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_mujoco_engine.sh $<TARGET_FILE:whip>
+                                            ${CMAKE_CURRENT_SOURCE_DIR}/data)
+    set_tests_properties(cli_mujoco_engine PROPERTIES LABELS mujoco)
   else()
     add_test(NAME cli_exit_codes COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.sh $<TARGET_FILE:whip>)
   endif()

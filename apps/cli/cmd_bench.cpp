@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "apps/cli/bench_accuracy.hpp"
 #include "apps/cli/commands.hpp"
 #include "apps/cli/head_to_head.hpp"
 #include "apps/cli/list_parse.hpp"
@@ -87,15 +88,19 @@ void run_bench(const BenchOptions& o) {
                    fmt::format("--repeats {} x --steps {}", o.repeats, o.steps));
   if (o.aba_calls < 1) throw InputError(fmt::format("--aba-calls {}: expected >= 1", o.aba_calls));
   const std::vector<int> counts = parse_node_counts(o.nodes, "--node-counts", 10000);
-  ProgressLine progress("bench: row", 2 + static_cast<long>(counts.size()), !o.quiet);
+  ProgressLine progress("bench: row", 3 + static_cast<long>(counts.size()), !o.quiet);
   long done = 0;
   progress.update(0);
   const nlohmann::json steps = step_rows(o, progress, done);
   const nlohmann::json aba = aba_rows(o, counts, progress, done);
+  const int accuracy_rounds = std::max(1, std::min(o.repeats, 5));  // whole 3 s evaluations: a few rounds
+  const nlohmann::json accuracy = accuracy_cost_rows(accuracy_rounds);
+  progress.update(++done, "converged task timed");
   progress.finish();
   if (o.json) {
     fmt::print("{}\n", nlohmann::json{{"machine", cpu_model()}, {"build", build_summary()}, {"repeats", o.repeats},
-                                      {"steps", o.steps}, {"controlled_step", steps}, {"aba", aba}}
+                                      {"steps", o.steps}, {"controlled_step", steps}, {"aba", aba},
+                                      {"accuracy_cost", accuracy}}
                            .dump());
     return;
   }
@@ -113,6 +118,7 @@ void run_bench(const BenchOptions& o) {
   for (const auto& r : aba)
     fmt::print("| {} | {} | {:.1f} | {} | {:.1f} |\n", r["nodes"].get<int>(), r["planar_dof"].get<int>(),
                r["planar_ns_per_dof"].get<double>(), r["spatial_dof"].get<int>(), r["spatial_ns_per_dof"].get<double>());
+  print_accuracy_cost(accuracy, accuracy_rounds);
 }
 
 }  // namespace

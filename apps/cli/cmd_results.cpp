@@ -5,7 +5,10 @@
 // <!-- results:begin --> / <!-- results:end --> markers of FILE (docs/results.md).
 // --check fails (CheckNotMet: exit 5, "NOT met") when a rerun L* differs from
 // the stored one by more than --tolerance (default 1e-9 m): the table is a
-// regression test. --half-step also reruns each at h / 2.
+// regression test. It also fails when an entry tagged converged differs from
+// its stored CVODE L* by more than 0.05 mm (optimize/best_known.hpp). --half-step
+// also reruns each at h / 2. Each row shows the verification columns of
+// scripts/verify-best-known.py: CVODE, converged, r = 0.02, MuJoCo with contacts.
 #include <cmath>
 #include <memory>
 
@@ -31,13 +34,25 @@ struct ResultsOptions {
   double tolerance = 1e-9;
 };
 
+std::string verification(const BestKnown& k) {
+  std::string s = k.converged ? "  [converged]" : "";
+  for (const auto& [name, x] : {std::pair<const char*, double>{"cvode", k.L_star_cvode},
+                                {"converged", k.L_star_converged},
+                                {"r=0.02", k.L_star_r002},
+                                {"mujoco+contacts", k.L_star_mujoco_contacts}})
+    if (!std::isnan(x)) s += fmt::format("  {} {:.6f}", name, x);
+  return s;
+}
+
 void print_row(const studies::ResultsRow& r) {
   const double diff = std::abs(r.rerun.L_star - r.known.L_star);
-  fmt::print("{:<12} {:<11} L* = {:.9f} m (stored {:.9f}, diff {:.1e}){}  between steps {:.6f}{}\n",
+  fmt::print("{:<12} {:<11} L* = {:.9f} m (stored {:.9f}, diff {:.1e}){}  between steps {:.6f}{}{}\n",
              studies::task_label(r.known), r.known.movement, r.rerun.L_star, r.known.L_star, diff,
-             r.mismatch ? "  MISMATCH" : "", r.rerun.L_star_continuous,
-             r.half_done ? fmt::format("  h/2 {:.6f}", r.half.L_star) : "");
+             r.cvode_miss ? "  CVODE MISS" : r.mismatch ? "  MISMATCH" : "", r.rerun.L_star_continuous,
+             r.half_done ? fmt::format("  h/2 {:.6f}", r.half.L_star) : "", verification(r.known));
 }
+
+nlohmann::json number_or_null(double x) { return std::isnan(x) ? nlohmann::json(nullptr) : nlohmann::json(x); }
 
 nlohmann::json row_json(const studies::ResultsRow& r) {
   return {{"task", r.known.task},
@@ -49,6 +64,12 @@ nlohmann::json row_json(const studies::ResultsRow& r) {
           {"L_star_continuous", r.rerun.L_star_continuous},
           {"L_star_half_step", r.half_done ? nlohmann::json(r.half.L_star) : nlohmann::json(nullptr)},
           {"thesis", r.thesis},
+          {"L_star_cvode", number_or_null(r.known.L_star_cvode)},
+          {"L_star_converged", number_or_null(r.known.L_star_converged)},
+          {"L_star_r002", number_or_null(r.known.L_star_r002)},
+          {"L_star_mujoco_contacts", number_or_null(r.known.L_star_mujoco_contacts)},
+          {"converged", r.known.converged},
+          {"cvode_miss", r.cvode_miss},
           {"floor", r.floor},
           {"evaluations", r.known.evaluations},
           {"method", r.known.method}};
@@ -68,8 +89,9 @@ void run_results(const ResultsOptions& o) {
   }
   if (!o.markdown.empty()) studies::write_results_markdown(o.markdown, tables);
   if (o.check && table.mismatches > 0)
-    throw CheckNotMet(fmt::format("{} of {} best known results do not reproduce to {} m", table.mismatches,
-                                  table.rows.size(), o.tolerance));
+    throw CheckNotMet(fmt::format("{} of {} best known results do not reproduce to {} m (or, tagged converged, "
+                                  "lie more than {} m from CVODE)",
+                                  table.mismatches, table.rows.size(), o.tolerance, converged_tolerance));
 }
 
 }  // namespace

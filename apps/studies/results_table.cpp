@@ -37,6 +37,7 @@ ResultsTable reproduce_best_known(bool half_step, double tolerance) {
   for (const BestKnown& k : best_known_results()) {
     TaskSetupOptions base;
     base.movement = parse_movement_family(k.movement);
+    if (k.converged) base.accuracy = TaskAccuracy::converged;  // its L_star is the converged task's
     const TaskSetup s = make_preset_task(base, parse_task_kind(k.task), k.whip, k.target);
     ResultsRow row;
     row.known = k;
@@ -50,7 +51,9 @@ ResultsTable reproduce_best_known(bool half_step, double tolerance) {
       row.half = WhipTask(*s.model, s.task->kind(), h).evaluate(k.params_vector());
       row.half_done = true;
     }
-    row.mismatch = !row.rerun.ok || !(std::abs(row.rerun.L_star - k.L_star) <= tolerance);
+    // A converged entry must also agree with CVODE (its independent evidence) within converged_tolerance.
+    row.cvode_miss = k.converged && !(std::abs(row.rerun.L_star - k.L_star_cvode) <= converged_tolerance);
+    row.mismatch = !row.rerun.ok || !(std::abs(row.rerun.L_star - k.L_star) <= tolerance) || row.cvode_miss;
     if (row.mismatch) ++table.mismatches;
     table.rows.push_back(std::move(row));
   }
@@ -95,6 +98,27 @@ std::string family_table(const ResultsTable& table) {
   return md.str();
 }
 
+std::string cell(double x) { return std::isnan(x) ? std::string("–") : fmt::format("{:.5f}", x); }
+
+// The verification columns (scripts/verify-best-known.py): the same movement
+// under CVODE, the converged task, node spheres of r = 0.02 and MuJoCo with contacts.
+std::string verification_table(const ResultsTable& table) {
+  std::ostringstream md;
+  md << "\n| task | movement | L* thesis setting | L* CVODE | CVODE − thesis [mm] | L* converged | L* r = 0.02 "
+        "| L* MuJoCo, contacts | converged |\n";
+  md << "|---|---|---|---|---|---|---|---|---|\n";
+  for (const ResultsRow& r : table.rows) {
+    const BestKnown& k = r.known;
+    const double thesis_setting = k.converged ? std::nan("") : r.rerun.L_star;
+    const double diff = std::isnan(thesis_setting) ? std::nan("") : 1e3 * (k.L_star_cvode - thesis_setting);
+    md << fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", task_label(k), k.movement,
+                      cell(thesis_setting), cell(k.L_star_cvode),
+                      std::isnan(diff) ? std::string("–") : fmt::format("{:+.2f}", diff), cell(k.L_star_converged),
+                      cell(k.L_star_r002), cell(k.L_star_mujoco_contacts), k.converged ? "yes" : "no");
+  }
+  return md.str();
+}
+
 }  // namespace
 
 std::string results_markdown(const ResultsTable& table) {
@@ -106,6 +130,7 @@ std::string results_markdown(const ResultsTable& table) {
     md << fmt::format("| {} | {} | {:.6f} | {:.6f} | {:.6f} | {} |\n", task_label(r.known), r.known.movement,
                       r.rerun.L_star, r.rerun.L_star_continuous,
                       r.half_done ? r.half.L_star : r.known.L_star_half_step, r.known.method);
+  md << verification_table(table);
   return md.str();
 }
 

@@ -19,7 +19,8 @@ struct ResultsRow {
   bool half_done = false;
   double floor = 0.0;   // max(0, |target| - full reach) [m]
   double thesis = 0.0;  // the thesis's L* for the task [m]; NaN where it has none (targets 4-6)
-  bool mismatch = false;
+  bool cvode_miss = false;  // converged entry farther than converged_tolerance from its L_star_cvode
+  bool mismatch = false;    // rerun failed or moved, or cvode_miss
 };
 
 struct ResultsTable {

@@ -1,0 +1,35 @@
+#!/bin/sh
+# Issue 34, acceptance 4 (ctest cli_mujoco_engine, MuJoCo builds): `whip evaluate --engine mujoco` runs the
+# authors' N15 file as it is (contacts on) at the thesis's medium optimum (table 7.3): L* = 0.0629 m, the
+# value the issue measured with MuJoCo 2.2.2 on that file (the thesis prints 0.048 for its own run). The same
+# file with our engine (contacts dropped) gives another number, so the check tells the engines apart.
+# Usage: cli_mujoco_engine.sh WHIP DATA_DIR
+set -eu
+whip=$1
+data=$2
+params=-1.447,0.368,1.562,0.121,0.833
+out=$("$whip" evaluate --quiet --task planar --model "$data/1_2D_model_w_N15.xml" --engine mujoco --params "$params" --json)
+echo "$out"
+echo "$out" | /usr/bin/python3 -c '
+import json, sys
+j = json.load(sys.stdin)
+assert j["engine"] == "mujoco" and j["contacts"], j
+assert j["contacts_max"] > 0, "no contact at any step: contacts are not on"
+assert abs(j["L_star"] - 0.0629) < 5e-5, "L* %.7f, expected 0.0629" % j["L_star"]
+print("L* = %.7f m with contacts (expected 0.0629)" % j["L_star"])'
+# Bad input: --engine mujoco needs an MJCF --model, takes no overrides, and no --accuracy converged (exit 2).
+for args in "--whip medium" "--model $data/1_2D_model_w_N15.xml --node-radius 0" \
+            "--model $data/1_2D_model_w_N15.xml --accuracy converged"; do
+  set +e
+  # shellcheck disable=SC2086
+  "$whip" evaluate --quiet --task planar $args --engine mujoco --params "$params" 2>/dev/null
+  rc=$?
+  set -e
+  [ "$rc" -eq 2 ] || { echo "FAIL: $args --engine mujoco: exit $rc, expected 2"; exit 1; }
+done
+set +e
+"$whip" evaluate --quiet --task planar --whip medium --engine bullet --params "$params" 2>/dev/null
+rc=$?
+set -e
+[ "$rc" -eq 2 ] || { echo "FAIL: --engine bullet: exit $rc, expected 2"; exit 1; }
+echo "cli_mujoco_engine: ok"

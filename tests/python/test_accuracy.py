@@ -1,0 +1,30 @@
+"""Task(accuracy=...) (issue 34): the converged task through Python."""
+import pytest
+
+import whip
+
+
+def test_converged_task_agrees_with_a_fine_rk4_run():
+    params = whip.thesis_optimum("planar", "short")["params"]
+    short = whip.Model.preset("short", arm="planar")
+    converged = whip.Task("planar", model=short, accuracy="converged")
+    assert converged.accuracy == "converged" and converged.integrator == "rk4"
+    assert converged.dt == pytest.approx(5e-4)  # the short whip's dampers are not stiff
+    fine = whip.Task("planar", model=short, integrator="rk4", dt=2e-5).evaluate(params)
+    c = converged.evaluate(params)
+    assert c.ok and c.L_star == c.L_star_continuous
+    assert abs(c.L_star - fine.L_star_continuous) < 5e-5  # 0.05 mm
+    thesis = whip.Task("planar", model=short)
+    assert thesis.accuracy == "thesis" and thesis.integrator == "semi-implicit-euler"
+
+
+def test_the_fitted_whip_gets_the_stable_step():
+    # RK4's real stability bound 2.785 / lambda_max(M^-1 B), lambda_max = 23,479 1/s: h <= 1.19e-4, kept at 85 %.
+    assert whip.Task("planar", accuracy="converged").dt == pytest.approx(1e-4)
+
+
+def test_bad_accuracy_is_a_value_error():
+    with pytest.raises(ValueError, match="accuracy 'exact' is unknown"):
+        whip.Task("planar", accuracy="exact")
+    with pytest.raises(ValueError, match="chooses its own integrator"):
+        whip.Task("planar", accuracy="converged", integrator="cvode")
