@@ -8,7 +8,7 @@ CLI (issue 34), so that none is typed by hand:
   L_star_r002             planar only: node spheres r = 0.02 m, the authors' planar radius
                           (whip evaluate --node-radius 0.02, the thesis setting otherwise)
   L_star_mujoco_contacts  whip evaluate --engine mujoco --model FILE: MuJoCo on the authors' MJCF file as it
-                          is, contacts on (tests/data; null where the project holds no file for the task)
+                          is, contacts on (tests/data; null for T4-T6, whose later files MuJoCo 2.2.2 cannot load)
   converged               kept when present, else false (true only for an entry found in the converged task)
 
 Usage: scripts/verify-best-known.py [--columns cvode,converged,r002,mujoco] [--dry-run]
@@ -24,8 +24,9 @@ DATA = os.path.join(ROOT, "data", "movements", "best_known.json")
 WHIP = os.path.join(ROOT, os.environ.get("WHIP_BUILD_DIR", "build"), "whip")
 PLANAR_FILES = {"short": "1_2D_model_w_N10.xml", "medium": "1_2D_model_w_N15.xml", "long": "1_2D_model_w_N20.xml",
                 "fitted": "1_2D_model_w_N25.xml"}
-SPATIAL_FILES = {1: "1_3D_model_w_N25_T1.xml", 4: "3D_model_w_whip_T4.xml", 5: "3D_model_w_whip_T5.xml",
-                 6: "3D_model_w_whip_T6.xml"}
+# T4-T6: the authors' later files (tests/data/3D_model_w_whip_T4.xml ..) do not load in MuJoCo 2.2.2 (it
+# rejects their geoms' rgba attribute), so those entries have no MuJoCo column (null).
+SPATIAL_FILES = {1: "1_3D_model_w_N25_T1.xml", 2: "1_3D_model_w_N25_T2.xml", 3: "1_3D_model_w_N25_T3.xml"}
 
 
 def task_args(e):
