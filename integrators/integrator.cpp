@@ -8,6 +8,7 @@
 #include "core/size_budget.hpp"
 #include "dynamics/configuration.hpp"
 #include "integrators/cvode.hpp"
+#include "integrators/imex.hpp"
 #include "integrators/rk4.hpp"
 #include "integrators/semi_implicit_euler.hpp"
 #include "integrators/symplectic.hpp"
@@ -16,9 +17,10 @@ namespace whip {
 
 IntegratorKind parse_integrator(const std::string& name) {
   for (IntegratorKind k : {IntegratorKind::semi_implicit_euler, IntegratorKind::symplectic, IntegratorKind::rk4,
-                           IntegratorKind::cvode})
+                           IntegratorKind::cvode, IntegratorKind::imex})
     if (name == to_string(k)) return k;
-  throw InputError(fmt::format("integrator '{}' is unknown: expected semi-implicit-euler, symplectic, rk4 or cvode", name));
+  throw InputError(
+      fmt::format("integrator '{}' is unknown: expected semi-implicit-euler, symplectic, rk4, cvode or imex", name));
 }
 
 const char* to_string(IntegratorKind kind) {
@@ -27,6 +29,7 @@ const char* to_string(IntegratorKind kind) {
     case IntegratorKind::symplectic: return "symplectic";
     case IntegratorKind::rk4: return "rk4";
     case IntegratorKind::cvode: return "cvode";
+    case IntegratorKind::imex: return "imex";
   }
   return "?";
 }
@@ -159,6 +162,7 @@ std::unique_ptr<Integrator> make_integrator(const Model& model, Inputs inputs, c
     case IntegratorKind::symplectic: out = std::make_unique<Symplectic>(std::move(system), options.dt); break;
     case IntegratorKind::rk4: out = std::make_unique<Rk4>(std::move(system), options.dt); break;
     case IntegratorKind::cvode: out = std::make_unique<Cvode>(std::move(system), options); break;
+    case IntegratorKind::imex: out = std::make_unique<ImexDamping>(std::move(system), options.dt); break;
   }
   out->set_max_velocity(options.divergence.max_velocity);
   return out;

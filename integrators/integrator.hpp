@@ -29,9 +29,10 @@ struct DivergencePolicy {
   void validate() const;           // throws InputError naming the value
 };
 
-enum class IntegratorKind { semi_implicit_euler, symplectic, rk4, cvode };
+enum class IntegratorKind { semi_implicit_euler, symplectic, rk4, cvode, imex };
 
-// "semi-implicit-euler", "symplectic", "rk4", "cvode"; throws InputError on others.
+// "semi-implicit-euler", "symplectic", "rk4", "cvode", "imex" (integrators/imex.hpp: ARS(2,3,3),
+// the dampers implicit); throws InputError on others.
 IntegratorKind parse_integrator(const std::string& name);
 const char* to_string(IntegratorKind kind);
 

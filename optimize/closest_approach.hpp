@@ -3,7 +3,7 @@
 // cubic Hermite interpolant of (q, qd) at both ends,
 //   q(s) = H00(s) q_k + H10(s) h qd_k + H01(s) q_k+1 + H11(s) h qd_k+1,  s = (t - t_k) / h,
 //   H00 = 2s^3 - 3s^2 + 1, H10 = s^3 - 2s^2 + s, H01 = -2s^3 + 3s^2, H11 = s^3 - s^2,
-// which is 4th-order accurate, as RK4's steps are; the tip is the exact forward
+// which is 4th-order accurate (as RK4's steps; the IMEX scheme's are 3rd); the tip is the exact forward
 // kinematics of q(s). Every interval whose lower bound on the distance lies
 // below the best distance so far is searched: 8 samples, then a golden-section
 // search around the best one. The bound: the tip's path over the interval is

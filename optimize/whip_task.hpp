@@ -71,8 +71,9 @@ struct TaskOptions {
   HitCriterion hit = authors_hit_criterion();
   bool measures_hit() const { return objective == TaskObjectiveKind::hit; }
   // thesis: L* the minimum over the steps of `integrator` (the thesis's task);
-  // converged: L* the closest approach in continuous time on RK4 at
-  // converged_step(model) (optimize/task_accuracy.hpp): WhipTask replaces the
+  // converged: L* the closest approach in continuous time on the scheme and
+  // step of converged_integrator(model) (RK4, or the IMEX scheme where the
+  // dampers are stiff; optimize/task_accuracy.hpp): WhipTask replaces the
   // integrator's kind and step, keeping its divergence policy. Hinge models only.
   TaskAccuracy accuracy = TaskAccuracy::thesis;
 };

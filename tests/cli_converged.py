@@ -33,8 +33,11 @@ def main():
         diff = abs(c["L_star"] - ref)
         worst = max(worst, diff)
         label = f"{e['task']} {e['whip']} T{e['target']} {e['movement']}"
-        print(f"{label}: converged {c['L_star']:.7f} (rk4 at dt {c['dt']:g}), cvode {ref:.7f}, diff {diff * 1e3:.5f} mm")
-        if c["accuracy"] != "converged" or c["integrator"] != "rk4":
+        print(f"{label}: converged {c['L_star']:.7f} ({c['integrator']} at dt {c['dt']:g}), cvode {ref:.7f}, "
+              f"diff {diff * 1e3:.5f} mm")
+        # the table 7.1 whips' dampers are not stiff (RK4), the fitted whip's are (IMEX), at 5e-4 s both
+        expected = "imex" if e["whip"] == "fitted" else "rk4"
+        if c["accuracy"] != "converged" or c["integrator"] != expected or c["dt"] != 5e-4:
             failures.append(f"{label}: reported accuracy {c['accuracy']}, integrator {c['integrator']}")
         if not diff <= TOLERANCE:
             failures.append(f"{label}: |converged - cvode| = {diff * 1e3:.4f} mm > 0.05 mm")

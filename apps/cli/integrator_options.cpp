@@ -9,7 +9,9 @@ namespace whip::cli {
 
 void add_integrator_options(CLI::App& app, IntegratorCliOptions& o) {
   const char* group = "Integrator";
-  app.add_option("--integrator", o.integrator, "semi-implicit-euler (default, MuJoCo's Euler), symplectic, rk4, cvode")
+  app.add_option("--integrator", o.integrator,
+                 "semi-implicit-euler (default, MuJoCo's Euler), symplectic, rk4, cvode, imex (ARS(2,3,3), the "
+                 "dampers implicit)")
       ->group(group);
   const auto number = [&](const char* name, std::optional<double>& out, const char* help) {
     add_number_option(app, name, out, help)->group(group);

@@ -45,8 +45,8 @@ void add_objective_option(CLI::App& app, TaskCliOptions& o) {
 void add_accuracy_option(CLI::App& app, TaskCliOptions& o) {
   app.add_option("--accuracy", o.accuracy,
                  "thesis (default: L* the minimum over the steps of the integrator) or converged (L* the closest "
-                 "approach in continuous time, RK4 at a step chosen for the model; within 0.05 mm of CVODE, "
-                 "docs/results.md)")
+                 "approach in continuous time, RK4 or the IMEX scheme at a step chosen for the model; within 0.05 mm "
+                 "of CVODE, docs/results.md)")
       ->type_name("thesis|converged")
       ->group("Task");
 }
@@ -87,7 +87,7 @@ studies::TaskSetupOptions timing_options(const TaskCliOptions& o) {
   const IntegratorCliOptions defaults;
   if (s.accuracy == TaskAccuracy::converged &&
       (o.integrator.integrator != defaults.integrator || o.integrator.dt || o.integrator.explicit_damping))
-    throw InputError("--accuracy converged chooses its own integrator (RK4 at the model's converged step): "
+    throw InputError("--accuracy converged chooses its own integrator (RK4 or imex at the model's step): "
                      "expected no --integrator, --dt or --explicit-damping with it");
   if (!o.target.empty()) s.target = Vec3(parse_vector(o.target, "--target", 3, "X,Y,Z"));
   s.target_index = o.target_index;

@@ -35,7 +35,7 @@ std::shared_ptr<PyTask> make(const std::string& kind_name, const std::shared_ptr
   o.movement = parse_movement_family(movement);
   o.accuracy = parse_task_accuracy(accuracy);
   if (o.accuracy == TaskAccuracy::converged && (integrator != "semi-implicit-euler" || dt != 1e-4))
-    throw InputError("accuracy 'converged' chooses its own integrator (RK4 at the model's converged step): expected "
+    throw InputError("accuracy 'converged' chooses its own integrator (RK4 or imex at the model's step): expected "
                      "the default integrator and dt with it");
   auto t = std::make_shared<PyTask>();
   t->options = o;
@@ -173,7 +173,8 @@ void bind_task(py::module_& m) {
            "kind 'planar' or 'spatial'; model: a Model with that arm (default: the fitted whip, table 6.1); target "
            "(x, y, z) [m] (default 0.01 m beyond full reach; spatial: table 8.2's target_index 1, 2, 3); T, t0 [s]; "
            "movement 'single', 'two' or 'oscillation'; accuracy 'thesis' (L* the minimum over the steps) or "
-           "'converged' (L* in continuous time on RK4 at the model's converged step, within 0.05 mm of CVODE).")
+           "'converged' (L* in continuous time on RK4, or the IMEX scheme where the dampers are stiff, at the model's "
+           "step; within 0.05 mm of CVODE).")
       .def_property_readonly("parameter_names", [](const PyTask& t) { return t.task().parameter_names(); })
       .def_property_readonly("lower", [](const PyTask& t) { return t.task().space().lower; })
       .def_property_readonly("upper", [](const PyTask& t) { return t.task().space().upper; })

@@ -18,9 +18,14 @@ def test_converged_task_agrees_with_a_fine_rk4_run():
     assert thesis.accuracy == "thesis" and thesis.integrator == "semi-implicit-euler"
 
 
-def test_the_fitted_whip_gets_the_stable_step():
-    # RK4's real stability bound 2.785 / lambda_max(M^-1 B), lambda_max = 23,479 1/s: h <= 1.19e-4, kept at 85 %.
-    assert whip.Task("planar", accuracy="converged").dt == pytest.approx(1e-4)
+def test_the_fitted_whip_gets_the_implicit_dampers():
+    # RK4's real stability bound 2.785 / lambda_max(M^-1 B), lambda_max = 23,479 1/s: h <= 1.19e-4 < 5e-4, so the
+    # converged task steps the fitted whip with the IMEX scheme (dampers implicit) at 5e-4.
+    task = whip.Task("planar", accuracy="converged")
+    assert task.integrator == "imex" and task.dt == pytest.approx(5e-4)
+    params = whip.thesis_optimum("planar", "fitted")["params"]
+    fine = whip.Task("planar", integrator="rk4", dt=2e-5).evaluate(params)
+    assert abs(task.evaluate(params).L_star - fine.L_star_continuous) < 5e-5
 
 
 def test_bad_accuracy_is_a_value_error():
