@@ -11,6 +11,9 @@ import re
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from best_known_file import write_best_known  # noqa: E402
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DATA = os.path.join(ROOT, "data", "movements", "best_known.json")
 WHIP = os.path.join(ROOT, os.environ.get("WHIP_BUILD_DIR", "build"), "whip")
@@ -80,10 +83,7 @@ def main():
         best[k] = e
         print(f"{name} {e['movement']}: L* = {e['L_star']:.6f} ({e['evaluations']} evaluations)")
     doc["results"] = sorted(best.values(), key=key)
-    with open(DATA, "w") as f:
-        f.write('{\n  "description": ' + json.dumps(doc["description"]) + ',\n  "results": [\n')
-        f.write(",\n".join("    " + json.dumps(r) for r in doc["results"]))
-        f.write("\n  ]\n}\n")
+    write_best_known(DATA, doc)
 
 
 if __name__ == "__main__":

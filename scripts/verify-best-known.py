@@ -6,7 +6,7 @@ CLI (issue 34), so that none is typed by hand:
                           (whip evaluate --integrator cvode --rtol 1e-10 --atol 1e-12: L_star_continuous)
   L_star_converged        whip evaluate --accuracy converged (RK4, closest approach in continuous time)
   L_star_r002             planar only: node spheres r = 0.02 m, the authors' planar radius
-                          (whip evaluate --node-radius 0.02, the thesis setting otherwise)
+                          (whip evaluate --node-radius 0.02, in the entry's own task)
   L_star_mujoco_contacts  whip evaluate --engine mujoco --model FILE: MuJoCo on the authors' MJCF file as it
                           is, contacts on (tests/data; null for T4-T6, whose later files MuJoCo 2.2.2 cannot load)
   converged               kept when present, else false (true only for an entry found in the converged task)
@@ -18,6 +18,9 @@ import json
 import os
 import subprocess
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from best_known_file import write_best_known  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DATA = os.path.join(ROOT, "data", "movements", "best_known.json")
@@ -56,8 +59,9 @@ def verify(e, columns):
         e["L_star_cvode"] = evaluate(e, "--integrator", "cvode", "--rtol", "1e-10", "--atol", "1e-12")["L_star_continuous"]
     if "converged" in columns:
         e["L_star_converged"] = evaluate(e, "--accuracy", "converged")["L_star"]
-    if "r002" in columns and e["task"] == "planar":
-        e["L_star_r002"] = evaluate(e, "--node-radius", "0.02")["L_star"]
+    if "r002" in columns and e["task"] == "planar":  # in the entry's own task (thesis setting or converged)
+        accuracy = ["--accuracy", "converged"] if e.get("converged") else []
+        e["L_star_r002"] = evaluate(e, "--node-radius", "0.02", *accuracy)["L_star"]
     if "mujoco" in columns:
         f = mujoco_file(e)
         e["L_star_mujoco_contacts"] = evaluate(e, "--engine", "mujoco", model=f)["L_star"] if f else None
@@ -79,10 +83,7 @@ def main():
                                          "L_star_mujoco_contacts") if e.get(k) is not None), flush=True)
     if a.dry_run:
         return
-    with open(DATA, "w") as f:
-        f.write('{\n  "description": ' + json.dumps(doc["description"]) + ',\n  "results": [\n')
-        f.write(",\n".join("    " + json.dumps(r) for r in doc["results"]))
-        f.write("\n  ]\n}\n")
+    write_best_known(DATA, doc)
 
 
 if __name__ == "__main__":

@@ -68,6 +68,7 @@ std::string family_table(const ResultsTable& table) {
   std::map<std::string, std::map<std::string, const ResultsRow*>> cell;
   std::map<std::string, double> thesis, floor;
   for (const ResultsRow& r : table.rows) {
+    if (r.known.converged) continue;  // the thesis setting's table; converged entries are in the others
     const std::string t = task_label(r.known);
     if (!cell.count(t)) tasks.push_back(t);
     cell[t][r.known.movement] = &r;
@@ -111,7 +112,8 @@ std::string verification_table(const ResultsTable& table) {
     const BestKnown& k = r.known;
     const double thesis_setting = k.converged ? std::nan("") : r.rerun.L_star;
     const double diff = std::isnan(thesis_setting) ? std::nan("") : 1e3 * (k.L_star_cvode - thesis_setting);
-    md << fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", task_label(k), k.movement,
+    md << fmt::format("| {} | {}{} | {} | {} | {} | {} | {} | {} | {} |\n", task_label(k), k.movement,
+                      k.converged ? " (re-optimised, converged)" : "",
                       cell(thesis_setting), cell(k.L_star_cvode),
                       std::isnan(diff) ? std::string("–") : fmt::format("{:+.2f}", diff), cell(k.L_star_converged),
                       cell(k.L_star_r002), cell(k.L_star_mujoco_contacts), k.converged ? "yes" : "no");
@@ -126,10 +128,12 @@ std::string results_markdown(const ResultsTable& table) {
   md << family_table(table);
   md << "\n| task | movement | L* [m] (step h = 1e-4 s) | L* between steps [m] | L* at h/2 [m] | found by |\n";
   md << "|---|---|---|---|---|---|\n";
-  for (const ResultsRow& r : table.rows)
+  for (const ResultsRow& r : table.rows) {
+    if (r.known.converged) continue;  // not at h = 1e-4: the third table has them
     md << fmt::format("| {} | {} | {:.6f} | {:.6f} | {:.6f} | {} |\n", task_label(r.known), r.known.movement,
                       r.rerun.L_star, r.rerun.L_star_continuous,
                       r.half_done ? r.half.L_star : r.known.L_star_half_step, r.known.method);
+  }
   md << verification_table(table);
   return md.str();
 }

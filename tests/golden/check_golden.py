@@ -35,6 +35,9 @@ Outputs a later issue may change on purpose (re-record them with --update in tha
     for those keys alone (every other value, settings_hash included, unchanged: the L* objective
     adds nothing to the settings text). Independent evidence for the new numbers: the Catch2 test
     test_tip_speed.cpp (trajectory CSV's body-velocity tip speeds).
+  - issue 34 (the converged task): evaluate gained the key accuracy ("thesis" in every record);
+    the evaluate_* records were re-recorded for that key alone (every other value, settings_hash
+    included, unchanged: the thesis accuracy adds nothing to the settings text).
 """
 import json
 import os
