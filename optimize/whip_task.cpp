@@ -263,6 +263,7 @@ TaskEvaluation WhipTask::evaluate(const Eigen::VectorXd& params, const TaskSampl
   result.tip_at_min = minimum.tip_at_min;
   minimum.continuous_minimum(result.L_star_continuous, result.t_star_continuous);
   if (approach) {  // converged: L* is the closest approach in continuous time
+    approach->finish();
     result.L_star = result.L_star_continuous = approach->L;
     result.t_star = result.t_star_continuous = approach->t;
     result.tip_at_min = approach->tip;
