@@ -26,6 +26,7 @@ nlohmann::json accuracy_cost_rows(int rounds) {
     const std::vector<double> wall = time_evaluations({a.task.get(), b.task.get()}, known->params_vector(), rounds);
     rows.push_back({{"case", fmt::format("{} {} (best-known single)", task, whip)},
                     {"dt_converged", b.task->options().integrator.dt},
+                    {"integrator_converged", to_string(b.task->options().integrator.kind)},
                     {"wall_s_thesis", wall[0]},
                     {"wall_s_converged", wall[1]},
                     {"ratio", wall[1] / wall[0]}});
@@ -34,13 +35,14 @@ nlohmann::json accuracy_cost_rows(int rounds) {
 }
 
 void print_accuracy_cost(const nlohmann::json& rows, int rounds) {
-  fmt::print("\nthe converged task's cost per evaluation (RK4 + closest approach in continuous time) against the "
+  fmt::print("\nthe converged task's cost per evaluation (RK4 or imex + closest approach in continuous time) against the "
              "thesis setting (semi-implicit Euler at h = 1e-4, step minimum): median of {} alternating rounds\n",
              rounds);
-  fmt::print("| case | converged step [s] | thesis [ms] | converged [ms] | ratio |\n|---|---|---|---|---|\n");
+  fmt::print("| case | converged scheme, step [s] | thesis [ms] | converged [ms] | ratio |\n|---|---|---|---|---|\n");
   for (const auto& r : rows)
-    fmt::print("| {} | {:g} | {:.1f} | {:.1f} | {:.2f}x |\n", r["case"].get<std::string>(),
-               r["dt_converged"].get<double>(), 1e3 * r["wall_s_thesis"].get<double>(),
+    fmt::print("| {} | {} {:g} | {:.1f} | {:.1f} | {:.2f}x |\n", r["case"].get<std::string>(),
+               r["integrator_converged"].get<std::string>(), r["dt_converged"].get<double>(),
+               1e3 * r["wall_s_thesis"].get<double>(),
                1e3 * r["wall_s_converged"].get<double>(), r["ratio"].get<double>());
 }
 

@@ -6,7 +6,7 @@
 
 namespace whip::cli {
 
-// One row per case: {case, dt_converged, wall_s_thesis, wall_s_converged, ratio}.
+// One row per case: {case, dt_converged, integrator_converged, wall_s_thesis, wall_s_converged, ratio}.
 nlohmann::json accuracy_cost_rows(int rounds);
 void print_accuracy_cost(const nlohmann::json& rows, int rounds);
 
