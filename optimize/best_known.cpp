@@ -26,6 +26,7 @@ std::vector<BestKnown> best_known_results() {
     };
     b.L_star_cvode = number("L_star_cvode");
     b.L_star_converged = number("L_star_converged");
+    b.L_star_r001 = number("L_star_r001");
     b.L_star_r002 = number("L_star_r002");
     b.L_star_mujoco_contacts = number("L_star_mujoco_contacts");
     b.converged = j.value("converged", false);

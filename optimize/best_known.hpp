@@ -21,10 +21,10 @@ struct BestKnown {
   // The verification columns (issue 34), written by scripts/verify-best-known.py
   // from the CLI; NaN where absent. cvode: closest approach between outputs,
   // CVODE rtol 1e-10, atol 1e-12; converged: --accuracy converged's L*; r002:
-  // planar, node spheres r = 0.02 m; mujoco_contacts: MuJoCo 2.2 on the
+  // planar, node spheres r = 0.02 m (r001: 0.01 m); mujoco_contacts: MuJoCo 2.2 on the
   // authors' MJCF file with contacts on (null where the project has no file).
   double L_star_cvode = std::nan(""), L_star_converged = std::nan("");
-  double L_star_r002 = std::nan(""), L_star_mujoco_contacts = std::nan("");
+  double L_star_r001 = std::nan(""), L_star_r002 = std::nan(""), L_star_mujoco_contacts = std::nan("");
   // True when the entry was found in the converged task: L_star is then its
   // converged L*, and it must agree with L_star_cvode within converged_tolerance.
   bool converged = false;

@@ -5,13 +5,13 @@ CLI (issue 34), so that none is typed by hand:
   L_star_cvode            closest approach between outputs, CVODE rtol 1e-10, atol 1e-12
                           (whip evaluate --integrator cvode --rtol 1e-10 --atol 1e-12: L_star_continuous)
   L_star_converged        whip evaluate --accuracy converged (RK4, closest approach in continuous time)
-  L_star_r002             planar only: node spheres r = 0.02 m, the authors' planar radius
-                          (whip evaluate --node-radius 0.02, in the entry's own task)
+  L_star_r001, _r002      planar only: node spheres r = 0.01 m and 0.02 m (0.02: the authors' planar
+                          radius; whip evaluate --node-radius R, in the entry's own task)
   L_star_mujoco_contacts  whip evaluate --engine mujoco --model FILE: MuJoCo on the authors' MJCF file as it
                           is, contacts on (tests/data; null for T4-T6, whose later files MuJoCo 2.2.2 cannot load)
   converged               kept when present, else false (true only for an entry found in the converged task)
 
-Usage: scripts/verify-best-known.py [--columns cvode,converged,r002,mujoco] [--dry-run]
+Usage: scripts/verify-best-known.py [--columns cvode,converged,r001,r002,mujoco] [--dry-run]
 (WHIP_BUILD_DIR: the build folder, default build; the MuJoCo column needs a MuJoCo build.)"""
 import argparse
 import json
@@ -59,9 +59,10 @@ def verify(e, columns):
         e["L_star_cvode"] = evaluate(e, "--integrator", "cvode", "--rtol", "1e-10", "--atol", "1e-12")["L_star_continuous"]
     if "converged" in columns:
         e["L_star_converged"] = evaluate(e, "--accuracy", "converged")["L_star"]
-    if "r002" in columns and e["task"] == "planar":  # in the entry's own task (thesis setting or converged)
-        accuracy = ["--accuracy", "converged"] if e.get("converged") else []
-        e["L_star_r002"] = evaluate(e, "--node-radius", "0.02", *accuracy)["L_star"]
+    accuracy = ["--accuracy", "converged"] if e.get("converged") else []  # the entry's own task
+    for r, column in (("0.01", "r001"), ("0.02", "r002")):
+        if column in columns and e["task"] == "planar":
+            e[f"L_star_{column}"] = evaluate(e, "--node-radius", r, *accuracy)["L_star"]
     if "mujoco" in columns:
         f = mujoco_file(e)
         e["L_star_mujoco_contacts"] = evaluate(e, "--engine", "mujoco", model=f)["L_star"] if f else None
@@ -70,7 +71,7 @@ def verify(e, columns):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--columns", default="cvode,converged,r002,mujoco")
+    ap.add_argument("--columns", default="cvode,converged,r001,r002,mujoco")
     ap.add_argument("--dry-run", action="store_true", help="print, do not write the file")
     a = ap.parse_args()
     columns = set(a.columns.split(","))
@@ -79,7 +80,7 @@ def main():
         verify(e, columns)
         label = e["whip"] if e["task"] == "planar" else f"T{e['target']}"
         print(f"{e['task']} {label} {e['movement']}: " + ", ".join(
-            f"{k} {e[k]:.6f}" for k in ("L_star", "L_star_cvode", "L_star_converged", "L_star_r002",
+            f"{k} {e[k]:.6f}" for k in ("L_star", "L_star_cvode", "L_star_converged", "L_star_r001", "L_star_r002",
                                          "L_star_mujoco_contacts") if e.get(k) is not None), flush=True)
     if a.dry_run:
         return

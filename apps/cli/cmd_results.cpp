@@ -38,6 +38,7 @@ std::string verification(const BestKnown& k) {
   std::string s = k.converged ? "  [converged]" : "";
   for (const auto& [name, x] : {std::pair<const char*, double>{"cvode", k.L_star_cvode},
                                 {"converged", k.L_star_converged},
+                                {"r=0.01", k.L_star_r001},
                                 {"r=0.02", k.L_star_r002},
                                 {"mujoco+contacts", k.L_star_mujoco_contacts}})
     if (!std::isnan(x)) s += fmt::format("  {} {:.6f}", name, x);
@@ -66,6 +67,7 @@ nlohmann::json row_json(const studies::ResultsRow& r) {
           {"thesis", r.thesis},
           {"L_star_cvode", number_or_null(r.known.L_star_cvode)},
           {"L_star_converged", number_or_null(r.known.L_star_converged)},
+          {"L_star_r001", number_or_null(r.known.L_star_r001)},
           {"L_star_r002", number_or_null(r.known.L_star_r002)},
           {"L_star_mujoco_contacts", number_or_null(r.known.L_star_mujoco_contacts)},
           {"converged", r.known.converged},

@@ -105,18 +105,18 @@ std::string cell(double x) { return std::isnan(x) ? std::string("–") : fmt::fo
 // under CVODE, the converged task, node spheres of r = 0.02 and MuJoCo with contacts.
 std::string verification_table(const ResultsTable& table) {
   std::ostringstream md;
-  md << "\n| task | movement | L* thesis setting | L* CVODE | CVODE − thesis [mm] | L* converged | L* r = 0.02 "
-        "| L* MuJoCo, contacts | converged |\n";
-  md << "|---|---|---|---|---|---|---|---|---|\n";
+  md << "\n| task | movement | L* thesis setting | L* CVODE | CVODE − thesis [mm] | L* converged | L* r = 0.01 "
+        "| L* r = 0.02 | L* MuJoCo, contacts | converged |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const ResultsRow& r : table.rows) {
     const BestKnown& k = r.known;
     const double thesis_setting = k.converged ? std::nan("") : r.rerun.L_star;
     const double diff = std::isnan(thesis_setting) ? std::nan("") : 1e3 * (k.L_star_cvode - thesis_setting);
-    md << fmt::format("| {} | {}{} | {} | {} | {} | {} | {} | {} | {} |\n", task_label(k), k.movement,
+    md << fmt::format("| {} | {}{} | {} | {} | {} | {} | {} | {} | {} | {} |\n", task_label(k), k.movement,
                       k.converged ? " (re-optimised, converged)" : "",
                       cell(thesis_setting), cell(k.L_star_cvode),
                       std::isnan(diff) ? std::string("–") : fmt::format("{:+.2f}", diff), cell(k.L_star_converged),
-                      cell(k.L_star_r002), cell(k.L_star_mujoco_contacts), k.converged ? "yes" : "no");
+                      cell(k.L_star_r001), cell(k.L_star_r002), cell(k.L_star_mujoco_contacts), k.converged ? "yes" : "no");
   }
   return md.str();
 }
