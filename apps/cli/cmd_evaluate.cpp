@@ -1,7 +1,7 @@
 // `whip evaluate`: one whip-task simulation for given movement parameters
 // (or, spatial, table 8.2's optimum for the target: --params thesis; the
 // authors' movement: --params authors): L*, t* and the tip at the minimum, the
-// hit with --objective hit; optionally the trajectory as CSV.
+// hit with --objective hit; optionally the trajectory as CSV (--out, --sample-rate).
 #include <memory>
 
 #include <CLI/CLI.hpp>
@@ -27,6 +27,7 @@ struct EvaluateOptions {
   std::string trajectory;
   std::string engine = "ours";
   double trajectory_rate = 100.0;
+  bool old_names = false;  // --trajectory or --trajectory-rate given: errors name the options as typed
   bool json = false;
   bool quiet = false;
 };
@@ -103,7 +104,9 @@ void run_evaluate(const EvaluateOptions& o) {
   const WhipTask& task = *r.task;
   const TaskParams tp = task_params(o.params, task, o.task);
   if (mujoco_engine(o.engine, o.task)) return run_mujoco_evaluate(o.task, r, tp, o.json);
-  const studies::TaskRun run = with_flags(task_flag_names(), [&] {
+  FlagNames flags = task_flag_names();
+  if (o.old_names) flags.insert(flags.begin(), {{"trajectory file", "--trajectory"}, {"trajectory rate", "--trajectory-rate"}});
+  const studies::TaskRun run = with_flags(flags, [&] {
     return studies::evaluate_task(task, tp.params, o.trajectory, o.trajectory_rate);
   });
   const TaskEvaluation& e = run.evaluation;
@@ -132,8 +135,11 @@ void register_evaluate(CLI::App& app) {
   sub->add_option("--engine", o->engine,
                   "ours (default) or mujoco: MuJoCo runs the --model MJCF file as it is, contacts on (docs/results.md)")
       ->type_name("ours|mujoco");
-  sub->add_option("--trajectory", o->trajectory, "Write the trajectory CSV here")->type_name("FILE.csv");
-  sub->add_option("--trajectory-rate", o->trajectory_rate, "Trajectory sample rate [Hz] (default 100)");
+  sub->add_option("--out", o->trajectory, "Write the trajectory CSV here (for `whip animate`)")->type_name("FILE.csv");
+  sub->add_option("--sample-rate", o->trajectory_rate, "Trajectory samples per second [Hz] (default 100)");
+  // The old names of --out and --sample-rate, hidden, until 0.3.0 (CHANGELOG.md).
+  sub->add_option("--trajectory", o->trajectory)->group("")->each([o](const std::string&) { o->old_names = true; });
+  sub->add_option("--trajectory-rate", o->trajectory_rate)->group("")->each([o](const std::string&) { o->old_names = true; });
   add_json_flag(*sub, o->json, "{L_star, t_star, tip_at_min, ...}");
   add_quiet_flag(*sub, o->quiet);
   sub->callback([o] { run_evaluate(*o); });
