@@ -24,8 +24,9 @@ FRAGILE = [("planar", "long", 1, "single"), ("planar", "long", 1, "oscillation")
 
 
 def polish(e, evals):
+    target = ["--target-index", str(e["target"])] if e["task"] == "spatial" else []
     cmd = [WHIP, "optimize", "--quiet", "--json", "--task", e["task"], "--whip", e["whip"], "--movement", e["movement"],
-           "--target-index", str(e["target"]), "--accuracy", "converged", "--algorithm", "bobyqa", "--evals",
+           *target, "--accuracy", "converged", "--algorithm", "bobyqa", "--evals",
            str(evals), "--x0=" + ",".join(repr(x) for x in e["params"])]
     p = subprocess.run(cmd, capture_output=True, text=True)
     if p.returncode != 0:

@@ -14,9 +14,9 @@ TOLERANCE = 5e-5  # m
 
 
 def evaluate(whip, e, *extra):
+    target = ["--target-index", str(e["target"])] if e["task"] == "spatial" else []
     cmd = [whip, "evaluate", "--quiet", "--json", "--task", e["task"], "--whip", e["whip"], "--movement",
-           e["movement"], "--target-index", str(e["target"]), "--params=" + ",".join(repr(x) for x in e["params"]),
-           *extra]
+           e["movement"], *target, "--params=" + ",".join(repr(x) for x in e["params"]), *extra]
     p = subprocess.run(cmd, capture_output=True, text=True)
     if p.returncode != 0:
         sys.exit(f"FAIL {' '.join(cmd)}: exit {p.returncode}: {p.stderr.strip()}")
