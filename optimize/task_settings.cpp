@@ -55,6 +55,7 @@ std::string task_settings_text(const WhipTask& task) {
                    o.duration, o.target.x(), o.target.y(), o.target.z(), matrix_text(o.gains.K), matrix_text(o.gains.B));
   s += integrator_settings_text(o.integrator);
   if (task.space().family != MovementFamily::single) s += fmt::format("movement {}\n", to_string(task.space().family));
+  if (o.accuracy != TaskAccuracy::thesis) s += fmt::format("accuracy {}\n", to_string(o.accuracy));
   if (o.objective != TaskObjectiveKind::L_star) s += fmt::format("objective {}\n", to_string(o.objective));
   if (o.measures_hit()) s += fmt::format("hit nodes {} radius {:.17g}\n", o.hit.nodes, o.hit.radius);
   return s;

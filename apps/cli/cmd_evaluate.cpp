@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/cli/commands.hpp"
+#include "apps/cli/engine_evaluate.hpp"
 #include "apps/cli/named_params.hpp"
 #include "apps/cli/number_option.hpp"
 #include "apps/cli/output_flags.hpp"
@@ -25,6 +26,7 @@ struct EvaluateOptions {
   TaskCliOptions task;
   std::string params;
   std::string trajectory;
+  std::string engine = "ours";
   double trajectory_rate = 100.0;
   bool old_names = false;  // --trajectory or --trajectory-rate given: errors name the options as typed
   bool json = false;
@@ -57,6 +59,7 @@ void print_json(const WhipTask& task, const TaskParams& tp, const studies::TaskR
                       {"task", to_string(task.kind())},
                       {"integrator", to_string(task.options().integrator.kind)},
                       {"dt", task.options().integrator.dt},
+                      {"accuracy", to_string(task.options().accuracy)},
                       {"steps", e.steps},
                       {"wall_s", run.wall_s},
                       {"objective", to_string(task.options().objective)},
@@ -74,8 +77,10 @@ void print_text(const ResolvedTask& r, const studies::TaskRun& run, const TaskPa
   const WhipTask& task = *r.task;
   const TaskEvaluation& e = run.evaluation;
   const Vec3& target = task.options().target;
-  fmt::print("task {} ({}), {} at dt = {:g}\n", to_string(task.kind()), r.model_description,
-             to_string(task.options().integrator.kind), task.options().integrator.dt);
+  const bool converged = task.options().accuracy == TaskAccuracy::converged;
+  fmt::print("task {} ({}), {} at dt = {:g}{}\n", to_string(task.kind()), r.model_description,
+             to_string(task.options().integrator.kind), task.options().integrator.dt,
+             converged ? ", accuracy converged (L* in continuous time)" : "");
   fmt::print("L*  = {:.6f} m   (minimum tip-to-target distance)\n", e.L_star);
   if (tp.thesis_L_star) fmt::print("      table 8.2 gives {:.6f} m for target {}\n", *tp.thesis_L_star, target_index);
   fmt::print("t*  = {:.4f} s   (state after step k has time k*dt)\n", e.t_star);
@@ -99,6 +104,7 @@ void run_evaluate(const EvaluateOptions& o) {
   const ResolvedTask r = with_flags(task_flag_names(), [&] { return studies::make_task(setup); });
   const WhipTask& task = *r.task;
   const TaskParams tp = task_params(o.params, task, o.task);
+  if (mujoco_engine(o.engine, o.task)) return run_mujoco_evaluate(o.task, r, tp, o.json);
   FlagNames flags = task_flag_names();
   if (o.old_names) flags.insert(flags.begin(), {{"trajectory file", "--trajectory"}, {"trajectory rate", "--trajectory-rate"}});
   const studies::TaskRun run = with_flags(flags, [&] {
@@ -119,6 +125,7 @@ void register_evaluate(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("evaluate", "One whip-task simulation: L*, t* and the tip at the minimum");
   add_task_options(*sub, o->task);
   add_objective_option(*sub, o->task);
+  add_accuracy_option(*sub, o->task);
   sub->add_option("--params", o->params,
                   "Movement parameters (--movement single): planar phi_1i,phi_2i,phi_1f,phi_2f,D; spatial phi_i (4), "
                   "phi_f (4), D; the other families' in docs/results.md; or "
@@ -126,6 +133,9 @@ void register_evaluate(CLI::App& app) {
                   "for --target-index 1..6 (spatial)")
       ->type_name("LIST")
       ->required();
+  sub->add_option("--engine", o->engine,
+                  "ours (default) or mujoco: MuJoCo runs the --model MJCF file as it is, contacts on (docs/results.md)")
+      ->type_name("ours|mujoco");
   sub->add_option("--out", o->trajectory, "Write the trajectory CSV here (for `whip animate`)")->type_name("FILE.csv");
   add_number_option(*sub, "--sample-rate", o->trajectory_rate, "Trajectory samples per second [Hz] (default 100)")
       ->type_name("FLOAT");
