@@ -83,6 +83,10 @@ if(TARGET whip)
     # hundreds of simulations, took 4 to 8 minutes on 2 cores (load 5); the Release run covers them.
     set_tests_properties(golden_outputs cli_optimize_resume cli_sweep cli_interrupt cli_landscape_resume cli_determinism
                          PROPERTIES LABELS slow)
+    # The resume test at a reduced size runs under the sanitizers (issue 33): kill -9 at about 30 % of 40
+    # evaluations, resume, grow --evals, other settings refused. cli_energy_resume runs at its full size.
+    add_test(NAME cli_optimize_resume_small COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_optimize_resume.sh $<TARGET_FILE:whip> 40)
+    set_tests_properties(cli_optimize_resume_small PROPERTIES TIMEOUT 900)
     # OpenMPI unloads its dlopen'ed components at MPI_Finalize, so LeakSanitizer cannot name their frames
     # ("<unknown module>") and no suppression by library can match them: the ranks run without the leak
     # check (the address and undefined-behaviour checks stay on).

@@ -212,7 +212,7 @@ case("integrators dts 1e-12", ["integrators", *UNIFORM, "--duration", "1", "--dt
 case("evaluate 1e9 trajectory rows", [*PLANAR, "--duration", "1e5", "--trajectory", "t.csv", "--trajectory-rate", "1e4"],
      "trajectory rows (duration x rate)", outputs=("t.csv",), budget=True)
 case("evaluate trajectory rate inf", [*PLANAR, "--trajectory", "t.csv", "--trajectory-rate", "inf"],
-     "--trajectory-rate inf", outputs=("t.csv",))
+     "--trajectory-rate 'inf' is not a number", outputs=("t.csv",))
 case("bench steps 1e12", ["bench", "--steps", "1000000000000"], "--steps 1000000000000", budget=True)
 case("model file /dev/zero", ["info", "--model", "/dev/zero"], "not a regular file", budget=True)
 case("model file a folder", ["info", "--model", "."], "is a folder")

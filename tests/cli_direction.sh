@@ -49,7 +49,7 @@ q="1,0,0,0,0.6,0.8,0,0,1,0,0,0"
   fail "export-mjcf: stderr '$(cat "$dir/err")'"
 [ ! -e "$dir/x.xml" ] || fail "export-mjcf wrote a file"
 # The MuJoCo bridge refuses it too (or, in a build without it, says it is not built): exit 2.
-"$whip" crosscheck $chain --node-joint direction --duration 0.1 2>"$dir/err"
+"$whip" crosscheck $chain --node-joint direction --duration 1 2>"$dir/err"
 [ $? -eq 2 ] && grep -q "MJCF has no joint\|MuJoCo support is not built" "$dir/err" ||
   fail "crosscheck: stderr '$(cat "$dir/err")'"
 "$whip" info $chain --node-joint ball 2>"$dir/err"

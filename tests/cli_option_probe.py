@@ -23,7 +23,7 @@ import subprocess
 import sys
 import tempfile
 
-from cli_option_probe_table import ACCEPTS, BASES, LONG_RUNS, NAMED_BY_CONTEXT, setup_folder
+from cli_option_probe_table import ACCEPTS, BASES, DIVERGES, LONG_RUNS, NAMED_BY_CONTEXT, setup_folder
 
 NUMBER_TYPES = {"X", "FLOAT", "INT", "UINT", "N", "K", "H", "F", "TAU", "L", "M"}
 LIST_TYPES = {"LIST", "X,Y,Z", "A,B", "A,B,...", "LIST|thesis", "LIST|authors|thesis"}
@@ -76,6 +76,8 @@ def verdict(command, flag, value, completed):
         if "nan" in completed.stdout.lower().split():
             return f"exit 0 and NaN on stdout for {flag} {shown!r}"
         return f"exit 0: {flag} {shown!r} accepted"
+    if code == 3 and (command, flag, value) in DIVERGES:
+        return None
     if code != 2:
         tail = lines[-1][:160] if lines else ""
         return f"exit {code} for {flag} {shown!r}: {tail}"

@@ -76,5 +76,8 @@ ACCEPTS.add(("results", "--tolerance", "1e308"))
 # Errors whose line names the setting in words rather than by its flag (checked by eye, listed here).
 NAMED_BY_CONTEXT = set()
 
+# Meaningful values whose run diverges, reported as a numerical failure (exit 3): a 1 m pivot pulse in 0.05 s.
+DIVERGES = {("spectrum", "--amplitude", "-1")}
+
 # Meaningful values that make a long run (the probe's 30 s): a half-width clipped to the whole bounds.
 LONG_RUNS = {("landscape", "--half-width", "1e308")}

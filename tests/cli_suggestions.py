@@ -33,8 +33,8 @@ error_line(["evaluate", *FITTED, "--duratoin", "2"], "did you mean '--duration'?
 error_line(["evaluate", *FITTED, "--sample-rat=5"], "did you mean '--sample-rate'?")
 error_line(["optimize", "--evals", "abc"], "--evals abc: expected an integer", "(run 'whip optimize --help')")
 error_line(["optimize", "--evals", "1.5"], "--evals 1.5: expected an integer")
-error_line(["evaluate", *FITTED, "--sample-rate", "fast"], "--sample-rate fast: expected a number",
-           "(run 'whip evaluate --help')")
+# A number option of the whip's own parser (parse_number) names the option, the value and the type too.
+error_line(["evaluate", *FITTED, "--sample-rate", "fast"], "--sample-rate 'fast' is not a number: expected a finite number")
 error_line(["animate", "x.csv"], "--out is required", "(run 'whip animate --help')")
 error_line(["optimize", "--zzzzzzzz"], "option '--zzzzzzzz' is unknown to 'whip optimize'", "(run 'whip optimize --help')")
 p = subprocess.run([WHIP, "optimize", "--zzzzzzzz"], capture_output=True, text=True)

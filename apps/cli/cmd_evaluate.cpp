@@ -1,7 +1,5 @@
-// `whip evaluate`: one whip-task simulation for given movement parameters
-// (or, spatial, table 8.2's optimum for the target: --params thesis; the
-// authors' movement: --params authors): L*, t* and the tip at the minimum, the
-// hit with --objective hit; optionally the trajectory as CSV (--out, --sample-rate).
+// `whip evaluate`: one whip-task simulation for given movement parameters (or --params thesis / authors):
+// L*, t* and the tip at the minimum, the hit with --objective hit; the trajectory CSV (--out, --sample-rate).
 #include <memory>
 
 #include <CLI/CLI.hpp>
@@ -133,18 +131,16 @@ void register_evaluate(CLI::App& app) {
                   "for --target-index 1..6 (spatial)")
       ->type_name("LIST")
       ->required();
-  sub->add_option("--engine", o->engine,
-                  "ours (default) or mujoco: MuJoCo runs the --model MJCF file as it is, contacts on (docs/results.md)")
-      ->type_name("ours|mujoco");
+  sub->add_option("--engine", o->engine, "ours (default) or mujoco: MuJoCo runs the --model MJCF file as it is, "
+                  "contacts on (docs/results.md)")->type_name("ours|mujoco");
   sub->add_option("--out", o->trajectory, "Write the trajectory CSV here (for `whip animate`)")->type_name("FILE.csv");
   add_number_option(*sub, "--sample-rate", o->trajectory_rate, "Trajectory samples per second [Hz] (default 100)")
       ->type_name("FLOAT");
   // The old names of --out and --sample-rate, hidden, until 0.3.0 (CHANGELOG.md).
   sub->add_option("--trajectory", o->trajectory)->group("")->each([o](const std::string&) { o->old_names = true; });
-  sub->add_option_function<std::string>("--trajectory-rate", [o](const std::string& v) {
-       o->trajectory_rate = parse_number(v, "--trajectory-rate");
-       o->old_names = true;
-     })->group("");
+  add_number_option(*sub, "--trajectory-rate", o->trajectory_rate, "")->group("")->each([o](const std::string&) {
+    o->old_names = true;
+  });
   add_json_flag(*sub, o->json, "{L_star, t_star, tip_at_min, ...}");
   add_quiet_flag(*sub, o->quiet);
   sub->callback([o] { run_evaluate(*o); });
