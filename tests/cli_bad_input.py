@@ -268,6 +268,14 @@ case("crosscheck task option without --task", ["crosscheck", "--whip", "short", 
      "--movement without --task")
 case("fit frequency 1e308", ["fit", "--frequency", "1e308", "--decay-time", "2", "--total-length", "1",
      "--total-mass", "0.1", "--nodes", "3"], "--frequency 1e+308")
+# Counts at their limit + 1.
+case("nodes at the limit + 1", ["info", "--nodes", "100001", "--length", "0.01", "--mass", "0.01"],
+     "--nodes 100001: expected an integer 1 <= N <= 100000")
+case("node counts at the limit + 1", ["energy", "--method", "release", "--node-counts", "100001"],
+     "--node-counts item 1 '100001'")
+case("evals beyond an int", ["optimize", "--task", "planar", "--whip", "short", "--evals", "100000000000"],
+     "--evals 100000000000: expected an integer")
+case("pad-to beyond an int", ["spectrum", "--whip", "short", "--pad-to", "100000000000"], "--pad-to '100000000000'")
 
 
 def run_case(root, name, args, code, text, outputs, budget):
