@@ -39,7 +39,6 @@ bool holds_energy_files(const fs::path& dir) {
 
 void open_energy_folder(const std::string& dir, const std::string& settings, bool resume, bool force) {
   if (resume && force) throw InputError("resume with force: expected at most one of them");
-  create_output_folder(dir);
   const fs::path file = fs::path(dir) / kSettingsFile;
   const bool held = holds_energy_files(dir);
   if (held && !resume && !force)

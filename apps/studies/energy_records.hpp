@@ -13,7 +13,7 @@
 
 namespace whip::studies {
 
-// Opens DIR for a study with these settings lines: a new or empty folder, or
+// Opens DIR (created and locked by the caller) for a study with these settings lines: one without an energy study, or
 // (force) one whose energy files are replaced, or (resume) one holding the same
 // settings. Throws InputError naming the folder, or the first setting that differs.
 void open_energy_folder(const std::string& dir, const std::string& settings, bool resume, bool force);
