@@ -96,7 +96,8 @@ void print_text(const ResolvedTask& r, const studies::TaskRun& run, const TaskPa
              1e6 * run.wall_s / static_cast<double>(e.steps));
 }
 
-void run_evaluate(const EvaluateOptions& o) {
+void run_evaluate(EvaluateOptions o) {
+  o.task.model.file_runs_as_is = o.engine == "mujoco";
   studies::TaskSetupOptions setup = task_setup_options(o.task);
   setup.track_tip_speed = true;  // the report always gives the peak tip speed
   const ResolvedTask r = with_flags(task_flag_names(), [&] { return studies::make_task(setup); });
@@ -131,8 +132,7 @@ void register_evaluate(CLI::App& app) {
                   "for --target-index 1..6 (spatial)")
       ->type_name("LIST")
       ->required();
-  sub->add_option("--engine", o->engine, "ours (default) or mujoco: MuJoCo runs the --model MJCF file as it is, "
-                  "contacts on (docs/results.md)")->type_name("ours|mujoco");
+  add_engine_option(*sub, o->engine);
   sub->add_option("--out", o->trajectory, "Write the trajectory CSV here (for `whip animate`)")->type_name("FILE.csv");
   add_number_option(*sub, "--sample-rate", o->trajectory_rate, "Trajectory samples per second [Hz] (default 100)")
       ->type_name("FLOAT");

@@ -12,6 +12,7 @@
 
 #include "apps/cli/commands.hpp"
 #include "apps/cli/list_parse.hpp"
+#include "apps/cli/optimize_objective.hpp"
 #include "apps/cli/optimize_report.hpp"
 #include "apps/cli/output_flags.hpp"
 #include "apps/cli/progress.hpp"
@@ -22,6 +23,7 @@ namespace {
 
 struct OptimizeCliOptions {
   TaskCliOptions task;
+  ObjectiveCliOptions objective;
   studies::TaskOptimizationOptions study;
   std::string x0;  // start point (default: the midpoint of the bounds)
   bool json = false;
@@ -39,8 +41,10 @@ const FlagNames& optimize_flag_names() {
 }
 
 void run_optimize(OptimizeCliOptions o) {
+  prepare_task_options(o.objective, o.task);
   const ResolvedTask r = resolve_task(o.task);
   const WhipTask& task = *r.task;
+  apply_optimize_objective(o.objective, o.task, r, o.study);
   if (!o.x0.empty())
     o.study.x0 = parse_vector(o.x0, "--x0", task.parameter_count(), fmt::format("{}", fmt::join(task.parameter_names(), ",")));
   if (!o.study.out_dir.empty() && !o.study.resume && !o.study.force &&
@@ -82,6 +86,7 @@ void register_optimize(CLI::App& app) {
   add_task_options(*sub, o->task);
   add_objective_option(*sub, o->task);
   add_accuracy_option(*sub, o->task);
+  add_optimize_objective_options(*sub, o->objective);
   OptimizerOptions& opt = o->study.optimizer;
   PolishOptions& polish = o->study.polish;
   sub->add_option("--algorithm", opt.algorithm,

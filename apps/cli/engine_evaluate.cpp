@@ -1,5 +1,6 @@
 #include "apps/cli/engine_evaluate.hpp"
 
+#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -12,6 +13,11 @@
 
 namespace whip::cli {
 
+void add_engine_option(CLI::App& app, std::string& engine) {
+  app.add_option("--engine", engine, "ours (default) or mujoco: MuJoCo runs the --model MJCF file as it is, "
+                 "contacts on (docs/results.md)")->type_name("ours|mujoco");
+}
+
 bool mujoco_engine(const std::string& engine, const TaskCliOptions& t) {
   if (engine == "ours") return false;
   if (engine != "mujoco") throw InputError(fmt::format("--engine {}: expected ours or mujoco", engine));
@@ -21,6 +27,11 @@ bool mujoco_engine(const std::string& engine, const TaskCliOptions& t) {
   const ModelOptions& m = t.model;
   if (!m.model_file || !is_mjcf_file(*m.model_file))
     throw InputError("--engine mujoco runs a model file as it is: expected --model FILE.xml (MJCF)");
+  if (m.strict)
+    throw InputError("--strict with --engine mujoco: expected one of them (MuJoCo runs the file's contacts; --strict "
+                     "refuses them)");
+  if (t.objective != "L-star")
+    throw InputError(fmt::format("--objective {} with --engine mujoco: expected L-star", t.objective));
   if (m.nodes || m.length || m.mass || m.stiffness || m.damping || m.node_radius || m.spatial || m.taper)
     throw InputError("--engine mujoco runs the model file as it is: expected no model overrides with it");
   if (t.accuracy != "thesis")
@@ -30,11 +41,27 @@ bool mujoco_engine(const std::string& engine, const TaskCliOptions& t) {
 }
 
 #if WHIP_WITH_MUJOCO
+namespace {
+
+mujoco::MjcfFile task_file(const TaskCliOptions& o) {
+  const std::string& path = *o.model.model_file;
+  const MjcfImport in = load_mjcf_file(path, MjcfImportOptions{o.model.arm_joints, false});
+  return mujoco::MjcfFile{path, in.joint_names, in.tree.tip_name, in.tree.tip_is_site};
+}
+
+}  // namespace
+
+studies::TaskOptimizationOptions::Engine mujoco_task_engine(const TaskCliOptions& o, const ResolvedTask& r) {
+  const WhipTask* task = r.task.get();
+  const mujoco::MjcfFile file = task_file(o);
+  return {mujoco::file_engine_settings(file),
+          [task, file](const Eigen::VectorXd& x) { return mujoco::file_task_evaluation(*task, x, file); }};
+}
+
 void run_mujoco_evaluate(const TaskCliOptions& o, const ResolvedTask& r, const TaskParams& tp, bool json) {
   const WhipTask& task = *r.task;
   const std::string& path = *o.model.model_file;
-  const MjcfImport in = load_mjcf_file(path, MjcfImportOptions{o.model.arm_joints, false});
-  const mujoco::MjcfFile file{path, in.joint_names, in.tree.tip_name, in.tree.tip_is_site};
+  const mujoco::MjcfFile file = task_file(o);
   const mujoco::FileTaskEvaluation e = mujoco::evaluate_on_file(task, tp.params, file);
   if (json) {
     const Eigen::VectorXd& p = tp.params;
@@ -61,6 +88,10 @@ void run_mujoco_evaluate(const TaskCliOptions& o, const ResolvedTask& r, const T
   fmt::print("contacts: at most {} at one step\n", e.contacts_max);
 }
 #else
+studies::TaskOptimizationOptions::Engine mujoco_task_engine(const TaskCliOptions&, const ResolvedTask&) {
+  throw InputError("--engine mujoco: this build has no MuJoCo");
+}
+
 void run_mujoco_evaluate(const TaskCliOptions&, const ResolvedTask&, const TaskParams&, bool) {
   throw InputError("--engine mujoco: this build has no MuJoCo");
 }

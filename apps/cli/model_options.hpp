@@ -30,6 +30,9 @@ struct ModelOptions {
   std::optional<std::string> arm;                          // --arm none|planar|planar-wrist|spatial
   std::optional<int> arm_joints;                           // --arm-joints K (MJCF files)
   bool strict = false;                                     // --strict: MJCF contacts are an error
+  // Set by --engine mujoco: MuJoCo runs the file as it is, so its contacts are
+  // kept there and the import's dropped-contacts warning does not apply.
+  bool file_runs_as_is = false;
   std::optional<double> taper;                             // --taper R: m_N / m_1 at the same total mass
   std::optional<std::string> taper_stiffness;              // --taper-stiffness RULE (core/taper.hpp)
 };

@@ -66,7 +66,7 @@ ModelConfig base_model(const ModelOptions& o) {
     const LoadedModel loaded = with_flags(model_file_flag_names(), [&] {
       return load_model(*o.model_file, ModelFileOptions{o.arm_joints, o.strict});
     });
-    if (!loaded.warning.empty()) fmt::print(stderr, "{} (--strict)\n", loaded.warning);
+    if (!loaded.warning.empty() && !o.file_runs_as_is) fmt::print(stderr, "{} (--strict)\n", loaded.warning);
     c = loaded.config;
   } else {
     std::vector<std::string> missing;

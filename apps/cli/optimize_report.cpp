@@ -31,7 +31,8 @@ void print_optimization_json(const WhipTask& task, const studies::TaskOptimizati
   const int evaluations = pr.evaluations();
   const double wall = pr.wall_s();
   const bool speed = task.options().objective == TaskObjectiveKind::tip_speed;  // best_value is -speed then
-  const bool l_star = task.options().objective == TaskObjectiveKind::L_star;  // else best_value is not L*
+  // else best_value is not L*: the tip speed, the hit measure, or the robust statistic
+  const bool l_star = task.options().objective == TaskObjectiveKind::L_star && !o.robust;
   nlohmann::json j = {{"L_star", l_star ? pr.best_value : opt.best.L_star},
                       {"t_star", opt.best.t_star},
                       {"L_star_continuous", opt.best.L_star_continuous},
@@ -64,6 +65,12 @@ void print_optimization_json(const WhipTask& task, const studies::TaskOptimizati
     j["hit_distance"] = opt.best.hit_distance;
     j["t_hit_distance"] = opt.best.t_hit_distance;
   }
+  if (opt.robust)
+    j["robust"] = {{"statistic", to_string(opt.robust->statistic)}, {"value", opt.robust->value},
+                   {"draws", opt.robust->values}, {"failed", opt.robust->failed},
+                   {"noise_rad", o.robust->noise.angles}, {"noise_s", o.robust->noise.durations},
+                   {"seed", o.robust->seed}};
+  if (o.engine) j["engine"] = "mujoco";
   j["provenance"] = to_json(opt.provenance);
   fmt::print("{}\n", j.dump());
 }
@@ -94,7 +101,15 @@ void print_optimization_text(const ResolvedTask& r, const studies::TaskOptimizat
   if (opt.best.hit_measured)
     fmt::print("objective hit: {} (the last nodes within {:.6f} m of the target at t = {:.4f} s)\n",
                opt.best.hit ? "hit" : "no hit", opt.best.hit_distance, opt.best.t_hit_distance);
-  fmt::print("L* = {:.6f} m at t* = {:.4f} s; between steps L*c = {:.6f} m at {:.5f} s\n", opt.best.L_star,
+  if (opt.robust)
+    fmt::print("objective robust {}: {:.6f} over {} motor-noise draws ({:g} rad, {:g} s; {} failed)\n",
+               to_string(opt.robust->statistic), opt.robust->value, opt.robust->values.size(), o.robust->noise.angles,
+               o.robust->noise.durations, opt.robust->failed);
+  if (o.engine)
+    fmt::print("engine mujoco (the model file as it is, contacts on): L* = {:.6f} m at t* = {:.4f} s over its steps\n",
+               opt.best.L_star, opt.best.t_star);
+  else
+    fmt::print("L* = {:.6f} m at t* = {:.4f} s; between steps L*c = {:.6f} m at {:.5f} s\n", opt.best.L_star,
              opt.best.t_star, opt.best.L_star_continuous, opt.best.t_star_continuous);
   const auto& names = task.parameter_names();
   for (std::size_t i = 0; i < names.size(); ++i) fmt::print("  {:<7} = {:+.6f}\n", names[i], pr.best_params[i]);

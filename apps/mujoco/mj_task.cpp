@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/model_file.hpp"
+#include "core/provenance.hpp"
 
 namespace whip::mujoco {
 
@@ -48,6 +50,26 @@ FileTaskEvaluation evaluate_on_file(const WhipTask& task, const Eigen::VectorXd&
   e.t_star = s.t_star;
   e.contacts_max = s.contacts_max;
   return e;
+}
+
+TaskEvaluation file_task_evaluation(const WhipTask& task, const Eigen::VectorXd& params, const MjcfFile& file) {
+  TaskEvaluation e;
+  try {
+    const FileTaskEvaluation f = evaluate_on_file(task, params, file);
+    e.L_star = e.L_star_continuous = e.objective = f.L_star;
+    e.t_star = e.t_star_continuous = f.t_star;
+    e.steps = f.steps;
+  } catch (const NumericalError& x) {
+    e.ok = false;
+    e.message = x.what();
+    e.cause = "MuJoCo";
+  }
+  return e;
+}
+
+std::string file_engine_settings(const MjcfFile& file) {
+  return fmt::format("engine mujoco {}, the file as it is (contacts on)\nengine file {} settings hash {}\n", version(),
+                     file.path, settings_hash(read_model_text(file.path)));
 }
 
 }  // namespace whip::mujoco

@@ -37,4 +37,12 @@ struct FileTaskEvaluation {
 FileTaskEvaluation evaluate_on_file(const WhipTask& task, const Eigen::VectorXd& params, const MjcfFile& file,
                                     bool contacts = true);
 
+// The same as the optimiser's engine (studies::TaskOptimizationOptions::Engine):
+// a failure MuJoCo flags is a failed evaluation (ok false, its message), the
+// step minimum is both L* and L*c (MuJoCo gives no states between steps), and
+// the settings name MuJoCo's version and the file's content hash. Each call
+// loads the file afresh, so calls on several threads share nothing.
+TaskEvaluation file_task_evaluation(const WhipTask& task, const Eigen::VectorXd& params, const MjcfFile& file);
+std::string file_engine_settings(const MjcfFile& file);
+
 }  // namespace whip::mujoco

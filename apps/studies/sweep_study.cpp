@@ -16,6 +16,7 @@
 #include "core/interrupt.hpp"
 #include "core/output_file.hpp"
 #include "core/provenance.hpp"
+#include "optimize/motor_noise.hpp"
 #include "optimize/parallel.hpp"
 
 namespace whip::studies {
@@ -65,14 +66,9 @@ Eigen::VectorXd sweep_point_movement(const SweepSpec& s, const SweepPlan& plan, 
     if (name == "noise_duration") noise_duration = values[static_cast<Eigen::Index>(j)];
   }
   if (noise > 0.0 || noise_duration > 0.0) {
-    // One stream per point: first a normal for every angle, then one for every
-    // duration, so that each draw depends on (seed, point index) alone.
+    // One stream per point, so that each draw depends on (seed, point index) alone.
     KeyedRandom r(s.seed ^ kNoiseKey, static_cast<std::uint64_t>(index));
-    for (std::size_t i = 0; i < names.size(); ++i)
-      if (names[i].rfind("phi", 0) == 0) x[static_cast<Eigen::Index>(i)] += noise * r.normal();
-    if (noise_duration > 0.0)
-      for (std::size_t i = 0; i < names.size(); ++i)
-        if (names[i].rfind("D", 0) == 0) x[static_cast<Eigen::Index>(i)] += noise_duration * r.normal();
+    add_motor_noise(x, names, MotorNoise{noise, noise_duration}, r);
   }
   return x;
 }

@@ -196,11 +196,24 @@ void check_duration(const WhipTask& task) {
                                  task.options().duration, to_string(space.family), longest, longest));
 }
 
+// What the optimiser minimises: the task's value, the robust statistic over the draws, or another engine's L*.
+Objective study_objective(const WhipTask& task, const TaskOptimizationOptions& o) {
+  if (o.robust) return robust_objective(task, *o.robust);
+  if (!o.engine) return task_objective(task);
+  const auto evaluate = o.engine->evaluate;
+  return [evaluate](const Eigen::VectorXd& x, bool& ok) {
+    const TaskEvaluation e = evaluate(x);
+    ok = e.ok;
+    return e.ok ? e.L_star : failed_evaluation_penalty;
+  };
+}
+
 nlohmann::json best_json(const TaskOptimization& r, const std::vector<std::string>& names, const char* movement,
                          TaskObjectiveKind objective) {
   const Eigen::VectorXd& p = r.result.best_params;
   const bool speed = objective == TaskObjectiveKind::tip_speed;
-  nlohmann::json j = {{"L_star", objective == TaskObjectiveKind::L_star ? r.result.best_value : r.best.L_star},
+  const bool value_is_L = objective == TaskObjectiveKind::L_star && !r.robust;
+  nlohmann::json j = {{"L_star", value_is_L ? r.result.best_value : r.best.L_star},
                       {"L_star_continuous", r.best.L_star_continuous},
                       {"params", std::vector<double>(p.data(), p.data() + p.size())},
                       {"names", names},
@@ -217,16 +230,17 @@ nlohmann::json best_json(const TaskOptimization& r, const std::vector<std::strin
     j["hit"] = r.best.hit;
     j["hit_distance"] = r.best.hit_distance;
   }
+  if (r.robust) j["robust"] = {{"statistic", to_string(r.robust->statistic)}, {"value", r.robust->value}, {"draws", r.robust->values}, {"failed", r.robust->failed}};
   return j;
 }
 
 // The best point so far of an interrupted optimisation, marked partial.
 nlohmann::json partial_best_json(const Eigen::VectorXd& p, double value, int evaluations,
                                  const std::vector<std::string>& names, const char* movement, const Provenance& prov,
-                                 TaskObjectiveKind objective) {
+                                 TaskObjectiveKind objective, bool robust) {
   const bool speed = objective == TaskObjectiveKind::tip_speed;
   nlohmann::json j = {{"partial", true},
-          {"L_star", objective == TaskObjectiveKind::L_star ? nlohmann::json(value) : nlohmann::json()},
+          {"L_star", objective == TaskObjectiveKind::L_star && !robust ? nlohmann::json(value) : nlohmann::json()},
           {"L_star_continuous", nullptr},
           {"params", std::vector<double>(p.data(), p.data() + p.size())},
           {"names", names},
@@ -345,7 +359,12 @@ TaskOptimization optimize_task(const WhipTask& task, const TaskOptimizationOptio
   check_duration(task);
   check_start(space, o.x0);
   TaskOptimization r;
-  const std::string optimization = optimization_settings_text(task, o.optimizer);  // the model's MJCF export inside
+  if (o.robust && o.engine)
+    throw InputError("a robust objective with another engine: expected at most one of them");
+  if (o.robust) o.robust->validate();
+  const std::string optimization = optimization_settings_text(task, o.optimizer) +  // the model's MJCF export inside
+                                   (o.robust ? robust_settings_text(*o.robust) : std::string()) +
+                                   (o.engine ? o.engine->settings : std::string());
   r.provenance = make_provenance(optimization);
   const std::string settings = optimization + polish_settings_text(o.polish);
   std::optional<FolderLock> lock;
@@ -363,7 +382,7 @@ TaskOptimization optimize_task(const WhipTask& task, const TaskOptimizationOptio
       log.emplace(o.out_dir, space.names, r.provenance);
     }
   }
-  const Objective simulate = task_objective(task);
+  const Objective simulate = study_objective(task, o);
   const InterruptPolling polling;  // SIGINT / SIGTERM: stop before the next evaluation
   int calls = 0;
   const Objective objective = [&](const Eigen::VectorXd& x, bool& ok) {
@@ -399,7 +418,7 @@ TaskOptimization optimize_task(const WhipTask& task, const TaskOptimizationOptio
     log->commit();
     write_file(std::filesystem::path(o.out_dir) / "best.json",
                partial_best_json(best_params, best, logged, space.names, to_string(space.family), r.provenance,
-                                 task.options().objective)
+                                 task.options().objective, o.robust.has_value())
                        .dump(2) +
                    "\n");
     throw Interrupted(fmt::format("{}: {} evaluations kept in '{}' (resume with the same command and its resume "
@@ -407,7 +426,8 @@ TaskOptimization optimize_task(const WhipTask& task, const TaskOptimizationOptio
                                   e.what(), logged, o.out_dir),
                       e.signal());
   }
-  r.best = task.evaluate(r.result.best_params);
+  r.best = o.engine ? o.engine->evaluate(r.result.best_params) : task.evaluate(r.result.best_params);
+  if (o.robust) r.robust = evaluate_robust(task, r.result.best_params, *o.robust);
   if (log) {
     log->commit();
     write_file(std::filesystem::path(o.out_dir) / "best.json",

@@ -18,6 +18,7 @@
 #include "core/presets.hpp"
 #include "core/provenance.hpp"
 #include "optimize/optimizer.hpp"
+#include "optimize/robust_objective.hpp"
 #include "optimize/whip_task.hpp"
 
 namespace whip::studies {
@@ -105,11 +106,23 @@ struct TaskOptimizationOptions {
   // force: start afresh, overwriting the log.
   bool resume = false;
   bool force = false;
+  // The robust objective (optimize/robust_objective.hpp) in place of the
+  // task's own value: the optimiser minimises the statistic over the draws.
+  std::optional<RobustOptions> robust;
+  // Another engine's evaluation of the task's movements, e.g. MuJoCo on a
+  // model file as it is (apps/mujoco/mj_task.hpp); empty: this engine. Its
+  // settings text joins the log's, so a resume checks it.
+  struct Engine {
+    std::string settings;
+    std::function<TaskEvaluation(const Eigen::VectorXd&)> evaluate;  // must be safe on several threads
+  };
+  std::optional<Engine> engine;
   int budget() const;    // the global plus the local evaluation budget
 };
 struct TaskOptimization {
   PolishedResult result;  // result.global: the global run; best_* over both phases
-  TaskEvaluation best;    // the task evaluated at result.best_params
+  TaskEvaluation best;    // the task evaluated at result.best_params (by the engine, if one is given)
+  std::optional<RobustEvaluation> robust;  // with a robust objective: its draws at result.best_params
   int failed = 0;         // evaluations that failed (penalty failed_evaluation_penalty)
   Provenance provenance;  // of the task and the optimiser's settings
   int replayed = 0;       // evaluations served from a resumed log
