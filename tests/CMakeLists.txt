@@ -209,6 +209,8 @@ if(TARGET whip)
   else()
     add_test(NAME cli_exit_codes COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.sh $<TARGET_FILE:whip>)
   endif()
+  # Issue 34, item 4: the robust objective through the CLI (threads, resume, refusals).
+  add_test(NAME cli_robust COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_robust.sh $<TARGET_FILE:whip>)
 endif()
 
 # The MuJoCo cross-check (label `mujoco`), when the bridge is built.

@@ -35,4 +35,30 @@ set +e
 rc=$?
 set -e
 [ "$rc" -eq 2 ] || { echo "FAIL: --engine bullet: exit $rc, expected 2"; exit 1; }
+# `whip optimize --engine mujoco`: the optimiser minimises MuJoCo's L* on the file; its best point,
+# re-evaluated by `whip evaluate --engine mujoco`, gives the same L* to the last bit, and the dropped-contacts
+# warning of our own import is not printed (MuJoCo keeps the contacts).
+opt=$("$whip" optimize --task planar --model "$data/1_2D_model_w_N10.xml" --engine mujoco --evals 3 --quiet --json \
+  2> "${TMPDIR:-/tmp}/cli_mujoco_engine.err.$$")
+if grep -q "contacts dropped" "${TMPDIR:-/tmp}/cli_mujoco_engine.err.$$"; then
+  echo "FAIL: optimize --engine mujoco warns that contacts are dropped"; exit 1
+fi
+rm -f "${TMPDIR:-/tmp}/cli_mujoco_engine.err.$$"
+best=$(echo "$opt" | /usr/bin/python3 -c 'import json,sys; j=json.load(sys.stdin); assert j["engine"]=="mujoco", j; print(",".join(repr(x) for x in j["params"]), j["L_star"])')
+again=$("$whip" evaluate --quiet --task planar --model "$data/1_2D_model_w_N10.xml" --engine mujoco \
+  --params="${best% *}" --json)
+echo "$again" | /usr/bin/python3 -c '
+import json, sys
+j = json.load(sys.stdin)
+assert repr(j["L_star"]) == sys.argv[1], (j["L_star"], sys.argv[1])
+print("optimize --engine mujoco: best L* %s, re-evaluated %r" % (sys.argv[1], j["L_star"]))' "${best#* }"
+for args in "--robust mean" "--objective tip-speed" "--strict"; do
+  set +e
+  # shellcheck disable=SC2086
+  "$whip" optimize --quiet --task planar --model "$data/1_2D_model_w_N10.xml" --engine mujoco --evals 3 $args \
+    2>/dev/null >/dev/null
+  rc=$?
+  set -e
+  [ "$rc" -eq 2 ] || { echo "FAIL: optimize --engine mujoco $args: exit $rc, expected 2"; exit 1; }
+done
 echo "cli_mujoco_engine: ok"
