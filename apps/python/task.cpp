@@ -83,10 +83,32 @@ py::object evaluate(const PyTask& t, const Eigen::VectorXd& params, bool traject
   return make_result("TaskEvaluation", d);
 }
 
+// robust={"statistic": "mean"|"worst", "draws", "noise" [rad], "noise_duration" [s], "seed", "threads"}
+// (optimize/robust_objective.hpp); absent keys keep RobustOptions' defaults, unknown ones are a ValueError.
+RobustOptions robust_options(const py::dict& d) {
+  RobustOptions r;
+  for (const auto& [key, value] : d) {
+    const std::string k = py::str(key);
+    if (k == "statistic") r.statistic = parse_robust_statistic(value.cast<std::string>());
+    else if (k == "draws") r.draws = value.cast<int>();
+    else if (k == "noise") r.noise.angles = value.cast<double>();
+    else if (k == "noise_duration") r.noise.durations = value.cast<double>();
+    else if (k == "seed") r.seed = value.cast<std::uint64_t>();
+    else if (k == "threads") r.threads = value.cast<int>();
+    else
+      throw InputError(fmt::format("robust key '{}': expected statistic, draws, noise, noise_duration, seed or threads",
+                                   k));
+  }
+  r.validate();
+  return r;
+}
+
 py::object optimize(const PyTask& t, int evaluations, const std::string& algorithm, unsigned seed,
                   std::optional<Eigen::VectorXd> x0, const std::string& polish, int polish_evaluations,
-                  const std::string& out_dir, const std::function<void(int, double)>& progress) {
+                  const std::string& out_dir, const std::function<void(int, double)>& progress,
+                  std::optional<py::dict> robust) {
   studies::TaskOptimizationOptions o;
+  if (robust) o.robust = robust_options(*robust);
   o.optimizer.algorithm = algorithm;
   o.optimizer.max_evaluations = evaluations;
   o.optimizer.seed = seed;
@@ -116,7 +138,15 @@ py::object optimize(const PyTask& t, int evaluations, const std::string& algorit
   }
   if (callback_error) std::rethrow_exception(callback_error);
   py::dict d;
-  d["L_star"] = r.result.best_value;
+  d["L_star"] = r.robust ? r.best.L_star : r.result.best_value;  // the nominal movement's, not the statistic
+  if (r.robust) {
+    py::dict rd;
+    rd["statistic"] = to_string(r.robust->statistic);
+    rd["value"] = r.robust->value;
+    rd["draws"] = r.robust->values;
+    rd["failed"] = r.robust->failed;
+    d["robust"] = rd;
+  }
   d["params"] = r.result.best_params;
   d["names"] = t.task().parameter_names();
   d["evaluations"] = r.result.evaluations();
@@ -205,10 +235,12 @@ void bind_task(py::module_& m) {
            "target_x, q_1, ...) to a numpy array (up to the failure when it fails).")
       .def("optimize", &optimize, py::arg("evaluations") = 600, py::arg("algorithm") = "direct-l",
            py::arg("seed") = 0u, py::arg("x0") = py::none(), py::arg("polish") = "", py::arg("polish_evaluations") = 0,
-           py::arg("out_dir") = "", py::arg("progress") = nullptr,
+           py::arg("out_dir") = "", py::arg("progress") = nullptr, py::arg("robust") = py::none(),
            "Minimise L* within the movement family's bounds (NLopt). progress(index, best_L) is called after every "
-           "evaluation. With out_dir: evaluations.csv and best.json there. Returns L_star, params, names, "
-           "evaluations, failed, best_phase, wall_s, best (the evaluation at the optimum).");
+           "evaluation. With out_dir: evaluations.csv and best.json there. robust={'statistic': 'mean' or 'worst', "
+           "'draws': 16, 'noise': 0.01, 'noise_duration': 0.01, 'seed': 0, 'threads': 0}: minimise that statistic "
+           "over motor-noise draws instead (docs/results.md). Returns L_star, params, names, evaluations, failed, "
+           "best_phase, wall_s, best (the evaluation at the optimum), and robust (statistic, value, draws, failed).");
   m.attr("Task").attr("landscape") = py::cpp_function(
       &landscape, py::is_method(m.attr("Task")), py::arg("param_a"), py::arg("param_b"), py::arg("centre"),
       py::arg("half_width") = 0.1, py::arg("step") = 0.01, py::arg("threads") = 0,

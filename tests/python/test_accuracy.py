@@ -33,3 +33,21 @@ def test_bad_accuracy_is_a_value_error():
         whip.Task("planar", accuracy="exact")
     with pytest.raises(ValueError, match="chooses its own integrator"):
         whip.Task("planar", accuracy="converged", integrator="cvode")
+
+
+def test_robust_optimize_minimises_the_mean_over_the_draws():
+    # Issue 34, item 4: Task.optimize(robust=...) minimises the mean L* over motor-noise draws (the same draws for
+    # every candidate); L_star stays the nominal movement's, and the statistic is the mean of its draws.
+    task = whip.Task("planar", model=whip.Model.preset("short", arm="planar"), duration=0.8)
+    r = task.optimize(evaluations=5, robust={"statistic": "mean", "draws": 3, "threads": 2})
+    rb = r["robust"]
+    assert rb["statistic"] == "mean" and len(rb["draws"]) == 3 and rb["failed"] == 0
+    assert rb["value"] == pytest.approx(sum(rb["draws"]) / 3, abs=1e-15)
+    assert r["L_star"] == pytest.approx(task.evaluate(r["params"])["L_star"], abs=1e-15)
+    assert r["L_star"] != rb["value"]
+    worst = task.optimize(evaluations=5, robust={"statistic": "worst", "draws": 3})
+    assert worst["robust"]["value"] == max(worst["robust"]["draws"])
+    with pytest.raises(ValueError, match="robust key 'sigma'"):
+        task.optimize(evaluations=5, robust={"sigma": 0.01})
+    with pytest.raises(ValueError, match="robust draws 0"):
+        task.optimize(evaluations=5, robust={"draws": 0})
