@@ -8,16 +8,20 @@ CLI (issue 34), so that none is typed by hand:
   L_star_r001, _r002      planar only: node spheres r = 0.01 m and 0.02 m (0.02: the authors' planar
                           radius; whip evaluate --node-radius R, in the entry's own task)
   L_star_mujoco_contacts  whip evaluate --engine mujoco --model FILE: MuJoCo on the authors' MJCF file as it
-                          is, contacts on (tests/data; null for T4-T6, whose later files MuJoCo 2.2.2 cannot load)
+                          is, contacts on (tests/data; for T4-T6 a copy with their rgba commas made spaces)
   converged               kept when present, else false (true only for an entry found in the converged task)
 
 Usage: scripts/verify-best-known.py [--columns cvode,converged,r001,r002,mujoco] [--dry-run]
 (WHIP_BUILD_DIR: the build folder, default build; the MuJoCo column needs a MuJoCo build.)"""
 import argparse
+import atexit
 import json
 import os
+import re
+import shutil
 import subprocess
 import sys
+import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from best_known_file import write_best_known  # noqa: E402
@@ -27,9 +31,13 @@ DATA = os.path.join(ROOT, "data", "movements", "best_known.json")
 WHIP = os.path.join(ROOT, os.environ.get("WHIP_BUILD_DIR", "build"), "whip")
 PLANAR_FILES = {"short": "1_2D_model_w_N10.xml", "medium": "1_2D_model_w_N15.xml", "long": "1_2D_model_w_N20.xml",
                 "fitted": "1_2D_model_w_N25.xml"}
-# T4-T6: the authors' later files (tests/data/3D_model_w_whip_T4.xml ..) do not load in MuJoCo 2.2.2 (it
-# rejects their geoms' rgba attribute), so those entries have no MuJoCo column (null).
-SPATIAL_FILES = {1: "1_3D_model_w_N25_T1.xml", 2: "1_3D_model_w_N25_T2.xml", 3: "1_3D_model_w_N25_T3.xml"}
+# T4-T6: the authors' later files. MuJoCo 2.2.2 refuses T4's and T6's as they are (their target's rgba is
+# written with commas); a colour changes no physics, so MuJoCo gets a copy with those commas made spaces and
+# nothing else changed, as tests/mujoco/test_authors_files.cpp does.
+SPATIAL_FILES = {1: "1_3D_model_w_N25_T1.xml", 2: "1_3D_model_w_N25_T2.xml", 3: "1_3D_model_w_N25_T3.xml",
+                 4: "3D_model_w_whip_T4.xml", 5: "3D_model_w_whip_T5.xml", 6: "3D_model_w_whip_T6.xml"}
+COPIES = tempfile.mkdtemp(prefix="whip-verify-")
+atexit.register(shutil.rmtree, COPIES, True)
 
 
 def task_args(e):
@@ -51,7 +59,17 @@ def evaluate(e, *extra, model=None):
 
 def mujoco_file(e):
     name = PLANAR_FILES.get(e["whip"]) if e["task"] == "planar" else SPATIAL_FILES.get(e["target"])
-    return os.path.join(ROOT, "tests", "data", name) if name else None
+    if not name:
+        return None
+    path = os.path.join(ROOT, "tests", "data", name)
+    text = open(path).read()
+    fixed = re.sub(r'rgba="([^"]*)"', lambda m: 'rgba="%s"' % m.group(1).replace(",", " "), text)
+    if fixed == text:
+        return path
+    copy = os.path.join(COPIES, name)
+    with open(copy, "w") as f:
+        f.write(fixed)
+    return copy
 
 
 def verify(e, columns):
