@@ -2,8 +2,9 @@
 """Issue 34, acceptance 1 (ctest cli_converged): on every entry of
 data/movements/best_known.json, `whip evaluate --accuracy converged` agrees with
 CVODE (--integrator cvode --rtol 1e-10 --atol 1e-12, closest approach between its
-outputs) within 0.05 mm. Both are run here; nothing is compared with a stored
-number. Also: --accuracy converged refuses --integrator and --dt (exit 2).
+outputs) within 0.05 mm; an entry tagged converged also agrees with RK4 at
+h = 1e-5 (closest approach between steps) within 0.05 mm (acceptance 3). All are run here;
+nothing is compared with a stored number. Also: --accuracy converged refuses --integrator and --dt (exit 2).
 
 Usage: cli_converged.py WHIP DATA_JSON"""
 import json
@@ -41,6 +42,11 @@ def main():
             failures.append(f"{label}: reported accuracy {c['accuracy']}, integrator {c['integrator']}")
         if not diff <= TOLERANCE:
             failures.append(f"{label}: |converged - cvode| = {diff * 1e3:.4f} mm > 0.05 mm")
+        if e.get("converged"):  # acceptance 3: an entry found in the converged task, against RK4 at h = 1e-5 too
+            fine = evaluate(whip, e, "--integrator", "rk4", "--dt", "1e-5")["L_star_continuous"]
+            print(f"  tagged converged: RK4 at 1e-5 {fine:.7f}, diff {(fine - c['L_star']) * 1e3:+.5f} mm")
+            if not abs(fine - c["L_star"]) <= TOLERANCE:
+                failures.append(f"{label}: |converged - RK4 at 1e-5| = {abs(fine - c['L_star']) * 1e3:.4f} mm > 0.05 mm")
     e = entries[0]
     for extra in (["--integrator", "cvode"], ["--dt", "1e-5"], ["--accuracy", "exact"]):
         cmd = [whip, "evaluate", "--quiet", "--whip", e["whip"], "--params=" + ",".join(map(repr, e["params"])),
