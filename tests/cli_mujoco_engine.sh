@@ -61,4 +61,18 @@ for args in "--robust mean" "--objective tip-speed" "--strict"; do
   set -e
   [ "$rc" -eq 2 ] || { echo "FAIL: optimize --engine mujoco $args: exit $rc, expected 2"; exit 1; }
 done
+# The movements optimised through the bridge (data/movements/mujoco_contacts.json, docs/results.md): each
+# re-evaluated by MuJoCo with contacts to 1e-9 m (a regression lock on the bridge's output); independent
+# evidence beside it: the thesis optimum on the same file gives more (0.0331, 0.0628, 0.1787 m).
+/usr/bin/python3 - "$whip" "$data/../../data/movements/mujoco_contacts.json" "$data" <<'PY'
+import json, os, subprocess, sys
+whip, table, data = sys.argv[1:4]
+for e in json.load(open(table))["results"]:
+    model = os.path.join(data, os.path.basename(e["model"]))
+    cmd = [whip, "evaluate", "--quiet", "--json", "--task", "planar", "--model", model, "--engine", "mujoco",
+           "--params=" + ",".join(repr(x) for x in e["params"])]
+    j = json.loads(subprocess.run(cmd, capture_output=True, text=True, check=True).stdout)
+    assert abs(j["L_star"] - e["L_star_mujoco_contacts"]) < 1e-9, (e["whip"], j["L_star"], e["L_star_mujoco_contacts"])
+    print("%s: %.6f m with contacts, as stored" % (e["whip"], j["L_star"]))
+PY
 echo "cli_mujoco_engine: ok"
