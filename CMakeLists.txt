@@ -33,6 +33,13 @@ if(NOT TARGET NLopt::nlopt_cxx)
   message(FATAL_ERROR "NLopt's C++ library (Debian libnlopt-cxx-dev) was not found")
 endif()
 
+# pagmo2 (Debian libpagmo-dev, with Boost and TBB): the batch-parallel PSO and
+# ant colony of optimize/batch_search.hpp.
+find_package(Pagmo CONFIG)
+if(NOT TARGET Pagmo::pagmo)
+  message(FATAL_ERROR "pagmo2 (Debian libpagmo-dev) was not found: scripts/install-deps.sh installs it")
+endif()
+
 include(cmake/WhipWarnings.cmake)
 include(cmake/WhipMujoco.cmake)
 include(cmake/WhipMpi.cmake)
@@ -77,7 +84,7 @@ target_include_directories(whip_lib PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOU
                                            $<INSTALL_INTERFACE:include> $<INSTALL_INTERFACE:include/whip>)
 set_target_properties(whip_lib PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME whip)
 target_link_libraries(whip_lib PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE fmt::fmt)  # json: core/provenance.hpp
-target_link_libraries(whip_lib PRIVATE NLopt::nlopt_cxx tinyxml2::tinyxml2)
+target_link_libraries(whip_lib PRIVATE NLopt::nlopt_cxx tinyxml2::tinyxml2 Pagmo::pagmo)
 find_package(Threads REQUIRED)
 target_link_libraries(whip_lib PUBLIC Threads::Threads)  # the landscape grid and compare-optimizers thread pools
 target_link_libraries(whip_lib PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense)
@@ -183,7 +190,7 @@ if(WHIP_BUILD_FUZZER)
   add_dependencies(whip_fuzz_lib whip_build_info)
   target_include_directories(whip_fuzz_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(whip_fuzz_lib PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt tinyxml2::tinyxml2
-                        NLopt::nlopt_cxx Threads::Threads SUNDIALS::cvode SUNDIALS::nvecserial
+                        NLopt::nlopt_cxx Pagmo::pagmo Threads::Threads SUNDIALS::cvode SUNDIALS::nvecserial
                         SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense)
   target_compile_options(whip_fuzz_lib PUBLIC -g -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
   foreach(_target ${WHIP_FUZZ_TARGETS})

@@ -10,6 +10,7 @@
 #include <nlopt.hpp>
 
 #include "core/error.hpp"
+#include "optimize/batch_search.hpp"
 
 namespace whip {
 namespace {
@@ -65,23 +66,32 @@ double trampoline(unsigned n, const double* x, double* grad, void* data) {
 std::vector<std::string> optimizer_algorithms() {
   std::vector<std::string> names;
   for (const auto& [name, _] : algorithm_table()) names.push_back(name);
+  for (const std::string& name : batch_algorithms()) names.push_back(name);
+  std::sort(names.begin(), names.end());
   return names;
 }
 
 bool algorithm_is_stochastic(const std::string& name) {
-  return name == "esch" || name == "isres" || name == "crs2" || name == "direct-l-rand";
+  return name == "esch" || name == "isres" || name == "crs2" || name == "direct-l-rand" || is_batch_algorithm(name);
 }
 
 void OptimizerOptions::validate() const {
-  if (!algorithm_table().count(algorithm))
+  if (!algorithm_table().count(algorithm) && !is_batch_algorithm(algorithm))
     throw InputError(fmt::format("algorithm '{}' is unknown: expected one of {}", algorithm,
                                  fmt::join(optimizer_algorithms(), ", ")));
   if (max_evaluations < 1) throw InputError(fmt::format("evaluations = {}: expected >= 1", max_evaluations));
+  if (population != 0 && !is_batch_algorithm(algorithm))
+    throw InputError(fmt::format("population {} with algorithm '{}': expected one of {} (the others have none)",
+                                 population, algorithm, fmt::join(batch_algorithms(), ", ")));
+  if (population < 0 || population == 1)
+    throw InputError(fmt::format("population {}: expected >= 2 (or 0: the algorithm's default)", population));
 }
 
 OptimizerResult minimize(const Objective& objective, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
                          Eigen::VectorXd x0, const OptimizerOptions& options, const EvaluationCallback& on_evaluation) {
   options.validate();
+  if (is_batch_algorithm(options.algorithm))
+    return minimize_batch(parallel_batch(objective, 1), lower, upper, std::move(x0), options, on_evaluation);
   const auto n = static_cast<unsigned>(lower.size());
   if (x0.size() == 0) x0 = 0.5 * (lower + upper);
   nlopt::opt opt(algorithm_table().at(options.algorithm), n);
@@ -159,7 +169,8 @@ std::vector<Eigen::VectorXd> best_distinct_points(std::vector<EvaluationRecord> 
 
 PolishedResult minimize_and_polish(const Objective& objective, const Eigen::VectorXd& lower,
                                    const Eigen::VectorXd& upper, Eigen::VectorXd x0, const OptimizerOptions& options,
-                                   const PolishOptions& polish, const EvaluationCallback& on_evaluation) {
+                                   const PolishOptions& polish, const EvaluationCallback& on_evaluation,
+                                   const BatchObjective& batch) {
   polish.validate();
   PolishedResult out;
   std::vector<EvaluationRecord> global_records;
@@ -172,7 +183,9 @@ PolishedResult minimize_and_polish(const Objective& objective, const Eigen::Vect
     if (phase == "global") global_records.push_back(r);
     if (on_evaluation) on_evaluation(r);
   };
-  out.global = minimize(objective, lower, upper, std::move(x0), options, forward);
+  out.global = batch && is_batch_algorithm(options.algorithm)
+                   ? minimize_batch(batch, lower, upper, std::move(x0), options, forward)
+                   : minimize(objective, lower, upper, std::move(x0), options, forward);
   out.best_value = out.global.best_value;
   out.best_params = out.global.best_params;
   if (polish.algorithm.empty()) return out;

@@ -10,7 +10,8 @@ namespace whip {
 
 // direct-l (GN_DIRECT_L), direct (GN_DIRECT), direct-l-rand, esch (GN_ESCH),
 // ags (GN_AGS), isres (GN_ISRES), crs2 (GN_CRS2_LM), nelder-mead (LN_NELDERMEAD),
-// sbplx (LN_SBPLX), bobyqa (LN_BOBYQA).
+// sbplx (LN_SBPLX), bobyqa (LN_BOBYQA); and the batch algorithms of
+// optimize/batch_search.hpp: cmaes, gaco, pso.
 std::vector<std::string> optimizer_algorithms();
 bool algorithm_is_stochastic(const std::string& name);
 
@@ -18,6 +19,7 @@ struct OptimizerOptions {
   std::string algorithm = "direct-l";
   int max_evaluations = 600;
   unsigned seed = 0;  // for the stochastic algorithms
+  int population = 0;  // the batch algorithms' population (0: default_population); only for them
   void validate() const;  // throws InputError
 };
 
@@ -42,8 +44,16 @@ struct OptimizerResult {
 // The objective returns (value, ok); `on_evaluation` sees every evaluation as it completes.
 using Objective = std::function<double(const Eigen::VectorXd& x, bool& ok)>;
 using EvaluationCallback = std::function<void(const EvaluationRecord&)>;
+// A batch of points evaluated together (optimize/batch_search.hpp): one value per point, in the points' order.
+struct BatchValue {
+  double value = 0.0;
+  bool ok = true;
+  double wall_s = 0.0;
+};
+using BatchObjective = std::function<std::vector<BatchValue>(const std::vector<Eigen::VectorXd>& points)>;
 
-// Minimises within [lower, upper] from x0 (the midpoint when empty).
+// Minimises within [lower, upper] from x0 (the midpoint when empty); a batch
+// algorithm evaluates its batches one point after the other.
 OptimizerResult minimize(const Objective& objective, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
                          Eigen::VectorXd x0, const OptimizerOptions& options, const EvaluationCallback& on_evaluation = {});
 
@@ -71,10 +81,14 @@ struct PolishedResult {
   double wall_s() const;
 };
 
-// Records carry their phase and one running index over both phases.
+// Records carry their phase and one running index over both phases. A batch
+// algorithm's global phase evaluates its batches with `batch` (e.g.
+// parallel_batch, optimize/batch_search.hpp), one point after the other with
+// `objective` when `batch` is empty; the polish always uses `objective`.
 PolishedResult minimize_and_polish(const Objective& objective, const Eigen::VectorXd& lower,
                                    const Eigen::VectorXd& upper, Eigen::VectorXd x0, const OptimizerOptions& options,
-                                   const PolishOptions& polish, const EvaluationCallback& on_evaluation = {});
+                                   const PolishOptions& polish, const EvaluationCallback& on_evaluation = {},
+                                   const BatchObjective& batch = {});
 
 // The best `count` points of `records` that are pairwise distinct (see PolishOptions).
 std::vector<Eigen::VectorXd> best_distinct_points(std::vector<EvaluationRecord> records, const Eigen::VectorXd& lower,

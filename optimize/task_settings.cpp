@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "core/mjcf.hpp"
+#include "optimize/batch_search.hpp"
 
 namespace whip {
 
@@ -62,7 +63,12 @@ std::string task_settings_text(const WhipTask& task) {
 }
 
 std::string optimization_settings_text(const WhipTask& task, const OptimizerOptions& optimizer) {
-  return task_settings_text(task) + fmt::format("algorithm {} seed {}\n", optimizer.algorithm, optimizer.seed);
+  if (!is_batch_algorithm(optimizer.algorithm))
+    return task_settings_text(task) + fmt::format("algorithm {} seed {}\n", optimizer.algorithm, optimizer.seed);
+  const int population = optimizer.population > 0 ? optimizer.population
+                                                   : default_population(optimizer.algorithm, task.parameter_count());
+  return task_settings_text(task) +
+         fmt::format("algorithm {} seed {} population {}\n", optimizer.algorithm, optimizer.seed, population);
 }
 
 }  // namespace whip

@@ -21,7 +21,7 @@ set -euo pipefail
 packages=(
   build-essential cmake git ccache
   libeigen3-dev catch2 libbenchmark-dev libcli11-dev libfmt-dev nlohmann-json3-dev
-  libsundials-dev libnlopt-cxx-dev libtinyxml2-dev
+  libsundials-dev libnlopt-cxx-dev libpagmo-dev libtinyxml2-dev
   libmujoco-dev libqhull-dev libgl-dev libopengl-dev
   libopenmpi-dev openmpi-bin
   pybind11-dev python3-dev python3-numpy python3-pytest python3-venv python3-nbconvert python3-ipykernel

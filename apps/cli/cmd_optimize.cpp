@@ -12,6 +12,7 @@
 
 #include "apps/cli/commands.hpp"
 #include "apps/cli/list_parse.hpp"
+#include "apps/cli/number_option.hpp"
 #include "apps/cli/optimize_report.hpp"
 #include "apps/cli/output_flags.hpp"
 #include "apps/cli/progress.hpp"
@@ -31,7 +32,8 @@ struct OptimizeCliOptions {
 const FlagNames& optimize_flag_names() {
   static const FlagNames names = [] {
     FlagNames n = {{"start point", "--x0"}, {"polish starts", "--polish-starts"},
-                   {"polish evaluations", "--polish-evals"}, {"polish", "--polish"}};
+                   {"polish evaluations", "--polish-evals"}, {"polish", "--polish"},
+                   {"threads", "--threads"}, {"population", "--population"}};
     for (const auto& f : task_flag_names()) n.push_back(f);
     return n;
   }();
@@ -60,7 +62,10 @@ void run_optimize(OptimizeCliOptions o) {
                                  p.evaluations != 0 ? p.evaluations : p.starts));
   if (!o.study.polish.algorithm.empty() && o.study.polish.evaluations == 0)
     throw InputError("--polish: expected --polish-evals N as well (the local evaluation budget)");
-  ProgressLine progress("evaluation", o.study.budget(), !o.quiet);
+  const int threads =
+      with_flags(optimize_flag_names(), [&] { return studies::optimization_threads(o.study, task.parameter_count()); });
+  ProgressLine progress(fmt::format("evaluation ({} thread{})", threads, threads == 1 ? "" : "s"), o.study.budget(),
+                        !o.quiet);
   const studies::TaskOptimization opt = with_flags(optimize_flag_names(), [&] {
     return studies::optimize_task(task, o.study, [&](int k, double best) {
       const bool speed = task.options().objective == TaskObjectiveKind::tip_speed;
@@ -86,9 +91,14 @@ void register_optimize(CLI::App& app) {
   PolishOptions& polish = o->study.polish;
   sub->add_option("--algorithm", opt.algorithm,
                   "direct-l (default, GN_DIRECT_L), direct, direct-l-rand, esch, ags, isres, crs2, nelder-mead, sbplx, "
-                  "bobyqa");
+                  "bobyqa; batch-parallel: cmaes, pso, gaco (see --threads)");
   sub->add_option("--evals", opt.max_evaluations, "Evaluation budget (default 600)");
   sub->add_option("--seed", opt.seed, "Seed of the stochastic algorithms (default 0)");
+  add_integer_option(*sub, "--population", opt.population,
+                     "Batch algorithms: points per generation (default cmaes 4 + 3 ln n, pso 20, gaco 63)");
+  add_integer_option(*sub, "--threads", o->study.threads,
+                     "Batch algorithms: threads evaluating each generation (default 1; 0: all cores); the result "
+                     "does not depend on it");
   sub->add_option("--x0", o->x0, "Start point (default: the midpoint of the bounds)")->type_name("LIST");
   sub->add_option("--polish", polish.algorithm,
                   "After the global run, polish with a local method: bobyqa, sbplx or nelder-mead");

@@ -52,6 +52,7 @@ void print_optimization_json(const WhipTask& task, const studies::TaskOptimizati
                       {"seconds_per_evaluation", wall / std::max(1, evaluations)},
                       {"algorithm", res.algorithm},
                       {"seed", o.optimizer.seed},
+                      {"threads", opt.threads},
                       {"task", to_string(task.kind())},
                       {"stop_reason", res.stop_reason}};
   j["objective"] = to_string(task.options().objective);
@@ -73,9 +74,11 @@ void print_optimization_text(const ResolvedTask& r, const studies::TaskOptimizat
   const WhipTask& task = *r.task;
   const PolishedResult& pr = opt.result;
   const OptimizerResult& res = pr.global;
-  fmt::print("task {} ({}), {} movement, {} with {} evaluations ({} failed), {:.2f} s wall ({:.4f} s per evaluation)\n",
+  fmt::print("task {} ({}), {} movement, {} with {} evaluations ({} failed), {:.2f} s wall ({:.4f} s per evaluation) "
+             "on {} thread{}\n",
              to_string(task.kind()), r.model_description, to_string(task.space().family), res.algorithm,
-             res.evaluations, opt.failed, res.wall_s, res.wall_s / std::max(1, res.evaluations));
+             res.evaluations, opt.failed, res.wall_s, res.wall_s / std::max(1, res.evaluations), opt.threads,
+             opt.threads == 1 ? "" : "s");
   if (opt.replayed > 0)
     fmt::print("resumed: {} evaluations replayed from {}/evaluations.csv, {} simulated{}\n", opt.replayed, o.out_dir,
                opt.simulated, opt.simulated == 0 ? " (the run had finished: nothing left to do)" : "");

@@ -23,6 +23,8 @@
 #include "dynamics/configuration.hpp"
 #include "dynamics/kinematics.hpp"
 #include "optimize/task_objective.hpp"
+#include "optimize/batch_search.hpp"
+#include "optimize/parallel.hpp"
 
 namespace whip::studies {
 namespace {
@@ -331,6 +333,20 @@ TaskRun evaluate_task(const WhipTask& task, const Eigen::VectorXd& params, TaskT
   return run;
 }
 
+int optimization_threads(const TaskOptimizationOptions& o, int parameter_count) {
+  if (!is_batch_algorithm(o.optimizer.algorithm)) {
+    if (o.threads != 1)
+      throw InputError(fmt::format("threads {} with algorithm '{}': expected 1 (it evaluates one point at a time; the "
+                                   "batch algorithms {} evaluate a population on several)",
+                                   o.threads, o.optimizer.algorithm, fmt::join(batch_algorithms(), ", ")));
+    return 1;
+  }
+  if (o.threads < 0) throw InputError(fmt::format("threads {}: expected >= 0 (0: all cores)", o.threads));
+  const int population = o.optimizer.population > 0 ? o.optimizer.population
+                                                     : default_population(o.optimizer.algorithm, parameter_count);
+  return worker_threads(o.threads, population);
+}
+
 int TaskOptimizationOptions::budget() const {
   return optimizer.max_evaluations + (polish.algorithm.empty() ? 0 : polish.evaluations);
 }
@@ -364,22 +380,46 @@ TaskOptimization optimize_task(const WhipTask& task, const TaskOptimizationOptio
     }
   }
   const Objective simulate = task_objective(task);
-  const InterruptPolling polling;  // SIGINT / SIGTERM: stop before the next evaluation
+  const InterruptPolling polling;  // SIGINT / SIGTERM: stop before the next evaluation (batch)
   int calls = 0;
-  const Objective objective = [&](const Eigen::VectorXd& x, bool& ok) {
-    throw_if_interrupted("the optimisation stopped");
-    const auto k = static_cast<std::size_t>(calls++);
-    if (k >= replay.size()) {
-      ++r.simulated;
-      return simulate(x, ok);
-    }
+  // The k-th point asked for (0-based) from the log, which must hold it; false when past its end.
+  const auto from_log = [&](std::size_t k, const Eigen::VectorXd& x, BatchValue& v) {
+    if (k >= replay.size()) return false;
     if (replay.params[k].size() != x.size() || (replay.params[k].array() != x.array()).any())
       throw InputError(fmt::format("resumed evaluation {}: the optimiser asks for other parameters than the log's: "
                                    "expected the run that wrote it (same settings, same whip build)",
                                    k + 1));
     ++r.replayed;
-    ok = replay.ok[k];
-    return replay.values[k];
+    v.ok = replay.ok[k];
+    v.value = replay.values[k];
+    return true;
+  };
+  const Objective objective = [&](const Eigen::VectorXd& x, bool& ok) {
+    throw_if_interrupted("the optimisation stopped");
+    BatchValue v;
+    if (!from_log(static_cast<std::size_t>(calls++), x, v)) {
+      ++r.simulated;
+      v.value = simulate(x, v.ok);
+    }
+    ok = v.ok;
+    return v.value;
+  };
+  const int threads = optimization_threads(o, space.size());
+  const BatchObjective simulate_batch = parallel_batch(simulate, threads);
+  const BatchObjective batch = [&](const std::vector<Eigen::VectorXd>& points) {  // the log's first, the rest in parallel
+    throw_if_interrupted("the optimisation stopped");
+    std::vector<BatchValue> out(points.size());
+    std::vector<Eigen::VectorXd> fresh;
+    std::vector<std::size_t> slots;
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (!from_log(static_cast<std::size_t>(calls++), points[i], out[i])) {
+        fresh.push_back(points[i]);
+        slots.push_back(i);
+      }
+    const std::vector<BatchValue> simulated = simulate_batch(fresh);
+    for (std::size_t j = 0; j < slots.size(); ++j) out[slots[j]] = simulated[j];
+    r.simulated += static_cast<int>(fresh.size());
+    return out;
   };
   double best = failed_evaluation_penalty;
   Eigen::VectorXd best_params = o.x0;
@@ -393,7 +433,9 @@ TaskOptimization optimize_task(const WhipTask& task, const TaskOptimizationOptio
     if (progress) progress(rec.index, best);
   };
   try {
-    r.result = minimize_and_polish(objective, space.lower, space.upper, o.x0, o.optimizer, o.polish, on_evaluation);
+    r.threads = threads;
+    r.result = minimize_and_polish(objective, space.lower, space.upper, o.x0, o.optimizer, o.polish, on_evaluation,
+                                   batch);
   } catch (const Interrupted& e) {  // the log is flushed line by line; best.json marked partial
     if (!log) throw;
     log->commit();

@@ -105,8 +105,14 @@ struct TaskOptimizationOptions {
   // force: start afresh, overwriting the log.
   bool resume = false;
   bool force = false;
+  // The batch algorithms' (optimize/batch_search.hpp) worker threads (0: all
+  // cores); the result does not depend on them. The others take 1 only.
+  int threads = 1;
   int budget() const;    // the global plus the local evaluation budget
 };
+// The threads an optimisation uses: 1 for NLopt's algorithms (InputError when
+// more are asked for), else `threads` clamped to the population (worker_threads).
+int optimization_threads(const TaskOptimizationOptions& options, int parameter_count);
 struct TaskOptimization {
   PolishedResult result;  // result.global: the global run; best_* over both phases
   TaskEvaluation best;    // the task evaluated at result.best_params
@@ -114,6 +120,7 @@ struct TaskOptimization {
   Provenance provenance;  // of the task and the optimiser's settings
   int replayed = 0;       // evaluations served from a resumed log
   int simulated = 0;      // evaluations simulated in this run
+  int threads = 1;        // the threads that evaluated the batches (optimization_threads)
 };
 TaskOptimization optimize_task(const WhipTask& task, const TaskOptimizationOptions& options,
                                const std::function<void(int index, double best)>& progress = {});
