@@ -78,14 +78,21 @@ void run_cmaes(BatchRun& run, const Eigen::VectorXd& lower, const Eigen::VectorX
   for (int generation = 1; run.left() > 0; ++generation) {
     const int m = std::min(lambda, run.left());
     std::vector<Eigen::VectorXd> y(static_cast<std::size_t>(m)), x(y.size());
+    std::vector<double> outside(y.size());
     for (int k = 0; k < m; ++k) {
       Eigen::VectorXd z(n);
       for (int i = 0; i < n; ++i) z(i) = normal(rng);
-      y[k] = (mean + sigma * (B * D.asDiagonal() * z)).cwiseMax(0.0).cwiseMin(1.0);  // clipped to the box
-      x[k] = lower + y[k].cwiseProduct(width);
+      y[k] = mean + sigma * (B * D.asDiagonal() * z);
+      const Eigen::VectorXd clipped = y[k].cwiseMax(0.0).cwiseMin(1.0);  // the point evaluated
+      outside[k] = (y[k] - clipped).squaredNorm();
+      x[k] = lower + clipped.cwiseProduct(width);
     }
-    const std::vector<double> f = run.evaluate(x);
+    std::vector<double> f = run.evaluate(x);
     if (m < lambda) return;  // the budget's end
+    // Ranked by the value at the clipped point plus the squared distance outside
+    // the box (in box widths): the distribution stays that of its samples, and
+    // its mean is drawn back into the box, close to an optimum on a bound.
+    for (int k = 0; k < m; ++k) f[k] += outside[k];
     std::vector<int> order(static_cast<std::size_t>(lambda));
     for (int k = 0; k < lambda; ++k) order[k] = k;
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return f[a] < f[b]; });

@@ -85,11 +85,14 @@ py::object evaluate(const PyTask& t, const Eigen::VectorXd& params, bool traject
 
 py::object optimize(const PyTask& t, int evaluations, const std::string& algorithm, unsigned seed,
                   std::optional<Eigen::VectorXd> x0, const std::string& polish, int polish_evaluations,
-                  const std::string& out_dir, const std::function<void(int, double)>& progress) {
+                  const std::string& out_dir, const std::function<void(int, double)>& progress, int threads,
+                  int population) {
   studies::TaskOptimizationOptions o;
   o.optimizer.algorithm = algorithm;
   o.optimizer.max_evaluations = evaluations;
   o.optimizer.seed = seed;
+  o.optimizer.population = population;
+  o.threads = threads;
   o.polish.algorithm = polish;
   o.polish.evaluations = polish.empty() ? 0 : polish_evaluations;
   if (x0) o.x0 = *x0;
@@ -123,6 +126,7 @@ py::object optimize(const PyTask& t, int evaluations, const std::string& algorit
   d["failed"] = r.failed;
   d["best_phase"] = r.result.best_phase;
   d["wall_s"] = r.result.wall_s();
+  d["threads"] = r.threads;
   d["best"] = make_result("TaskEvaluation", evaluation_dict(r.best));
   d["provenance"] = provenance_result(r.provenance);  // as best.json's
   return make_result("TaskOptimization", d);
@@ -205,10 +209,12 @@ void bind_task(py::module_& m) {
            "target_x, q_1, ...) to a numpy array (up to the failure when it fails).")
       .def("optimize", &optimize, py::arg("evaluations") = 600, py::arg("algorithm") = "direct-l",
            py::arg("seed") = 0u, py::arg("x0") = py::none(), py::arg("polish") = "", py::arg("polish_evaluations") = 0,
-           py::arg("out_dir") = "", py::arg("progress") = nullptr,
-           "Minimise L* within the movement family's bounds (NLopt). progress(index, best_L) is called after every "
+           py::arg("out_dir") = "", py::arg("progress") = nullptr, py::arg("threads") = 1, py::arg("population") = 0,
+           "Minimise L* within the movement family's bounds (NLopt, or the batch-parallel cmaes, pso, gaco: each "
+           "generation's `population` points (0: the default) evaluated on `threads` threads (0: all cores), the "
+           "result the same for any thread count). progress(index, best_L) is called after every "
            "evaluation. With out_dir: evaluations.csv and best.json there. Returns L_star, params, names, "
-           "evaluations, failed, best_phase, wall_s, best (the evaluation at the optimum).");
+           "evaluations, failed, best_phase, wall_s, threads, best (the evaluation at the optimum).");
   m.attr("Task").attr("landscape") = py::cpp_function(
       &landscape, py::is_method(m.attr("Task")), py::arg("param_a"), py::arg("param_b"), py::arg("centre"),
       py::arg("half_width") = 0.1, py::arg("step") = 0.01, py::arg("threads") = 0,
