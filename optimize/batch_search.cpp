@@ -53,9 +53,14 @@ struct BatchRun {
   }
 };
 
+int restarts_stall_generations(int n, int lambda) { return 10 + (10 * n + lambda - 1) / lambda; }
+
 // ---- CMA-ES in [0,1]^n (Hansen, "The CMA Evolution Strategy: A Tutorial", 2016) ----
-void run_cmaes(BatchRun& run, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper, const Eigen::VectorXd& x0,
-               int lambda, unsigned seed) {
+// One CMA-ES run from `start` (in [0,1]^n) until the budget's end or, with
+// `stall` > 0, until its best has not improved by 1e-9 for `stall` generations
+// or its spread is below 1e-6 box widths (then true: a restart may follow).
+bool run_cmaes(BatchRun& run, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper, const Eigen::VectorXd& start,
+               int lambda, std::mt19937_64& rng, int stall) {
   const int n = static_cast<int>(lower.size());
   const Eigen::VectorXd width = (upper - lower).cwiseMax(1e-300);
   const int mu = lambda / 2;
@@ -68,12 +73,11 @@ void run_cmaes(BatchRun& run, const Eigen::VectorXd& lower, const Eigen::VectorX
   const double cmu = std::min(1 - c1, 2 * (mueff - 2 + 1 / mueff) / ((dn + 2) * (dn + 2) + mueff));
   const double damps = 1 + 2 * std::max(0.0, std::sqrt((mueff - 1) / (dn + 1)) - 1) + cs;
   const double chi_n = std::sqrt(dn) * (1 - 1 / (4 * dn) + 1 / (21 * dn * dn));
-  Eigen::VectorXd mean = ((x0 - lower).array() / width.array()).matrix(), pc = Eigen::VectorXd::Zero(n),
-                  ps = Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd mean = start, pc = Eigen::VectorXd::Zero(n), ps = Eigen::VectorXd::Zero(n);
   Eigen::MatrixXd C = Eigen::MatrixXd::Identity(n, n), B = C;
   Eigen::VectorXd D = Eigen::VectorXd::Ones(n);
-  double sigma = 0.3;
-  std::mt19937_64 rng(seed);
+  double sigma = 0.3, best = std::numeric_limits<double>::infinity();
+  int since_best = 0;
   std::normal_distribution<double> normal(0.0, 1.0);
   for (int generation = 1; run.left() > 0; ++generation) {
     const int m = std::min(lambda, run.left());
@@ -88,7 +92,10 @@ void run_cmaes(BatchRun& run, const Eigen::VectorXd& lower, const Eigen::VectorX
       x[k] = lower + clipped.cwiseProduct(width);
     }
     std::vector<double> f = run.evaluate(x);
-    if (m < lambda) return;  // the budget's end
+    if (m < lambda) return false;  // the budget's end
+    const double generation_best = *std::min_element(f.begin(), f.end());
+    since_best = generation_best < best - 1e-9 ? 0 : since_best + 1;
+    best = std::min(best, generation_best);
     // Ranked by the value at the clipped point plus the squared distance outside
     // the box (in box widths): the distribution stays that of its samples, and
     // its mean is drawn back into the box, close to an optimum on a bound.
@@ -117,6 +124,23 @@ void run_cmaes(BatchRun& run, const Eigen::VectorXd& lower, const Eigen::VectorX
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(C);
     B = eig.eigenvectors();
     D = eig.eigenvalues().cwiseMax(1e-30).cwiseSqrt();
+    if (stall > 0 && (since_best >= stall || sigma * D.maxCoeff() < 1e-6)) return true;
+  }
+  return false;
+}
+
+// cmaes: one run from x0. cmaes-ipop: restarts (Auger and Hansen 2005), each
+// from a uniform random point with twice the population, while budget is left.
+void run_cmaes_restarts(BatchRun& run, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
+                        const Eigen::VectorXd& x0, int lambda, unsigned seed, bool restarts) {
+  const int n = static_cast<int>(lower.size());
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Eigen::VectorXd start = ((x0 - lower).array() / (upper - lower).cwiseMax(1e-300).array()).matrix();
+  const auto stall = [n](int l) { return restarts_stall_generations(n, l); };
+  while (run.left() > 0 && run_cmaes(run, lower, upper, start, lambda, rng, restarts ? stall(lambda) : 0)) {
+    for (int i = 0; i < n; ++i) start(i) = unit(rng);
+    lambda *= 2;
   }
 }
 
@@ -174,7 +198,7 @@ void run_pagmo(BatchRun& run, const Eigen::VectorXd& lower, const Eigen::VectorX
 
 }  // namespace
 
-std::vector<std::string> batch_algorithms() { return {"cmaes", "gaco", "pso"}; }
+std::vector<std::string> batch_algorithms() { return {"cmaes", "cmaes-ipop", "gaco", "pso"}; }
 
 bool is_batch_algorithm(const std::string& name) {
   const std::vector<std::string> names = batch_algorithms();
@@ -182,7 +206,7 @@ bool is_batch_algorithm(const std::string& name) {
 }
 
 int default_population(const std::string& name, int n) {
-  if (name == "cmaes") return 4 + static_cast<int>(std::floor(3 * std::log(std::max(1, n))));
+  if (name == "cmaes" || name == "cmaes-ipop") return 4 + static_cast<int>(std::floor(3 * std::log(std::max(1, n))));
   return name == "gaco" ? 63 : 20;
 }
 
@@ -216,8 +240,8 @@ OptimizerResult minimize_batch(const BatchObjective& objective, const Eigen::Vec
   run.on_evaluation = &on_evaluation;
   run.budget = options.max_evaluations;
   const auto start = Clock::now();
-  if (options.algorithm == "cmaes")
-    run_cmaes(run, lower, upper, x0, size, options.seed);
+  if (options.algorithm == "cmaes" || options.algorithm == "cmaes-ipop")
+    run_cmaes_restarts(run, lower, upper, x0, size, options.seed, options.algorithm == "cmaes-ipop");
   else
     run_pagmo(run, lower, upper, x0, options.algorithm, std::min(size, options.max_evaluations), options.seed);
   OptimizerResult result;

@@ -6,6 +6,10 @@
 //          in the box scaled to [0,1]^n, samples clipped to the box, from x0
 //          with sigma 0.3; its own code, as pagmo 2.18's cmaes evaluates one
 //          point at a time.
+//   cmaes-ipop  the same with restarts (IPOP): when a run's best has not improved
+//          for 10 + ceil(10 n / lambda) generations, or its spread is below 1e-6
+//          box widths, a new run starts from a uniform random point with twice
+//          the population, while the budget lasts.
 //   pso    pagmo2's generational particle swarm (pso_gen), each generation one batch.
 //   gaco   pagmo2's extended ant colony (gaco), each generation one batch.
 // The evaluation budget is exact for cmaes (its last generation is cut short);
@@ -22,11 +26,11 @@
 
 namespace whip {
 
-// cmaes, gaco, pso.
+// cmaes, cmaes-ipop, gaco, pso.
 std::vector<std::string> batch_algorithms();
 bool is_batch_algorithm(const std::string& name);
 // The population (the batch size) `name` uses for `n` parameters when
-// OptimizerOptions::population is 0: cmaes 4 + floor(3 ln n), pso 20, gaco 63.
+// OptimizerOptions::population is 0: cmaes (the first run's) 4 + floor(3 ln n), pso 20, gaco 63.
 int default_population(const std::string& name, int n);
 
 // Evaluates the points with `objective` on `threads` threads (<= 0: all

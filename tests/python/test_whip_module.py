@@ -273,6 +273,17 @@ def test_optimize_reports_progress():
     assert np.all(r["params"] >= task.lower) and np.all(r["params"] <= task.upper)
 
 
+def test_optimize_with_a_batch_algorithm_is_the_same_on_1_and_2_threads():
+    task = whip.Task("planar", model=whip.Model.preset("short", arm="planar"), duration=0.8)
+    runs = [task.optimize(evaluations=14, algorithm="cmaes", seed=5, population=6, threads=n) for n in (1, 2)]
+    assert [r["threads"] for r in runs] == [1, 2]
+    assert runs[0]["evaluations"] == runs[1]["evaluations"] == 14
+    assert runs[0]["L_star"] == runs[1]["L_star"]
+    assert np.array_equal(runs[0]["params"], runs[1]["params"])
+    with pytest.raises(ValueError, match="threads 2 with algorithm 'direct-l'"):
+        task.optimize(evaluations=3, threads=2)
+
+
 def test_an_exception_in_the_progress_callback_is_raised():
     task = whip.Task("planar", model=whip.Model.preset("short", arm="planar"), duration=1.0)
 
