@@ -41,6 +41,8 @@ SKIP = [
     (r"whip_bench ", "the kernel benchmark (minutes; docs/performance.md)"),
     (r"whip_tests ", "the Catch2 suite (ctest runs it)"),
     (r"scripts/results-(runs|polish)\.sh|scripts/results-collect\.py", "issue 16's result runs (hours)"),
+    (r"scripts/compare-global\.sh", "issue 36's comparison: 112 optimisations (an hour and more; docs/performance.md)"),
+    (r"scripts/main-job-timing\.sh", "times the main job against DIRECT-L 600 (minutes; runs run-default.sh)"),
     (r"--markdown docs/", "rewrites docs/results.md by design"),
     (r"scripts/results-equal-budget\.py +#", "needs scripts/results-runs.sh's runs (hours; skipped above)"),
     (r"--params LIST|--params=…|NAME FAMILY", "a synopsis with placeholders"),
