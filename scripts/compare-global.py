@@ -76,10 +76,14 @@ def table(found):
                 continue
             n = min(len(c) for c in curves)
             finals = [c[n - 1] for c in curves]
+            direct = found.get(key, {}).get("direct-l")
+            half = direct[0][n // 2 - 1] if direct and len(direct[0]) >= n else None
             if method == "direct-l":
-                wall = f"{curves[0][n // 2 - 1]:.4f} (its first {n // 2})"
+                wall = f"{half:.4f} (its first {n // 2})"
+            elif half is None:
+                wall = "–"
             else:
-                wall = spread(finals)
+                wall = f"{sum(v < half for v in finals)}/{len(finals)} seeds below DIRECT-L's {half:.4f}"
             lines.append(f"| {name} | {method} | {n} | {spread(finals)} | {wall} | {hits(curves, HIT)} | "
                          f"{hits(curves, FLOOR_HIT)} |")
     return "\n".join(lines)

@@ -38,6 +38,9 @@ Outputs a later issue may change on purpose (re-record them with --update in tha
   - issue 34 (the converged task): evaluate gained the key accuracy ("thesis" in every record);
     the evaluate_* records were re-recorded for that key alone (every other value, settings_hash
     included, unchanged: the thesis accuracy adds nothing to the settings text).
+  - issue 36 (batch-parallel search): optimize gained the key threads (1 in every record); the two
+    optimize_* records were re-recorded for that key alone (every other value, settings_hash
+    included, unchanged: an NLopt algorithm's settings text is as before).
 """
 import json
 import os
