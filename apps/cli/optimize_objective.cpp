@@ -25,8 +25,6 @@ void add_optimize_objective_options(CLI::App& app, ObjectiveCliOptions& o) {
                     "Standard deviation of the normal added to every duration [s] (default 0.01)")
       ->group(g);
   add_integer_option(app, "--robust-seed", o.seed, "Seed of the draws (default 0)")->group(g);
-  add_integer_option(app, "--threads", o.threads, "Threads for the draws (default 0: every hardware thread)")
-      ->group(g);
 }
 
 void prepare_task_options(const ObjectiveCliOptions& o, TaskCliOptions& task) {
@@ -42,8 +40,6 @@ RobustOptions robust_options(const ObjectiveCliOptions& o) {
   if (o.noise) r.noise.angles = *o.noise;
   if (o.noise_duration) r.noise.durations = *o.noise_duration;
   if (o.seed) r.seed = *o.seed;
-  if (o.threads) r.threads = *o.threads;
-  if (o.threads && *o.threads < 0) throw InputError(fmt::format("--threads {}: expected 0 or more", *o.threads));
   return r;
 }
 
@@ -53,7 +49,7 @@ void apply_optimize_objective(const ObjectiveCliOptions& o, const TaskCliOptions
                               studies::TaskOptimizationOptions& study) {
   if (o.robust.empty()) {
     const char* given = o.draws ? "--robust-draws" : o.noise ? "--robust-noise" : o.noise_duration ? "--robust-noise-duration"
-                        : o.seed ? "--robust-seed" : o.threads ? "--threads" : nullptr;
+                        : o.seed ? "--robust-seed" : nullptr;
     if (given) throw InputError(fmt::format("{} without --robust: expected --robust mean or worst as well (it would "
                                             "have no effect)", given));
   } else {

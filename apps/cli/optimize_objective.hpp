@@ -17,7 +17,7 @@ namespace whip::cli {
 struct ObjectiveCliOptions {
   std::string engine = "ours";
   std::string robust;  // empty: the task's own value
-  std::optional<int> draws, threads;
+  std::optional<int> draws;
   std::optional<double> noise, noise_duration;
   std::optional<std::uint64_t> seed;
 };

@@ -83,7 +83,7 @@ py::object evaluate(const PyTask& t, const Eigen::VectorXd& params, bool traject
   return make_result("TaskEvaluation", d);
 }
 
-// robust={"statistic": "mean"|"worst", "draws", "noise" [rad], "noise_duration" [s], "seed", "threads"}
+// robust={"statistic": "mean"|"worst", "draws", "noise" [rad], "noise_duration" [s], "seed"}
 // (optimize/robust_objective.hpp); absent keys keep RobustOptions' defaults, unknown ones are a ValueError.
 RobustOptions robust_options(const py::dict& d) {
   RobustOptions r;
@@ -94,10 +94,8 @@ RobustOptions robust_options(const py::dict& d) {
     else if (k == "noise") r.noise.angles = value.cast<double>();
     else if (k == "noise_duration") r.noise.durations = value.cast<double>();
     else if (k == "seed") r.seed = value.cast<std::uint64_t>();
-    else if (k == "threads") r.threads = value.cast<int>();
     else
-      throw InputError(fmt::format("robust key '{}': expected statistic, draws, noise, noise_duration, seed or threads",
-                                   k));
+      throw InputError(fmt::format("robust key '{}': expected statistic, draws, noise, noise_duration or seed", k));
   }
   r.validate();
   return r;
@@ -105,13 +103,15 @@ RobustOptions robust_options(const py::dict& d) {
 
 py::object optimize(const PyTask& t, int evaluations, const std::string& algorithm, unsigned seed,
                   std::optional<Eigen::VectorXd> x0, const std::string& polish, int polish_evaluations,
-                  const std::string& out_dir, const std::function<void(int, double)>& progress,
-                  std::optional<py::dict> robust) {
+                  const std::string& out_dir, const std::function<void(int, double)>& progress, int threads,
+                  int population, std::optional<py::dict> robust) {
   studies::TaskOptimizationOptions o;
   if (robust) o.robust = robust_options(*robust);
   o.optimizer.algorithm = algorithm;
   o.optimizer.max_evaluations = evaluations;
   o.optimizer.seed = seed;
+  o.optimizer.population = population;
+  o.threads = threads;
   o.polish.algorithm = polish;
   o.polish.evaluations = polish.empty() ? 0 : polish_evaluations;
   if (x0) o.x0 = *x0;
@@ -153,6 +153,7 @@ py::object optimize(const PyTask& t, int evaluations, const std::string& algorit
   d["failed"] = r.failed;
   d["best_phase"] = r.result.best_phase;
   d["wall_s"] = r.result.wall_s();
+  d["threads"] = r.threads;
   d["best"] = make_result("TaskEvaluation", evaluation_dict(r.best));
   d["provenance"] = provenance_result(r.provenance);  // as best.json's
   return make_result("TaskOptimization", d);
@@ -235,12 +236,16 @@ void bind_task(py::module_& m) {
            "target_x, q_1, ...) to a numpy array (up to the failure when it fails).")
       .def("optimize", &optimize, py::arg("evaluations") = 600, py::arg("algorithm") = "direct-l",
            py::arg("seed") = 0u, py::arg("x0") = py::none(), py::arg("polish") = "", py::arg("polish_evaluations") = 0,
-           py::arg("out_dir") = "", py::arg("progress") = nullptr, py::arg("robust") = py::none(),
-           "Minimise L* within the movement family's bounds (NLopt). progress(index, best_L) is called after every "
+           py::arg("out_dir") = "", py::arg("progress") = nullptr, py::arg("threads") = 1, py::arg("population") = 0,
+           py::arg("robust") = py::none(),
+           "Minimise L* within the movement family's bounds (NLopt, or the batch-parallel cmaes, pso, gaco: each "
+           "generation's `population` points (0: the default) evaluated on `threads` threads (0: all cores), the "
+           "result the same for any thread count). progress(index, best_L) is called after every "
            "evaluation. With out_dir: evaluations.csv and best.json there. robust={'statistic': 'mean' or 'worst', "
-           "'draws': 16, 'noise': 0.01, 'noise_duration': 0.01, 'seed': 0, 'threads': 0}: minimise that statistic "
-           "over motor-noise draws instead (docs/results.md). Returns L_star, params, names, evaluations, failed, "
-           "best_phase, wall_s, best (the evaluation at the optimum), and robust (statistic, value, draws, failed).");
+           "'draws': 16, 'noise': 0.01, 'noise_duration': 0.01, 'seed': 0}: minimise that statistic over "
+           "motor-noise draws instead, the draws on `threads` threads (docs/results.md). Returns L_star, params, "
+           "names, evaluations, failed, best_phase, wall_s, threads, best (the evaluation at the optimum), and "
+           "robust (statistic, value, draws, failed).");
   m.attr("Task").attr("landscape") = py::cpp_function(
       &landscape, py::is_method(m.attr("Task")), py::arg("param_a"), py::arg("param_b"), py::arg("centre"),
       py::arg("half_width") = 0.1, py::arg("step") = 0.01, py::arg("threads") = 0,

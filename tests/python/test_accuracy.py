@@ -39,7 +39,7 @@ def test_robust_optimize_minimises_the_mean_over_the_draws():
     # Issue 34, item 4: Task.optimize(robust=...) minimises the mean L* over motor-noise draws (the same draws for
     # every candidate); L_star stays the nominal movement's, and the statistic is the mean of its draws.
     task = whip.Task("planar", model=whip.Model.preset("short", arm="planar"), duration=0.8)
-    r = task.optimize(evaluations=5, robust={"statistic": "mean", "draws": 3, "threads": 2})
+    r = task.optimize(evaluations=5, robust={"statistic": "mean", "draws": 3}, threads=2)
     rb = r["robust"]
     assert rb["statistic"] == "mean" and len(rb["draws"]) == 3 and rb["failed"] == 0
     assert rb["value"] == pytest.approx(sum(rb["draws"]) / 3, abs=1e-15)
