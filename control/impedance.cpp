@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "core/ball_joint.hpp"
 #include "core/error.hpp"
 
 namespace whip {
@@ -62,6 +63,14 @@ ImpedanceController::ImpedanceController(const Model& model, ImpedanceGains gain
   phid_ = Eigen::VectorXd::Zero(arm_dof_);
   tau_g_ = Eigen::VectorXd::Zero(arm_dof_);
   error_ = Eigen::VectorXd::Zero(arm_dof_);
+  ball_ = model.summary.ball_shoulder;
+  if (ball_) {
+    ball_gains_ = BallShoulderGains::matched(gains_);
+    ball_trajectory_ = BallZeroTorque(trajectory_);
+    ball_phi_ = Eigen::VectorXd::Zero(5);
+    ball_trajectory_.evaluate(0.0, ball_zero_);
+    elbow_iq_ = model.joint[static_cast<std::size_t>(arm_dof_ - 1)].iq;
+  }
 }
 
 void ImpedanceController::operator()(double t, const VectorRef& q, const VectorRef& qd,
@@ -71,7 +80,20 @@ void ImpedanceController::operator()(double t, const VectorRef& q, const VectorR
   trajectory_.evaluate(t, phi_, phid_);
   auto arm = tau.head(arm_dof_);
   arm = tau_g_;
+  if (ball_) {
+    ball_trajectory_.evaluate(t, ball_zero_);
+    ball_phi_.head<4>() = rotation_quaternion(ball_zero_.R);
+    ball_phi_[4] = ball_zero_.elbow;
+  }
   if (t < activation_time_) return;
+  if (ball_) {  // eq. 8.1 on SO(3): the ball's Q at q[0..3], its body rates at qd[0..2]
+    ball_arm_.R = quaternion_rotation(q.data());
+    ball_arm_.w = qd.head<3>();
+    ball_arm_.elbow = q[elbow_iq_];
+    ball_arm_.elbow_rate = qd[3];
+    arm += ball_shoulder_torque(ball_gains_, ball_arm_, ball_zero_);
+    return;
+  }
   error_ = phi_ - q.head(arm_dof_);
   arm.noalias() += gains_.K * error_;
   error_ = phid_ - qd.head(arm_dof_);

@@ -2,29 +2,20 @@
 //   tau = K (phi - theta) + B (phid - thetad) + tau_G
 // with phi the zero-torque trajectory. Before `activation_time` only tau_G acts.
 // Whip joints get no torque. A control law is a function of (t, q, qd).
+// With a ball shoulder (model.summary.ball_shoulder) the law is eq. 8.1 on
+// SO(3) (control/ball_shoulder.hpp): the angle trajectory's phi_i, phi_f give
+// the zero-torque rotations, K and B are matched to body rates.
 #pragma once
 #include <Eigen/Core>
 
+#include "control/ball_shoulder.hpp"
 #include "control/gravity_compensation.hpp"
+#include "control/impedance_gains.hpp"
 #include "control/min_jerk.hpp"
 #include "core/data.hpp"
 #include "core/model.hpp"
 
 namespace whip {
-
-// The wrist's flexion-extension stiffness [N m/rad] of the planar-wrist arm
-// (docs/wrist.md: the smaller of the two directions of the human wrist's
-// measured passive stiffness; flexion-extension is the less stiff one).
-constexpr double wrist_stiffness = 1.21;
-
-struct ImpedanceGains {
-  Eigen::MatrixXd K, B;
-  static ImpedanceGains planar();   // eq. 7.2, B = 0.1 K
-  static ImpedanceGains spatial();  // eq. 8.2, B = 0.05 K
-  // eq. 7.2 and the wrist: K = [[K_7.2, 0], [0, k_w]], B = 0.1 K (no coupling given, so none).
-  static ImpedanceGains planar_wrist(double k_wrist = wrist_stiffness);
-  void validate(int arm_dof) const;
-};
 
 class ImpedanceController {
  public:
@@ -34,9 +25,14 @@ class ImpedanceController {
   void operator()(double t, const VectorRef& q, const VectorRef& qd, Eigen::Ref<Eigen::VectorXd> tau);
 
   const ZeroTorqueTrajectory& trajectory() const { return trajectory_; }
-  // The last evaluated zero-torque posture and velocity.
-  const Eigen::VectorXd& phi() const { return phi_; }
+  // The last evaluated zero-torque posture and velocity: the arm_dof angles, or
+  // with a ball shoulder phi() is the zero-torque rotation's quaternion (w, x, y, z)
+  // and the elbow (q's layout) and phid() the angle trajectory's rates.
+  const Eigen::VectorXd& phi() const { return ball_ ? ball_phi_ : phi_; }
   const Eigen::VectorXd& phid() const { return phid_; }
+  // With a ball shoulder: the last evaluated zero-torque rotation and elbow.
+  bool ball_shoulder() const { return ball_; }
+  const BallArmState& ball_zero_torque() const { return ball_zero_; }
 
  private:
   const Model* model_;
@@ -47,6 +43,12 @@ class ImpedanceController {
   double activation_time_;
   int arm_dof_;
   Eigen::VectorXd phi_, phid_, tau_g_, error_;
+  bool ball_ = false;
+  int elbow_iq_ = 0;
+  BallShoulderGains ball_gains_{};
+  BallZeroTorque ball_trajectory_;
+  BallArmState ball_arm_, ball_zero_;
+  Eigen::VectorXd ball_phi_;  // (Q of R0, phi_4)
 };
 
 }  // namespace whip

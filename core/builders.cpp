@@ -48,6 +48,14 @@ NodeJoint parse_node_joint(const std::string& name) {
 
 const char* to_string(NodeJoint joint) { return joint == NodeJoint::direction ? "direction" : "hinge2"; }
 
+Shoulder parse_shoulder(const std::string& name) {
+  if (name == "angles") return Shoulder::angles;
+  if (name == "ball") return Shoulder::ball;
+  throw InputError(fmt::format("shoulder '{}' is unknown: expected angles or ball", name));
+}
+
+const char* to_string(Shoulder shoulder) { return shoulder == Shoulder::ball ? "ball" : "angles"; }
+
 WhipSpec WhipSpec::uniform(int nodes, double length, double mass, double stiffness, double damping) {
   if (nodes < 1) throw InputError(fmt::format("nodes = {}: expected N >= 1", nodes));
   WhipSpec w;
@@ -171,21 +179,31 @@ int add_arm(ModelBuilder& builder, ArmKind kind, const ArmSpec& arm) {
   HingeSpec h;
   h.pivot_scale = upper_scale;
   int parent = -1;
-  if (kind == ArmKind::spatial) {  // J1 (0,-1,0), J2 (-1,0,0), then J3 (0,0,1) carries the upper arm
-    h.axis = kPlanarAxis;
+  const Inertia upper_body = limb_inertia(arm.upper_mass, arm.upper_com, arm.upper_inertia);
+  if (kind == ArmKind::spatial && arm.shoulder == Shoulder::ball) {  // one ball joint carries the upper arm
+    BallJointSpec b;
+    b.body = upper_body;
+    b.pivot_scale = upper_scale;
+    b.name = "shoulder";
+    parent = builder.add_ball_joint(b);
+    s.ball_shoulder = true;
+  } else if (kind == ArmKind::spatial) {  // J1 (0,-1,0), J2 (-1,0,0), then J3 (0,0,1) carries the upper arm
+    h.axis = shoulder_axis(0);
     h.name = "shoulder J1";
     h.parent = builder.add_hinge(h);
-    h.axis = Vec3(-1.0, 0.0, 0.0);
+    h.axis = shoulder_axis(1);
     h.name = "shoulder J2";
     h.parent = builder.add_hinge(h);
-    h.axis = Vec3(0.0, 0.0, 1.0);
+    h.axis = shoulder_axis(2);
     h.name = "shoulder J3";
   } else {
     h.axis = kPlanarAxis;
     h.name = "shoulder";
   }
-  h.body = limb_inertia(arm.upper_mass, arm.upper_com, arm.upper_inertia);
-  parent = builder.add_hinge(h);
+  if (parent < 0) {
+    h.body = upper_body;
+    parent = builder.add_hinge(h);
+  }
   const int upper = parent;
 
   HingeSpec e;
@@ -225,6 +243,9 @@ Model build_model(const WhipSpec& whip, ArmKind arm, const ArmSpec& arm_spec) {
       throw InputError("arm = spatial with a planar whip: expected a spatial whip");
     if (is_planar_arm(arm) && whip.spatial)
       throw InputError(fmt::format("arm = {} with a spatial whip: expected a planar whip or arm = spatial",
+                                   arm == ArmKind::planar ? "planar" : "planar-wrist"));
+    if (arm_spec.shoulder == Shoulder::ball && arm != ArmKind::spatial)
+      throw InputError(fmt::format("shoulder = ball with arm = {}: expected arm = spatial",
                                    arm == ArmKind::planar ? "planar" : "planar-wrist"));
     const int hand = add_arm(builder, arm, arm_spec);
     const Vec3 handle = builder.summary().hand_offset;

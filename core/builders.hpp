@@ -33,8 +33,25 @@ struct WhipSpec {
   void validate() const;  // throws InputError naming the bad value
 };
 
+// The spatial arm's shoulder: the thesis's three hinges J1-J3 (angles; their
+// gimbal at theta_2 = +-pi/2, where J1 and J3 line up), or one ball joint, a
+// unit quaternion (core/ball_joint.hpp), which has no singular state.
+enum class Shoulder { angles, ball };
+// "angles", "ball"; throws InputError naming the value otherwise.
+Shoulder parse_shoulder(const std::string& name);
+const char* to_string(Shoulder shoulder);
+
+// The axes of the thesis's shoulder hinges J1 (0, -1, 0), J2 (-1, 0, 0), J3 (0, 0, 1), in order.
+inline Vec3 shoulder_axis(int k) { return k == 0 ? Vec3(0.0, -1.0, 0.0) : k == 1 ? Vec3(-1.0, 0.0, 0.0) : Vec3::UnitZ(); }
+// The upper arm's rotation at the shoulder angles (J1, J2, J3): R = R(a1, J1) R(a2, J2) R(a3, J3).
+inline Mat3 shoulder_rotation(const Vec3& angles) {
+  return axis_rotation(shoulder_axis(0), angles[0]) * axis_rotation(shoulder_axis(1), angles[1]) *
+         axis_rotation(shoulder_axis(2), angles[2]);
+}
+
 // Table 3.1 at the full precision of the authors' MuJoCo models.
 struct ArmSpec {
+  Shoulder shoulder = Shoulder::angles;  // the spatial arm's shoulder
   double upper_mass = 1.595, upper_length = 0.294, upper_com = 0.129;
   Vec3 upper_inertia = Vec3(0.011917, 0.011937, 0.001325);  // (Ixx, Iyy, Izz), z along the limb
   double fore_mass = 0.869, fore_length = 0.291, fore_com = 0.112;

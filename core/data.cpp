@@ -17,6 +17,7 @@ Data::Data(const Model& model) : nv(model.nv) {
     body6.resize(n);
   general_rotation.assign(model.planar ? 0 : static_cast<std::size_t>(model.general_joints), Mat3::Identity());
   direction.resize(static_cast<std::size_t>(model.direction_nodes));
+  ball.resize(static_cast<std::size_t>(model.ball_joints));
   D = Eigen::VectorXd::Zero(model.nv);
   u = Eigen::VectorXd::Zero(model.nv);
   qdd = Eigen::VectorXd::Zero(model.nv);

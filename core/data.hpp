@@ -5,12 +5,13 @@
 // kind's or one representation's passes is sized by how many joints of that
 // kind the model has (zero when none): body6 for spatial models, body3 for
 // planar ones, general_rotation one per general hinge, direction one per
-// direction node.
+// direction node, ball one per ball joint.
 #pragma once
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "core/ball_joint.hpp"
 #include "core/direction_node.hpp"
 #include "core/model.hpp"
 #include "core/planar.hpp"
@@ -31,6 +32,7 @@ struct Data {
   std::vector<planar::Body> body3;     // size nv if the model is planar
   std::vector<Mat3> general_rotation;  // E of each general hinge (model.general_joints)
   std::vector<DirectionScratch> direction;  // each direction node's geometry (model.direction_nodes)
+  std::vector<BallScratch> ball;            // each ball joint's rotation (model.ball_joints)
   Eigen::VectorXd D, u;                // ABA pivots and reduced torques
   // Outputs.
   Eigen::VectorXd qdd;

@@ -78,9 +78,16 @@ class Writer {
     const MjcfBody& mb = bodies_[static_cast<std::size_t>(index)];
     const int last = mb.body();
     line(depth, fmt::format("<body name=\"{}\" pos=\"{}\">", mb.name, vec(m_.joint_origin[mb.joints.front()])));
-    for (int j : mb.joints)
+    for (int j : mb.joints) {
+      const std::uint8_t kind = m_.joint[static_cast<std::size_t>(j)].kind;
+      if (kind == joint_kind::ball_first)  // one MJCF ball joint: qpos (w, x, y, z), qvel the body rates (x, y, z)
+        line(depth + 1, fmt::format("<joint name=\"{}\" type=\"ball\" damping=\"{}\"/>", mjcf_joint_name(m_, j),
+                                    num(m_.damping[j])));
+      if (kind == joint_kind::ball_first || kind == joint_kind::ball_second || kind == joint_kind::ball_third)
+        continue;
       line(depth + 1, fmt::format("<joint name=\"{}\" axis=\"{}\" stiffness=\"{}\" damping=\"{}\"/>",
                                   mjcf_joint_name(m_, j), vec(m_.axis[j]), num(m_.stiffness[j]), num(m_.damping[j])));
+    }
     inertial(last, depth + 1);
     if (o_.visual_geoms) geoms(last, depth + 1);
     if (last == m_.tip_body)
@@ -130,9 +137,9 @@ class Writer {
 };
 
 // MuJoCo has no joint with a rotation for its configuration and two rates
-// (the direction node: nq = 4, nv = 2, core/direction_node.hpp; a ball joint
-// has three): such models are not exported, so neither the MJCF export nor
-// the MuJoCo bridge takes them.
+// (the direction node: nq = 4, nv = 2, core/direction_node.hpp; a ball joint,
+// which has three, is exported as MJCF's ball): such models are not exported,
+// so neither the MJCF export nor the MuJoCo bridge takes them.
 void check_exportable(const Model& model) {
   if (model.direction_nodes > 0)
     throw InputError(fmt::format("the model has {} direction node(s) (node joint direction), which MJCF has no joint "
@@ -150,6 +157,9 @@ void MjcfOptions::validate() const {
 
 std::string mjcf_joint_name(const Model& model, int joint) {
   std::string name = model.joint_names[static_cast<std::size_t>(joint)];
+  const std::uint8_t kind = model.joint[static_cast<std::size_t>(joint)].kind;
+  const bool ball = kind == joint_kind::ball_first || kind == joint_kind::ball_second || kind == joint_kind::ball_third;
+  if (ball && name.size() > 2) name.resize(name.size() - 2);  // "<name> x|y|z": the ball joint is "<name>"
   for (char& c : name)
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') c = '_';
   return name;

@@ -1,7 +1,8 @@
 // MJCF (MuJoCo's XML) export of any Model, so that the same whip loads in
 // MuJoCo. Hinges at one point with massless bodies between them (a spatial
 // node, the spatial shoulder) become one MJCF body with several joints, which
-// MuJoCo composes in order, exactly as the massless chain does.
+// MuJoCo composes in order, exactly as the massless chain does. A ball joint's
+// three bodies become one MJCF body with one joint of type ball.
 #pragma once
 #include <optional>
 #include <string>
@@ -36,6 +37,7 @@ struct MjcfBody {
 
 std::vector<MjcfBody> mjcf_bodies(const Model& model);
 // The joint's MJCF name: its name with every character but [A-Za-z0-9_] as '_'.
+// A ball joint's three parts ("<name> x", "… y", "… z") share one MJCF ball joint, "<name>".
 std::string mjcf_joint_name(const Model& model, int joint);
 // Whether principal inertia k of `body` is written as the placeholder.
 bool mjcf_inertia_is_placeholder(const Model& model, int body, int k);

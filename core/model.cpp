@@ -39,6 +39,14 @@ Joint classify(const ModelFields& m, int i) {
     j.nq = 0;
     return j;
   }
+  if (m.joint_type[i] == JointType::ball_first || m.joint_type[i] == JointType::ball_second ||
+      m.joint_type[i] == JointType::ball_third) {
+    j.kind = m.joint_type[i] == JointType::ball_first    ? joint_kind::ball_first
+             : m.joint_type[i] == JointType::ball_second ? joint_kind::ball_second
+                                                          : joint_kind::ball_third;
+    j.nq = j.kind == joint_kind::ball_first ? 4 : 0;
+    return j;
+  }
   int k = -1;
   for (int a = 0; a < 3; ++a)
     if (std::abs(j.axis[a]) == 1.0 && j.axis.squaredNorm() == 1.0) k = a;
@@ -61,6 +69,7 @@ void derive_constants(ModelFields& m) {
   m.body_sym.clear();
   m.general_joints = 0;
   m.direction_nodes = 0;
+  m.ball_joints = 0;
   for (int i = 0; i < m.nv; ++i) {
     Joint j = classify(m, i);
     j.iq = m.nq;
@@ -72,14 +81,24 @@ void derive_constants(ModelFields& m) {
       j.iq = m.joint[static_cast<std::size_t>(m.parent[i])].iq;
       j.slot = m.joint[static_cast<std::size_t>(m.parent[i])].slot;
     }
+    if (j.kind == joint_kind::ball_first) j.slot = m.ball_joints++;
+    if (j.kind == joint_kind::ball_second || j.kind == joint_kind::ball_third) {  // the first part's Q and scratch
+      const JointType before = j.kind == joint_kind::ball_second ? JointType::ball_first : JointType::ball_second;
+      if (m.parent[i] != i - 1 || m.joint_type[static_cast<std::size_t>(m.parent[i])] != before)
+        throw InputError(m.joint_names[i] + ": a ball joint's parts must follow one another");
+      j.iq = m.joint[static_cast<std::size_t>(m.parent[i])].iq;
+      j.slot = m.joint[static_cast<std::size_t>(m.parent[i])].slot;
+    }
+    if (j.kind >= joint_kind::ball_first && j.sprung)  // eq. 8.1 acts through the controller, not a spring
+      throw InputError(m.joint_names[i] + ": a ball joint has no spring (k = 0 expected)");
     m.nq += j.nq;
     m.joint.push_back(j);
     m.body_matrix.push_back(m.inertia[i].matrix());
     m.body_sym.push_back(SymInertia6::from(m.body_matrix.back()));
   }
-  m.axis_aligned = m.general_joints == 0 && m.direction_nodes == 0;
+  m.axis_aligned = m.general_joints == 0 && m.direction_nodes == 0 && m.ball_joints == 0;
 
-  m.planar = m.nv > 0 && m.gravity.y() == 0.0 && m.direction_nodes == 0;
+  m.planar = m.nv > 0 && m.gravity.y() == 0.0 && m.direction_nodes == 0 && m.ball_joints == 0;
   for (int i = 0; i < m.nv; ++i) m.planar = m.planar && is_planar_hinge(m, i);
   m.planar_model = PlanarModel{};
   if (!m.planar) return;

@@ -32,6 +32,7 @@ struct ModelSummary {
   bool spatial_whip = false; // 2 DOF per node
   int first_whip_joint = 0;  // index of the handle joint
   bool direction_nodes = false;  // the spatial nodes are direction nodes, not hinge2
+  bool ball_shoulder = false;    // the spatial arm's shoulder is a ball joint (core/ball_joint.hpp), not J1-J3
   double whip_mass = 0.0;
   double whip_length = 0.0;
   double arm_mass = 0.0;
@@ -51,7 +52,13 @@ constexpr std::uint8_t general_hinge = 12;  // any unit axis, any origin
 // rotation R(Q) and the rate about body x, the second the rate about body -y.
 constexpr std::uint8_t direction_first = 13;
 constexpr std::uint8_t direction_second = 14;
-constexpr std::uint8_t count = 15;
+// The three bodies of a ball joint (core/ball_joint.hpp): the first carries the
+// rotation R(Q) and the rate about body x, the second (identity) body y, the
+// third (identity, carrying the joint's body) body z.
+constexpr std::uint8_t ball_first = 15;
+constexpr std::uint8_t ball_second = 16;
+constexpr std::uint8_t ball_third = 17;
+constexpr std::uint8_t count = 18;
 }  // namespace joint_kind
 
 // What joins a body to its parent, in the tree description.
@@ -59,6 +66,9 @@ enum class JointType : std::uint8_t {
   hinge,             // one rotation angle about a fixed axis: nq = nv = 1
   direction_first,   // a direction node's first body: nq = 4 (Q), nv = 1
   direction_second,  // its second body: nq = 0 (it reads the first's Q), nv = 1
+  ball_first,        // a ball joint's first body: nq = 4 (Q), nv = 1 (the body rate about x)
+  ball_second,       // its second body: nq = 0, nv = 1 (about y)
+  ball_third,        // its third body: nq = 0, nv = 1 (about z); it carries the joint's body
 };
 
 // Per-joint constants, derived from the tree by derive_constants().
@@ -69,7 +79,7 @@ struct Joint {
   int nq = 1;             // numbers of q this joint owns (4, 0 for the direction parts)
   int iq = 0, iv = 0;     // first index in q and in qd (a direction node's second part: its first's iq)
   int slot = -1;          // index among the joints of its kind that need Data storage
-                          // (general hinges; direction nodes, both parts sharing one)
+                          // (general hinges; direction nodes, both parts sharing one; ball joints, all three)
   double sign = 1.0;      // axis = sign e_K (axis hinges)
   double offset = 0.0;    // origin = offset e_T (axis hinges)
   int origin_axis = -1;   // k when the origin is d e_k (any kind), else -1
@@ -112,6 +122,7 @@ struct ModelFields {
   std::vector<Joint> joint;
   int general_joints = 0;           // joints of kind general_hinge
   int direction_nodes = 0;          // direction nodes (two bodies each)
+  int ball_joints = 0;              // ball joints (three bodies each)
   bool axis_aligned = false;        // no general hinge
   std::vector<Mat6> body_matrix;    // 6x6 inertia of each body
   std::vector<SymInertia6> body_sym;  // the same as symmetric blocks
@@ -139,6 +150,9 @@ class Model {
     return *this;
   }
 
+  // Some joint's q is a quaternion (direction nodes, ball joints): q is stepped on the rotations.
+  bool has_rotations() const { return f_.direction_nodes > 0 || f_.ball_joints > 0; }
+
   // Read-only views of the fields (see ModelFields).
   const int& nv = f_.nv;
   const int& nq = f_.nq;
@@ -158,6 +172,7 @@ class Model {
   const std::vector<Joint>& joint = f_.joint;
   const int& general_joints = f_.general_joints;
   const int& direction_nodes = f_.direction_nodes;
+  const int& ball_joints = f_.ball_joints;
   const bool& axis_aligned = f_.axis_aligned;
   const std::vector<Mat6>& body_matrix = f_.body_matrix;
   const std::vector<SymInertia6>& body_sym = f_.body_sym;

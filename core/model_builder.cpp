@@ -87,6 +87,27 @@ int ModelBuilder::add_direction_node(const DirectionNodeSpec& spec) {
   return second;
 }
 
+int ModelBuilder::add_ball_joint(const BallJointSpec& spec) {
+  // The rates are the body angular velocity's x, y, z components (MuJoCo's ball qvel).
+  const JointType types[3] = {JointType::ball_first, JointType::ball_second, JointType::ball_third};
+  HingeSpec h;
+  h.parent = spec.parent;
+  h.origin = spec.origin;
+  h.damping = spec.damping;
+  h.pivot_scale = spec.pivot_scale;
+  int body = -1;
+  for (int k = 0; k < 3; ++k) {
+    h.axis = Vec3::Unit(k);
+    h.name = spec.name + (k == 0 ? " x" : k == 1 ? " y" : " z");
+    if (k == 2) h.body = spec.body;
+    body = add_hinge(h);
+    fields_.joint_type[static_cast<std::size_t>(body)] = types[k];
+    h.parent = body;
+    h.origin = Vec3::Zero();
+  }
+  return body;
+}
+
 void ModelBuilder::set_tip(int body, const Vec3& offset) {
   fields_.tip_body = body;
   fields_.tip_offset = offset;

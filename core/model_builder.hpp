@@ -31,6 +31,17 @@ struct DirectionNodeSpec {
   std::string name;  // the node; its parts are "<name> x" and "<name> y"
 };
 
+// A ball joint (core/ball_joint.hpp): three bodies at `origin`, the first two
+// massless, the third carrying `body`; no spring, an isotropic damper b on the rates.
+struct BallJointSpec {
+  int parent = -1;
+  Vec3 origin = Vec3::Zero();
+  Inertia body;
+  double damping = 0.0;
+  double pivot_scale = 1.0;
+  std::string name;  // the joint; its parts are "<name> x", "<name> y" and "<name> z"
+};
+
 class ModelBuilder {
  public:
   ModelBuilder() = default;
@@ -38,6 +49,7 @@ class ModelBuilder {
   explicit ModelBuilder(const Model& model) : fields_(model.fields()) {}
   int add_hinge(const HingeSpec& spec);  // returns the new body index
   int add_direction_node(const DirectionNodeSpec& spec);  // returns the second (mass) body
+  int add_ball_joint(const BallJointSpec& spec);           // returns the third (mass) body
   void set_axis(int joint, const Vec3& axis);  // a unit axis for an existing hinge
   void set_tip(int body, const Vec3& offset);
   void set_gravity(const Vec3& g) { fields_.gravity = g; }

@@ -22,7 +22,8 @@ inline void check_data(const char* algorithm, const Model& model, const Data& da
   if (data.nv != model.nv || data.body3.size() != (planar ? static_cast<std::size_t>(model.nv) : 0u) ||
       data.body6.size() != (planar ? 0u : static_cast<std::size_t>(model.nv)) ||
       data.general_rotation.size() != (planar ? 0u : static_cast<std::size_t>(model.general_joints)) ||
-      data.direction.size() != static_cast<std::size_t>(model.direction_nodes))
+      data.direction.size() != static_cast<std::size_t>(model.direction_nodes) ||
+      data.ball.size() != static_cast<std::size_t>(model.ball_joints))
     throw_data(algorithm, model, data);
 }
 

@@ -1,7 +1,8 @@
 // Operations on configurations q (size nq) with velocities qd (size nv), as
 // Pinocchio's neutral / integrate: for a hinge q_i is an angle and its rate is
 // qd_i; a direction node's q is its unit quaternion Q = (w, x, y, z) and its
-// rates are (u1, u2) (core/direction_node.hpp). None of these allocate.
+// rates are (u1, u2) (core/direction_node.hpp); a ball joint's q is its Q and
+// its rates the body angular velocity (u1, u2, u3) (core/ball_joint.hpp). None of these allocate.
 #pragma once
 #include <string>
 #include <vector>
@@ -34,12 +35,18 @@ void check_configuration(const Model& model, const VectorRef& q, const char* wha
 double direction_norm_error(const Model& model, const VectorRef& q);
 
 // Names of the q entries: "q<k>" (k = 1 + index in q) for a hinge, "quat<n>_w",
-// "quat<n>_x", "quat<n>_y", "quat<n>_z" for the n-th direction node (1-based).
+// "quat<n>_x", "quat<n>_y", "quat<n>_z" for the n-th direction node (1-based),
+// "ball<n>_w" … "ball<n>_z" for the n-th ball joint.
 std::vector<std::string> configuration_names(const Model& model);
 
 // A direction node's first body (the one that owns its d in q).
 inline bool is_direction_first(const Model& model, int i) {
   return model.joint[i].kind == joint_kind::direction_first;
+}
+
+// The body that owns a quaternion in q: a direction node's or a ball joint's first.
+inline bool owns_quaternion(const Model& model, int i) {
+  return model.joint[i].kind == joint_kind::direction_first || model.joint[i].kind == joint_kind::ball_first;
 }
 
 }  // namespace whip

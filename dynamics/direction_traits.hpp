@@ -32,7 +32,7 @@ struct DirectionFirst : FullTransform {
   void inertia_S(const SymInertia6& I, double* U) const { inertia_axis(I, axis(), U); }
 };
 
-struct DirectionSecond {
+struct DirectionSecond : IdentityTransform {
   static constexpr int nq = 0, nv = 1;
   DirectionScratch& ds;
 
@@ -40,19 +40,6 @@ struct DirectionSecond {
   WHIP_INLINE bool regular() const { return true; }
   WHIP_INLINE double spring(const double*, double k) const { return direction_spring(ds, k, 1); }
   WHIP_INLINE Vec3 axis() const { return Vec3(0.0, -1.0, 0.0); }
-  WHIP_INLINE void motion_in(const double* m, double* out) const {
-    for (int r = 0; r < 6; ++r) out[r] = m[r];
-  }
-  WHIP_INLINE void force_out(const double* f, double* parent) const {
-    for (int r = 0; r < 6; ++r) parent[r] += f[r];
-  }
-  WHIP_INLINE void inertia_out(const SymInertia6& I, SymInertia6& P) const {
-    for (int r = 0; r < 6; ++r) {
-      P.A[r] += I.A[r];
-      P.C[r] += I.C[r];
-    }
-    for (int r = 0; r < 9; ++r) P.B[r] += I.B[r];
-  }
   WHIP_INLINE void add_S(double x, double* m) const { m[1] -= x; }
   WHIP_INLINE double St(const double* f) const { return -f[1]; }
   // v x (S u) for the whole node, S u = (u1, -u2, 0).
@@ -62,15 +49,6 @@ struct DirectionSecond {
     map3(out + 3) = map3(v + 3).cross(w);
   }
   void inertia_S(const SymInertia6& I, double* U) const { FullTransform::inertia_axis(I, axis(), U); }
-  WHIP_INLINE void transform(Transform& X) const {
-    X.axis_index = 0;  // E = I: the rotation by (1, 0) about x
-    X.c = 1.0;
-    X.s = 0.0;
-    X.E.setIdentity();
-    X.r.setZero();
-    X.translates = false;
-    X.translation_axis = -1;
-  }
 };
 
 }  // namespace whip::joints

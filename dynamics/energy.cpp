@@ -5,11 +5,12 @@
 namespace whip {
 
 double spring_energy(const Model& model, const VectorRef& q) {
-  if (model.direction_nodes == 0) return 0.5 * (model.stiffness.array() * q.array().square()).sum();
+  if (!model.has_rotations()) return 0.5 * (model.stiffness.array() * q.array().square()).sum();
   double e = 0.0;
   for (int i = 0; i < model.nv; ++i) {
     const Joint& j = model.joint[i];
-    if (j.kind == joint_kind::direction_second) continue;  // one spring per direction node
+    if (j.kind == joint_kind::direction_second || j.kind >= joint_kind::ball_first) continue;  // one spring per
+                                                                                       // direction node, none per ball
     const double angle = j.kind == joint_kind::direction_first ? direction_angle(q.data() + j.iq) : q[j.iq];
     e += 0.5 * model.stiffness[i] * angle * angle;  // 1/2 k q^2, a direction node's 1/2 k theta^2
   }

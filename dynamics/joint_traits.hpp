@@ -254,6 +254,32 @@ struct FullTransform {
   }
 };
 
+// The identity transform of a direction node's second body and a ball joint's second and third.
+struct IdentityTransform {
+  WHIP_INLINE void motion_in(const double* m, double* out) const {
+    for (int r = 0; r < 6; ++r) out[r] = m[r];
+  }
+  WHIP_INLINE void force_out(const double* f, double* parent) const {
+    for (int r = 0; r < 6; ++r) parent[r] += f[r];
+  }
+  WHIP_INLINE void inertia_out(const SymInertia6& I, SymInertia6& P) const {
+    for (int r = 0; r < 6; ++r) {
+      P.A[r] += I.A[r];
+      P.C[r] += I.C[r];
+    }
+    for (int r = 0; r < 9; ++r) P.B[r] += I.B[r];
+  }
+  WHIP_INLINE void transform(Transform& X) const {
+    X.axis_index = 0;  // E = I: the rotation by (1, 0) about x
+    X.c = 1.0;
+    X.s = 0.0;
+    X.E.setIdentity();
+    X.r.setZero();
+    X.translates = false;
+    X.translation_axis = -1;
+  }
+};
+
 // Hinge about any unit axis a, origin anywhere: E = R(a, q)^T in full.
 struct GeneralHinge : FullTransform {
   static constexpr int nq = 1, nv = 1;

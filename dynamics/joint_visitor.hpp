@@ -2,16 +2,18 @@
 // switch over the closed set of kinds (core/model.hpp, joint_kind), so no call
 // is virtual.
 #pragma once
+#include "dynamics/ball_traits.hpp"
 #include "dynamics/direction_traits.hpp"
 #include "dynamics/joint_traits.hpp"
 
 namespace whip::joints {
 
 // Calls f with the traits object of a spatial joint. c, s: the joint's rotation
-// scratch; E: a general hinge's rotation; dir: a direction node's geometry
-// (each read only for its kind, may be null otherwise).
+// scratch; E: a general hinge's rotation; dir: a direction node's geometry;
+// ball: a ball joint's (each read only for its kind, may be null otherwise).
 template <class F>
-WHIP_INLINE void visit_spatial(const Joint& j, double& c, double& s, Mat3* E, DirectionScratch* dir, F&& f) {
+WHIP_INLINE void visit_spatial(const Joint& j, double& c, double& s, Mat3* E, DirectionScratch* dir, BallScratch* ball,
+                               F&& f) {
   switch (j.kind) {
 #define WHIP_AXIS_CASE(K, T)         \
   case joint_kind::axis_hinge(K, T): { \
@@ -29,7 +31,22 @@ WHIP_INLINE void visit_spatial(const Joint& j, double& c, double& s, Mat3* E, Di
       return;
     }
     case joint_kind::direction_second: {
-      DirectionSecond J{*dir};
+      DirectionSecond J{{}, *dir};
+      f(J);
+      return;
+    }
+    case joint_kind::ball_first: {
+      BallFirst J{{j, ball->E}, *ball};
+      f(J);
+      return;
+    }
+    case joint_kind::ball_second: {
+      BallSecond J{{}, *ball};
+      f(J);
+      return;
+    }
+    case joint_kind::ball_third: {
+      BallThird J{{}, *ball};
       f(J);
       return;
     }

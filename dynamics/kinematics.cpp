@@ -13,11 +13,16 @@ DirectionScratch* direction_of(const Model& model, Data& data, int i) {
   return direction ? &data.direction[static_cast<std::size_t>(j.slot)] : nullptr;
 }
 
+BallScratch* ball_of(const Model& model, Data& data, int i) {
+  const Joint& j = model.joint[i];
+  return j.kind >= joint_kind::ball_first ? &data.ball[static_cast<std::size_t>(j.slot)] : nullptr;
+}
+
 // X_i from each joint's traits (the joint's own rotation and shift).
 void update_joint_transforms_prefix(const Model& model, Data& data, const VectorRef& q, int count) {
   for (int i = 0; i < count; ++i) {
     Transform& X = data.X[i];
-    joints::visit_spatial(model.joint[i], X.c, X.s, &X.E, direction_of(model, data, i), [&](auto& J) {
+    joints::visit_spatial(model.joint[i], X.c, X.s, &X.E, direction_of(model, data, i), ball_of(model, data, i), [&](auto& J) {
       J.calc(q.data() + model.joint[i].iq);
       J.transform(X);
     });
@@ -79,8 +84,9 @@ Vec3 point_position(const Model& model, const VectorRef& q, int body, const Vec3
   Vec3 p = local;
   Transform X;
   DirectionScratch dir;  // a direction node's second body needs none of it: its transform is the identity
+  BallScratch ball;      // nor a ball joint's second and third
   for (int j = body; j >= 0; j = model.parent[j]) {  // p in body j's frame -> parent's frame
-    joints::visit_spatial(model.joint[j], X.c, X.s, &X.E, &dir, [&](auto& J) {
+    joints::visit_spatial(model.joint[j], X.c, X.s, &X.E, &dir, &ball, [&](auto& J) {
       J.calc(q.data() + model.joint[j].iq);
       J.transform(X);
     });

@@ -135,7 +135,7 @@ Linearization linearize_engine(const Model& model, const Eigen::VectorXd& q0, co
   // a hinge angle +-h or a direction node turned by +-h about its rate axis j.
   for (int j = 0; j < n; ++j) {
     const Joint& jt = model.joint[j];
-    const bool hinge = jt.kind != joint_kind::direction_first && jt.kind != joint_kind::direction_second;
+    const bool hinge = jt.nq == 1;  // not a direction node's or a ball joint's part
     const double h = options.position_step * (hinge ? std::max(1.0, std::abs(q0[jt.iq])) : 1.0);
     const Eigen::VectorXd e = Eigen::VectorXd::Unit(n, j);
     Eigen::VectorXd q = q0;

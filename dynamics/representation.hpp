@@ -24,8 +24,9 @@ struct SpatialRep {
     const Joint& j = m.joint[i];
     const auto slot = static_cast<std::size_t>(j.slot);
     Mat3* E = j.kind == joint_kind::general_hinge ? &d.general_rotation[slot] : nullptr;
-    DirectionScratch* dir = j.slot >= 0 && j.kind != joint_kind::general_hinge ? &d.direction[slot] : nullptr;
-    joints::visit_spatial(j, b.c, b.s, E, dir, f);
+    const bool ball = j.kind >= joint_kind::ball_first;
+    DirectionScratch* dir = j.slot >= 0 && j.kind != joint_kind::general_hinge && !ball ? &d.direction[slot] : nullptr;
+    joints::visit_spatial(j, b.c, b.s, E, dir, ball ? &d.ball[slot] : nullptr, f);
   }
   WHIP_INLINE static const Inertia& body_inertia(const Model& m, int i) { return m.body_sym[i]; }
   WHIP_INLINE static void base_acceleration(const Model& m, const Vec3& base, double* a0) {

@@ -152,7 +152,7 @@ Cvode::Cvode(System system, const IntegratorOptions& options) : Integrator(std::
   m.self = this;
   m.options = options;
   m.n = m.ny = system_.nv();
-  if (model().direction_nodes > 0) {
+  if (model().has_rotations()) {
     m.chart = std::make_unique<DirectionChart>(model());
     m.q_chart = Eigen::VectorXd::Zero(model().nq);
     m.ny = m.chart->size();

@@ -8,14 +8,15 @@ DirectionChart::DirectionChart(const Model& model, double max_angle)
     : tan2_max_(std::tan(0.5 * max_angle) * std::tan(0.5 * max_angle)) {
   for (int i = 0; i < model.nv; ++i) {
     const Joint& j = model.joint[i];
-    if (j.kind == joint_kind::direction_first) {
+    if (j.kind == joint_kind::direction_first || j.kind == joint_kind::ball_first) {
       Node n;
+      n.ball = j.kind == joint_kind::ball_first;
       n.body = i;
       n.iq = j.iq;
       n.iy = size_;
       nodes_.push_back(n);
       size_ += 3;
-    } else if (j.kind != joint_kind::direction_second) {
+    } else if (j.nq == 1) {
       hinge_body_.push_back(i);
       hinge_iq_.push_back(j.iq);
       hinge_iy_.push_back(size_++);
@@ -61,7 +62,7 @@ void DirectionChart::chart_rate(const double* y, const double* qd, double* ydot)
   for (std::size_t h = 0; h < hinge_body_.size(); ++h) ydot[hinge_iy_[h]] = qd[hinge_body_[h]];
   for (const Node& n : nodes_) {
     const Eigen::Map<const Vec3> p(y + n.iy);
-    const Vec3 w(qd[n.body], -qd[n.body + 1], 0.0);
+    const Vec3 w = n.ball ? Vec3(qd[n.body], qd[n.body + 1], qd[n.body + 2]) : Vec3(qd[n.body], -qd[n.body + 1], 0.0);
     Eigen::Map<Vec3>(ydot + n.iy) = 0.5 * (w + p.cross(w) + p * p.dot(w));
   }
 }

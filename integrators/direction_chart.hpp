@@ -10,7 +10,9 @@
 // `max_angle`: CVODE finds that instant as a root of tan^2(max_angle / 2) - |p|^2,
 // so between re-centrings the multistep history survives. The chart has
 // nv + (direction nodes) coordinates: the turn about the link is a coordinate
-// too, although it has no rate of its own (it follows from the path).
+// too, although it has no rate of its own (it follows from the path). A ball
+// joint (core/ball_joint.hpp) is charted the same way, with w = (u1, u2, u3)
+// and 3 coordinates for its 3 rates.
 #pragma once
 #include <vector>
 
@@ -41,6 +43,7 @@ class DirectionChart {
  private:
   struct Node {
     int body = 0, iq = 0, iy = 0;  // first body (its rates at body, body + 1), Q at iq, p at iy
+    bool ball = false;             // a ball joint: the rates (u1, u2, u3) at body .. body + 2
     Vec4 centre = Vec4(1.0, 0.0, 0.0, 0.0);
   };
   Vec4 rotation(const Node& n, const double* y) const;

@@ -12,7 +12,7 @@ const double gamma_ars = (3.0 + std::sqrt(3.0)) / 6.0;  // ARS(2,3,3)
 
 ImexDamping::ImexDamping(System system, double h) : FixedStepIntegrator(std::move(system), h) {
   if (model().nq != model().nv)
-    throw InputError("the imex scheme needs a hinge model: expected no direction nodes");
+    throw InputError("the imex scheme needs a hinge model: expected no direction nodes and no ball joint");
   armature_ = (h * gamma_ars) * model().damping;
   zero_ = Eigen::VectorXd::Zero(model().nv);
   tau_ = Q_ = r_ = V2_ = V3_ = F1_ = F2_ = F3_ = G2_ = G3_ = zero_;

@@ -8,11 +8,11 @@ Rk4::Rk4(System system, double h) : FixedStepIntegrator(std::move(system), h) {
   const Eigen::VectorXd z = Eigen::VectorXd::Zero(system_.nv());
   qd2_ = qd3_ = qd4_ = a1_ = a2_ = a3_ = a4_ = z;
   q2_ = q3_ = q4_ = Eigen::VectorXd::Zero(model().nq);
-  if (model().direction_nodes > 0) r1_ = r2_ = r3_ = r4_ = q2_;
+  if (model().has_rotations()) r1_ = r2_ = r3_ = r4_ = q2_;
 }
 
 const Eigen::VectorXd& Rk4::rate(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, Eigen::VectorXd& out) {
-  if (model().direction_nodes == 0) return qd;
+  if (!model().has_rotations()) return qd;
   configuration_rate(model(), q, qd, out);
   return out;
 }
@@ -45,7 +45,7 @@ StepStatus Rk4::do_step(double t, double t_next, double h) {
   const Eigen::VectorXd& k4 = rate(q4_, qd4_, r4_);
   q_ += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
   qd_ += (h / 6.0) * (a1_ + 2.0 * a2_ + 2.0 * a3_ + a4_);
-  if (model().direction_nodes > 0) normalize_configuration(model(), q_);
+  if (model().has_rotations()) normalize_configuration(model(), q_);
   add_work(h / 6.0, P1 + 2.0 * P2 + 2.0 * P3 + P4,
            std::abs(P1) + 2.0 * std::abs(P2) + 2.0 * std::abs(P3) + std::abs(P4));
   return {};

@@ -13,7 +13,7 @@ StepStatus SemiImplicitEuler::do_step(double t, double /*t_next*/, double h) {
   if (st != Status::ok) return singular_at(t, system_.data().singular_joint);
   add_work(h, system_.input_power(t, q_, qd_, system_.tau()));
   qd_.noalias() += h * system_.data().qdd;
-  if (model().direction_nodes > 0)
+  if (model().has_rotations())
     integrate_configuration(model(), q_, qd_, h);  // d <- exp(h [w]x) d on the sphere
   else
     q_.noalias() += h * qd_;

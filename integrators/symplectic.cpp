@@ -14,11 +14,12 @@ namespace whip {
 
 Symplectic::Symplectic(System system, double h)
     : FixedStepIntegrator(std::move(system), h), ldlt_(system_.nv()), ldlt_mass_(system_.nv()) {
-  if (model().direction_nodes > 0)
+  if (model().has_rotations())
     throw InputError(fmt::format(
-        "integrator symplectic: the model has {} direction node(s), whose configuration (a unit quaternion, nq = 4) "
-        "is no vector of angles; the variational scheme needs nq = nv: expected semi-implicit-euler, rk4 or cvode",
-        model().direction_nodes));
+        "integrator symplectic: the model has {} direction node(s) and {} ball joint(s), whose configuration (a unit "
+        "quaternion, nq = 4) is no vector of angles; the variational scheme needs nq = nv: expected "
+        "semi-implicit-euler, rk4 or cvode",
+        model().direction_nodes, model().ball_joints));
   const Eigen::VectorXd z = Eigen::VectorXd::Zero(system_.nv());
   p_ = delta_ = d1_ = d2_ = qm_ = v_ = pm_ = dT_ = F_ = R_ = dx_ = cq_ = cp_ = z;
   J_ = Eigen::MatrixXd::Zero(system_.nv(), system_.nv());

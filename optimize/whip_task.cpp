@@ -16,6 +16,7 @@
 #include "optimize/authors_data.hpp"
 #include "optimize/closest_approach.hpp"
 #include "optimize/hit.hpp"
+#include "optimize/shoulder_posture.hpp"
 
 namespace whip {
 namespace {
@@ -131,6 +132,8 @@ WhipTask::WhipTask(const Model& model, TaskKind kind, TaskOptions options)
   if (options_.accuracy == TaskAccuracy::converged) {
     if (model.direction_nodes > 0)
       throw InputError("the converged task needs hinge nodes: the model has direction nodes (expected hinge2 nodes)");
+    if (model.ball_joints > 0)
+      throw InputError("the converged task needs hinges: the model has a ball shoulder (expected the angle shoulder)");
     options_.integrator = converged_integrator(model, options_.integrator);
   }
   if (options_.measures_hit()) validate(options_.hit);
@@ -151,18 +154,17 @@ void WhipTask::initial_state(const Eigen::VectorXd& phi_i, Eigen::VectorXd& q0) 
 
 bool WhipTask::try_initial_state(const Eigen::VectorXd& phi_i, Eigen::VectorXd& q0, std::string& why) const {
   const Model& m = *model_;
-  const int arm = m.summary.arm_dof;
   const int handle = m.summary.first_whip_joint;
+  const int hq = m.joint[static_cast<std::size_t>(handle)].iq;  // the handle's q (after a ball shoulder's 4)
   q0 = neutral_configuration(m);
-  q0.head(arm) = phi_i;
+  set_arm_posture(m, phi_i, q0);
   if (kind_ == TaskKind::planar) {
-    q0[handle] = -phi_i.sum();  // handle link straight down in the world
+    q0[hq] = -phi_i.sum();  // handle link straight down in the world
     return true;
   }
   // Hand rotation R; the node pair's link direction is R Rx(a) R_{-y}(b) (0,0,-1)
   // = R (sin b, cos b sin a, -cos b cos a). Solve it equal to (0, 0, -1).
-  Mat3 R = Mat3::Identity();
-  for (int j = m.summary.arm_bodies.back(); j >= 0; j = m.parent[j]) R = axis_rotation(m.axis[j], q0[j]) * R;
+  const Mat3 R = arm_end_rotation(m, phi_i);
   const Vec3 d = R.transpose() * Vec3(0.0, 0.0, -1.0);
   if (m.summary.direction_nodes) {  // the handle turns to that direction; every later node continues it (Q = 1)
     q0.segment<4>(m.joint[handle].iq) = direction_quaternion(d);
@@ -175,8 +177,8 @@ bool WhipTask::try_initial_state(const Eigen::VectorXd& phi_i, Eigen::VectorXd& 
                       std::asin(std::clamp(d.x(), -1.0, 1.0)));
     return false;
   }
-  q0[handle] = std::atan2(d.y(), -d.z());
-  q0[handle + 1] = std::atan2(d.x(), cos_b);  // beta in (-pi/2, pi/2)
+  q0[hq] = std::atan2(d.y(), -d.z());
+  q0[hq + 1] = std::atan2(d.x(), cos_b);  // beta in (-pi/2, pi/2)
   return true;
 }
 
@@ -248,12 +250,20 @@ TaskEvaluation WhipTask::evaluate(const Eigen::VectorXd& params, const TaskSampl
     hit.emplace(m, options_.target, h, options_.hit);
     observer = &with_hit.emplace(*observer, *hit);
   }
+  std::optional<GimbalWatch> gimbal;  // the angle shoulder's J1/J3 alignment
+  std::optional<ObserverPair> with_gimbal;
+  if (kind_ == TaskKind::spatial && !m.summary.ball_shoulder) {
+    gimbal.emplace(m);
+    observer = &with_gimbal.emplace(*observer, *gimbal);
+  }
   const RunReport report = run(loop, in.q0, Eigen::VectorXd::Zero(m.nv), grid, *observer);
   if (!report.ok) {
+    NumericalFailure failure = report.failure;
+    if (gimbal) gimbal->explain(failure);
     result.ok = false;
-    result.message = report.failure.message;
-    result.cause = report.failure.cause;
-    result.failure_time = report.failure.time;
+    result.message = failure.message;
+    result.cause = failure.cause;
+    result.failure_time = failure.time;
     result.steps = report.outputs;
     return result;
   }

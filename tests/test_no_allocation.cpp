@@ -245,21 +245,19 @@ TEST_CASE("the allocation counter sees an Eigen temporary", "[alloc]") {
 
 // The whip task's step loop: an evaluation over 1 s and one over 0.5 s make the
 // same allocations (the set-up's), so the 5,000 extra steps make none.
-TEST_CASE("the whip-task evaluation loop allocates nothing per step", "[alloc][task]") {
-  if (!WHIP_COUNT_ALLOCATIONS) {
-    WARN("allocation counting is off under AddressSanitizer: run the plain build's whip_tests");
-    return;
-  }
-  const Model arm_model = build_model(preset("fitted").whip, ArmKind::planar);
+// The whip task's evaluation of the box's centre for 0.5 s and for 1 s: the
+// longer run allocates no more than the shorter (nothing per step).
+namespace {
+void require_task_loop_allocates_nothing(const Model& arm_model, TaskKind kind, ImpedanceGains gains) {
   TaskOptions options;
-  options.gains = ImpedanceGains::planar();
-  options.target = default_target(arm_model, TaskKind::planar);
+  options.gains = std::move(gains);
+  options.target = default_target(arm_model, kind, 1);
   options.duration = 0.5;
-  const WhipTask half(arm_model, TaskKind::planar, options);
+  const WhipTask half(arm_model, kind, options);
   options.duration = 1.0;
-  const WhipTask full(arm_model, TaskKind::planar, options);
+  const WhipTask full(arm_model, kind, options);
   Eigen::VectorXd lower, upper;
-  task_bounds(TaskKind::planar, lower, upper);
+  task_bounds(kind, lower, upper);
   const Eigen::VectorXd x = 0.5 * (lower + upper);
   TaskEvaluation a, b;
   const long by_half = allocations_of([&] { a = half.evaluate(x); });
@@ -269,4 +267,28 @@ TEST_CASE("the whip-task evaluation loop allocates nothing per step", "[alloc][t
   REQUIRE(b.ok);
   REQUIRE(b.steps > a.steps);
   REQUIRE(by_full == by_half);
+}
+}  // namespace
+
+TEST_CASE("the whip-task evaluation loop allocates nothing per step", "[alloc][task]") {
+  if (!WHIP_COUNT_ALLOCATIONS) {
+    WARN("allocation counting is off under AddressSanitizer: run the plain build's whip_tests");
+    return;
+  }
+  require_task_loop_allocates_nothing(build_model(preset("fitted").whip, ArmKind::planar), TaskKind::planar,
+                                      ImpedanceGains::planar());
+}
+
+TEST_CASE("the ball shoulder's task loop allocates nothing per step", "[alloc][task][ball]") {
+  if (!WHIP_COUNT_ALLOCATIONS) {
+    WARN("allocation counting is off under AddressSanitizer: run the plain build's whip_tests");
+    return;
+  }
+  WhipSpec w = preset("fitted").whip;
+  w.spatial = true;
+  w.node_radius = default_spatial_node_radius;
+  ArmSpec arm;
+  arm.shoulder = Shoulder::ball;
+  require_task_loop_allocates_nothing(build_model(w, ArmKind::spatial, arm), TaskKind::spatial,
+                                      ImpedanceGains::spatial());
 }

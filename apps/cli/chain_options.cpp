@@ -26,6 +26,7 @@ ChainValues chain_values(const ModelOptions& o, const std::string& command) {
   refuse(o.spatial, "--spatial", command);
   refuse(o.node_joint.has_value(), "--node-joint", command);
   refuse(o.arm && *o.arm != "none", "--arm", command);
+  refuse(o.shoulder.has_value(), "--shoulder", command);
   refuse(o.node_radius && *o.node_radius != 0.0, "--node-radius", command);
   refuse(o.taper.has_value(), "--taper", command);
   refuse(o.taper_stiffness.has_value(), "--taper-stiffness", command);

@@ -65,6 +65,7 @@ void run_info(const InfoOptions& o) {
         {"total_mass", total_mass},
         {"joints", model.joint_names},
         {"model", {{"description", config.description}, {"whip", whip_json}, {"arm", to_string(config.arm)}}}};
+    if (s.ball_shoulder) j["shoulder"] = "ball";  // angle shoulders keep the recorded keys
     fmt::print("{}\n", j.dump(2));
     return;
   }
@@ -72,6 +73,8 @@ void run_info(const InfoOptions& o) {
   row("model", config.description);
   row("DOF", fmt::format("{}", model.nv) + (model.nq != model.nv ? fmt::format(" (nq = {})", model.nq) : ""));
   row("arm", fmt::format("{} ({} DOF)", to_string(config.arm), s.arm_dof));
+  if (config.arm == ArmKind::spatial)
+    row("shoulder", s.ball_shoulder ? "ball (unit quaternion, nq = 4 and nv = 3: the body rates)" : "angles (J1-J3)");
   row("nodes", fmt::format("{}", s.whip_nodes));
   row("whip", fmt::format("{} ({} DOF per node)", s.spatial_whip ? "spatial" : "planar", s.spatial_whip ? 2 : 1));
   if (s.spatial_whip)

@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "core/mjcf_import.hpp"
 #include "core/model_file.hpp"
+#include "dynamics/configuration.hpp"
 
 namespace whip::cli {
 namespace {
@@ -53,8 +54,8 @@ void run_model(const CrosscheckOptions& o) {
   nlohmann::json j = {{"mode", "model"}, {"model", config.description}, {"dof", model.nv}};
   add_dynamics(j, mujoco::check_dynamics(model, state_draw(o)));
   const double duration = o.duration_given ? o.task.duration : 60.0;
-  Eigen::VectorXd q0 = Eigen::VectorXd::Zero(model.nv);
-  q0[0] = o.angle;
+  Eigen::VectorXd q0 = neutral_configuration(model);  // the first rate turned by the angle (a ball: about body x)
+  integrate_configuration(model, q0, Eigen::VectorXd::Unit(model.nv, 0), o.angle);
   add_release(j, mujoco::check_release(model, q0, duration, h, release_sample_every(h)), duration);
   j["L_star_ours"] = nullptr;
   j["L_star_mujoco"] = nullptr;

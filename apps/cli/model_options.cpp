@@ -51,6 +51,9 @@ void add_model_options(CLI::App& app, ModelOptions& o) {
   text("--arm", o.arm, "KIND",
        "none (fixed pivot, first joint sprung; default), planar, planar-wrist (planar + wrist and hand, "
        "docs/wrist.md), or spatial (implies --spatial)");
+  text("--shoulder", o.shoulder, "KIND",
+       "The spatial arm's shoulder: angles (the thesis's J1-J3, default) or ball (a unit quaternion, no gimbal; "
+       "docs/spatial-task.md)");
 }
 
 }  // namespace whip::cli

@@ -1,7 +1,7 @@
 // The model options shared by every `whip` subcommand that needs a model:
 //   --whip short|medium|long|fitted  |  --model FILE  |  --nodes N --length L --mass M
 //   [--stiffness K] [--damping B] [--spatial] [--node-joint hinge2|direction] [--node-radius R]
-//   [--arm none|planar|planar-wrist|spatial] [--taper R] [--taper-stiffness uniform|mass-scaled]
+//   [--arm none|planar|planar-wrist|spatial] [--shoulder angles|ball] [--taper R] [--taper-stiffness uniform|mass-scaled]
 //   [--arm-joints K] [--strict] (MJCF model files, docs/mjcf-import.md)
 // Use in a subcommand:
 //   add_model_options(*sub, opts->model);          // when registering
@@ -28,6 +28,7 @@ struct ModelOptions {
   bool spatial = false;                                    // --spatial
   std::optional<std::string> node_joint;                   // --node-joint hinge2|direction
   std::optional<std::string> arm;                          // --arm none|planar|planar-wrist|spatial
+  std::optional<std::string> shoulder;                     // --shoulder angles|ball (spatial arm)
   std::optional<int> arm_joints;                           // --arm-joints K (MJCF files)
   bool strict = false;                                     // --strict: MJCF contacts are an error
   std::optional<double> taper;                             // --taper R: m_N / m_1 at the same total mass

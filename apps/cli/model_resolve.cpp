@@ -124,6 +124,10 @@ ModelConfig resolve_model(const ModelOptions& o) {
   const bool became_spatial = spatial && !c.whip.spatial;
   c.whip.spatial = spatial;
   c.arm = arm;
+  if (o.shoulder && arm != ArmKind::spatial)
+    throw InputError(fmt::format("--shoulder {} with --arm {}: expected --arm spatial (or --task spatial)", *o.shoulder,
+                                 to_string(arm)));
+  if (o.shoulder) c.arm_spec.shoulder = parse_shoulder(*o.shoulder);
   if (o.node_radius)
     c.whip.node_radius = *o.node_radius;
   else if (!has_base)

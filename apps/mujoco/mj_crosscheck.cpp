@@ -11,7 +11,9 @@
 #include "apps/mujoco/mj_run.hpp"
 #include "apps/mujoco/mj_task.hpp"
 #include "core/error.hpp"
+#include "core/ball_joint.hpp"
 #include "dynamics/aba.hpp"
+#include "dynamics/configuration.hpp"
 #include "dynamics/crba.hpp"
 #include "dynamics/energy.hpp"
 #include "integrators/simulation.hpp"
@@ -32,6 +34,19 @@ double condition(const Eigen::MatrixXd& M) {
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(M, Eigen::EigenvaluesOnly);
   const double lo = es.eigenvalues().minCoeff(), hi = es.eigenvalues().maxCoeff();
   return lo > 0.0 ? hi / lo : std::numeric_limits<double>::infinity();
+}
+
+// A random configuration: every hinge angle and every ball joint's rotation vector in [-range, range] per entry.
+void random_configuration(const Model& model, double range, std::mt19937_64& rng, Eigen::VectorXd& q) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  q = neutral_configuration(model);
+  for (int i = 0; i < model.nv; ++i) {
+    const Joint& j = model.joint[static_cast<std::size_t>(i)];
+    if (j.nq == 1) q[j.iq] = range * u(rng);
+    if (j.nq != 4) continue;
+    const Vec3 w(range * u(rng), range * u(rng), range * u(rng));
+    q.segment<4>(j.iq) = rotation_quaternion(rotation_exp(w));
+  }
 }
 
 void check_warnings(MjWhip& mj) {
@@ -58,7 +73,7 @@ DynamicsCheck check_dynamics(const Model& model, const StateDraw& draw) {
   std::mt19937_64 rng(draw.seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const int n = model.nv;
-  Eigen::VectorXd q(n), qd(n), tau(n), qacc(n);
+  Eigen::VectorXd q(model.nq), qd(n), tau(n), qacc(n);
   Eigen::MatrixXd M_ours, M_mj;
   DynamicsCheck c;
   const int max_draws = 1000 * draw.states;
@@ -67,8 +82,8 @@ DynamicsCheck check_dynamics(const Model& model, const StateDraw& draw) {
       throw InputError(fmt::format("{} of {} random states had cond(M) <= {:g}: expected {}; narrow the ranges",
                                    c.states, c.draws, draw.max_cond, draw.states));
     ++c.draws;
+    random_configuration(model, draw.q_range, rng, q);
     for (int i = 0; i < n; ++i) {
-      q[i] = draw.q_range * u(rng);
       qd[i] = draw.qd_range * u(rng);
       tau[i] = draw.tau_range * u(rng);
     }
@@ -100,7 +115,7 @@ DynamicsCheck check_dynamics(const Model& model, const StateDraw& draw) {
 ReleaseCheck check_release(const Model& model, const Eigen::VectorXd& q0, double duration, double h,
                            long sample_every) {
   const long steps = std::lround(duration / h);
-  if (q0.size() != model.nv) throw InputError(fmt::format("q0 has {} values: expected {}", q0.size(), model.nv));
+  if (q0.size() != model.nq) throw InputError(fmt::format("q0 has {} values: expected {}", q0.size(), model.nq));
   if (sample_every < 1 || steps < sample_every || steps % sample_every != 0 || std::abs(steps * h - duration) > 1e-9 * h)
     throw InputError(fmt::format("duration {} s at h = {:g} and a sample every {} steps: expected whole samples",
                                  duration, h, sample_every));
@@ -156,7 +171,7 @@ ReleaseCheck check_release(const Model& model, const Eigen::VectorXd& q0, double
   c.tip_diff_end_m = (tip_at(tr.rows - 1) - mj.tip()).norm();
   Eigen::VectorXd q_mj, qd_mj;
   mj.get_state(q_mj, qd_mj);
-  c.q_diff_end_rad = (tr.samples.block(tr.rows - 1, tr.col_q(0), 1, model.nv).transpose() - q_mj).cwiseAbs().maxCoeff();
+  c.q_diff_end_rad = (tr.samples.block(tr.rows - 1, tr.col_q(0), 1, model.nq).transpose() - q_mj).cwiseAbs().maxCoeff();
   return c;
 }
 

@@ -15,14 +15,14 @@ MjcfOptions run_options(double h, const std::optional<Vec3>& target) {
 
 MujocoRun::MujocoRun(const Model& model, double h, Eigen::VectorXd q0, TorqueFn torque, std::optional<Vec3> target,
                      bool exact_inertia)
-    : mj_(model, run_options(h, target), exact_inertia), h_(h), q0_(std::move(q0)), q_(model.nv), qd_(model.nv),
+    : mj_(model, run_options(h, target), exact_inertia), h_(h), q0_(std::move(q0)), q_(model.nq), qd_(model.nv),
       tau_(Eigen::VectorXd::Zero(model.nv)), torque_(std::move(torque)) {
   mj_.set_energy_flag(false);
   restart();
 }
 
 MujocoRun::MujocoRun(MjWhip mj, double h, Eigen::VectorXd q0, TorqueFn torque)
-    : mj_(std::move(mj)), h_(h), q0_(std::move(q0)), q_(mj_.nv()), qd_(mj_.nv()), tau_(Eigen::VectorXd::Zero(mj_.nv())),
+    : mj_(std::move(mj)), h_(h), q0_(std::move(q0)), q_(mj_.nq()), qd_(mj_.nv()), tau_(Eigen::VectorXd::Zero(mj_.nv())),
       torque_(std::move(torque)) {
   mj_.m()->opt.timestep = h;
   mj_.m()->opt.integrator = mjINT_EULER;
@@ -32,7 +32,7 @@ MujocoRun::MujocoRun(MjWhip mj, double h, Eigen::VectorXd q0, TorqueFn torque)
 
 void MujocoRun::restart() {
   mj_resetData(mj_.m(), mj_.d());
-  mj_.set_state(q0_, Eigen::VectorXd::Zero(q0_.size()));
+  mj_.set_state(q0_, Eigen::VectorXd::Zero(mj_.nv()));
   mj_.set_applied(tau_.setZero());
   k_ = 0;
 }

@@ -51,16 +51,24 @@ int id_of(const mjModel* m, int type, const std::string& name) {
 std::string version() { return mj_versionString(); }
 
 MjWhip::MjWhip(const Model& model, const MjcfOptions& options, bool exact_inertia)
-    : m_(load(write_mjcf(model, options))), nv_(model.nv) {
+    : m_(load(write_mjcf(model, options))), nv_(model.nv), nq_(model.nq) {
   d_.reset(mj_makeData(m_.get()));
   mjModel* m = m_.get();
-  if (m->nv != model.nv || m->njnt != model.nv)
-    throw std::runtime_error(fmt::format("MuJoCo model has {} DOF: expected {}", m->nv, model.nv));
+  const int joints = model.nv - 2 * model.ball_joints;  // a ball joint: three of our bodies, one MuJoCo joint
+  if (m->nv != model.nv || m->nq != model.nq || m->njnt != joints)
+    throw std::runtime_error(fmt::format("MuJoCo model has {} DOF, nq = {} and {} joints: expected {}, {} and {}", m->nv,
+                                         m->nq, m->njnt, model.nv, model.nq, joints));
+  qpos_.assign(static_cast<std::size_t>(model.nq), 0);
   for (int i = 0; i < model.nv; ++i) {
+    const Joint& jt = model.joint[static_cast<std::size_t>(i)];
     const int j = id_of(m, mjOBJ_JOINT, mjcf_joint_name(model, i));
-    if (m->jnt_type[j] != mjJNT_HINGE) throw std::runtime_error("MuJoCo joint is not a hinge");
-    dof_.push_back(m->jnt_dofadr[j]);
-    qpos_.push_back(m->jnt_qposadr[j]);
+    const bool ball = jt.kind >= joint_kind::ball_first;
+    if (m->jnt_type[j] != (ball ? mjJNT_BALL : mjJNT_HINGE))
+      throw std::runtime_error(fmt::format("MuJoCo joint '{}' is not a {}", mjcf_joint_name(model, i),
+                                           ball ? "ball" : "hinge"));
+    const int part = ball ? jt.kind - joint_kind::ball_first : 0;  // body rate x, y, z of a ball joint
+    dof_.push_back(m->jnt_dofadr[j] + part);
+    for (int k = 0; k < jt.nq; ++k) qpos_[static_cast<std::size_t>(jt.iq + k)] = m->jnt_qposadr[j] + k;
   }
   tip_site_ = id_of(m, mjOBJ_SITE, "tip");
   for (const MjcfBody& mb : mjcf_bodies(model)) {
@@ -75,7 +83,7 @@ MjWhip::MjWhip(const Model& model, const MjcfOptions& options, bool exact_inerti
 }
 
 MjWhip::MjWhip(const MjcfFile& file, bool contacts)
-    : m_(load_file(file.path)), nv_(static_cast<int>(file.joints.size())) {
+    : m_(load_file(file.path)), nv_(static_cast<int>(file.joints.size())), nq_(nv_) {
   mjModel* m = m_.get();
   if (!contacts) m->opt.disableflags |= mjDSBL_CONTACT;
   d_.reset(mj_makeData(m));
@@ -92,10 +100,8 @@ MjWhip::MjWhip(const MjcfFile& file, bool contacts)
 }
 
 void MjWhip::set_state(const VectorRef& q, const VectorRef& qd) {
-  for (int i = 0; i < nv_; ++i) {
-    d_->qpos[qpos_[static_cast<std::size_t>(i)]] = q[i];
-    d_->qvel[dof_[static_cast<std::size_t>(i)]] = qd[i];
-  }
+  for (int i = 0; i < nq_; ++i) d_->qpos[qpos_[static_cast<std::size_t>(i)]] = q[i];
+  for (int i = 0; i < nv_; ++i) d_->qvel[dof_[static_cast<std::size_t>(i)]] = qd[i];
 }
 
 void MjWhip::set_applied(const VectorRef& tau) {
@@ -103,12 +109,10 @@ void MjWhip::set_applied(const VectorRef& tau) {
 }
 
 void MjWhip::get_state(Eigen::VectorXd& q, Eigen::VectorXd& qd) const {
-  q.resize(nv_);
+  q.resize(nq_);
   qd.resize(nv_);
-  for (int i = 0; i < nv_; ++i) {
-    q[i] = d_->qpos[qpos_[static_cast<std::size_t>(i)]];
-    qd[i] = d_->qvel[dof_[static_cast<std::size_t>(i)]];
-  }
+  for (int i = 0; i < nq_; ++i) q[i] = d_->qpos[qpos_[static_cast<std::size_t>(i)]];
+  for (int i = 0; i < nv_; ++i) qd[i] = d_->qvel[dof_[static_cast<std::size_t>(i)]];
 }
 
 void MjWhip::full_mass_matrix(Eigen::MatrixXd& M) const {

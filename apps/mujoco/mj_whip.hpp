@@ -41,11 +41,13 @@ class MjWhip {
   mjData* d() { return d_.get(); }
   const mjData* d() const { return d_.get(); }
   int nv() const { return nv_; }
+  int nq() const { return nq_; }
 
   void set_state(const VectorRef& q, const VectorRef& qd);  // qpos, qvel; time untouched
   void set_applied(const VectorRef& tau);                   // qfrc_applied
   void get_state(Eigen::VectorXd& q, Eigen::VectorXd& qd) const;
-  // Our joint i is MuJoCo DOF dof(i) (and qpos address qpos(i)).
+  // Our joint i is MuJoCo DOF dof(i); our q entry i is MuJoCo's qpos(i) (a ball joint's
+  // quaternion (w, x, y, z) and body rates are MuJoCo's ball qpos and qvel, in order).
   int dof(int i) const { return dof_[static_cast<std::size_t>(i)]; }
   int qpos(int i) const { return qpos_[static_cast<std::size_t>(i)]; }
   // The mass matrix from mj_fullM (after mj_forward), in our joint order.
@@ -63,7 +65,7 @@ class MjWhip {
   };
   std::unique_ptr<mjModel, Free> m_;
   std::unique_ptr<mjData, Free> d_;
-  int nv_ = 0;
+  int nv_ = 0, nq_ = 0;
   int tip_site_ = -1;
   bool tip_is_geom_ = false;
   std::vector<int> dof_, qpos_;

@@ -1,6 +1,7 @@
 """Reading a `whip evaluate --out` CSV, shared by the plot scripts.
 
 Columns: t, theta_j, phi_j, tau_j, elbow_{x,y,z}, hand_{x,y,z}, node{k}_{x,y,z},
+(with the ball shoulder, theta_w..theta_z and phi_w..phi_z, the quaternions, before theta_4 and phi_4),
 tip_{x,y,z}, target_{x,y,z}, q_1..q_n (every joint angle). Lines starting with '#' are skipped. CSVs written before the elbow and hand columns existed are read
 too: the arm is then rebuilt from theta_j with table 3.1's segment lengths.
 """
@@ -48,13 +49,19 @@ class Trajectory:
             raise SystemExit(f"{path}: no samples")
         col = {h: i for i, h in enumerate(header)}
         xyz = lambda name: data[:, [col[f"{name}_{c}"] for c in "xyz"]]  # noqa: E731
-        self.arm = sum(1 for h in header if h.startswith("theta_"))
+        # The ball shoulder (issue 37): its quaternion's four columns and the elbow's theta_4.
+        self.ball = "theta_w" in col
+        names = ["w", "x", "y", "z", "4"] if self.ball else None
+        self.arm = 4 if self.ball else sum(1 for h in header if h.startswith("theta_"))
         if self.arm not in AXES:
             raise SystemExit(f"{path}: {self.arm} theta_ columns: expected 2 (planar) or 4 (spatial)")
+        if self.ball and "hand_x" not in col:
+            raise SystemExit(f"{path}: a ball-shoulder CSV without hand_x: expected the elbow and hand columns")
+        names = names or [str(j + 1) for j in range(self.arm)]
         n_nodes = sum(1 for h in header if h.startswith("node") and h.endswith("_x"))
         self.t = data[:, col["t"]]
-        self.theta = data[:, [col[f"theta_{j + 1}"] for j in range(self.arm)]]
-        phi = data[:, [col[f"phi_{j + 1}"] for j in range(self.arm)]] if "phi_1" in col else self.theta
+        self.theta = data[:, [col[f"theta_{j}"] for j in names]]
+        phi = data[:, [col[f"phi_{j}"] for j in names]] if f"phi_{names[0]}" in col else self.theta
         moving = np.nonzero(np.any(phi != phi[-1], axis=1))[0]
         # t0 + D: the first sample at which the zero-torque trajectory has reached phi_f.
         self.movement_end = float(self.t[min(moving[-1] + 1, len(self.t) - 1)]) if moving.size else float(self.t[0])

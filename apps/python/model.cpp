@@ -30,8 +30,9 @@ std::vector<double> per_node(const PerNode& v, int nodes, const char* name) {
 // The arm and, for a spatial whip, the node spheres and joints (as the CLI's
 // --arm, --spatial, --node-radius, --node-joint; direction implies spatial).
 ModelConfig with_arm(ModelConfig c, const std::string& arm, bool spatial, std::optional<double> node_radius,
-                     const std::string& node_joint) {
+                     const std::string& node_joint, const std::string& shoulder) {
   c.arm = parse_arm_kind(arm);
+  c.arm_spec.shoulder = parse_shoulder(shoulder);  // build_model refuses ball without the spatial arm
   c.whip.node_joint = parse_node_joint(node_joint);
   if (c.whip.node_joint == NodeJoint::direction) spatial = true;
   if (spatial || c.arm == ArmKind::spatial) {
@@ -65,15 +66,16 @@ Make one with Model.preset, Model.from_file or Model.from_parameters.)")
       .def_static(
           "preset",
           [](const std::string& name, const std::string& arm, bool spatial, std::optional<double> node_radius,
-             const std::string& node_joint) {
+             const std::string& node_joint, const std::string& shoulder) {
             ModelConfig c = preset(name);
             c.description = fmt::format("preset '{}': {}", name, c.description);
-            return std::make_shared<PyModel>(with_arm(std::move(c), arm, spatial, node_radius, node_joint));
+            return std::make_shared<PyModel>(with_arm(std::move(c), arm, spatial, node_radius, node_joint, shoulder));
           },
           py::arg("name"), py::arg("arm") = "none", py::arg("spatial") = false, py::arg("node_radius") = py::none(),
-          py::arg("node_joint") = "hinge2",
+          py::arg("node_joint") = "hinge2", py::arg("shoulder") = "angles",
           "A preset whip ('short', 'medium', 'long', 'fitted'); arm 'none' (fixed pivot), 'planar' or 'spatial'; "
-          "node_joint 'hinge2' or 'direction' (a spatial whip of quaternion nodes).")
+          "node_joint 'hinge2' or 'direction' (a spatial whip of quaternion nodes); shoulder 'angles' (J1-J3) or "
+          "'ball' (a unit quaternion, spatial arm only).")
       .def_static(
           "from_file",
           [](const std::string& path, std::optional<int> arm_joints, bool strict) {
@@ -91,13 +93,14 @@ Make one with Model.preset, Model.from_file or Model.from_parameters.)")
       .def_static(
           "from_parameters",
           [](int nodes, const PerNode& length, const PerNode& mass, const PerNode& stiffness, const PerNode& damping,
-             const std::string& arm, bool spatial, std::optional<double> node_radius, const std::string& node_joint) {
+             const std::string& arm, bool spatial, std::optional<double> node_radius, const std::string& node_joint,
+             const std::string& shoulder) {
             return std::make_shared<PyModel>(with_arm(from_parameters(nodes, length, mass, stiffness, damping), arm,
-                                                      spatial, node_radius, node_joint));
+                                                      spatial, node_radius, node_joint, shoulder));
           },
           py::arg("nodes"), py::arg("length"), py::arg("mass"), py::arg("stiffness") = 0.0, py::arg("damping") = 0.0,
           py::arg("arm") = "none", py::arg("spatial") = false, py::arg("node_radius") = py::none(),
-          py::arg("node_joint") = "hinge2",
+          py::arg("node_joint") = "hinge2", py::arg("shoulder") = "angles",
           "An N-node whip: each of length [m], mass [kg], stiffness [N m/rad], damping [N m s/rad] is one number "
           "or a list of N.")
       .def_property_readonly("nv", [](const PyModel& p) { return p.model.nv; }, "degrees of freedom")
@@ -105,6 +108,7 @@ Make one with Model.preset, Model.from_file or Model.from_parameters.)")
           "nq", [](const PyModel& p) { return p.model.nq; },
           "configuration numbers: nv, plus 2 per direction node (a quaternion for its 2 rates)")
       .def_property_readonly("node_joint", [](const PyModel& p) { return std::string(to_string(p.config.whip.node_joint)); })
+      .def_property_readonly("shoulder", [](const PyModel& p) { return std::string(to_string(p.config.arm_spec.shoulder)); })
       .def_property_readonly("configuration_names", [](const PyModel& p) { return configuration_names(p.model); },
                              "names of the q entries: q<k>, or quat<n>_w .. quat<n>_z for direction node n")
       .def(

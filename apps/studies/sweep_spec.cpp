@@ -78,11 +78,14 @@ auto parse_field(const Fields& f, const std::string& field, const std::string& v
 
 void parse_task(const Fields& f, SweepSpec& s) {
   f.allow({"task", "whip", "target_index", "movement", "duration", "t0", "integrator", "dt",
-           "taper_stiffness"});
+           "taper_stiffness", "shoulder"});
   const std::string kind = f.text("task", "planar");
   s.task.kind = parse_task_kind(kind);
   s.whip = f.text("whip", "fitted");
   s.task.model = preset_task_model(s.whip, s.task.kind);
+  if (f.has("shoulder") && s.task.kind != TaskKind::spatial)
+    f.fail("shoulder", "is the spatial arm's: expected \"task\": \"spatial\" with it (no effect otherwise)");
+  s.task.model.arm_spec.shoulder = parse_field(f, "shoulder", f.text("shoulder", "angles"), parse_shoulder);
   s.task.target_index = static_cast<int>(f.integer("target_index", 1));
   s.task.movement = parse_movement_family(f.text("movement", "single"));
   s.task.duration = f.number("duration", 3.0);

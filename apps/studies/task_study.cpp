@@ -38,8 +38,13 @@ class TrajectoryRows {
     const Model& model = task.model();
     const int arm = model.summary.arm_dof;
     add("t", fixed6);
-    for (const char* name : {"theta", "phi", "tau"})
-      for (int j = 0; j < arm; ++j) add(fmt::format("{}_{}", name, j + 1), g12);
+    const bool ball = model.summary.ball_shoulder;  // theta and phi: the ball's quaternion (w, x, y, z), the elbow
+    for (const char* name : {"theta", "phi"}) {
+      if (ball)
+        for (const char* part : {"w", "x", "y", "z"}) add(fmt::format("{}_{}", name, part), g12);
+      for (int j = ball ? 3 : 0; j < arm; ++j) add(fmt::format("{}_{}", name, j + 1), g12);
+    }
+    for (int j = 0; j < arm; ++j) add(fmt::format("tau_{}", j + 1), g12);
     point("elbow", g12);
     if (model.summary.arm_bodies.size() == 3) point("wrist", g12);
     point("hand", g12);
@@ -48,7 +53,8 @@ class TrajectoryRows {
     for (const char* name : {"tip_vx", "tip_vy", "tip_vz"}) add(name, g17);
     point("target", g12);
     const std::vector<std::string> names = configuration_names(model);  // quat<n>_w.. for direction nodes
-    for (int i = 0; i < model.nq; ++i) add(names[i].rfind("quat", 0) == 0 ? names[i] : fmt::format("q_{}", i + 1), g17);
+    for (int i = 0; i < model.nq; ++i)
+      add(names[i].rfind("quat", 0) == 0 || names[i].rfind("ball", 0) == 0 ? names[i] : fmt::format("q_{}", i + 1), g17);
     row_.resize(columns_.size());
   }
   const std::vector<std::string>& columns() const { return columns_; }
@@ -59,8 +65,9 @@ class TrajectoryRows {
     forward_kinematics(m, data_, s.q);
     std::size_t c = 0;
     row_[c++] = s.t;
-    for (int j = 0; j < arm; ++j) row_[c++] = s.q[j];
-    for (int j = 0; j < arm; ++j) row_[c++] = s.phi[j];
+    const int arm_q = m.joint[static_cast<std::size_t>(arm - 1)].iq + 1;  // 5 with a ball shoulder
+    for (int j = 0; j < arm_q; ++j) row_[c++] = s.q[j];
+    for (int j = 0; j < arm_q; ++j) row_[c++] = s.phi[j];
     for (int j = 0; j < arm; ++j) row_[c++] = s.tau[j];
     const std::vector<int>& arm_bodies = m.summary.arm_bodies;
     auto put = [&](const Vec3& p) {
