@@ -6,6 +6,7 @@
 
 #include "core/ball_joint.hpp"
 #include "core/builders.hpp"
+#include "core/constants.hpp"
 #include "core/error.hpp"
 
 namespace whip {
@@ -22,6 +23,33 @@ Mat3 shoulder_rate_jacobian(const Vec3& angles) {
 }
 
 Vec3 ball_reference_angles() { return Vec3::Zero(); }
+
+namespace {
+
+// The rotation vector xi of `relative` = R_i^T R_f (exp(xi) = relative) that turns the same way as the angle
+// movement a_i -> a_f: of the branches log + 2 pi k n (n its axis), the nearest to the angle path's turn, the
+// integral of its angular velocity in R_i's frame. The thesis's movements turn J1 by up to 0.9 pi + pi/2 > pi,
+// which the shortest rotation (|log| <= pi) would take the other way round.
+Vec3 same_sense_log(const Mat3& R_i, const Mat3& relative, const Vec3& a_i, const Vec3& a_f) {
+  constexpr int pieces = 256;
+  Vec3 turn = Vec3::Zero();
+  const Vec3 delta = a_f - a_i;
+  for (int k = 0; k < pieces; ++k) {  // midpoint rule for the integral of R_i^T R(a) E(a) da
+    const Vec3 a = a_i + ((k + 0.5) / pieces) * delta;
+    turn += R_i.transpose() * shoulder_rotation(a) * (shoulder_rate_jacobian(a) * (delta / pieces));
+  }
+  const Vec3 log = rotation_log(relative);
+  const double angle = log.norm();
+  const Vec3 axis = angle > 1e-12 ? Vec3(log / angle) : (turn.norm() > 1e-12 ? Vec3(turn.normalized()) : Vec3::Zero());
+  Vec3 best = log;
+  for (int k = -2; k <= 2; ++k) {
+    const Vec3 candidate = log + (2.0 * pi * k) * axis;
+    if ((candidate - turn).norm() < (best - turn).norm()) best = candidate;
+  }
+  return best;
+}
+
+}  // namespace
 
 BallShoulderGains BallShoulderGains::matched(const ImpedanceGains& angle_gains, const Vec3& reference) {
   angle_gains.validate(4);
@@ -60,7 +88,7 @@ BallZeroTorque::BallZeroTorque(const ZeroTorqueTrajectory& angles) {
   const Vec3 a_i = initial.head<3>();
   const Vec3 a_f = a_i + s.displacement.head<3>();
   R_i_ = shoulder_rotation(a_i);
-  xi_ = rotation_log(R_i_.transpose() * shoulder_rotation(a_f));
+  xi_ = same_sense_log(R_i_, R_i_.transpose() * shoulder_rotation(a_f), a_i, a_f);
   elbow_i_ = initial[3];
   elbow_delta_ = s.displacement[3];
   start_ = s.start;

@@ -16,7 +16,10 @@
 //
 // The zero-torque rotation is a minimum-jerk interpolation on SO(3) between
 // the rotations of the thesis's phi_i and phi_f (eq. 8.3 on SO(3)):
-//   R0(t) = R_i exp(s(u) xi),  xi = log(R_i^T R_f),  w0 = (ds/du / D) xi,  u = (t - t0) / D.
+//   R0(t) = R_i exp(s(u) xi),  exp(xi) = R_i^T R_f,  w0 = (ds/du / D) xi,  u = (t - t0) / D,
+// xi the branch of the log (|log| + 2 pi k along its axis) nearest the angle
+// movement's own turn, so that R0 turns the same way round as phi_i -> phi_f
+// (the thesis's J1 turns by more than pi: the shortest rotation would reverse it).
 #pragma once
 #include <Eigen/Core>
 

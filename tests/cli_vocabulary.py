@@ -27,7 +27,7 @@ import tempfile
 WHIP = os.path.abspath(sys.argv[1])
 
 MODEL = ["--whip", "--model", "--arm-joints", "--strict", "--nodes", "--length", "--mass", "--stiffness",
-         "--damping", "--spatial", "--node-joint", "--node-radius", "--arm", "--taper", "--taper-stiffness"]
+         "--damping", "--spatial", "--node-joint", "--node-radius", "--arm", "--shoulder", "--taper", "--taper-stiffness"]
 INTEGRATOR = ["--integrator", "--dt", "--rtol", "--atol", "--adams", "--explicit-damping", "--energy-tolerance"]
 # (command, option): the help must start with the shared text's first words given here, and why.
 VARIANTS = {
