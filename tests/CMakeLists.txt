@@ -33,6 +33,7 @@ if(TARGET whip)
   set_tests_properties(golden_outputs PROPERTIES TIMEOUT 600)
   add_test(NAME cli_spatial_task COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_spatial_task.sh $<TARGET_FILE:whip>)
   add_test(NAME cli_direction COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_direction.sh $<TARGET_FILE:whip>)
+  add_test(NAME cli_ball_shoulder COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_ball_shoulder.sh $<TARGET_FILE:whip>)
   # The sweep runner (issue 18): threads 1, 2, 3 give one table; kill -9 and resume; bad specs.
   add_test(NAME cli_sweep COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep.sh $<TARGET_FILE:whip>
                                   ${PROJECT_SOURCE_DIR}/data/sweeps/small_landscape.json)
@@ -231,6 +232,12 @@ if(WHIP_HAVE_MUJOCO)
            COMMAND whip crosscheck --task planar --arm planar-wrist --whip short --params=-1.4,1.3,-0.8,1.4,0.1,0.9,0.6
                    --states 100 --repeats 1 --timing-steps 200 --json)
   set_tests_properties(cli_crosscheck_wrist cli_crosscheck_wrist_moving PROPERTIES LABELS mujoco)
+  # The ball shoulder (issue 37): qacc and M within 1e-9 at 100 random states, the tip within 1e-9 m after a
+  # 1 s controlled run of table 8.2's T1 movement.
+  add_test(NAME cli_crosscheck_ball
+           COMMAND whip crosscheck --task spatial --shoulder ball --target-index 1 --duration 1 --tip-tolerance 1e-9
+                   --states 100 --repeats 1 --timing-steps 200 --json)
+  set_tests_properties(cli_crosscheck_ball PROPERTIES LABELS mujoco)
 else()
   # Without the bridge `whip crosscheck` says so on one line and exits 2.
   add_test(NAME cli_crosscheck_not_built

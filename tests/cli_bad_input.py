@@ -144,6 +144,11 @@ case("--arm-joints without MJCF", ["info", *SHORT, "--arm-joints", "2"], "--arm-
 case("unknown arm", ["info", *SHORT, "--arm", "left"], "left")
 case("unknown node joint", ["info", *SHORT, "--node-joint", "ball"], "ball")
 case("conflicting arm and spatial", ["info", *SHORT, "--arm", "planar", "--spatial"], "--arm planar")
+case("unknown shoulder", ["info", "--whip", "fitted", "--arm", "spatial", "--shoulder", "knee"], "knee")
+case("ball shoulder on the planar task", [*PLANAR, "--shoulder", "ball"], "--shoulder ball")
+case("ball shoulder without an arm", ["info", *SHORT, "--shoulder", "ball"], "--shoulder")
+case("ball shoulder with the symplectic scheme", ["evaluate", "--task", "spatial", "--shoulder", "ball", "--params",
+     "thesis", "--integrator", "symplectic"], "ball joint")
 case("forward --q wrong length", ["forward", *SHORT, "--q", "0.1,0.2"], "--q")
 case("forward --q empty", ["forward", *SHORT, "--q", ""], "--q")
 case("forward --qd not a number", ["forward", *SHORT, "--q", "0,0,0,0,0,0,0,0,0,0", "--qd", "0,x,0,0,0,0,0,0,0,0"], "'x'")

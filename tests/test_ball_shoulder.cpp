@@ -3,8 +3,10 @@
 // compensation), eq. 8.1 on SO(3) equals eq. 8.1 to O(delta^2) about its
 // reference posture, the SO(3) minimum-jerk trajectory, and a movement through
 // the angle shoulder's gimbal.
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <string>
 
 #include <catch2/catch.hpp>
 #include <Eigen/Dense>
@@ -19,6 +21,7 @@
 #include "dynamics/energy.hpp"
 #include "dynamics/kinematics.hpp"
 #include "optimize/shoulder_posture.hpp"
+#include "optimize/whip_task.hpp"
 
 using namespace whip;
 
@@ -185,4 +188,31 @@ TEST_CASE("the ball's zero-torque trajectory is minimum jerk on SO(3) between R(
     REQUIRE((W - skew(s.w)).norm() < 1e-6 * (1.0 + s.w.norm()));
     REQUIRE(s.elbow_rate == Approx((a.elbow - b.elbow) / (2.0 * h)).epsilon(1e-6));
   }
+}
+
+TEST_CASE("a movement through theta_2 = -pi/2: the ball shoulder runs, the angle shoulder fails naming J1/J3",
+          "[ball][task]") {
+  Eigen::VectorXd params(9);  // phi_2f = -pi/2: the zero-torque posture ends at the angles' gimbal
+  params << -1.2, -1.2, 0.0, 0.8, 1.2, -1.5707963, 0.5, 0.5, 0.4;
+  const auto task_for = [](const Model& model) {
+    TaskOptions o;
+    o.gains = ImpedanceGains::spatial();
+    o.target = default_target(model, TaskKind::spatial, 2);
+    o.duration = 2.0;
+    return WhipTask(model, TaskKind::spatial, o);
+  };
+  const Model angles = spatial_arm(Shoulder::angles, 25), ball = spatial_arm(Shoulder::ball, 25);
+  const TaskEvaluation a = task_for(angles).evaluate(params);
+  CAPTURE(a.message);
+  REQUIRE_FALSE(a.ok);
+  REQUIRE(a.message.rfind("shoulder J1/J3 aligned (θ₂ = -1.5", 0) == 0);
+  REQUIRE(a.message.find("node") == std::string::npos);
+  double closest = 1.0;  // the ball's distance from the gimbal: theta_2 = asin((R e_z)_y) against -pi/2
+  const TaskEvaluation b = task_for(ball).evaluate(params, [&](const TaskSample& s) {
+    const double y = quaternion_rotation(s.q.data())(1, 2);
+    closest = std::min(closest, std::asin(std::clamp(y, -1.0, 1.0)) + pi / 2);
+  });
+  CAPTURE(b.message, closest);
+  REQUIRE(b.ok);
+  REQUIRE(closest < 0.01);  // closer than the angle shoulder came (0.018 rad) before it failed
 }

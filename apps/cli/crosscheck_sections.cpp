@@ -1,4 +1,4 @@
-// Sections 1 and 2 of `whip crosscheck --suite`: the dynamics on six models
+// Sections 1 and 2 of `whip crosscheck --suite`: the dynamics on seven models
 // and the release study (MuJoCo builds only).
 #if WHIP_WITH_MUJOCO
 #include "apps/cli/crosscheck_sections.hpp"
@@ -10,8 +10,10 @@
 namespace whip::cli {
 namespace {
 
-ModelOptions preset_model(const char* preset, const char* arm, bool spatial, std::optional<double> radius = {}) {
+ModelOptions preset_model(const char* preset, const char* arm, bool spatial, std::optional<double> radius = {},
+                          const char* shoulder = nullptr) {
   ModelOptions m;
+  if (shoulder) m.shoulder = shoulder;
   m.preset = preset;
   m.arm = arm;
   m.spatial = spatial;
@@ -32,6 +34,7 @@ nlohmann::json dynamics_section(const CrosscheckOptions& o, bool& pass) {
                         {"planar short + arm", preset_model("short", "planar", false), true},
                         {"spatial fitted r=0.012, fixed pivot", preset_model("fitted", "none", true), true},
                         {"spatial fitted r=0.012 + arm", preset_model("fitted", "spatial", true), true},
+                        {"spatial fitted + ball shoulder", preset_model("fitted", "spatial", true, {}, "ball"), true},
                         {"spatial fitted r=0 + arm (stress)", preset_model("fitted", "spatial", true, 0.0), false}};
   say(o.json, fmt::format("1. qacc (mj_forward), M (mj_fullM), energy (mjData.energy) at {} random states "
                           "(q ~ U(-pi, pi), qd ~ U(-5, 5) rad/s, tau ~ U(-1, 1) N m, cond(M) <= {:g}, seed {})",

@@ -1,5 +1,5 @@
 // `whip crosscheck --suite`: every acceptance case of the MuJoCo cross-check in
-// one run (MuJoCo builds only): dynamics on six models, the release study, the
+// one run (MuJoCo builds only): dynamics on seven models (one with the ball shoulder), the release study, the
 // thesis's optima and the per-step cost.
 #if WHIP_WITH_MUJOCO
 #include <algorithm>

@@ -376,3 +376,17 @@ def test_a_diverging_simulation_raises_numerical_error():
     with pytest.raises(whip.NumericalError, match=r"at t = .* s: .* at joint 'node"):
         whip.simulate(model, np.full(model.nv, 0.5), duration=2.0, integrator="rk4", dt=0.01)
     assert issubclass(whip.NumericalError, RuntimeError)
+
+
+def test_ball_shoulder_is_a_quaternion_and_runs_the_spatial_task():
+    # Issue 37: the spatial arm's shoulder as one ball joint: its q is a unit quaternion, nq = nv + 1.
+    m = whip.Model.preset("fitted", arm="spatial", shoulder="ball")
+    a = whip.Model.preset("fitted", arm="spatial")
+    assert (m.shoulder, a.shoulder) == ("ball", "angles")
+    assert (m.nv, m.nq, a.nq) == (54, 55, 54)
+    assert m.configuration_names[:4] == ["ball1_w", "ball1_x", "ball1_y", "ball1_z"]
+    task = whip.Task("spatial", model=m, target_index=1, duration=1.5)
+    e = task.evaluate(whip.thesis_optimum("spatial", "fitted", 1)["params"])
+    assert e["ok"] and 0.01 < e["L_star"] < 3.0
+    with pytest.raises(ValueError, match="shoulder = ball with arm = planar"):
+        whip.Model.preset("fitted", arm="planar", shoulder="ball")
