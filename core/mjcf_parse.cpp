@@ -329,7 +329,8 @@ class Parser {
     no_class(j);
     const char* type = attr(j, "type");
     if (type && std::string(type) != "hinge")
-      fail(j, fmt::format("joint type \"{}\": this engine has hinge joints only", type));
+      fail(j, fmt::format("joint type \"{}\": this engine has hinge joints only{}", type,
+                          std::string(type) == "ball" ? " in MJCF files (a ball shoulder is exported, not read back)" : ""));
     MjcfHinge h;
     h.body = body_name;
     h.joint = j->Attribute("name") ? j->Attribute("name") : fmt::format("joint_line_{}", j->GetLineNum());

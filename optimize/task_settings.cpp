@@ -28,9 +28,8 @@ std::string model_settings_text(const Model& model) {
   std::string s = "model tree\n";
   for (int i = 0; i < model.nv; ++i) {
     const Inertia& I = model.inertia[i];
-    const char* type = model.joint_type[i] == JointType::hinge ? "hinge"
-                       : model.joint_type[i] == JointType::direction_first ? "direction_first"
-                                                                          : "direction_second";
+    const char* types[] = {"hinge", "direction_first", "direction_second", "ball_first", "ball_second", "ball_third"};
+    const char* type = types[static_cast<int>(model.joint_type[i])];
     s += fmt::format("body '{}' {} parent {} origin {} axis {} mass {:.17g} com {} inertia {} {} k {:.17g} b {:.17g}\n",
                      model.joint_names[i], type, model.parent[i], v3(model.joint_origin[i]), v3(model.axis[i]), I.mass,
                      v3(I.com), v3(I.inertia_com.diagonal()),

@@ -129,6 +129,10 @@ WhipTask::WhipTask(const Model& model, TaskKind kind, TaskOptions options)
                                  kind == TaskKind::planar ? "2-DOF (planar) or 3-DOF (planar-wrist)" : "4-DOF",
                                  arm));
   options_.gains.validate(arm);
+  if (model.summary.ball_shoulder && options_.movement != MovementFamily::single)
+    throw InputError(fmt::format("movement {} with the ball shoulder: expected movement single (its zero-torque "
+                                 "rotation is one minimum-jerk turn between phi_i and phi_f)",
+                                 to_string(options_.movement)));
   if (options_.accuracy == TaskAccuracy::converged) {
     if (model.direction_nodes > 0)
       throw InputError("the converged task needs hinge nodes: the model has direction nodes (expected hinge2 nodes)");
