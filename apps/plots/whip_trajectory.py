@@ -70,8 +70,9 @@ class Trajectory:
         self.tip_velocity = data[:, [col[f"tip_v{c}"] for c in "xyz"]] if "tip_vx" in col else None
         # The task's target and every joint angle q_i, where the CSV has them (whip evaluate writes both).
         self.target = xyz("target")[0] if "target_x" in col else None
-        n_q = sum(1 for h in header if h.startswith("q_"))
-        self.q = data[:, [col[f"q_{i + 1}"] for i in range(n_q)]] if n_q else None
+        # q in the model's order: q_i, and a direction node's or the ball shoulder's quaternion (quat<n>_w.., ball<n>_w..).
+        q_cols = [i for i, h in enumerate(header) if h.startswith("q_") or re.match(r"(quat|ball)\d+_[wxyz]$", h)]
+        self.q = data[:, q_cols] if q_cols else None
         if "hand_x" in col and upper is None and fore is None:
             self.elbow, self.hand = xyz("elbow"), xyz("hand")
         else:
