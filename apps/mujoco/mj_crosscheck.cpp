@@ -36,17 +36,15 @@ double condition(const Eigen::MatrixXd& M) {
   return lo > 0.0 ? hi / lo : std::numeric_limits<double>::infinity();
 }
 
-// A random configuration: every hinge angle and every ball joint's rotation vector in [-range, range] per entry.
-void random_configuration(const Model& model, double range, std::mt19937_64& rng, Eigen::VectorXd& q) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  q = neutral_configuration(model);
-  for (int i = 0; i < model.nv; ++i) {
-    const Joint& j = model.joint[static_cast<std::size_t>(i)];
-    if (j.nq == 1) q[j.iq] = range * u(rng);
-    if (j.nq != 4) continue;
-    const Vec3 w(range * u(rng), range * u(rng), range * u(rng));
-    q.segment<4>(j.iq) = rotation_quaternion(rotation_exp(w));
-  }
+// The configuration entry of body i: its hinge angle in [-range, range], or at a ball joint's first body its
+// rotation's vector, each entry in [-range, range] (hinge models draw exactly as before the ball joint).
+void draw_configuration(const Model& model, int i, double range, std::mt19937_64& rng,
+                        std::uniform_real_distribution<double>& u, Eigen::VectorXd& q) {
+  const Joint& j = model.joint[static_cast<std::size_t>(i)];
+  if (j.nq == 1) q[j.iq] = range * u(rng);
+  if (j.nq != 4) return;
+  const double x = range * u(rng), y = range * u(rng), z = range * u(rng);
+  q.segment<4>(j.iq) = rotation_quaternion(rotation_exp(Vec3(x, y, z)));
 }
 
 void check_warnings(MjWhip& mj) {
@@ -82,8 +80,9 @@ DynamicsCheck check_dynamics(const Model& model, const StateDraw& draw) {
       throw InputError(fmt::format("{} of {} random states had cond(M) <= {:g}: expected {}; narrow the ranges",
                                    c.states, c.draws, draw.max_cond, draw.states));
     ++c.draws;
-    random_configuration(model, draw.q_range, rng, q);
+    q = neutral_configuration(model);
     for (int i = 0; i < n; ++i) {
+      draw_configuration(model, i, draw.q_range, rng, u, q);
       qd[i] = draw.qd_range * u(rng);
       tau[i] = draw.tau_range * u(rng);
     }
