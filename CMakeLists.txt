@@ -46,11 +46,11 @@ include(cmake/WhipMpi.cmake)
 include(cmake/EmbedJson.cmake)
 
 # ---- the library: whip::whip ------------------------------------------------
-file(GLOB WHIP_CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
+file(GLOB WHIP_CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp core/io/*.cpp)
 file(GLOB WHIP_DYNAMICS_SOURCES CONFIGURE_DEPENDS dynamics/*.cpp)
 file(GLOB WHIP_INTEGRATOR_SOURCES CONFIGURE_DEPENDS integrators/*.cpp)
 file(GLOB WHIP_CONTROL_SOURCES CONFIGURE_DEPENDS control/*.cpp)
-file(GLOB WHIP_OPTIMIZE_SOURCES CONFIGURE_DEPENDS optimize/*.cpp)
+file(GLOB WHIP_OPTIMIZE_SOURCES CONFIGURE_DEPENDS optimize/*.cpp optimize/signal/*.cpp)
 
 whip_embed_json(${CMAKE_CURRENT_SOURCE_DIR}/data/presets ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_presets.cpp
                 core/presets.hpp EmbeddedPreset embedded_presets)
@@ -59,7 +59,7 @@ whip_embed_json(${CMAKE_CURRENT_SOURCE_DIR}/data/thesis ${CMAKE_CURRENT_BINARY_D
 whip_embed_json(${CMAKE_CURRENT_SOURCE_DIR}/data/movements ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_movement_data.cpp
                 optimize/movement.hpp EmbeddedMovementFile embedded_movement_files)
 
-# The version and `git describe` (core/provenance.hpp), refreshed at every build.
+# The version and `git describe` (core/io/provenance.hpp), refreshed at every build.
 set(WHIP_BUILD_INFO ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.cpp)
 set(WHIP_DESCRIBE_ARGS -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DOUTPUT=${WHIP_BUILD_INFO} -DVERSION=${PROJECT_VERSION}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/WhipDescribe.cmake)
@@ -83,7 +83,7 @@ set_target_properties(whip_lib PROPERTIES OUTPUT_NAME whip)
 target_include_directories(whip_lib PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                            $<INSTALL_INTERFACE:include> $<INSTALL_INTERFACE:include/whip>)
 set_target_properties(whip_lib PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME whip)
-target_link_libraries(whip_lib PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE fmt::fmt)  # json: core/provenance.hpp
+target_link_libraries(whip_lib PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE fmt::fmt)  # json: core/io/provenance.hpp
 target_link_libraries(whip_lib PRIVATE NLopt::nlopt_cxx tinyxml2::tinyxml2 Pagmo::pagmo)
 find_package(Threads REQUIRED)
 target_link_libraries(whip_lib PUBLIC Threads::Threads)  # the landscape grid and compare-optimizers thread pools

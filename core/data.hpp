@@ -27,7 +27,7 @@ struct Data {
   std::vector<Mat3> world_rotation;  // body -> world
   std::vector<Vec3> world_position;  // body origin in the world
   std::vector<Motion> v;             // body velocities, body coordinates (energy, momentum)
-  // Scratch of the passes (dynamics/passes.hpp), one representation per model.
+  // Scratch of the passes (dynamics/representation.hpp), one representation per model.
   std::vector<SpatialBody> body6;      // size nv unless the model is planar
   std::vector<planar::Body> body3;     // size nv if the model is planar
   std::vector<Mat3> general_rotation;  // E of each general hinge (model.general_joints)

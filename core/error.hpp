@@ -1,6 +1,6 @@
 // The one error hierarchy of the library. Every error the library throws
 // derives from whip::Error; the CLI maps the four kinds to the exit codes of
-// the table of docs/cli.md in one place (apps/main.cpp, apps/exit_codes.hpp).
+// the table of docs/cli.md in one place (apps/cli/main.cpp, apps/cli/exit_codes.hpp).
 #pragma once
 #include <stdexcept>
 #include <string>

@@ -20,6 +20,7 @@
 #include <Eigen/Core>
 
 #include "core/axis_aligned.hpp"
+#include "core/constants.hpp"
 #include "core/planar.hpp"
 #include "core/spatial.hpp"
 
@@ -113,7 +114,7 @@ struct ModelFields {
   Eigen::VectorXd damping;          // b_i
   std::vector<double> pivot_scale;  // m_i l_i^2: singularity threshold scale
   std::vector<std::string> joint_names;
-  Vec3 gravity = Vec3(0.0, 0.0, -9.81);
+  Vec3 gravity = Vec3(0.0, 0.0, -standard_gravity);
   int tip_body = -1;                // the last point mass
   Vec3 tip_offset = Vec3::Zero();
   ModelSummary summary;

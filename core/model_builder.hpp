@@ -52,7 +52,6 @@ class ModelBuilder {
   int add_ball_joint(const BallJointSpec& spec);           // returns the third (mass) body
   void set_axis(int joint, const Vec3& axis);  // a unit axis for an existing hinge
   void set_tip(int body, const Vec3& offset);
-  void set_gravity(const Vec3& g) { fields_.gravity = g; }
   ModelSummary& summary() { return fields_.summary; }
   int size() const { return fields_.nv; }
   // Validates and returns the finished, immutable model (its derived constants computed).

@@ -1,5 +1,5 @@
 // Named presets (data/presets/*.json, embedded at build time) and the JSON
-// model file format (files are read by core/model_file.hpp).
+// model file format (files are read by core/io/model_file.hpp).
 #pragma once
 #include <optional>
 #include <string>

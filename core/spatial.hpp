@@ -123,13 +123,6 @@ struct Transform {
     if (translates) out.head<3>() += r.cross(out.tail<3>());
     return out;
   }
-  // B motion -> A motion (X^-1 m).
-  Motion inverse_apply_motion(const Motion& m) const {
-    Motion out;
-    out.head<3>() = rotate_out(m.head<3>());
-    out.tail<3>() = rotate_out(m.tail<3>()) + r.cross(out.head<3>());
-    return out;
-  }
   // parent += X^T I X for a symmetric 6x6 B-frame inertia I: the same inertia
   // in frame A. With r = x r, [A B; B^T C] rotated to A' B' C':
   //   [A' + rx B'^T - (B' + rx C') rx, B' + rx C'; (B' + rx C')^T, C'].

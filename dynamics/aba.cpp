@@ -50,15 +50,15 @@ Status aba_passes(const Model& model, Data& data, const VectorRef& q, const Vect
       const double spring = J.spring(q.data() + model.joint[i].iq, model.stiffness[i]);  // -k q for a hinge
       const double u = tau[i] + spring - model.damping[i] * qd[i] - J.St(b.p);
       data.u[i] = u;
-      const int pi = parent[i];
-      if (pi < 0) return;
+      const int p_i = parent[i];
+      if (p_i < 0) return;
       const double inv_d = 1.0 / D;
       typename Rep::Inertia Ia = b.I;  // a local: the compiler keeps it in registers
       Rep::reduce(Ia, b.U, inv_d);
       double pa[d];
       Rep::articulated_bias(b, Ia, u * inv_d, pa);
-      J.force_out(pa, bodies[pi].p);
-      J.inertia_out(Ia, bodies[pi].I);
+      J.force_out(pa, bodies[p_i].p);
+      J.inertia_out(Ia, bodies[p_i].I);
     });
   }
   if (singular) return Status::singular;

@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 
 #include "core/builders.hpp"
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "core/model.hpp"
 
@@ -45,12 +46,12 @@ Eigen::MatrixXd relative_to_absolute(int n);
 //   B'_w likewise with b.
 // The uniform case reduces to the printed matrices. Requires a planar whip;
 // `gravity` is g > 0 (the pivot hangs along -z).
-ChainMatrices absolute_chain_matrices(const WhipSpec& whip, double gravity = 9.81);
+ChainMatrices absolute_chain_matrices(const WhipSpec& whip, double gravity = standard_gravity);
 
 // The same system in relative angles q by congruence, X = R^T X' R: symmetric,
 // with K = diag(k) and B = diag(b) exactly (the springs act on relative
 // angles). A.19 as printed is M'R, G'R, ...: non-symmetric, same state matrix.
-ChainMatrices relative_chain_matrices(const WhipSpec& whip, double gravity = 9.81);
+ChainMatrices relative_chain_matrices(const WhipSpec& whip, double gravity = standard_gravity);
 
 // The linear system M qdd + B qd + S q = 0 about an equilibrium, in the
 // engine's coordinates, and the first-order derivatives of qdd.
@@ -69,7 +70,7 @@ struct Linearization {
 void check_dense_size(Eigen::Index n);
 
 // From relative_chain_matrices (fixed-pivot planar chain).
-Linearization linearize_analytic(const WhipSpec& whip, double gravity = 9.81);
+Linearization linearize_analytic(const WhipSpec& whip, double gravity = standard_gravity);
 
 // Step sizes of the engine's central differences.
 struct LinearizeOptions {

@@ -18,7 +18,7 @@
 #include <pagmo/problem.hpp>
 
 #include "core/error.hpp"
-#include "optimize/parallel.hpp"
+#include "core/io/parallel.hpp"
 
 namespace whip {
 namespace {

@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
-#include "optimize/parallel.hpp"
+#include "core/io/parallel.hpp"
 
 namespace whip {
 namespace {

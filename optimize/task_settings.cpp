@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "core/mjcf.hpp"
+#include "core/io/mjcf.hpp"
 #include "optimize/batch_search.hpp"
 
 namespace whip {
@@ -24,7 +24,7 @@ std::string model_settings_text(const Model& model) {
     o.visual_geoms = false;
     return write_mjcf(model, o);
   }
-  // MJCF has no direction node (core/mjcf.cpp): the tree itself, every number in full.
+  // MJCF has no direction node (core/io/mjcf.cpp): the tree itself, every number in full.
   const auto v3 = [](const Vec3& v) { return fmt::format("{:.17g} {:.17g} {:.17g}", v.x(), v.y(), v.z()); };
   std::string s = "model tree\n";
   for (int i = 0; i < model.nv; ++i) {

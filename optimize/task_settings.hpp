@@ -1,5 +1,5 @@
 // The canonical text of a whip task's resolved settings, hashed into the
-// provenance of its result files (core/provenance.hpp): equal settings give
+// provenance of its result files (core/io/provenance.hpp): equal settings give
 // equal text. The model enters as its full-precision MJCF export (every mass,
 // length, inertia, axis, spring and damper); then the task's timing, target,
 // gains and integrator.

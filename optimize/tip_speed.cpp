@@ -5,21 +5,6 @@
 
 namespace whip {
 
-TaskObjectiveKind parse_task_objective(const std::string& name) {
-  if (name == "L-star") return TaskObjectiveKind::L_star;
-  if (name == "tip-speed") return TaskObjectiveKind::tip_speed;
-  if (name == "hit") return TaskObjectiveKind::hit;
-  throw InputError("objective '" + name + "': expected L-star, tip-speed or hit");
-}
-
-const char* to_string(TaskObjectiveKind kind) {
-  switch (kind) {
-    case TaskObjectiveKind::tip_speed: return "tip-speed";
-    case TaskObjectiveKind::hit: return "hit";
-    default: return "L-star";
-  }
-}
-
 Vec3 tip_velocity(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                   const Eigen::Ref<const Eigen::VectorXd>& qd) {
   forward_kinematics(model, data, q);

@@ -5,24 +5,15 @@
 // decides whether a run counts; a speed from a failed run is never reported
 // (WhipTask::evaluate returns the failed evaluation instead).
 #pragma once
-#include <string>
-
 #include <Eigen/Core>
 
 #include "core/data.hpp"
 #include "core/model.hpp"
 #include "dynamics/jacobian.hpp"
 #include "integrators/run_loop.hpp"
+#include "optimize/objective_kind.hpp"
 
 namespace whip {
-
-// What the task's optimiser minimises: L* (the thesis's objective), the
-// negated peak tip speed (so that the minimiser maximises the speed), or the
-// authors' hit objective (optimize/hit.hpp: the last nodes' distance, 0 on a hit).
-enum class TaskObjectiveKind { L_star, tip_speed, hit };
-// "L-star" | "tip-speed" | "hit"; InputError otherwise.
-TaskObjectiveKind parse_task_objective(const std::string& name);
-const char* to_string(TaskObjectiveKind kind);
 
 // The whip tip's world velocity at (q, qd), from the body velocities
 // (RBDA eq. 5.7): an independent path from TipSpeedMaximum's Jacobian. Fills `data`.

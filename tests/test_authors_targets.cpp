@@ -12,7 +12,7 @@
 #include "apps/studies/sensitivity_study.hpp"
 #include "apps/studies/task_study.hpp"
 #include "core/error.hpp"
-#include "core/mjcf_import.hpp"
+#include "core/io/mjcf_import.hpp"
 #include "dynamics/kinematics.hpp"
 #include "optimize/authors_data.hpp"
 #include "optimize/hit.hpp"

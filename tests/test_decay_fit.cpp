@@ -7,9 +7,9 @@
 #include <Eigen/Core>
 
 #include "core/constants.hpp"
-#include "optimize/damped_sine_fit.hpp"
+#include "optimize/signal/damped_sine_fit.hpp"
 #include "apps/studies/decay_experiment.hpp"
-#include "optimize/spectrum.hpp"
+#include "optimize/signal/spectrum.hpp"
 #include "core/error.hpp"
 
 using namespace whip;

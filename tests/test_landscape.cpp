@@ -13,7 +13,7 @@
 #include "apps/studies/evaluation_log.hpp"
 #include "apps/studies/landscape_study.hpp"
 #include "optimize/landscape.hpp"
-#include "optimize/parallel.hpp"
+#include "core/io/parallel.hpp"
 #include "optimize/thesis_data.hpp"
 
 using namespace whip;

@@ -11,7 +11,7 @@
 #include "core/constants.hpp"
 #include "core/builders.hpp"
 #include "dynamics/linearization.hpp"
-#include "optimize/modal_fit.hpp"
+#include "optimize/signal/modal_fit.hpp"
 #include "tests/fitted_model.hpp"
 
 using namespace whip;

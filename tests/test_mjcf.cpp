@@ -9,7 +9,7 @@
 
 #include "core/builders.hpp"
 #include "core/error.hpp"
-#include "core/mjcf.hpp"
+#include "core/io/mjcf.hpp"
 #include "core/model_builder.hpp"
 #include "core/presets.hpp"
 #include "tests/fitted_model.hpp"

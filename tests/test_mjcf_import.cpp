@@ -1,4 +1,4 @@
-// MJCF import (core/mjcf_import.hpp): the export -> import round trip is the
+// MJCF import (core/io/mjcf_import.hpp): the export -> import round trip is the
 // identity, the authors' thesis-era files (tests/data, BSD-3) import as the
 // presets with their node spheres, and bad files are one-line InputErrors that
 // name the element.
@@ -9,8 +9,8 @@
 
 #include "core/builders.hpp"
 #include "core/error.hpp"
-#include "core/mjcf.hpp"
-#include "core/mjcf_import.hpp"
+#include "core/io/mjcf.hpp"
+#include "core/io/mjcf_import.hpp"
 #include "core/presets.hpp"
 #include "optimize/thesis_data.hpp"
 #include "optimize/whip_task.hpp"

@@ -1,4 +1,4 @@
-// The one model loader (core/model_file.hpp): the format comes from the
+// The one model loader (core/io/model_file.hpp): the format comes from the
 // content, MJCF and JSON files load as their own parsers read them, and what
 // is not a regular model file is one InputError naming the path.
 #include <catch2/catch.hpp>
@@ -11,8 +11,8 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "core/mjcf_import.hpp"
-#include "core/model_file.hpp"
+#include "core/io/mjcf_import.hpp"
+#include "core/io/model_file.hpp"
 #include "tests/model_compare.hpp"
 
 using namespace whip;

@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 
 #include "core/constants.hpp"
-#include "optimize/spectrum.hpp"
+#include "optimize/signal/spectrum.hpp"
 #include "apps/studies/spectrum_experiment.hpp"
 #include "core/error.hpp"
 

@@ -16,7 +16,7 @@
 #include <fstream>
 #include <numeric>
 
-#include "core/provenance.hpp"
+#include "core/io/provenance.hpp"
 #include "apps/studies/decay_study.hpp"
 #include "apps/studies/energy_study.hpp"
 #include "apps/studies/evaluation_log.hpp"

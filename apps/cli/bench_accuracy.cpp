@@ -4,7 +4,7 @@
 
 #include "apps/cli/task_options.hpp"
 #include "optimize/best_known.hpp"
-#include "optimize/timing.hpp"
+#include "apps/studies/engine_timing.hpp"
 
 namespace whip::cli {
 

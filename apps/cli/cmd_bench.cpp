@@ -21,7 +21,7 @@
 #include "core/size_budget.hpp"
 #include "core/presets.hpp"
 #include "optimize/thesis_data.hpp"
-#include "optimize/timing.hpp"
+#include "apps/studies/engine_timing.hpp"
 
 namespace whip::cli {
 namespace {

@@ -14,7 +14,7 @@
 #include "apps/cli/output_flags.hpp"
 #include "apps/cli/task_options.hpp"
 #include "core/error.hpp"
-#include "core/provenance.hpp"
+#include "core/io/provenance.hpp"
 #include "optimize/task_settings.hpp"
 
 namespace whip::cli {

@@ -1,4 +1,4 @@
-// `whip export-mjcf`: writes the model as MJCF, for MuJoCo (core/mjcf.hpp).
+// `whip export-mjcf`: writes the model as MJCF, for MuJoCo (core/io/mjcf.hpp).
 #include <memory>
 
 #include <CLI/CLI.hpp>
@@ -10,8 +10,8 @@
 #include "apps/cli/model_options.hpp"
 #include "apps/cli/output_flags.hpp"
 #include "core/error.hpp"
-#include "core/mjcf.hpp"
-#include "core/output_file.hpp"
+#include "core/io/mjcf.hpp"
+#include "core/io/output_file.hpp"
 #include "optimize/whip_task.hpp"
 
 namespace whip::cli {

@@ -20,7 +20,7 @@
 #include "apps/cli/progress.hpp"
 #include "apps/cli/sensitivity_report.hpp"
 #include "apps/cli/task_options.hpp"
-#include "core/output_file.hpp"
+#include "core/io/output_file.hpp"
 
 namespace whip::cli {
 namespace {

@@ -1,5 +1,5 @@
-// `whip crosscheck`: options (apps/cmd_crosscheck.cpp) and the runs, which
-// exist only in builds with MuJoCo (apps/crosscheck_report.cpp, apps/crosscheck_suite.cpp).
+// `whip crosscheck`: options (apps/cli/cmd_crosscheck.cpp) and the runs, which
+// exist only in builds with MuJoCo (apps/cli/crosscheck_report.cpp, apps/cli/crosscheck_suite.cpp).
 #pragma once
 #include <cstdint>
 #include <string>

@@ -11,8 +11,8 @@
 #include "apps/cli/head_to_head.hpp"
 #include "apps/mujoco/mj_crosscheck.hpp"
 #include "core/error.hpp"
-#include "core/mjcf_import.hpp"
-#include "core/model_file.hpp"
+#include "core/io/mjcf_import.hpp"
+#include "core/io/model_file.hpp"
 #include "dynamics/configuration.hpp"
 
 namespace whip::cli {

@@ -2,7 +2,7 @@
 #pragma once
 #include <nlohmann/json.hpp>
 
-#include "optimize/damped_sine_fit.hpp"
+#include "optimize/signal/damped_sine_fit.hpp"
 
 namespace whip::cli {
 

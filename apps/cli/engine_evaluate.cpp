@@ -5,10 +5,10 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
-#include "core/model_file.hpp"
+#include "core/io/model_file.hpp"
 #if WHIP_WITH_MUJOCO
 #include "apps/mujoco/mj_task.hpp"
-#include "core/mjcf_import.hpp"
+#include "core/io/mjcf_import.hpp"
 #endif
 
 namespace whip::cli {

@@ -1,5 +1,5 @@
 // The exit codes of the `whip` command: the one table (also in docs/cli.md and
-// `whip --help`). apps/main.cpp maps the library's errors (core/error.hpp) to
+// `whip --help`). apps/cli/main.cpp maps the library's errors (core/error.hpp) to
 // them in one place.
 #pragma once
 

@@ -5,7 +5,7 @@
 #include <memory>
 #include <vector>
 
-#include "optimize/timing.hpp"
+#include "apps/studies/engine_timing.hpp"
 
 #if WHIP_WITH_MUJOCO
 #include "apps/mujoco/mj_run.hpp"

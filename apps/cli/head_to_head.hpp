@@ -1,5 +1,5 @@
 // Per-step cost of our engine and, when built in, MuJoCo's, timed alternately
-// in one process (optimize/timing.hpp): the whole controlled step of the whip
+// in one process (apps/studies/engine_timing.hpp): the whole controlled step of the whip
 // task, or the free (unforced) step of any model.
 #pragma once
 #include <optional>

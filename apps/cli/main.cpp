@@ -19,8 +19,8 @@
 #include "apps/cli/signals.hpp"
 #include "apps/cli/standard_output.hpp"
 #include "core/error.hpp"
-#include "core/interrupt.hpp"
-#include "core/provenance.hpp"
+#include "core/io/interrupt.hpp"
+#include "core/io/provenance.hpp"
 #include "core/text.hpp"
 
 namespace {

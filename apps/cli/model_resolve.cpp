@@ -10,7 +10,7 @@
 #include "apps/cli/flag_names.hpp"
 #include "apps/cli/model_options.hpp"
 #include "core/error.hpp"
-#include "core/model_file.hpp"
+#include "core/io/model_file.hpp"
 #include "core/size_budget.hpp"
 #include "core/taper.hpp"
 

@@ -3,7 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include "optimize/parallel.hpp"
+#include "core/io/parallel.hpp"
 
 namespace whip::cli {
 

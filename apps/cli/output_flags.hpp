@@ -17,7 +17,7 @@ namespace whip::cli {
 CLI::Option* add_json_flag(CLI::App& app, bool& json, const std::string& shape);
 CLI::Option* add_quiet_flag(CLI::App& app, bool& quiet);
 // One warning line when a run used fewer threads than --threads asked for
-// (optimize/parallel.hpp: one per work item, max_worker_threads in all).
+// (core/io/parallel.hpp: one per work item, max_worker_threads in all).
 void warn_if_fewer_threads(int requested, int used);
 
 }  // namespace whip::cli

@@ -12,8 +12,8 @@
 #include "apps/cli/commands.hpp"
 #include "apps/cli/script_process.hpp"
 #include "core/error.hpp"
-#include "core/output_file.hpp"
-#include "core/provenance.hpp"
+#include "core/io/output_file.hpp"
+#include "core/io/provenance.hpp"
 
 
 namespace whip::cli {

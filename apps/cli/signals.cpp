@@ -4,8 +4,8 @@
 
 #include <csignal>
 
-#include "core/interrupt.hpp"
-#include "core/output_file.hpp"
+#include "core/io/interrupt.hpp"
+#include "core/io/output_file.hpp"
 
 namespace whip::cli {
 namespace {

@@ -5,7 +5,7 @@
 
 #include "apps/mujoco/mj_whip.hpp"
 #include "integrators/inputs.hpp"
-#include "optimize/timing.hpp"
+#include "apps/studies/engine_timing.hpp"
 
 namespace whip::mujoco {
 

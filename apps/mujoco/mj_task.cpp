@@ -6,8 +6,8 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
-#include "core/model_file.hpp"
-#include "core/provenance.hpp"
+#include "core/io/model_file.hpp"
+#include "core/io/provenance.hpp"
 
 namespace whip::mujoco {
 

@@ -1,4 +1,4 @@
-// The MuJoCo 2.2 bridge: a Model exported as MJCF (core/mjcf.hpp), loaded
+// The MuJoCo 2.2 bridge: a Model exported as MJCF (core/io/mjcf.hpp), loaded
 // through the C API, and the maps between our joints and MuJoCo's DOFs.
 #pragma once
 #include <memory>
@@ -8,7 +8,7 @@
 #include <Eigen/Core>
 #include <mujoco/mujoco.h>
 
-#include "core/mjcf.hpp"
+#include "core/io/mjcf.hpp"
 #include "dynamics/kinematics.hpp"
 
 namespace whip::mujoco {

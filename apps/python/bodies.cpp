@@ -12,9 +12,9 @@
 #include <pybind11/stl.h>
 
 #include "apps/python/module.hpp"
-#include <whip/core/error.hpp>
-#include <whip/dynamics/jacobian.hpp>
-#include <whip/dynamics/kinematics.hpp>
+#include "core/error.hpp"
+#include "dynamics/jacobian.hpp"
+#include "dynamics/kinematics.hpp"
 
 namespace whip::python {
 namespace {

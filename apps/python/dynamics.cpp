@@ -10,14 +10,14 @@
 #include <pybind11/stl.h>
 
 #include "apps/python/module.hpp"
-#include <whip/core/error.hpp>
-#include <whip/dynamics/aba.hpp>
-#include <whip/dynamics/configuration.hpp>
-#include <whip/dynamics/crba.hpp>
-#include <whip/dynamics/energy.hpp>
-#include <whip/dynamics/kinematics.hpp>
-#include <whip/dynamics/linearization.hpp>
-#include <whip/dynamics/rnea.hpp>
+#include "core/error.hpp"
+#include "dynamics/aba.hpp"
+#include "dynamics/configuration.hpp"
+#include "dynamics/crba.hpp"
+#include "dynamics/energy.hpp"
+#include "dynamics/kinematics.hpp"
+#include "dynamics/linearization.hpp"
+#include "dynamics/rnea.hpp"
 
 namespace whip::python {
 namespace {

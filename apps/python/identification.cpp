@@ -9,10 +9,10 @@
 #include <pybind11/stl.h>
 
 #include "apps/python/module.hpp"
-#include <whip/core/error.hpp>
-#include <whip/studies/decay_study.hpp>
-#include <whip/studies/identification.hpp>
-#include <whip/studies/spectrum_study.hpp>
+#include "core/error.hpp"
+#include "apps/studies/decay_study.hpp"
+#include "apps/studies/identification.hpp"
+#include "apps/studies/spectrum_study.hpp"
 
 namespace whip::python {
 namespace {

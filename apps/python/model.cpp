@@ -8,9 +8,9 @@
 #include <pybind11/stl.h>
 
 #include "apps/python/module.hpp"
-#include <whip/core/error.hpp>
-#include <whip/core/model_file.hpp>
-#include <whip/dynamics/configuration.hpp>
+#include "core/error.hpp"
+#include "core/io/model_file.hpp"
+#include "dynamics/configuration.hpp"
 
 namespace whip::python {
 namespace {

@@ -7,8 +7,8 @@
 //   whip::IoError        -> OSError
 #include "apps/python/module.hpp"
 
-#include <whip/core/error.hpp>
-#include <whip/core/provenance.hpp>
+#include "core/error.hpp"
+#include "core/io/provenance.hpp"
 
 namespace whip::python {
 

@@ -6,11 +6,11 @@
 #include <Eigen/Core>
 #include <pybind11/pybind11.h>
 
-#include <whip/core/data.hpp>
-#include <whip/core/model.hpp>
-#include <whip/core/presets.hpp>
-#include <whip/core/provenance.hpp>
-#include <whip/integrators/integrator.hpp>
+#include "core/data.hpp"
+#include "core/model.hpp"
+#include "core/presets.hpp"
+#include "core/io/provenance.hpp"
+#include "integrators/integrator.hpp"
 
 namespace whip::python {
 
@@ -38,7 +38,7 @@ py::object make_result(const std::string& kind, py::dict items);
 
 // A Result of the library's own serialisation (its to_json) of a result.
 py::object json_result(const std::string& kind, const nlohmann::json& j);
-// The provenance of a result (core/provenance.hpp), as the CLI's JSON gives it.
+// The provenance of a result (core/io/provenance.hpp), as the CLI's JSON gives it.
 py::object provenance_result(const Provenance& p);
 
 void bind_result(py::module_& m);

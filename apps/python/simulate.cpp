@@ -8,10 +8,10 @@
 #include <pybind11/stl.h>
 
 #include "apps/python/module.hpp"
-#include <whip/core/error.hpp>
-#include <whip/dynamics/configuration.hpp>
-#include <whip/integrators/inputs.hpp>
-#include <whip/integrators/simulation.hpp>
+#include "core/error.hpp"
+#include "dynamics/configuration.hpp"
+#include "integrators/inputs.hpp"
+#include "integrators/simulation.hpp"
 
 namespace whip::python {
 namespace {

@@ -19,10 +19,10 @@
 
 #include "apps/python/module.hpp"
 #include "apps/python/task.hpp"
-#include <whip/core/error.hpp>
-#include <whip/dynamics/configuration.hpp>
-#include <whip/integrators/inputs.hpp>
-#include <whip/integrators/run_loop.hpp>
+#include "core/error.hpp"
+#include "dynamics/configuration.hpp"
+#include "integrators/inputs.hpp"
+#include "integrators/run_loop.hpp"
 
 namespace whip::python {
 namespace {

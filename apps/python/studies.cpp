@@ -9,8 +9,8 @@
 #include <pybind11/stl.h>
 
 #include "apps/python/module.hpp"
-#include <whip/studies/energy_study.hpp>
-#include <whip/studies/work_precision_study.hpp>
+#include "apps/studies/energy_study.hpp"
+#include "apps/studies/work_precision_study.hpp"
 
 namespace whip::python {
 namespace {

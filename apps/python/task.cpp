@@ -12,10 +12,10 @@
 
 #include "apps/python/module.hpp"
 #include "apps/python/task.hpp"
-#include <whip/optimize/task_settings.hpp>
-#include <whip/optimize/thesis_data.hpp>
-#include <whip/studies/landscape_study.hpp>
-#include <whip/studies/task_study.hpp>
+#include "optimize/task_settings.hpp"
+#include "optimize/thesis_data.hpp"
+#include "apps/studies/landscape_study.hpp"
+#include "apps/studies/task_study.hpp"
 
 namespace whip::python {
 namespace {

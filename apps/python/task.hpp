@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "apps/python/module.hpp"
-#include <whip/studies/task_study.hpp>
+#include "apps/studies/task_study.hpp"
 
 namespace whip::python {
 

@@ -5,10 +5,10 @@
 #include <fmt/format.h>
 
 #include "apps/studies/chain_record.hpp"
-#include "optimize/spectrum.hpp"
+#include "optimize/signal/spectrum.hpp"
 #include "core/error.hpp"
 #include "dynamics/linearization.hpp"
-#include "optimize/modal_fit.hpp"
+#include "optimize/signal/modal_fit.hpp"
 
 namespace whip {
 

@@ -6,7 +6,7 @@
 #pragma once
 #include <Eigen/Core>
 
-#include "optimize/damped_sine_fit.hpp"
+#include "optimize/signal/damped_sine_fit.hpp"
 #include "core/presets.hpp"
 #include "integrators/simulation.hpp"
 

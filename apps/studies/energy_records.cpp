@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
-#include "core/output_file.hpp"
-#include "core/provenance.hpp"
+#include "core/io/output_file.hpp"
+#include "core/io/provenance.hpp"
 #include "core/text.hpp"
 
 namespace whip::studies {

@@ -9,10 +9,10 @@
 
 #include "apps/studies/energy_records.hpp"
 #include "core/builders.hpp"
-#include "core/folder_lock.hpp"
+#include "core/io/folder_lock.hpp"
 #include "core/error.hpp"
-#include "core/output_file.hpp"
-#include "core/provenance.hpp"
+#include "core/io/output_file.hpp"
+#include "core/io/provenance.hpp"
 #include "core/size_budget.hpp"
 #include "dynamics/energy.hpp"
 #include "optimize/task_settings.hpp"

@@ -104,7 +104,7 @@ EvaluationLog parse_evaluations_csv(std::istream& in, const std::string& source)
   std::string line;
   bool got = false;
   while ((got = static_cast<bool>(std::getline(in, line))) && !line.empty() && line[0] == '#') {
-  }  // provenance lines (core/provenance.hpp)
+  }  // provenance lines (core/io/provenance.hpp)
   if (!got)
     throw InputError(fmt::format("{} is empty: expected an evaluations.csv header 'index,<parameters>,L,wall_s,ok'", source));
   const std::vector<std::string> header = split_csv(line);

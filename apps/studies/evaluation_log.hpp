@@ -1,5 +1,5 @@
 // The evaluation log of a whip-task optimisation, written and read in one
-// place: DIR/evaluations.csv, a provenance line (core/provenance.hpp), the
+// place: DIR/evaluations.csv, a provenance line (core/io/provenance.hpp), the
 // header `index,<parameter names>,L,wall_s,ok,phase`, then one row per
 // evaluation, written whole and flushed as it completes (an interrupted run
 // keeps its rows).
@@ -10,8 +10,8 @@
 
 #include <Eigen/Core>
 
-#include "core/output_file.hpp"
-#include "core/provenance.hpp"
+#include "core/io/output_file.hpp"
+#include "core/io/provenance.hpp"
 #include "optimize/landscape.hpp"
 #include "optimize/optimizer.hpp"
 

@@ -1,11 +1,11 @@
 // The k, b identification of thesis ch. 6 (`whip fit`, table 6.1): a uniform
 // whip's joint stiffness k and damping b from its lowest mode's measured
 // frequency and decay time, for one node count or a sweep of them
-// (optimize/modal_fit.hpp fits one).
+// (optimize/signal/modal_fit.hpp fits one).
 #pragma once
 #include <vector>
 
-#include "optimize/modal_fit.hpp"
+#include "optimize/signal/modal_fit.hpp"
 
 namespace whip::studies {
 

@@ -6,8 +6,8 @@
 #include "apps/studies/landscape_study.hpp"
 #include "apps/studies/point_runner.hpp"
 #include "core/error.hpp"
-#include "core/interrupt.hpp"
-#include "optimize/parallel.hpp"
+#include "core/io/interrupt.hpp"
+#include "core/io/parallel.hpp"
 
 namespace whip::studies {
 

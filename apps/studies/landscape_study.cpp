@@ -12,12 +12,12 @@
 
 #include "apps/studies/evaluation_log.hpp"
 #include "core/error.hpp"
-#include "core/folder_lock.hpp"
-#include "core/output_file.hpp"
-#include "core/provenance.hpp"
+#include "core/io/folder_lock.hpp"
+#include "core/io/output_file.hpp"
+#include "core/io/provenance.hpp"
 #include "core/text.hpp"
 #include "optimize/task_settings.hpp"
-#include "optimize/parallel.hpp"
+#include "core/io/parallel.hpp"
 
 namespace whip::studies {
 namespace {

@@ -12,9 +12,9 @@
 
 #include "apps/studies/point_runner.hpp"
 #include "core/error.hpp"
-#include "core/output_file.hpp"
-#include "core/provenance.hpp"
-#include "optimize/parallel.hpp"
+#include "core/io/output_file.hpp"
+#include "core/io/provenance.hpp"
+#include "core/io/parallel.hpp"
 #include "optimize/task_objective.hpp"
 #include "optimize/thesis_data.hpp"
 

@@ -49,7 +49,7 @@ struct PointRunOptions {
   int attempt = 1;
   // On rank 0: (points handed out so far, points to run).
   std::function<void(long handed_out, long total)> progress;
-  // Whether the run polls SIGINT / SIGTERM between points (core/interrupt.hpp).
+  // Whether the run polls SIGINT / SIGTERM between points (core/io/interrupt.hpp).
   // Off: a signal keeps the program's immediate exit (points that run for long
   // and cannot stop inside, such as whole optimisations).
   bool poll_interrupts = true;

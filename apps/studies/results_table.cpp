@@ -11,7 +11,7 @@
 
 #include "apps/studies/task_study.hpp"
 #include "core/error.hpp"
-#include "core/output_file.hpp"
+#include "core/io/output_file.hpp"
 #include "optimize/thesis_data.hpp"
 
 namespace whip::studies {

@@ -7,10 +7,10 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
-#include "core/interrupt.hpp"
-#include "core/output_file.hpp"
-#include "core/provenance.hpp"
-#include "optimize/parallel.hpp"
+#include "core/io/interrupt.hpp"
+#include "core/io/output_file.hpp"
+#include "core/io/provenance.hpp"
+#include "core/io/parallel.hpp"
 #include "optimize/task_settings.hpp"
 
 namespace whip::studies {

@@ -63,7 +63,7 @@ struct SensitivityResult {
 
 // Throws InputError when the task's objective is not the hit (the study counts
 // hits), for a step that is not finite and > 0, max_steps < 1 or a parameter
-// index out of range. Interrupts (core/interrupt.hpp) stop it between evaluations.
+// index out of range. Interrupts (core/io/interrupt.hpp) stop it between evaluations.
 SensitivityResult run_sensitivity(const WhipTask& task, const Eigen::VectorXd& params, const SensitivityOptions& options);
 // The same checks alone (before a command creates its output folder).
 void check_sensitivity(const WhipTask& task, const Eigen::VectorXd& params, const SensitivityOptions& options);

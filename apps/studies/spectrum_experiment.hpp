@@ -8,8 +8,8 @@
 
 #include <Eigen/Core>
 
-#include "optimize/damped_sine_fit.hpp"
-#include "optimize/spectrum.hpp"
+#include "optimize/signal/damped_sine_fit.hpp"
+#include "optimize/signal/spectrum.hpp"
 #include "core/presets.hpp"
 #include "integrators/simulation.hpp"
 

@@ -10,8 +10,8 @@
 #include "apps/studies/sweep_records.hpp"
 #include "apps/studies/sweep_study.hpp"
 #include "core/error.hpp"
-#include "core/output_file.hpp"
-#include "core/provenance.hpp"
+#include "core/io/output_file.hpp"
+#include "core/io/provenance.hpp"
 
 namespace whip::studies {
 namespace {

@@ -13,11 +13,11 @@
 
 #include "apps/studies/sweep_records.hpp"
 #include "core/error.hpp"
-#include "core/interrupt.hpp"
-#include "core/output_file.hpp"
-#include "core/provenance.hpp"
+#include "core/io/interrupt.hpp"
+#include "core/io/output_file.hpp"
+#include "core/io/provenance.hpp"
 #include "optimize/motor_noise.hpp"
-#include "optimize/parallel.hpp"
+#include "core/io/parallel.hpp"
 
 namespace whip::studies {
 namespace {

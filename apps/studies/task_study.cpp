@@ -14,9 +14,9 @@
 
 #include "apps/studies/evaluation_log.hpp"
 #include "core/error.hpp"
-#include "core/interrupt.hpp"
-#include "core/folder_lock.hpp"
-#include "core/output_file.hpp"
+#include "core/io/interrupt.hpp"
+#include "core/io/folder_lock.hpp"
+#include "core/io/output_file.hpp"
 #include "core/size_budget.hpp"
 #include "core/text.hpp"
 #include "optimize/task_settings.hpp"
@@ -24,7 +24,7 @@
 #include "dynamics/kinematics.hpp"
 #include "optimize/task_objective.hpp"
 #include "optimize/batch_search.hpp"
-#include "optimize/parallel.hpp"
+#include "core/io/parallel.hpp"
 
 namespace whip::studies {
 namespace {

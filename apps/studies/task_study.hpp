@@ -16,7 +16,7 @@
 #include <Eigen/Core>
 
 #include "core/presets.hpp"
-#include "core/provenance.hpp"
+#include "core/io/provenance.hpp"
 #include "optimize/optimizer.hpp"
 #include "optimize/robust_objective.hpp"
 #include "optimize/whip_task.hpp"

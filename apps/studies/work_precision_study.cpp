@@ -6,8 +6,8 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
-#include "core/output_file.hpp"
-#include "core/provenance.hpp"
+#include "core/io/output_file.hpp"
+#include "core/io/provenance.hpp"
 #include "core/size_budget.hpp"
 
 namespace whip::studies {

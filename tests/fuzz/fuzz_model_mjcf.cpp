@@ -1,11 +1,11 @@
-// libFuzzer target for the MJCF importer (core/mjcf_import.hpp): any input
+// libFuzzer target for the MJCF importer (core/io/mjcf_import.hpp): any input
 // must either import or throw whip::InputError. See fuzz_model_json.cpp.
 #include <cstddef>
 #include <cstdint>
 #include <string>
 
 #include "core/error.hpp"
-#include "core/mjcf_import.hpp"
+#include "core/io/mjcf_import.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

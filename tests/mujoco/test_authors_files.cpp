@@ -17,7 +17,7 @@
 
 #include "apps/mujoco/mj_crosscheck.hpp"
 #include "apps/studies/task_study.hpp"
-#include "core/mjcf_import.hpp"
+#include "core/io/mjcf_import.hpp"
 #include "optimize/authors_data.hpp"
 
 using namespace whip;

@@ -6,7 +6,7 @@
 
 #include "apps/mujoco/mj_crosscheck.hpp"
 #include "core/builders.hpp"
-#include "core/mjcf.hpp"
+#include "core/io/mjcf.hpp"
 #include "core/presets.hpp"
 #include "optimize/thesis_data.hpp"
 

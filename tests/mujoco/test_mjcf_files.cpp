@@ -14,7 +14,7 @@
 
 #include "apps/mujoco/mj_crosscheck.hpp"
 #include "core/builders.hpp"
-#include "core/mjcf_import.hpp"
+#include "core/io/mjcf_import.hpp"
 #include "core/presets.hpp"
 #include "optimize/thesis_data.hpp"
 

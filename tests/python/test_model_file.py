@@ -1,4 +1,4 @@
-"""Model.from_file: the library's one model loader (core/model_file.hpp), JSON or MJCF by content.
+"""Model.from_file: the library's one model loader (core/io/model_file.hpp), JSON or MJCF by content.
 
 Independent evidence: the C++ CLI's `whip evaluate --model FILE`, which calls the same
 loader, and the thesis's short-whip optimum (table 7.2) on the authors' own N10 file.

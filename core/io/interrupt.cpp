@@ -1,4 +1,4 @@
-#include "core/interrupt.hpp"
+#include "core/io/interrupt.hpp"
 
 #include <csignal>
 #include <string>

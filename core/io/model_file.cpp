@@ -1,4 +1,4 @@
-#include "core/model_file.hpp"
+#include "core/io/model_file.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
-#include "core/mjcf_import.hpp"
+#include "core/io/mjcf_import.hpp"
 
 namespace whip {
 

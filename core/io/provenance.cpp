@@ -1,4 +1,4 @@
-#include "core/provenance.hpp"
+#include "core/io/provenance.hpp"
 
 #include <cstdint>
 #include <ctime>

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/builders.hpp"
+#include "core/constants.hpp"
 
 namespace whip {
 
@@ -15,7 +16,7 @@ struct ModalFitTarget {
   int nodes = 0;
   double total_length = 0.0;
   double total_mass = 0.0;
-  double gravity = 9.81;
+  double gravity = standard_gravity;
   void validate() const;  // throws InputError naming the bad value
 };
 
@@ -38,7 +39,7 @@ struct ModalFitResult {
 bool lowest_mode(const WhipSpec& whip, double gravity, double& frequency_hz, double& decay_time_s);
 
 // Lowest undamped frequency [Hz] of the uniform chain (b = 0).
-double lowest_undamped_frequency(int nodes, double length, double mass, double stiffness, double gravity = 9.81);
+double lowest_undamped_frequency(int nodes, double length, double mass, double stiffness, double gravity = standard_gravity);
 
 // Levenberg-Marquardt (Eigen unsupported) on (log k, log b), so k, b > 0, with
 // residuals (f_1/F - 1, tau_1/tau - 1). Start: k0 solves the undamped

@@ -1,5 +1,5 @@
 // MJCF -> MjcfTree: the subset of MuJoCo's XML that describes hinge trees of
-// rigid bodies (core/mjcf_import.hpp). Geom inertias follow MuJoCo's compiler
+// rigid bodies (core/io/mjcf_import.hpp). Geom inertias follow MuJoCo's compiler
 // (user_objects.cc, mjCGeom::SetInertia): a geom's mass is its mass attribute,
 // else density (1000) x volume, spread uniformly over the solid.
 #include <cctype>
@@ -14,8 +14,8 @@
 
 #include "core/constants.hpp"
 #include "core/error.hpp"
-#include "core/mjcf.hpp"
-#include "core/mjcf_import.hpp"
+#include "core/io/mjcf.hpp"
+#include "core/io/mjcf_import.hpp"
 
 namespace whip {
 namespace {

@@ -1,4 +1,4 @@
-#include "optimize/spectrum.hpp"
+#include "optimize/signal/spectrum.hpp"
 
 #include "core/constants.hpp"
 

@@ -1,4 +1,4 @@
-#include "core/mjcf.hpp"
+#include "core/io/mjcf.hpp"
 
 #include <algorithm>
 #include <cctype>

@@ -1,4 +1,4 @@
-#include "optimize/damped_sine_fit.hpp"
+#include "optimize/signal/damped_sine_fit.hpp"
 
 #include "core/constants.hpp"
 

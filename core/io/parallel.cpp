@@ -1,4 +1,4 @@
-#include "optimize/parallel.hpp"
+#include "core/io/parallel.hpp"
 
 #include <algorithm>
 #include <atomic>

@@ -55,7 +55,6 @@ class OutputFile {
   }
 
   const std::filesystem::path& path() const { return path_; }  // the final name
-  bool is_open() const { return file_ != nullptr; }
 
  private:
   void fail(const char* operation, int error);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/model.hpp"
+#include "core/constants.hpp"
 #include "core/presets.hpp"
 
 namespace whip {
@@ -22,7 +23,7 @@ struct MjcfImportOptions {
 
 // One hinge of the file, parents first. The hinges of one MJCF body share its
 // origin: the first sits at the body's pos, the others at 0, and only the last
-// carries the body's inertia (the others are massless), as core/mjcf.hpp writes them.
+// carries the body's inertia (the others are massless), as core/io/mjcf.hpp writes them.
 struct MjcfHinge {
   std::string joint, body;  // MJCF names (a generated one when the file has none)
   int parent = -1;          // hinge index, -1 the world
@@ -35,7 +36,7 @@ struct MjcfHinge {
 
 struct MjcfTree {
   std::vector<MjcfHinge> hinges;
-  Vec3 gravity = Vec3(0.0, 0.0, -9.81);
+  Vec3 gravity = Vec3(0.0, 0.0, -standard_gravity);
   // The tip: a site or geom named like "tip", else the last body's geom.
   int tip_hinge = -1;
   Vec3 tip_offset = Vec3::Zero();

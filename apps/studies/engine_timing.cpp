@@ -1,4 +1,4 @@
-#include "optimize/timing.hpp"
+#include "apps/studies/engine_timing.hpp"
 
 #include <algorithm>
 #include <chrono>

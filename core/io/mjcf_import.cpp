@@ -3,7 +3,8 @@
 // spheres on massless links, one hinge per node planar, two spatial) that
 // core/builders.hpp builds, so that an imported model runs every task and
 // analysis. Anything else is an InputError naming the joint or body.
-#include "core/mjcf_import.hpp"
+#include "core/io/mjcf_import.hpp"
+#include "core/constants.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -12,7 +13,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
-#include "core/model_file.hpp"
+#include "core/io/model_file.hpp"
 
 namespace whip {
 namespace {
@@ -28,7 +29,7 @@ class Recogniser {
     for (std::size_t i = 0; i < h_.size(); ++i)
       if (h_[i].parent != static_cast<int>(i) - 1)
         fail(static_cast<int>(i), "branches the tree: expected one chain of bodies (the arm, then the whip)");
-    if ((t_.gravity - Vec3(0.0, 0.0, -9.81)).norm() != 0.0)
+    if ((t_.gravity - Vec3(0.0, 0.0, -standard_gravity)).norm() != 0.0)
       throw InputError(fmt::format("{}: <option gravity=\"{} {} {}\">: expected 0 0 -9.81 (the engine's gravity)", source_,
                                    t_.gravity.x(), t_.gravity.y(), t_.gravity.z()));
     const int K = arm_joints ? *arm_joints : named_arm_joints();

@@ -1,6 +1,6 @@
 // The one loader of model files, for the CLI (--model) and Python
 // (Model.from_file): a JSON model file (core/presets.hpp) or an MJCF file
-// (core/mjcf_import.hpp), told apart by the content, not the name: the first
+// (core/io/mjcf_import.hpp), told apart by the content, not the name: the first
 // non-blank character is '{' for JSON and '<' for MJCF. Only a regular file of
 // at most max_model_file_bytes is read, so that /dev/zero or a FIFO is refused
 // at once instead of growing or blocking.
@@ -16,7 +16,7 @@ namespace whip {
 enum class ModelFileFormat { json, mjcf };
 const char* to_string(ModelFileFormat format);
 
-// The MJCF import's options (core/mjcf_import.hpp); given for a JSON file they are an InputError.
+// The MJCF import's options (core/io/mjcf_import.hpp); given for a JSON file they are an InputError.
 struct ModelFileOptions {
   std::optional<int> arm_joints;  // the hinges before the whip; default: those of bodies named like an arm
   bool strict = false;            // dropped contacts are an error, not a warning

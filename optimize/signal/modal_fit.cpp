@@ -1,4 +1,4 @@
-#include "optimize/modal_fit.hpp"
+#include "optimize/signal/modal_fit.hpp"
 
 #include "core/constants.hpp"
 
