@@ -45,13 +45,16 @@ include(cmake/WhipMujoco.cmake)
 include(cmake/WhipMpi.cmake)
 include(cmake/EmbedJson.cmake)
 
-# ---- the library: whip::whip ------------------------------------------------
+# ---- the library: one target per layer, whip::whip for all of them -----------
+include(cmake/WhipLayers.cmake)
 file(GLOB WHIP_CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp core/io/*.cpp)
 file(GLOB WHIP_DYNAMICS_SOURCES CONFIGURE_DEPENDS dynamics/*.cpp)
 file(GLOB WHIP_INTEGRATOR_SOURCES CONFIGURE_DEPENDS integrators/*.cpp)
 file(GLOB WHIP_CONTROL_SOURCES CONFIGURE_DEPENDS control/*.cpp)
 file(GLOB WHIP_OPTIMIZE_SOURCES CONFIGURE_DEPENDS optimize/*.cpp optimize/signal/*.cpp)
+file(GLOB WHIP_STUDY_SOURCES CONFIGURE_DEPENDS apps/studies/*.cpp)
 
+# The data files, embedded at build time (cmake/EmbedJson.cmake).
 whip_embed_json(${CMAKE_CURRENT_SOURCE_DIR}/data/presets ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_presets.cpp
                 core/presets.hpp EmbeddedPreset embedded_presets)
 whip_embed_json(${CMAKE_CURRENT_SOURCE_DIR}/data/thesis ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_thesis_data.cpp
@@ -67,50 +70,34 @@ execute_process(COMMAND ${CMAKE_COMMAND} ${WHIP_DESCRIBE_ARGS})
 add_custom_target(whip_build_info COMMAND ${CMAKE_COMMAND} ${WHIP_DESCRIBE_ARGS} BYPRODUCTS ${WHIP_BUILD_INFO}
                   COMMENT "whip version and git describe" VERBATIM)
 
-add_library(whip_lib
-  ${WHIP_CORE_SOURCES} ${WHIP_DYNAMICS_SOURCES} ${WHIP_INTEGRATOR_SOURCES}
-  ${WHIP_CONTROL_SOURCES} ${WHIP_OPTIMIZE_SOURCES}
-  ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_presets.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_thesis_data.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_movement_data.cpp
-  ${WHIP_BUILD_INFO})
-add_dependencies(whip_lib whip_build_info)
-add_library(whip::whip ALIAS whip_lib)
-set_target_properties(whip_lib PROPERTIES OUTPUT_NAME whip)
-# Headers: the source root for the project's own "core/..." form; the install's
-# P/include for <whip/dynamics/aba.hpp>. In the build tree that form comes from
-# the staged build/include (cmake/WhipPackage.cmake: whip_staged_headers).
-target_include_directories(whip_lib PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-                                           $<INSTALL_INTERFACE:include> $<INSTALL_INTERFACE:include/whip>)
-set_target_properties(whip_lib PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME whip)
-target_link_libraries(whip_lib PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE fmt::fmt)  # json: core/io/provenance.hpp
-target_link_libraries(whip_lib PRIVATE NLopt::nlopt_cxx tinyxml2::tinyxml2 Pagmo::pagmo)
 find_package(Threads REQUIRED)
-target_link_libraries(whip_lib PUBLIC Threads::Threads)  # the landscape grid and compare-optimizers thread pools
-target_link_libraries(whip_lib PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense)
-whip_set_warnings(whip_lib)
-if(WHIP_NATIVE)
-  # Never passed on to consumers. Eigen's fixed-size types keep one layout on
-  # both sides of the library's interface: alignment capped at 16 bytes.
-  target_compile_options(whip_lib PRIVATE -march=native)
-  target_compile_definitions(whip_lib PUBLIC EIGEN_MAX_ALIGN_BYTES=16)
-endif()
+set(WHIP_SUNDIALS SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense)
+# json is public: core/io/provenance.hpp; threads: the thread pool of core/io/parallel.hpp.
+whip_add_layer(core SOURCES ${WHIP_CORE_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_presets.cpp
+                            ${WHIP_BUILD_INFO}
+               USES Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads PRIVATE_LIBS fmt::fmt tinyxml2::tinyxml2)
+add_dependencies(whip_core whip_build_info)
+whip_add_layer(dynamics SOURCES ${WHIP_DYNAMICS_SOURCES} USES whip_core PRIVATE_LIBS fmt::fmt)
+whip_add_layer(integrators SOURCES ${WHIP_INTEGRATOR_SOURCES} USES whip_dynamics PRIVATE_LIBS fmt::fmt ${WHIP_SUNDIALS})
+whip_add_layer(control SOURCES ${WHIP_CONTROL_SOURCES} USES whip_dynamics PRIVATE_LIBS fmt::fmt)
+whip_add_layer(optimize SOURCES ${WHIP_OPTIMIZE_SOURCES}
+                                ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_thesis_data.cpp
+                                ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_movement_data.cpp
+               USES whip_integrators whip_control PRIVATE_LIBS fmt::fmt NLopt::nlopt_cxx Pagmo::pagmo)
+# whip::whip: the engine, every layer below the studies.
+add_library(whip_lib INTERFACE)
+add_library(whip::whip ALIAS whip_lib)
+set_target_properties(whip_lib PROPERTIES EXPORT_NAME whip)
+target_link_libraries(whip_lib INTERFACE whip_core whip_dynamics whip_integrators whip_control whip_optimize)
 
 # ---- the studies: whip::studies (each thesis experiment as a library call) ----
-file(GLOB WHIP_STUDY_SOURCES CONFIGURE_DEPENDS apps/studies/*.cpp)
-add_library(whip_studies STATIC ${WHIP_STUDY_SOURCES})
-add_library(whip::studies ALIAS whip_studies)
-target_link_libraries(whip_studies PUBLIC whip::whip PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
-set_target_properties(whip_studies PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME studies)
-whip_set_warnings(whip_studies)
-if(WHIP_NATIVE)
-  target_compile_options(whip_studies PRIVATE -march=native)
-endif()
+whip_add_layer(studies SOURCES ${WHIP_STUDY_SOURCES} USES whip_lib PRIVATE_LIBS fmt::fmt)
 
 # ---- the executable: whip ---------------------------------------------------
 file(GLOB WHIP_APP_SOURCES CONFIGURE_DEPENDS apps/cli/*.cpp)
 add_executable(whip ${WHIP_APP_SOURCES})
 target_link_libraries(whip PRIVATE whip::studies CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+whip_layer_includes(whip cli FOLDERS ${WHIP_FOLDERS_studies} apps/mujoco apps/mpi apps/cli)
 whip_set_warnings(whip)
 if(WHIP_NATIVE)
   target_compile_options(whip PRIVATE -march=native)
@@ -122,6 +109,7 @@ if(WHIP_HAVE_MUJOCO)
   file(GLOB WHIP_MUJOCO_SOURCES CONFIGURE_DEPENDS apps/mujoco/*.cpp)
   add_library(whip_mujoco STATIC ${WHIP_MUJOCO_SOURCES})
   target_link_libraries(whip_mujoco PUBLIC whip::studies mujoco::mujoco PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+  whip_layer_includes(whip_mujoco mujoco FOLDERS ${WHIP_FOLDERS_studies} apps/mujoco)
   target_compile_definitions(whip_mujoco PUBLIC WHIP_WITH_MUJOCO=1)
   whip_set_warnings(whip_mujoco)
   target_link_libraries(whip PRIVATE whip_mujoco)
@@ -131,6 +119,7 @@ endif()
 if(WHIP_HAVE_MPI)
   add_library(whip_mpi STATIC apps/mpi/mpi_engine.cpp)
   target_link_libraries(whip_mpi PUBLIC whip::studies PRIVATE MPI::MPI_CXX fmt::fmt)
+  whip_layer_includes(whip_mpi mpi FOLDERS ${WHIP_FOLDERS_studies} apps/mpi)
   target_compile_definitions(whip_mpi PUBLIC WHIP_WITH_MPI=1)
   whip_set_warnings(whip_mpi)
   target_link_libraries(whip PRIVATE whip_mpi)
@@ -150,6 +139,7 @@ endif()
 if(WHIP_BUILD_BENCH OR WHIP_BUILD_TESTS)
   add_library(whip_baseline STATIC apps/bench/baseline.cpp)
   target_link_libraries(whip_baseline PUBLIC whip::whip)
+  whip_layer_includes(whip_baseline bench FOLDERS ${WHIP_FOLDERS_optimize} apps/bench)
   whip_set_warnings(whip_baseline)
 endif()
 if(WHIP_BUILD_BENCH)

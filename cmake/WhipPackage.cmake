@@ -7,7 +7,8 @@
 # scripts.
 #
 # Install (cmake --install build --prefix P):
-#   P/lib/libwhip.a, P/lib/libwhip_studies.a   (position-independent code)
+#   P/lib/libwhip_{core,dynamics,integrators,control,optimize,studies}.a   (position-independent
+#   code; whip::whip links the five engine layers, whip::studies the studies)
 #   P/include/whip/{core,dynamics,integrators,control,optimize,studies}/*.hpp
 #   P/lib/cmake/whip/whipConfig.cmake, whipConfigVersion.cmake, whipTargets.cmake
 #   P/bin/whip, P/share/whip/plots/*.py, P/share/whip/data/...
@@ -32,7 +33,8 @@ add_library(whip_staged_headers INTERFACE)
 target_include_directories(whip_staged_headers INTERFACE ${CMAKE_CURRENT_BINARY_DIR}/include)
 
 set(WHIP_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/whip)
-install(TARGETS whip_lib whip_studies EXPORT whipTargets
+install(TARGETS whip_core whip_dynamics whip_integrators whip_control whip_optimize whip_lib whip_studies
+        EXPORT whipTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

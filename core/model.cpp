@@ -29,22 +29,22 @@ Joint classify(const ModelFields& m, int i) {
   j.origin_axis = on_axis(j.origin);
   j.massless = m.inertia[i].mass == 0.0 && m.inertia[i].inertia_com.isZero();
   j.sprung = m.stiffness.size() > i && m.stiffness[i] != 0.0;
-  if (m.joint_type[i] == JointType::direction_first) {
-    j.kind = joint_kind::direction_first;
+  if (m.joint_type[i] == JointKind::direction_first) {
+    j.kind = JointKind::direction_first;
     j.nq = 4;
     return j;
   }
-  if (m.joint_type[i] == JointType::direction_second) {
-    j.kind = joint_kind::direction_second;
+  if (m.joint_type[i] == JointKind::direction_second) {
+    j.kind = JointKind::direction_second;
     j.nq = 0;
     return j;
   }
-  if (m.joint_type[i] == JointType::ball_first || m.joint_type[i] == JointType::ball_second ||
-      m.joint_type[i] == JointType::ball_third) {
-    j.kind = m.joint_type[i] == JointType::ball_first    ? joint_kind::ball_first
-             : m.joint_type[i] == JointType::ball_second ? joint_kind::ball_second
-                                                          : joint_kind::ball_third;
-    j.nq = j.kind == joint_kind::ball_first ? 4 : 0;
+  if (m.joint_type[i] == JointKind::ball_first || m.joint_type[i] == JointKind::ball_second ||
+      m.joint_type[i] == JointKind::ball_third) {
+    j.kind = m.joint_type[i] == JointKind::ball_first    ? JointKind::ball_first
+             : m.joint_type[i] == JointKind::ball_second ? JointKind::ball_second
+                                                          : JointKind::ball_third;
+    j.nq = j.kind == JointKind::ball_first ? 4 : 0;
     return j;
   }
   int k = -1;
@@ -53,7 +53,7 @@ Joint classify(const ModelFields& m, int i) {
   const bool at_origin = j.origin.isZero();
   const int t = at_origin ? -1 : j.origin_axis;
   if (k < 0 || (!at_origin && t < 0)) return j;  // general hinge
-  j.kind = joint_kind::axis_hinge(k, t);
+  j.kind = axis_hinge(k, t);
   j.sign = j.axis[k];
   j.offset = t >= 0 ? j.origin[t] : 0.0;
   return j;
@@ -62,7 +62,7 @@ Joint classify(const ModelFields& m, int i) {
 }  // namespace
 
 void derive_constants(ModelFields& m) {
-  m.joint_type.resize(static_cast<std::size_t>(m.nv), JointType::hinge);
+  m.joint_type.resize(static_cast<std::size_t>(m.nv), JointKind::hinge);
   m.nq = 0;
   m.joint.clear();
   m.body_matrix.clear();
@@ -73,23 +73,23 @@ void derive_constants(ModelFields& m) {
   for (int i = 0; i < m.nv; ++i) {
     Joint j = classify(m, i);
     j.iq = m.nq;
-    if (j.kind == joint_kind::general_hinge) j.slot = m.general_joints++;
-    if (j.kind == joint_kind::direction_first) j.slot = m.direction_nodes++;
-    if (j.kind == joint_kind::direction_second) {  // shares its first part's d and scratch
-      if (m.parent[i] != i - 1 || m.joint_type[static_cast<std::size_t>(m.parent[i])] != JointType::direction_first)
+    if (j.kind == JointKind::general_hinge) j.slot = m.general_joints++;
+    if (j.kind == JointKind::direction_first) j.slot = m.direction_nodes++;
+    if (j.kind == JointKind::direction_second) {  // shares its first part's d and scratch
+      if (m.parent[i] != i - 1 || m.joint_type[static_cast<std::size_t>(m.parent[i])] != JointKind::direction_first)
         throw InputError(m.joint_names[i] + ": a direction node's second part must directly follow its first part");
       j.iq = m.joint[static_cast<std::size_t>(m.parent[i])].iq;
       j.slot = m.joint[static_cast<std::size_t>(m.parent[i])].slot;
     }
-    if (j.kind == joint_kind::ball_first) j.slot = m.ball_joints++;
-    if (j.kind == joint_kind::ball_second || j.kind == joint_kind::ball_third) {  // the first part's Q and scratch
-      const JointType before = j.kind == joint_kind::ball_second ? JointType::ball_first : JointType::ball_second;
+    if (j.kind == JointKind::ball_first) j.slot = m.ball_joints++;
+    if (j.kind == JointKind::ball_second || j.kind == JointKind::ball_third) {  // the first part's Q and scratch
+      const JointKind before = j.kind == JointKind::ball_second ? JointKind::ball_first : JointKind::ball_second;
       if (m.parent[i] != i - 1 || m.joint_type[static_cast<std::size_t>(m.parent[i])] != before)
         throw InputError(m.joint_names[i] + ": a ball joint's parts must follow one another");
       j.iq = m.joint[static_cast<std::size_t>(m.parent[i])].iq;
       j.slot = m.joint[static_cast<std::size_t>(m.parent[i])].slot;
     }
-    if (j.kind >= joint_kind::ball_first && j.sprung)  // eq. 8.1 acts through the controller, not a spring
+    if (j.kind >= JointKind::ball_first && j.sprung)  // eq. 8.1 acts through the controller, not a spring
       throw InputError(m.joint_names[i] + ": a ball joint has no spring (k = 0 expected)");
     m.nq += j.nq;
     m.joint.push_back(j);

@@ -43,38 +43,35 @@ struct ModelSummary {
   Vec3 hand_offset = Vec3::Zero();  // the whip attachment (handle) in the last arm body's frame
 };
 
-// The closed set of joint kinds (dynamics/joint_traits.hpp holds one traits type each).
-namespace joint_kind {
-// Hinge about +-e_K with its origin at the parent's origin (T = -1) or on e_T:
-// kind = axis_hinge(K, T) = 4 K + T + 1, 0 .. 11.
-constexpr std::uint8_t axis_hinge(int K, int T) { return static_cast<std::uint8_t>(4 * K + T + 1); }
-constexpr std::uint8_t general_hinge = 12;  // any unit axis, any origin
-// The two bodies of a direction node: the first (massless) carries the node's
-// rotation R(Q) and the rate about body x, the second the rate about body -y.
-constexpr std::uint8_t direction_first = 13;
-constexpr std::uint8_t direction_second = 14;
-// The three bodies of a ball joint (core/ball_joint.hpp): the first carries the
-// rotation R(Q) and the rate about body x, the second (identity) body y, the
-// third (identity, carrying the joint's body) body z.
-constexpr std::uint8_t ball_first = 15;
-constexpr std::uint8_t ball_second = 16;
-constexpr std::uint8_t ball_third = 17;
-constexpr std::uint8_t count = 18;
-}  // namespace joint_kind
-
-// What joins a body to its parent, in the tree description.
-enum class JointType : std::uint8_t {
-  hinge,             // one rotation angle about a fixed axis: nq = nv = 1
-  direction_first,   // a direction node's first body: nq = 4 (Q), nv = 1
-  direction_second,  // its second body: nq = 0 (it reads the first's Q), nv = 1
-  ball_first,        // a ball joint's first body: nq = 4 (Q), nv = 1 (the body rate about x)
-  ball_second,       // its second body: nq = 0, nv = 1 (about y)
-  ball_third,        // its third body: nq = 0, nv = 1 (about z); it carries the joint's body
+// The closed set of joint kinds: one enum for the tree (what joins a body to its
+// parent) and for the derived, specialised kind the passes switch over
+// (dynamics/joint_traits.hpp holds one traits type each). A tree says `hinge`;
+// derive_constants() specialises a hinge about +-e_K with its origin at the
+// parent's origin (T = -1) or on e_T to axis_hinge(K, T) = 4 K + T + 1 (0 .. 11),
+// and keeps any other hinge as general_hinge. A direction node is two bodies
+// (the first, massless, carries the node's rotation R(Q) and the rate about body
+// x; the second the rate about body -y); a ball joint three (the first carries
+// R(Q) and the rate about body x, the second body y, the third, which carries the
+// joint's body, body z).
+enum class JointKind : std::uint8_t {
+  // axis_hinge(K, T): about +-e_K, origin at the parent's origin or on e_T (x, y, z).
+  hinge_x, hinge_x_on_x, hinge_x_on_y, hinge_x_on_z,
+  hinge_y, hinge_y_on_x, hinge_y_on_y, hinge_y_on_z,
+  hinge_z, hinge_z_on_x, hinge_z_on_y, hinge_z_on_z,
+  general_hinge,  // any unit axis, any origin: nq = nv = 1
+  hinge = general_hinge,  // in a tree: one rotation angle about a fixed axis
+  direction_first,   // nq = 4 (Q), nv = 1
+  direction_second,  // nq = 0 (it reads the first's Q), nv = 1
+  ball_first,        // nq = 4 (Q), nv = 1 (the body rate about x)
+  ball_second,       // nq = 0, nv = 1 (about y)
+  ball_third,        // nq = 0, nv = 1 (about z)
 };
+constexpr JointKind axis_hinge(int K, int T) { return static_cast<JointKind>(4 * K + T + 1); }
+static_assert(axis_hinge(2, 2) == JointKind::hinge_z_on_z && axis_hinge(1, -1) == JointKind::hinge_y);
 
 // Per-joint constants, derived from the tree by derive_constants().
 struct Joint {
-  std::uint8_t kind = joint_kind::general_hinge;  // spatial (6-D) kind
+  JointKind kind = JointKind::general_hinge;  // the specialised kind
   bool massless = false;  // the body carries no inertia (e.g. between a node's two hinges)
   bool sprung = false;    // k != 0 (a direction node: then singular at theta = pi)
   int nq = 1;             // numbers of q this joint owns (4, 0 for the direction parts)
@@ -103,7 +100,7 @@ struct ModelFields {
   // The tree.
   int nv = 0;                       // = number of bodies = number of hinges
   int nq = 0;                       // = nv for hinge trees; + 2 per direction node (derived)
-  std::vector<JointType> joint_type;  // hinge unless a direction node's part
+  std::vector<JointKind> joint_type;  // hinge unless a direction node's part
   std::vector<int> parent;          // -1 is the world; parents precede children
   // Every body frame is aligned with its parent's at q = 0, so a placement is
   // just the joint origin in the parent frame; any hinge tree fits this form.
@@ -157,7 +154,7 @@ class Model {
   // Read-only views of the fields (see ModelFields).
   const int& nv = f_.nv;
   const int& nq = f_.nq;
-  const std::vector<JointType>& joint_type = f_.joint_type;
+  const std::vector<JointKind>& joint_type = f_.joint_type;
   const std::vector<int>& parent = f_.parent;
   const std::vector<Vec3>& joint_origin = f_.joint_origin;
   const std::vector<Vec3>& axis = f_.axis;

@@ -45,8 +45,8 @@ int ModelBuilder::add_hinge(const HingeSpec& spec) {
   require_finite(spec.pivot_scale, who + " pivot scale");
   if (spec.pivot_scale <= 0.0) throw InputError(fmt::format("{}: pivot scale {} must be > 0", who, spec.pivot_scale));
 
-  fields_.joint_type.resize(static_cast<std::size_t>(fields_.nv), JointType::hinge);
-  fields_.joint_type.push_back(JointType::hinge);
+  fields_.joint_type.resize(static_cast<std::size_t>(fields_.nv), JointKind::hinge);
+  fields_.joint_type.push_back(JointKind::hinge);
   fields_.parent.push_back(spec.parent);
   fields_.joint_origin.push_back(spec.origin);
   fields_.axis.push_back(spec.axis);
@@ -82,14 +82,14 @@ int ModelBuilder::add_direction_node(const DirectionNodeSpec& spec) {
   h.body = spec.body;
   h.name = spec.name + " y";
   const int second = add_hinge(h);
-  fields_.joint_type[static_cast<std::size_t>(first)] = JointType::direction_first;
-  fields_.joint_type[static_cast<std::size_t>(second)] = JointType::direction_second;
+  fields_.joint_type[static_cast<std::size_t>(first)] = JointKind::direction_first;
+  fields_.joint_type[static_cast<std::size_t>(second)] = JointKind::direction_second;
   return second;
 }
 
 int ModelBuilder::add_ball_joint(const BallJointSpec& spec) {
   // The rates are the body angular velocity's x, y, z components (MuJoCo's ball qvel).
-  const JointType types[3] = {JointType::ball_first, JointType::ball_second, JointType::ball_third};
+  const JointKind types[3] = {JointKind::ball_first, JointKind::ball_second, JointKind::ball_third};
   HingeSpec h;
   h.parent = spec.parent;
   h.origin = spec.origin;

@@ -5,101 +5,104 @@
 
 #include <fmt/format.h>
 
-#include "core/ball_joint.hpp"
-#include "core/direction_node.hpp"
 #include "core/error.hpp"
+#include "core/joint_configuration.hpp"
 #include "dynamics/checks.hpp"
 
 namespace whip {
 
 Eigen::VectorXd neutral_configuration(const Model& model) {
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nq);
-  for (int i = 0; i < model.nv; ++i)
-    if (owns_quaternion(model, i)) q[model.joint[i].iq] = 1.0;  // Q = (1, 0, 0, 0)
+  Eigen::VectorXd q(model.nq);
+  joints::visit_joint_rules(model, [&](auto rules, const Joint& j, int) { rules.neutral(q.data() + j.iq); });
   return q;
 }
-
-namespace {
-
-// Each configuration block in joint order: a hinge's angle, a direction
-// node's quaternion, or a ball joint's quaternion.
-template <class Hinge, class Direction, class Ball>
-void for_each_block(const Model& model, Hinge&& hinge, Direction&& direction, Ball&& ball) {
-  for (int i = 0; i < model.nv; ++i) {
-    const Joint& j = model.joint[i];
-    if (j.kind == joint_kind::direction_first)
-      direction(j, i);
-    else if (j.kind == joint_kind::ball_first)
-      ball(j, i);
-    else if (j.nq == 1)
-      hinge(j, i);
-  }
-}
-
-Vec3 ball_rates(const VectorRef& qd, int i) { return Vec3(qd[i], qd[i + 1], qd[i + 2]); }
-
-}  // namespace
 
 void integrate_configuration(const Model& model, Eigen::Ref<Eigen::VectorXd> q, const VectorRef& qd, double h) {
   detail::check_size("integrate_configuration", "q", q.size(), "model.nq", model.nq);
   detail::check_size("integrate_configuration", "qd", qd.size(), "model.nv", model.nv);
-  for_each_block(
-      model, [&](const Joint& j, int i) { q[j.iq] += h * qd[i]; },
-      [&](const Joint& j, int i) { q.segment<4>(j.iq) = direction_step(q.data() + j.iq, qd[i], qd[i + 1], h); },
-      [&](const Joint& j, int i) { q.segment<4>(j.iq) = ball_step(q.data() + j.iq, ball_rates(qd, i), h); });
+  joints::visit_joint_rules(
+      model, [&](auto rules, const Joint& j, int i) { rules.integrate(q.data() + j.iq, qd.data() + i, h); });
+}
+
+void difference_configuration(const Model& model, const VectorRef& q0, const VectorRef& q1,
+                              Eigen::Ref<Eigen::VectorXd> v) {
+  detail::check_size("difference_configuration", "q0", q0.size(), "model.nq", model.nq);
+  detail::check_size("difference_configuration", "q1", q1.size(), "model.nq", model.nq);
+  detail::check_size("difference_configuration", "v", v.size(), "model.nv", model.nv);
+  joints::visit_joint_rules(model, [&](auto rules, const Joint& j, int i) {
+    rules.difference(q0.data() + j.iq, q1.data() + j.iq, v.data() + i);
+  });
 }
 
 void configuration_rate(const Model& model, const VectorRef& q, const VectorRef& qd, Eigen::Ref<Eigen::VectorXd> rate) {
   detail::check_size("configuration_rate", "q", q.size(), "model.nq", model.nq);
   detail::check_size("configuration_rate", "qd", qd.size(), "model.nv", model.nv);
   detail::check_size("configuration_rate", "rate", rate.size(), "model.nq", model.nq);
-  for_each_block(
-      model, [&](const Joint& j, int i) { rate[j.iq] = qd[i]; },
-      [&](const Joint& j, int i) { rate.segment<4>(j.iq) = direction_rate(q.data() + j.iq, qd[i], qd[i + 1]); },
-      [&](const Joint& j, int i) { rate.segment<4>(j.iq) = ball_rate(q.data() + j.iq, ball_rates(qd, i)); });
+  joints::visit_joint_rules(model, [&](auto rules, const Joint& j, int i) {
+    rules.rate(q.data() + j.iq, qd.data() + i, rate.data() + j.iq);
+  });
 }
 
 void normalize_configuration(const Model& model, Eigen::Ref<Eigen::VectorXd> q) {
-  for (int i = 0; i < model.nv; ++i)
-    if (owns_quaternion(model, i)) q.segment<4>(model.joint[i].iq).normalize();
+  joints::visit_joint_rules(model, [&](auto rules, const Joint& j, int) { rules.normalize(q.data() + j.iq); });
 }
 
 std::vector<std::string> configuration_names(const Model& model) {
   std::vector<std::string> names;
-  int node = 0;
-  for (int i = 0; i < model.nv; ++i) {
-    const Joint& j = model.joint[i];
-    if (j.kind == joint_kind::direction_first) {
-      ++node;
-      for (const char* part : {"w", "x", "y", "z"}) names.push_back("quat" + std::to_string(node) + "_" + part);
-    } else if (j.kind == joint_kind::ball_first) {
-      for (const char* part : {"w", "x", "y", "z"}) names.push_back("ball" + std::to_string(j.slot + 1) + "_" + part);
-    } else if (j.nq == 1) {
-      names.push_back("q" + std::to_string(j.iq + 1));
-    }
-  }
+  joints::visit_joint_rules(model, [&](auto rules, const Joint& j, int) {
+    for (int p = 0; p < rules.nq; ++p) names.push_back(rules.q_name(p, j.iq + p, j.slot + 1));
+  });
+  return names;
+}
+
+std::vector<std::string> velocity_names(const Model& model) {
+  std::vector<std::string> names;
+  joints::visit_joint_rules(model, [&](auto rules, const Joint& j, int i) {
+    for (int p = 0; p < rules.nv; ++p) names.push_back(rules.v_name(p, i + p, j.slot + 1));
+  });
   return names;
 }
 
 void check_configuration(const Model& model, const VectorRef& q, const char* what) {
   if (q.size() != model.nq)
     throw InputError(fmt::format("{} has {} numbers: expected nq = {}", what, q.size(), model.nq));
-  for (int i = 0; i < model.nv; ++i) {
-    if (!owns_quaternion(model, i)) continue;
-    const int iq = model.joint[i].iq;
-    const double norm = q.segment<4>(iq).norm();
-    if (!(std::abs(norm - 1.0) <= 1e-9))
+  joints::visit_joint_rules(model, [&](auto rules, const Joint& j, int i) {
+    if (rules.vector) return;
+    const double error = rules.norm_error(q.data() + j.iq);
+    if (!(error <= 1e-9))
       throw InputError(fmt::format("{}: the rotation of '{}' (entries {} to {}) has norm {:.12g}: expected a unit "
                                    "quaternion (w, x, y, z)",
-                                   what, model.joint_names[i], iq + 1, iq + 4, norm));
-  }
+                                   what, model.joint_names[i], j.iq + 1, j.iq + rules.nq,
+                                   q.segment(j.iq, rules.nq).norm()));
+  });
 }
 
 double direction_norm_error(const Model& model, const VectorRef& q) {
   double e = 0.0;
-  for (int i = 0; i < model.nv; ++i)
-    if (owns_quaternion(model, i)) e = std::max(e, std::abs(q.segment<4>(model.joint[i].iq).norm() - 1.0));
+  joints::visit_joint_rules(model, [&](auto rules, const Joint& j, int) {
+    e = std::max(e, rules.norm_error(q.data() + j.iq));
+  });
   return e;
+}
+
+bool vector_configuration(const Model& model) {
+  bool vector = true;
+  joints::visit_joint_rules(model, [&](auto rules, const Joint&, int) { vector = vector && rules.vector; });
+  return vector;
+}
+
+std::string joint_kinds_text(const Model& model) {
+  std::vector<std::pair<std::string, int>> counts;
+  joints::visit_joint_rules(model, [&](auto rules, const Joint&, int) {
+    auto it = std::find_if(counts.begin(), counts.end(), [&](const auto& c) { return c.first == rules.name; });
+    if (it == counts.end())
+      counts.emplace_back(rules.name, 1);
+    else
+      ++it->second;
+  });
+  std::string text;
+  for (const auto& [name, n] : counts) text += fmt::format("{}{} {}(s)", text.empty() ? "" : ", ", n, name);
+  return text;
 }
 
 }  // namespace whip

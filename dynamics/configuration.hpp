@@ -24,6 +24,11 @@ void integrate_configuration(const Model& model, Eigen::Ref<Eigen::VectorXd> q, 
 // dq/dt (size nq): qd for a hinge, Q' = 1/2 Q (x) (0, w_b) for a direction node.
 void configuration_rate(const Model& model, const VectorRef& q, const VectorRef& qd, Eigen::Ref<Eigen::VectorXd> rate);
 
+// v (size nv): the rate that turns q0 into q1 in unit time (q1 = q0 (+) v), joint by
+// joint (core/joint_configuration.hpp: a direction node drops a twist about its link).
+void difference_configuration(const Model& model, const VectorRef& q0, const VectorRef& q1,
+                              Eigen::Ref<Eigen::VectorXd> v);
+
 // Puts each direction node's Q back on the unit sphere (after a step in R^4).
 void normalize_configuration(const Model& model, Eigen::Ref<Eigen::VectorXd> q);
 
@@ -38,15 +43,20 @@ double direction_norm_error(const Model& model, const VectorRef& q);
 // "quat<n>_x", "quat<n>_y", "quat<n>_z" for the n-th direction node (1-based),
 // "ball<n>_w" … "ball<n>_z" for the n-th ball joint.
 std::vector<std::string> configuration_names(const Model& model);
+// Names of the qd entries: "qd<k>" for a hinge, "quat<n>_u1", "quat<n>_u2" for a
+// direction node, "ball<n>_wx" … "ball<n>_wz" for a ball joint.
+std::vector<std::string> velocity_names(const Model& model);
+
+// True when q is nv plain angles (every joint a hinge): q += h qd holds, as the
+// variational and IMEX schemes and the continuous closest approach need.
+bool vector_configuration(const Model& model);
+
+// The model's joints by kind, e.g. "7 hinge(s), 1 ball joint(s)", for messages.
+std::string joint_kinds_text(const Model& model);
 
 // A direction node's first body (the one that owns its d in q).
 inline bool is_direction_first(const Model& model, int i) {
-  return model.joint[i].kind == joint_kind::direction_first;
-}
-
-// The body that owns a quaternion in q: a direction node's or a ball joint's first.
-inline bool owns_quaternion(const Model& model, int i) {
-  return model.joint[i].kind == joint_kind::direction_first || model.joint[i].kind == joint_kind::ball_first;
+  return model.joint[i].kind == JointKind::direction_first;
 }
 
 }  // namespace whip

@@ -1,19 +1,15 @@
 #include "dynamics/energy.hpp"
 
-#include "core/direction_node.hpp"
+#include "core/joint_configuration.hpp"
 
 namespace whip {
 
 double spring_energy(const Model& model, const VectorRef& q) {
   if (!model.has_rotations()) return 0.5 * (model.stiffness.array() * q.array().square()).sum();
-  double e = 0.0;
-  for (int i = 0; i < model.nv; ++i) {
-    const Joint& j = model.joint[i];
-    if (j.kind == joint_kind::direction_second || j.kind >= joint_kind::ball_first) continue;  // one spring per
-                                                                                       // direction node, none per ball
-    const double angle = j.kind == joint_kind::direction_first ? direction_angle(q.data() + j.iq) : q[j.iq];
-    e += 0.5 * model.stiffness[i] * angle * angle;  // 1/2 k q^2, a direction node's 1/2 k theta^2
-  }
+  double e = 0.0;  // one spring per hinge and per direction node, none per ball joint
+  joints::visit_joint_rules(model, [&](auto rules, const Joint& j, int i) {
+    e += rules.spring_energy(q.data() + j.iq, model.stiffness[i]);
+  });
   return e;
 }
 

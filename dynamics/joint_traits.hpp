@@ -22,8 +22,14 @@
 // The passes index q by Joint::iq and qd by the body. The 2-DOF direction node
 // is two bodies of one DOF each (dynamics/direction_traits.hpp), as the hinge2
 // node is; its S depends on q, so its bias includes c_J = dS/dt qd.
-// Adding a kind: one traits type, one case in the visitor
-// (dynamics/joint_visitor.hpp), its tests (docs/conventions.md).
+// Adding a joint type touches (docs/architecture.md, "A joint type"):
+//   core/model.hpp             its JointKind value(s), one per body of the joint
+//   core/model.cpp             derive_constants(): its nq, iq and slot
+//   core/joint_configuration.hpp  its configuration rules and a case in visit_joint_rules
+//   dynamics/<kind>_traits.hpp its pass traits (this interface) and a case in dynamics/joint_visitor.hpp
+//   core/data.hpp              a scratch member, if its passes need one
+//   tests/test_joint_configuration.cpp, tests/test_passes_vs_baseline.cpp
+// Nothing above dynamics/ branches on a kind.
 #pragma once
 #include <cmath>
 

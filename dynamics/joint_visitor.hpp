@@ -1,5 +1,5 @@
 // The visitor that hands each spatial joint's traits object to a pass: a
-// switch over the closed set of kinds (core/model.hpp, joint_kind), so no call
+// switch over the closed set of kinds (core/model.hpp, JointKind), so no call
 // is virtual.
 #pragma once
 #include "dynamics/ball_traits.hpp"
@@ -16,7 +16,7 @@ WHIP_INLINE void visit_spatial(const Joint& j, double& c, double& s, Mat3* E, Di
                                F&& f) {
   switch (j.kind) {
 #define WHIP_AXIS_CASE(K, T)         \
-  case joint_kind::axis_hinge(K, T): { \
+  case axis_hinge(K, T): { \
     AxisHinge<K, T> J{j, c, s};        \
     f(J);                              \
     return;                            \
@@ -25,27 +25,27 @@ WHIP_INLINE void visit_spatial(const Joint& j, double& c, double& s, Mat3* E, Di
     WHIP_AXIS_CASE(1, -1) WHIP_AXIS_CASE(1, 0) WHIP_AXIS_CASE(1, 1) WHIP_AXIS_CASE(1, 2)
     WHIP_AXIS_CASE(2, -1) WHIP_AXIS_CASE(2, 0) WHIP_AXIS_CASE(2, 1) WHIP_AXIS_CASE(2, 2)
 #undef WHIP_AXIS_CASE
-    case joint_kind::direction_first: {
+    case JointKind::direction_first: {
       DirectionFirst J{{j, dir->E}, *dir};
       f(J);
       return;
     }
-    case joint_kind::direction_second: {
+    case JointKind::direction_second: {
       DirectionSecond J{{}, *dir};
       f(J);
       return;
     }
-    case joint_kind::ball_first: {
+    case JointKind::ball_first: {
       BallFirst J{{j, ball->E}, *ball};
       f(J);
       return;
     }
-    case joint_kind::ball_second: {
+    case JointKind::ball_second: {
       BallSecond J{{}, *ball};
       f(J);
       return;
     }
-    case joint_kind::ball_third: {
+    case JointKind::ball_third: {
       BallThird J{{}, *ball};
       f(J);
       return;

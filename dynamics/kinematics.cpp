@@ -9,13 +9,13 @@ namespace {
 
 DirectionScratch* direction_of(const Model& model, Data& data, int i) {
   const Joint& j = model.joint[i];
-  const bool direction = j.kind == joint_kind::direction_first || j.kind == joint_kind::direction_second;
+  const bool direction = j.kind == JointKind::direction_first || j.kind == JointKind::direction_second;
   return direction ? &data.direction[static_cast<std::size_t>(j.slot)] : nullptr;
 }
 
 BallScratch* ball_of(const Model& model, Data& data, int i) {
   const Joint& j = model.joint[i];
-  return j.kind >= joint_kind::ball_first ? &data.ball[static_cast<std::size_t>(j.slot)] : nullptr;
+  return j.kind >= JointKind::ball_first ? &data.ball[static_cast<std::size_t>(j.slot)] : nullptr;
 }
 
 // X_i from each joint's traits (the joint's own rotation and shift).

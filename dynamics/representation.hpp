@@ -23,9 +23,9 @@ struct SpatialRep {
   WHIP_INLINE static void visit(const Model& m, Data& d, int i, Body& b, F&& f) {
     const Joint& j = m.joint[i];
     const auto slot = static_cast<std::size_t>(j.slot);
-    Mat3* E = j.kind == joint_kind::general_hinge ? &d.general_rotation[slot] : nullptr;
-    const bool ball = j.kind >= joint_kind::ball_first;
-    DirectionScratch* dir = j.slot >= 0 && j.kind != joint_kind::general_hinge && !ball ? &d.direction[slot] : nullptr;
+    Mat3* E = j.kind == JointKind::general_hinge ? &d.general_rotation[slot] : nullptr;
+    const bool ball = j.kind >= JointKind::ball_first;
+    DirectionScratch* dir = j.slot >= 0 && j.kind != JointKind::general_hinge && !ball ? &d.direction[slot] : nullptr;
     joints::visit_spatial(j, b.c, b.s, E, dir, ball ? &d.ball[slot] : nullptr, f);
   }
   WHIP_INLINE static const Inertia& body_inertia(const Model& m, int i) { return m.body_sym[i]; }

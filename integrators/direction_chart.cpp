@@ -2,26 +2,28 @@
 
 #include <cmath>
 
+#include "core/joint_configuration.hpp"
+
 namespace whip {
 
 DirectionChart::DirectionChart(const Model& model, double max_angle)
     : tan2_max_(std::tan(0.5 * max_angle) * std::tan(0.5 * max_angle)) {
-  for (int i = 0; i < model.nv; ++i) {
-    const Joint& j = model.joint[i];
-    if (j.kind == joint_kind::direction_first || j.kind == joint_kind::ball_first) {
+  joints::visit_joint_rules(model, [&](auto rules, const Joint& j, int i) {
+    using Rules = decltype(rules);
+    if constexpr (Rules::vector) {  // an angle: its own chart coordinate
+      hinge_body_.push_back(i);
+      hinge_iq_.push_back(j.iq);
+      hinge_iy_.push_back(size_++);
+    } else {  // a rotation: 3 Gibbs coordinates
       Node n;
-      n.ball = j.kind == joint_kind::ball_first;
+      n.body_rate = &Rules::body_rate;
       n.body = i;
       n.iq = j.iq;
       n.iy = size_;
       nodes_.push_back(n);
       size_ += 3;
-    } else if (j.nq == 1) {
-      hinge_body_.push_back(i);
-      hinge_iq_.push_back(j.iq);
-      hinge_iy_.push_back(size_++);
     }
-  }
+  });
 }
 
 Vec4 DirectionChart::rotation(const Node& n, const double* y) const {
@@ -62,7 +64,7 @@ void DirectionChart::chart_rate(const double* y, const double* qd, double* ydot)
   for (std::size_t h = 0; h < hinge_body_.size(); ++h) ydot[hinge_iy_[h]] = qd[hinge_body_[h]];
   for (const Node& n : nodes_) {
     const Eigen::Map<const Vec3> p(y + n.iy);
-    const Vec3 w = n.ball ? Vec3(qd[n.body], qd[n.body + 1], qd[n.body + 2]) : Vec3(qd[n.body], -qd[n.body + 1], 0.0);
+    const Vec3 w = n.body_rate(qd + n.body);
     Eigen::Map<Vec3>(ydot + n.iy) = 0.5 * (w + p.cross(w) + p * p.dot(w));
   }
 }

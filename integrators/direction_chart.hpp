@@ -43,7 +43,7 @@ class DirectionChart {
  private:
   struct Node {
     int body = 0, iq = 0, iy = 0;  // first body (its rates at body, body + 1), Q at iq, p at iy
-    bool ball = false;             // a ball joint: the rates (u1, u2, u3) at body .. body + 2
+    Vec3 (*body_rate)(const double* qd) = nullptr;  // its rates -> the body angular velocity (the joint's rules)
     Vec4 centre = Vec4(1.0, 0.0, 0.0, 0.0);
   };
   Vec4 rotation(const Node& n, const double* y) const;

@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 
 #include "dynamics/crba.hpp"
+#include "dynamics/configuration.hpp"
 #include "dynamics/rnea.hpp"
 #include "integrators/lagrangian.hpp"
 
@@ -14,12 +15,11 @@ namespace whip {
 
 Symplectic::Symplectic(System system, double h)
     : FixedStepIntegrator(std::move(system), h), ldlt_(system_.nv()), ldlt_mass_(system_.nv()) {
-  if (model().has_rotations())
+  if (!vector_configuration(model()))
     throw InputError(fmt::format(
-        "integrator symplectic: the model has {} direction node(s) and {} ball joint(s), whose configuration (a unit "
-        "quaternion, nq = 4) is no vector of angles; the variational scheme needs nq = nv: expected "
-        "semi-implicit-euler, rk4 or cvode",
-        model().direction_nodes, model().ball_joints));
+        "integrator symplectic: the model has {}, whose configuration is no vector of angles; the variational "
+        "scheme needs nq = nv: expected semi-implicit-euler, rk4 or cvode",
+        joint_kinds_text(model())));
   const Eigen::VectorXd z = Eigen::VectorXd::Zero(system_.nv());
   p_ = delta_ = d1_ = d2_ = qm_ = v_ = pm_ = dT_ = F_ = R_ = dx_ = cq_ = cp_ = z;
   J_ = Eigen::MatrixXd::Zero(system_.nv(), system_.nv());

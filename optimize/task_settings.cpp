@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "core/io/mjcf.hpp"
+#include "core/joint_configuration.hpp"
 #include "optimize/batch_search.hpp"
 
 namespace whip {
@@ -19,7 +20,7 @@ std::string matrix_text(const Eigen::MatrixXd& m) {
 }  // namespace
 
 std::string model_settings_text(const Model& model) {
-  if (model.direction_nodes == 0) {
+  if (mjcf_exportable(model)) {
     MjcfOptions o;
     o.visual_geoms = false;
     return write_mjcf(model, o);
@@ -29,8 +30,7 @@ std::string model_settings_text(const Model& model) {
   std::string s = "model tree\n";
   for (int i = 0; i < model.nv; ++i) {
     const Inertia& I = model.inertia[i];
-    const char* types[] = {"hinge", "direction_first", "direction_second", "ball_first", "ball_second", "ball_third"};
-    const char* type = types[static_cast<int>(model.joint_type[i])];
+    const char* type = joints::tree_name(model.joint_type[i]);
     s += fmt::format("body '{}' {} parent {} origin {} axis {} mass {:.17g} com {} inertia {} {} k {:.17g} b {:.17g}\n",
                      model.joint_names[i], type, model.parent[i], v3(model.joint_origin[i]), v3(model.axis[i]), I.mass,
                      v3(I.com), v3(I.inertia_com.diagonal()),

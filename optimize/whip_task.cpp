@@ -9,10 +9,10 @@
 
 #include <fmt/format.h>
 
-#include "core/direction_node.hpp"
 #include "core/error.hpp"
 #include "dynamics/configuration.hpp"
 #include "dynamics/kinematics.hpp"
+#include "dynamics/node_posture.hpp"
 #include "optimize/authors_data.hpp"
 #include "optimize/closest_approach.hpp"
 #include "optimize/hit.hpp"
@@ -134,10 +134,10 @@ WhipTask::WhipTask(const Model& model, TaskKind kind, TaskOptions options)
                                  "rotation is one minimum-jerk turn between phi_i and phi_f)",
                                  to_string(options_.movement)));
   if (options_.accuracy == TaskAccuracy::converged) {
-    if (model.direction_nodes > 0)
-      throw InputError("the converged task needs hinge nodes: the model has direction nodes (expected hinge2 nodes)");
-    if (model.ball_joints > 0)
-      throw InputError("the converged task needs hinges: the model has a ball shoulder (expected the angle shoulder)");
+    if (!vector_configuration(model))
+      throw InputError(fmt::format("the converged task needs hinges: the model has {} (expected hinge2 nodes and the "
+                                   "angle shoulder)",
+                                   joint_kinds_text(model)));
     options_.integrator = converged_integrator(model, options_.integrator);
   }
   if (options_.measures_hit()) validate(options_.hit);
@@ -166,24 +166,9 @@ bool WhipTask::try_initial_state(const Eigen::VectorXd& phi_i, Eigen::VectorXd& 
     q0[hq] = -phi_i.sum();  // handle link straight down in the world
     return true;
   }
-  // Hand rotation R; the node pair's link direction is R Rx(a) R_{-y}(b) (0,0,-1)
-  // = R (sin b, cos b sin a, -cos b cos a). Solve it equal to (0, 0, -1).
+  // Hand rotation R: the handle's link, R d in the world, straight down.
   const Mat3 R = arm_end_rotation(m, phi_i);
-  const Vec3 d = R.transpose() * Vec3(0.0, 0.0, -1.0);
-  if (m.summary.direction_nodes) {  // the handle turns to that direction; every later node continues it (Q = 1)
-    q0.segment<4>(m.joint[handle].iq) = direction_quaternion(d);
-    return true;
-  }
-  const double cos_b = std::hypot(d.y(), d.z());
-  if (cos_b < 1e-9) {
-    why = fmt::format("phi_i puts the straight-down handle at the two-hinge singularity (beta = {:+.6f}): "
-                      "expected an initial posture away from it",
-                      std::asin(std::clamp(d.x(), -1.0, 1.0)));
-    return false;
-  }
-  q0[hq] = std::atan2(d.y(), -d.z());
-  q0[hq + 1] = std::atan2(d.x(), cos_b);  // beta in (-pi/2, pi/2)
-  return true;
+  return aim_handle(m, q0, R.transpose() * Vec3(0.0, 0.0, -1.0), why);
 }
 
 ImpedanceController WhipTask::controller(const Eigen::VectorXd& params) const {

@@ -1,4 +1,6 @@
 find_package(Catch2 2.13 REQUIRED)
+# The tests may include any folder (the layers' own targets see only theirs: cmake/WhipLayers.cmake).
+include_directories(${PROJECT_SOURCE_DIR})
 include(Catch)
 
 file(GLOB WHIP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
@@ -261,3 +263,16 @@ foreach(_target ${WHIP_FUZZ_TARGETS})
   add_test(NAME fuzz_corpus_replay_${_target}
            COMMAND whip_fuzz_replay_${_target} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${_corpus_${_target}})
 endforeach()
+
+# The layers are build rules (issue 32): a file of dynamics/ that includes an optimize/ header does not compile
+# against the dynamics target's include folder (layer_violation, WILL_FAIL); the same file without that include
+# compiles (layer_allowed), so the failure is the include. Neither links a project target: building them never
+# rebuilds the libraries under test.
+foreach(_probe violation allowed)
+  add_library(whip_layer_${_probe} OBJECT EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_DIR}/layout/upward_include.cpp)
+  set_target_properties(whip_layer_${_probe} PROPERTIES INCLUDE_DIRECTORIES ${PROJECT_BINARY_DIR}/layers/dynamics)
+  target_link_libraries(whip_layer_${_probe} PRIVATE Eigen3::Eigen)
+  add_test(NAME layer_${_probe} COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target whip_layer_${_probe})
+endforeach()
+target_compile_definitions(whip_layer_allowed PRIVATE WHIP_LAYER_ALLOWED=1)
+set_tests_properties(layer_violation PROPERTIES WILL_FAIL TRUE)

@@ -63,11 +63,11 @@ TEST_CASE("A changed tree is rebuilt with fresh derived constants", "[model]") {
   b.set_axis(2, tilted);
   const Model changed = b.build();
   REQUIRE(changed.axis[2] == tilted);
-  REQUIRE(changed.joint[2].kind == joint_kind::general_hinge);
+  REQUIRE(changed.joint[2].kind == JointKind::general_hinge);
   REQUIRE(changed.joint[2].axis == tilted);
   REQUIRE(changed.general_joints == 1);
   REQUIRE_FALSE(changed.axis_aligned);
-  REQUIRE(model.joint[2].kind != joint_kind::general_hinge);  // the original is untouched
+  REQUIRE(model.joint[2].kind != JointKind::general_hinge);  // the original is untouched
   // Its Data is sized by the new kinds, and the dynamics differ.
   Data d0(model), d1(changed);
   REQUIRE(d0.general_rotation.empty());

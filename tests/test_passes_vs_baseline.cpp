@@ -82,9 +82,9 @@ TEST_CASE("The models cover every representation and joint kind", "[passes]") {
   REQUIRE(axis_only == 4);
   REQUIRE(with_general == 1);
   const Model& g = models.back().model;
-  REQUIRE(g.joint[1].kind == joint_kind::general_hinge);
+  REQUIRE(g.joint[1].kind == JointKind::general_hinge);
   for (int i = 0; i < g.nv; ++i)
-    if (i != 1) REQUIRE(g.joint[i].kind != joint_kind::general_hinge);  // the others keep their fast kinds
+    if (i != 1) REQUIRE(g.joint[i].kind != JointKind::general_hinge);  // the others keep their fast kinds
 }
 
 TEST_CASE("ABA, RNEA, CRBA and the momentum pass match the 6-D baseline", "[passes][aba][rnea][crba]") {

@@ -78,7 +78,7 @@ void run_info(const InfoOptions& o) {
   row("nodes", fmt::format("{}", s.whip_nodes));
   row("whip", fmt::format("{} ({} DOF per node)", s.spatial_whip ? "spatial" : "planar", s.spatial_whip ? 2 : 1));
   if (s.spatial_whip)
-    row("node joint", s.direction_nodes ? "direction (unit quaternion, nq = 4 and nv = 2 per node)"
+    row("node joint", w.node_joint == NodeJoint::direction ? "direction (unit quaternion, nq = 4 and nv = 2 per node)"
                                         : "hinge2 ((1,0,0) then (0,-1,0))");
   row("node radius", fmt::format("{:.6g} m", s.node_radius));
   row("node length", per_node_text(w.length, "m"));

@@ -6,7 +6,7 @@
 #include <fmt/ranges.h>
 
 #include "apps/cli/list_parse.hpp"
-#include "core/direction_node.hpp"
+#include "dynamics/node_posture.hpp"
 #include "core/error.hpp"
 #include "core/size_budget.hpp"
 #include "dynamics/configuration.hpp"
@@ -24,10 +24,7 @@ Eigen::VectorXd initial_angles(const SimulateOptions& o, const Model& model) {
     throw InputError(fmt::format("--angle {}: expected a finite angle |A| <= {:g} rad", *o.angle, max_state_value));
   if (model.summary.arm_dof > 0)
     throw InputError("--angle with an arm: expected --q LIST (the arm's and whip's joint angles)");
-  if (model.summary.direction_nodes)  // node 1 turned by A towards +x: by A about -y
-    q.segment<4>(model.joint[0].iq) = direction_quaternion(Vec3(std::sin(*o.angle), 0.0, -std::cos(*o.angle)));
-  else
-    q[model.summary.spatial_whip ? 1 : 0] = *o.angle;  // node 1's (0, -1, 0) hinge
+  turn_first_node(model, q, *o.angle);  // node 1 turned by A towards +x
   return q;
 }
 

@@ -62,11 +62,11 @@ MjWhip::MjWhip(const Model& model, const MjcfOptions& options, bool exact_inerti
   for (int i = 0; i < model.nv; ++i) {
     const Joint& jt = model.joint[static_cast<std::size_t>(i)];
     const int j = id_of(m, mjOBJ_JOINT, mjcf_joint_name(model, i));
-    const bool ball = jt.kind >= joint_kind::ball_first;
+    const bool ball = jt.kind >= JointKind::ball_first;
     if (m->jnt_type[j] != (ball ? mjJNT_BALL : mjJNT_HINGE))
       throw std::runtime_error(fmt::format("MuJoCo joint '{}' is not a {}", mjcf_joint_name(model, i),
                                            ball ? "ball" : "hinge"));
-    const int part = ball ? jt.kind - joint_kind::ball_first : 0;  // body rate x, y, z of a ball joint
+    const int part = ball ? static_cast<int>(jt.kind) - static_cast<int>(JointKind::ball_first) : 0;  // body rate x, y, z of a ball joint
     dof_.push_back(m->jnt_dofadr[j] + part);
     for (int k = 0; k < jt.nq; ++k) qpos_[static_cast<std::size_t>(jt.iq + k)] = m->jnt_qposadr[j] + k;
   }

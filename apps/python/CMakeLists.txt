@@ -42,6 +42,7 @@ file(GLOB WHIP_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cp
 pybind11_add_module(whip_python ${WHIP_PYTHON_SOURCES})
 set_target_properties(whip_python PROPERTIES OUTPUT_NAME _whip LIBRARY_OUTPUT_DIRECTORY ${WHIP_PYTHON_PACKAGE})
 target_link_libraries(whip_python PRIVATE whip::studies fmt::fmt)
+whip_layer_includes(whip_python python FOLDERS ${WHIP_FOLDERS_studies} apps/python)
 whip_set_warnings(whip_python)
 # The package's Python files, copied beside the extension (a configure re-runs when one changes).
 file(GLOB WHIP_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/whip/*.py)

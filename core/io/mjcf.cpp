@@ -9,6 +9,7 @@
 #include <tinyxml2.h>
 
 #include "core/error.hpp"
+#include "core/joint_configuration.hpp"
 
 namespace whip {
 namespace {
@@ -79,11 +80,11 @@ class Writer {
     const int last = mb.body();
     line(depth, fmt::format("<body name=\"{}\" pos=\"{}\">", mb.name, vec(m_.joint_origin[mb.joints.front()])));
     for (int j : mb.joints) {
-      const std::uint8_t kind = m_.joint[static_cast<std::size_t>(j)].kind;
-      if (kind == joint_kind::ball_first)  // one MJCF ball joint: qpos (w, x, y, z), qvel the body rates (x, y, z)
+      const JointKind kind = m_.joint[static_cast<std::size_t>(j)].kind;
+      if (kind == JointKind::ball_first)  // one MJCF ball joint: qpos (w, x, y, z), qvel the body rates (x, y, z)
         line(depth + 1, fmt::format("<joint name=\"{}\" type=\"ball\" damping=\"{}\"/>", mjcf_joint_name(m_, j),
                                     num(m_.damping[j])));
-      if (kind == joint_kind::ball_first || kind == joint_kind::ball_second || kind == joint_kind::ball_third)
+      if (kind == JointKind::ball_first || kind == JointKind::ball_second || kind == JointKind::ball_third)
         continue;
       line(depth + 1, fmt::format("<joint name=\"{}\" axis=\"{}\" stiffness=\"{}\" damping=\"{}\"/>",
                                   mjcf_joint_name(m_, j), vec(m_.axis[j]), num(m_.stiffness[j]), num(m_.damping[j])));
@@ -141,13 +142,19 @@ class Writer {
 // which has three, is exported as MJCF's ball): such models are not exported,
 // so neither the MJCF export nor the MuJoCo bridge takes them.
 void check_exportable(const Model& model) {
-  if (model.direction_nodes > 0)
+  if (!mjcf_exportable(model))
     throw InputError(fmt::format("the model has {} direction node(s) (node joint direction), which MJCF has no joint "
                                  "for: expected a model of hinges (node joint hinge2) for MJCF and MuJoCo",
                                  model.direction_nodes));
 }
 
 }  // namespace
+
+bool mjcf_exportable(const Model& model) {
+  bool exportable = true;
+  joints::visit_joint_rules(model, [&](auto rules, const Joint&, int) { exportable = exportable && rules.mjcf; });
+  return exportable;
+}
 
 void MjcfOptions::validate() const {
   if (!std::isfinite(timestep) || timestep <= 0.0)
@@ -157,8 +164,8 @@ void MjcfOptions::validate() const {
 
 std::string mjcf_joint_name(const Model& model, int joint) {
   std::string name = model.joint_names[static_cast<std::size_t>(joint)];
-  const std::uint8_t kind = model.joint[static_cast<std::size_t>(joint)].kind;
-  const bool ball = kind == joint_kind::ball_first || kind == joint_kind::ball_second || kind == joint_kind::ball_third;
+  const JointKind kind = model.joint[static_cast<std::size_t>(joint)].kind;
+  const bool ball = kind == JointKind::ball_first || kind == JointKind::ball_second || kind == JointKind::ball_third;
   if (ball && name.size() > 2) name.resize(name.size() - 2);  // "<name> x|y|z": the ball joint is "<name>"
   for (char& c : name)
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') c = '_';

@@ -39,6 +39,9 @@ std::vector<MjcfBody> mjcf_bodies(const Model& model);
 // The joint's MJCF name: its name with every character but [A-Za-z0-9_] as '_'.
 // A ball joint's three parts ("<name> x", "… y", "… z") share one MJCF ball joint, "<name>".
 std::string mjcf_joint_name(const Model& model, int joint);
+
+// True when every joint has an MJCF form (core/joint_configuration.hpp: a direction node has none).
+bool mjcf_exportable(const Model& model);
 // Whether principal inertia k of `body` is written as the placeholder.
 bool mjcf_inertia_is_placeholder(const Model& model, int body, int k);
 
