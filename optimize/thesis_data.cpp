@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "optimize/result_json.hpp"
 
 namespace whip {
 
@@ -24,16 +25,7 @@ std::string thesis_data(const std::string& name) {
 std::vector<ThesisOptimum> thesis_optima() {
   std::vector<ThesisOptimum> out;
   const nlohmann::json doc = nlohmann::json::parse(thesis_data("optima"));
-  for (const auto& j : doc.at("optima")) {
-    ThesisOptimum o;
-    o.task = j.at("task").get<std::string>();
-    o.whip = j.at("whip").get<std::string>();
-    o.target = j.at("target").get<int>();
-    o.table = j.at("table").get<std::string>();
-    o.params = j.at("params").get<std::vector<double>>();
-    o.L_star = j.at("L_star").get<double>();
-    out.push_back(o);
-  }
+  for (const auto& j : doc.at("optima")) out.push_back(thesis_optimum_from_json(j));
   return out;
 }
 

@@ -57,7 +57,7 @@ expect 0 "optimize run 3" -- "$whip" optimize --task planar --evals 3 --quiet --
 ha=$(hash_of "$dir/a"); hb=$(hash_of "$dir/b"); hc=$(hash_of "$dir/c")
 [ -n "$ha" ] && [ "$ha" = "$hb" ] || fail "equal settings, hashes '$ha' and '$hb'"
 [ "$ha" != "$hc" ] || fail "--damping 0.01 kept the hash $ha"
-head -n 1 "$dir/a/evaluations.csv" | grep -q "^# whip [0-9][^ ]* [^ ]* settings=$ha\$" ||
+head -n 1 "$dir/a/evaluations.csv" | grep -q "^# whip [0-9][^ ]* [^ ]* schema_version=1 settings=$ha\$" ||
   fail "evaluations.csv provenance line: $(head -n 1 "$dir/a/evaluations.csv")"
 
 if [ "$mujoco" = mujoco ]; then

@@ -87,12 +87,12 @@ void run_animate(const AnimateOptions& o) {
   if (o.steady) args.emplace_back("--steady");
   run_plot_script("animate.py", args, {o.out, o.frame});
   if (o.json)
-    fmt::print("{}\n", nlohmann::json{{"out", o.out},
+    print_json(nlohmann::json{{"out", o.out},
                                       {"frame", o.frame.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.frame)},
                                       {"slow", o.slow},
                                       {"steady", o.steady},
                                       {"fps", o.fps}}
-                           .dump());
+                           );
   else
     fmt::print("{}{}\n", o.out, o.frame.empty() ? "" : fmt::format(" and {}", o.frame));
 }

@@ -98,10 +98,10 @@ void run_bench(const BenchOptions& o) {
   progress.update(++done, "converged task timed");
   progress.finish();
   if (o.json) {
-    fmt::print("{}\n", nlohmann::json{{"machine", cpu_model()}, {"build", build_summary()}, {"repeats", o.repeats},
+    print_json(nlohmann::json{{"machine", cpu_model()}, {"build", build_summary()}, {"repeats", o.repeats},
                                       {"steps", o.steps}, {"controlled_step", steps}, {"aba", aba},
                                       {"accuracy_cost", accuracy}}
-                           .dump());
+                           );
     return;
   }
   fmt::print("machine: {}\nbuild:   {}\n\n", cpu_model(), build_summary());

@@ -110,7 +110,7 @@ void run_decay_fit(const DecayFitCliOptions& o) {
   if (o.json) {
     nlohmann::json out = j;
     if (o.plot) out["plot"] = plot_decay(*o.plot, j, d.result);
-    fmt::print("{}\n", out.dump());
+    print_json(out);
   } else {
     print_text(s.model.description, s.integrator, d);
     if (o.plot) fmt::print("plot: {}\n", plot_decay(*o.plot, j, d.result));

@@ -42,7 +42,7 @@ void print_run(const studies::EnergyRun& s) {
              s.ok ? "" : "  " + s.message);
 }
 
-void print_json(const studies::EnergyStudyResult& r) {
+void print_energy_json(const studies::EnergyStudyResult& r) {
   nlohmann::json j = {{"method", studies::to_string(r.method)},
                       {"integrator", to_string(r.integrator.kind)},
                       {"dt", r.integrator.dt},
@@ -59,7 +59,7 @@ void print_json(const studies::EnergyStudyResult& r) {
     if (!s.message.empty()) run["message"] = s.message;
     j["runs"].push_back(run);
   }
-  fmt::print("{}\n", j.dump());
+  print_json(j);
 }
 
 void run_energy(EnergyOptions o) {
@@ -101,7 +101,7 @@ void run_energy(EnergyOptions o) {
     });
   });
   progress.finish();
-  if (o.json) print_json(r);
+  if (o.json) print_energy_json(r);
   if (!r.all_ok()) throw NumericalError("a run diverged (see its message above)");
 }
 

@@ -4,7 +4,6 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include "apps/cli/commands.hpp"
@@ -15,6 +14,7 @@
 #include "apps/cli/task_options.hpp"
 #include "core/error.hpp"
 #include "core/io/provenance.hpp"
+#include "optimize/result_json.hpp"
 #include "optimize/task_settings.hpp"
 
 namespace whip::cli {
@@ -31,44 +31,17 @@ struct EvaluateOptions {
   bool quiet = false;
 };
 
-// The hit objective's measure (optimize/hit.hpp), when evaluated.
-void add_hit_json(const WhipTask& task, const TaskEvaluation& e, nlohmann::json& j) {
-  if (!e.hit_measured) return;
-  j["hit"] = e.hit;
-  j["hit_distance"] = e.hit_distance;
-  j["t_hit_distance"] = e.t_hit_distance;
-  j["hit_node"] = e.hit_node;
-  j["hit_criterion"] = {{"nodes", task.options().hit.nodes}, {"radius", task.options().hit.radius}};
-}
-
-void print_json(const WhipTask& task, const TaskParams& tp, const studies::TaskRun& run) {
-  const TaskEvaluation& e = run.evaluation;
-  const Vec3& target = task.options().target;
-  const Eigen::VectorXd& params = tp.params;
-  nlohmann::json j = {{"L_star", e.L_star},
-                      {"t_star", e.t_star},
-                      {"L_star_continuous", e.L_star_continuous},
-                      {"t_star_continuous", e.t_star_continuous},
-                      {"movement", to_string(task.space().family)},
-                      {"names", task.parameter_names()},
-                      {"tip_at_min", {e.tip_at_min.x(), e.tip_at_min.y(), e.tip_at_min.z()}},
-                      {"target", {target.x(), target.y(), target.z()}},
-                      {"params", std::vector<double>(params.data(), params.data() + params.size())},
-                      {"task", to_string(task.kind())},
-                      {"integrator", to_string(task.options().integrator.kind)},
-                      {"dt", task.options().integrator.dt},
-                      {"accuracy", to_string(task.options().accuracy)},
-                      {"steps", e.steps},
-                      {"wall_s", run.wall_s},
-                      {"objective", to_string(task.options().objective)},
-                      {"tip_speed_max", e.tip_speed_max},
-                      {"t_tip_speed_max", e.t_tip_speed_max},
-                      {"time_convention", "the state after step k has time k*dt"}};
+// The evaluation (optimize/result_json.hpp) with the settings it ran under.
+void print_evaluation_json(const WhipTask& task, const TaskParams& tp, const studies::TaskRun& run) {
+  nlohmann::json j = to_json(run.evaluation);
+  j.update(task_context_json(task));
+  j.update(movement_json(tp.params, task.parameter_names()));
+  j["wall_s"] = run.wall_s;
+  j["time_convention"] = "the state after step k has time k*dt";
   if (tp.thesis_L_star) j["thesis_L_star"] = *tp.thesis_L_star;
   if (tp.source == "authors") j["params_source"] = "authors";
-  add_hit_json(task, e, j);
   j["provenance"] = to_json(make_provenance(task_settings_text(task)));
-  fmt::print("{}\n", j.dump());
+  print_json(j);
 }
 
 void print_text(const ResolvedTask& r, const studies::TaskRun& run, const TaskParams& tp, int target_index) {
@@ -112,7 +85,7 @@ void run_evaluate(EvaluateOptions o) {
   const TaskEvaluation& e = run.evaluation;
   if (!e.ok) throw NumericalError(fmt::format("evaluation failed: {}", e.message), e.failure_time, {}, e.cause);
   if (o.json)
-    print_json(task, tp, run);
+    print_evaluation_json(task, tp, run);
   else
     print_text(r, run, tp, o.task.target_index);
 }

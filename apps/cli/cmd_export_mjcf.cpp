@@ -59,7 +59,7 @@ void run_export(const ExportOptions& o) {
                         {"out", o.out.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.out)},
                         {"bytes", xml.size()}};
     if (o.out.empty()) j["xml"] = xml;
-    fmt::print("{}\n", j.dump());
+    print_json(j);
   } else if (o.out.empty()) {
     fmt::print("{}", xml);
   }

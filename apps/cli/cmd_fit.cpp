@@ -100,9 +100,9 @@ void run_fit(const FitOptions& o) {
   if (o.json && sweep) {
     nlohmann::json arr = nlohmann::json::array();
     for (const studies::Identification& i : results) arr.push_back(result_json(i.nodes, i.fit));
-    fmt::print("{}\n", nlohmann::json{{"sweep", arr}}.dump());
+    print_json(nlohmann::json{{"sweep", arr}});
   } else if (o.json) {
-    fmt::print("{}\n", result_json(results[0].nodes, results[0].fit).dump());
+    print_json(result_json(results[0].nodes, results[0].fit));
   } else {
     print_text(results, sweep);
   }

@@ -47,7 +47,7 @@ void run_forward(const ForwardOptions& o) {
     nlohmann::json j = {{"dof", model.nv},
                         {"joints", model.joint_names},
                         {"qdd", std::vector<double>(data.qdd.data(), data.qdd.data() + model.nv)}};
-    fmt::print("{}\n", j.dump());
+    print_json(j);
     return;
   }
   fmt::print("{:>5}  {:<14}{:>16}\n", "joint", "name", "qdd [rad/s^2]");

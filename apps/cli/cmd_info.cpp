@@ -66,7 +66,7 @@ void run_info(const InfoOptions& o) {
         {"joints", model.joint_names},
         {"model", {{"description", config.description}, {"whip", whip_json}, {"arm", to_string(config.arm)}}}};
     if (s.ball_shoulder) j["shoulder"] = "ball";  // angle shoulders keep the recorded keys
-    fmt::print("{}\n", j.dump(2));
+    print_json(j, 2);
     return;
   }
   const auto row = [](const char* key, const std::string& value) { fmt::print("{:<13}{}\n", key, value); };

@@ -47,7 +47,7 @@ void run_landscape(LandscapeCliOptions o) {
   }
   if (o.stats_only) {
     if (slice) throw InputError("--stats-only with --around: expected --from or --ranges (a slice has no statistics)");
-    if (o.json) fmt::print("{}\n", out.dump());
+    if (o.json) print_json(out);
     return;
   }
   out["grid"] = grid_json(movement_space(kind, s.task.movement, arm_dof(s.task.model.arm)).names, grid, o.step, slice, o.json);
@@ -75,7 +75,7 @@ void run_landscape(LandscapeCliOptions o) {
   }
   out["threads"] = r.threads;
   out["csv"] = o.out.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.out);
-  if (o.json) fmt::print("{}\n", out.dump());
+  if (o.json) print_json(out);
   else if (!o.out.empty()) fmt::print("grid written to {}\n", o.out);
 }
 

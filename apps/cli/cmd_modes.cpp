@@ -118,7 +118,7 @@ void run_modes(const ModesOptions& o) {
     nlohmann::json j = listed ? nlohmann::json{{"runs", results}} : results[own];
     if (!listed) j.erase("damping");
     if (o.plot) j["plot"] = plot_modes(*o.plot, config, results);
-    fmt::print("{}\n", j.dump());
+    print_json(j);
     return;
   }
   for (std::size_t i = listed ? 0 : own; i < runs.size(); ++i) {

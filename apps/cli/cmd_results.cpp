@@ -21,6 +21,7 @@
 #include "apps/cli/output_flags.hpp"
 #include "apps/studies/results_table.hpp"
 #include "core/error.hpp"
+#include "optimize/result_json.hpp"
 
 namespace whip::cli {
 namespace {
@@ -55,26 +56,27 @@ void print_row(const studies::ResultsRow& r) {
 
 nlohmann::json number_or_null(double x) { return std::isnan(x) ? nlohmann::json(nullptr) : nlohmann::json(x); }
 
+// The rerun's evaluation (optimize/result_json.hpp) beside the stored entry's values.
 nlohmann::json row_json(const studies::ResultsRow& r) {
-  return {{"task", r.known.task},
-          {"whip", r.known.whip},
-          {"target", r.known.target},
-          {"movement", r.known.movement},
-          {"L_star", r.rerun.L_star},
-          {"L_star_stored", r.known.L_star},
-          {"L_star_continuous", r.rerun.L_star_continuous},
-          {"L_star_half_step", r.half_done ? nlohmann::json(r.half.L_star) : nlohmann::json(nullptr)},
-          {"thesis", r.thesis},
-          {"L_star_cvode", number_or_null(r.known.L_star_cvode)},
-          {"L_star_converged", number_or_null(r.known.L_star_converged)},
-          {"L_star_r001", number_or_null(r.known.L_star_r001)},
-          {"L_star_r002", number_or_null(r.known.L_star_r002)},
-          {"L_star_mujoco_contacts", number_or_null(r.known.L_star_mujoco_contacts)},
-          {"converged", r.known.converged},
-          {"cvode_miss", r.cvode_miss},
-          {"floor", r.floor},
-          {"evaluations", r.known.evaluations},
-          {"method", r.known.method}};
+  nlohmann::json j = to_json(r.rerun);
+  j.update({{"task", r.known.task},
+            {"whip", r.known.whip},
+            {"target", r.known.target},
+            {"movement", r.known.movement},
+            {"L_star_stored", r.known.L_star},
+            {"L_star_half_step", r.half_done ? nlohmann::json(r.half.L_star) : nlohmann::json(nullptr)},
+            {"thesis", r.thesis},
+            {"L_star_cvode", number_or_null(r.known.L_star_cvode)},
+            {"L_star_converged", number_or_null(r.known.L_star_converged)},
+            {"L_star_r001", number_or_null(r.known.L_star_r001)},
+            {"L_star_r002", number_or_null(r.known.L_star_r002)},
+            {"L_star_mujoco_contacts", number_or_null(r.known.L_star_mujoco_contacts)},
+            {"converged", r.known.converged},
+            {"cvode_miss", r.cvode_miss},
+            {"floor", r.floor},
+            {"evaluations", r.known.evaluations},
+            {"method", r.known.method}});
+  return j;
 }
 
 void run_results(const ResultsOptions& o) {
@@ -84,7 +86,7 @@ void run_results(const ResultsOptions& o) {
   if (o.json) {
     nlohmann::json j = nlohmann::json::array();
     for (const auto& r : table.rows) j.push_back(row_json(r));
-    fmt::print("{}\n", nlohmann::json{{"results", j}, {"mismatches", table.mismatches}}.dump());
+    print_json(nlohmann::json{{"results", j}, {"mismatches", table.mismatches}});
   } else {
     for (const auto& r : table.rows) print_row(r);
     fmt::print("\n{}", tables);

@@ -76,7 +76,7 @@ void run_sensitivity_command(SensitivityCliOptions o) {
   studies::write_sensitivity_csv(csv, task, res);
   if (!figure.empty()) run_plot_script("plot_sensitivity.py", {csv, "--out", figure}, {figure});
   if (o.json)
-    fmt::print("{}\n", sensitivity_json(res, csv, figure).dump());
+    print_json(sensitivity_json(res, csv, figure));
   else
     print_sensitivity_text(task, res, csv, figure);
 }

@@ -78,7 +78,7 @@ void run_simulate(const SimulateOptions& o) {
     if (any) j["tip_end"] = {tr.samples(tr.rows - 1, tr.col_tip()), tr.samples(tr.rows - 1, tr.col_tip() + 1),
                              tr.samples(tr.rows - 1, tr.col_tip() + 2)};
     if (!r.ok()) j.update({{"message", r.failure->message}, {"cause", cause}, {"failure_time", r.failure->time}});
-    fmt::print("{}\n", j.dump());
+    print_json(j);
   } else if (r.ok()) {
     fmt::print("{} samples to t = {:.6g} s with {} ({} steps, {} evaluations, {:.3f} s)\n", tr.rows,
                tr.t(tr.rows - 1), to_string(io.kind), r.stats.steps, r.stats.evaluations, r.wall_s);

@@ -77,7 +77,7 @@ void run_spectrum(const SpectrumCliOptions& o) {
 
   if (o.json) {
     if (o.plot) j["plot"] = plot_spectrum(*o.plot, j, runs);
-    fmt::print("{}\n", j.dump());
+    print_json(j);
     return;
   }
   fmt::print("{}: q{} after eq. 4.1 (A, t0, w) = ({:g}, {:g}, {:g}), {} with h = {:g} s, {:g} s at {:g} Hz\n",

@@ -44,7 +44,7 @@ void print(const studies::SweepSummary& s, const studies::SweepSpec& spec, const
   if (json) {
     nlohmann::json j = s.to_json(spec.parameters);
     j["out"] = dir;
-    fmt::print("{}\n", j.dump());
+    print_json(j);
     return;
   }
   fmt::print("{} points ({} skipped, with records before this run): {} ok, {} failed; {:.1f} s of point time\n",

@@ -14,6 +14,7 @@
 #include "apps/cli/output_flags.hpp"
 #include "apps/cli/task_options.hpp"
 #include "apps/studies/wrist_study.hpp"
+#include "optimize/result_json.hpp"
 #include "optimize/thesis_data.hpp"
 
 namespace whip::cli {
@@ -34,13 +35,14 @@ void run_share(const WristOptions& o) {
   const ResolvedTask r = resolve_task(o.task);
   const Eigen::VectorXd p = parse_vector(o.params, "--params", r.task->parameter_count(), "the movement's parameters");
   const studies::HandSpeedShare s = studies::hand_speed_share(*r.task, p);
-  const nlohmann::json j = {{"L_star", s.evaluation.L_star}, {"t_star", s.evaluation.t_star},
-                            {"hand_speed", s.hand_speed},    {"share", s.share},
-                            {"joint_speed", s.joint_speed},
-                            {"q_arm", std::vector<double>(s.q_arm.data(), s.q_arm.data() + s.q_arm.size())},
-                            {"qd_arm", std::vector<double>(s.qd_arm.data(), s.qd_arm.data() + s.qd_arm.size())}};
+  nlohmann::json j = minimum_json(s.evaluation.L_star, s.evaluation.t_star);
+  j.update({{"hand_speed", s.hand_speed},
+            {"share", s.share},
+            {"joint_speed", s.joint_speed},
+            {"q_arm", std::vector<double>(s.q_arm.data(), s.q_arm.data() + s.q_arm.size())},
+            {"qd_arm", std::vector<double>(s.qd_arm.data(), s.qd_arm.data() + s.qd_arm.size())}});
   if (o.json) {
-    fmt::print("{}\n", j.dump());
+    print_json(j);
     return;
   }
   fmt::print("L* = {:.6f} m at t* = {:.4f} s; handle speed {:.4f} m/s\n", s.evaluation.L_star, s.evaluation.t_star,
@@ -69,12 +71,14 @@ void run_locked(const WristOptions& o) {
     if (!(k >= 0.0)) throw InputError(fmt::format("--wrist-stiffnesses item {}: expected a stiffness >= 0", k));
   const studies::LockedWrist r = studies::locked_wrist(base, preset, arm, ks, p);
   nlohmann::json rows = nlohmann::json::array();
-  for (const auto& row : r.rows)
-    rows.push_back({{"k_wrist", row.stiffness}, {"L_star", row.ok ? nlohmann::json(row.L_star) : nlohmann::json(nullptr)},
-                    {"minus_welded", row.L_star - r.L_star_welded}, {"max_wrist_angle", row.max_wrist_angle},
-                    {"ok", row.ok}, {"message", row.message}});
+  for (const auto& row : r.rows) {
+    nlohmann::json j = optimum_json(row.ok ? std::optional<double>(row.L_star) : std::nullopt);
+    j.update({{"k_wrist", row.stiffness}, {"minus_welded", row.L_star - r.L_star_welded},
+              {"max_wrist_angle", row.max_wrist_angle}, {"ok", row.ok}, {"message", row.message}});
+    rows.push_back(j);
+  }
   if (o.json) {
-    fmt::print("{}\n", nlohmann::json{{"L_star_welded", r.L_star_welded}, {"rows", rows}}.dump());
+    print_json(nlohmann::json{{"L_star_welded", r.L_star_welded}, {"rows", rows}});
     return;
   }
   fmt::print("2-joint arm, hand welded on: L* = {:.9f} m (dt = {:g})\n", r.L_star_welded, base.integrator.dt);

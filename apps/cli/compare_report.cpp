@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "apps/cli/output_flags.hpp"
+#include "optimize/result_json.hpp"
+
 namespace whip::cli {
 namespace {
 
@@ -21,17 +24,17 @@ nlohmann::json table_json(const studies::ComparisonStudyOptions& o, const studie
 
 nlohmann::json runs_json(const studies::ComparisonStudyResult& r) {
   nlohmann::json jr = nlohmann::json::array();
-  for (const auto& run : r.runs)
-    jr.push_back({{"whip", run.problem},
-                  {"algorithm", run.algorithm},
-                  {"seed", run.stochastic ? nlohmann::json(run.seed) : nlohmann::json(nullptr)},
-                  {"L_star", run.result.best_value},
-                  {"params", std::vector<double>(run.result.best_params.data(),
-                                                 run.result.best_params.data() + run.result.best_params.size())},
-                  {"evaluations", run.result.evaluations},
-                  {"failed", run.failed},
-                  {"wall_s", run.result.wall_s},
-                  {"stop_reason", run.result.stop_reason}});
+  for (const auto& run : r.runs) {
+    nlohmann::json j = optimum_json(run.result.best_value, run.result.best_params);
+    j.update({{"whip", run.problem},
+              {"algorithm", run.algorithm},
+              {"seed", run.stochastic ? nlohmann::json(run.seed) : nlohmann::json(nullptr)},
+              {"evaluations", run.result.evaluations},
+              {"failed", run.failed},
+              {"wall_s", run.result.wall_s},
+              {"stop_reason", run.result.stop_reason}});
+    jr.push_back(j);
+  }
   return jr;
 }
 
@@ -50,7 +53,7 @@ void print_comparison_json(const studies::ComparisonStudyOptions& o, const studi
                             {"wall_s", r.wall_s},
                             {"total_evaluations", r.total_evaluations},
                             {"out", out_dir.empty() ? nlohmann::json(nullptr) : nlohmann::json(out_dir)}};
-  fmt::print("{}\n", j.dump());
+  print_json(j);
 }
 
 void print_comparison_table(const studies::ComparisonStudyOptions& o, const studies::ComparisonStudyResult& r) {

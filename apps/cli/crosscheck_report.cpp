@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/cli/crosscheck_cli.hpp"
+#include "apps/cli/output_flags.hpp"
 #include "apps/cli/crosscheck_common.hpp"
 #include "apps/cli/head_to_head.hpp"
 #include "apps/mujoco/mj_crosscheck.hpp"
@@ -20,7 +21,7 @@ namespace {
 
 void print(const nlohmann::json& j, bool json) {
   if (json) {
-    fmt::print("{}\n", j.dump());
+    print_json(j);
     return;
   }
   for (const auto& [key, value] : j.items()) {

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/cli/crosscheck_common.hpp"
+#include "apps/cli/output_flags.hpp"
 #include "apps/cli/crosscheck_sections.hpp"
 #include "apps/cli/machine.hpp"
 #include "apps/cli/progress.hpp"
@@ -108,7 +109,7 @@ void run_crosscheck_suite(const CrosscheckOptions& o) {
                                  verdict(dyn), verdict(rel), verdict(task));
   if (o.timing) line += fmt::format("; speed-up >= 5x {} (smallest {:.2f}x, goal 8x)", verdict(speed), worst);
   if (o.json)
-    fmt::print("{}\n", j.dump());
+    print_json(j);
   else
     fmt::print("{}\n", line);
   if (!dyn || !rel || !task || (o.timing && !speed)) throw CheckNotMet(line);  // exit code 5

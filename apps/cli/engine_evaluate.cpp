@@ -4,10 +4,12 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "apps/cli/output_flags.hpp"
 #include "core/error.hpp"
 #include "core/io/model_file.hpp"
 #if WHIP_WITH_MUJOCO
 #include "apps/mujoco/mj_task.hpp"
+#include "optimize/result_json.hpp"
 #include "core/io/mjcf_import.hpp"
 #endif
 
@@ -64,21 +66,19 @@ void run_mujoco_evaluate(const TaskCliOptions& o, const ResolvedTask& r, const T
   const mujoco::MjcfFile file = task_file(o);
   const mujoco::FileTaskEvaluation e = mujoco::evaluate_on_file(task, tp.params, file);
   if (json) {
-    const Eigen::VectorXd& p = tp.params;
-    fmt::print("{}\n", nlohmann::json{{"engine", "mujoco"},
-                                      {"mujoco_version", mujoco::version()},
-                                      {"model_file", path},
-                                      {"contacts", e.contacts},
-                                      {"contacts_max", e.contacts_max},
-                                      {"L_star", e.L_star},
-                                      {"t_star", e.t_star},
-                                      {"dt", e.h},
-                                      {"steps", e.steps},
-                                      {"task", to_string(task.kind())},
-                                      {"movement", to_string(task.space().family)},
-                                      {"params", std::vector<double>(p.data(), p.data() + p.size())},
-                                      {"time_convention", "the state after step k has time k*dt"}}
-                           .dump());
+    nlohmann::json j = minimum_json(e.L_star, e.t_star);
+    j.update(movement_json(tp.params, task.parameter_names()));
+    j.update({{"engine", "mujoco"},
+              {"mujoco_version", mujoco::version()},
+              {"model_file", path},
+              {"contacts", e.contacts},
+              {"contacts_max", e.contacts_max},
+              {"dt", e.h},
+              {"steps", e.steps},
+              {"task", to_string(task.kind())},
+              {"movement", to_string(task.space().family)},
+              {"time_convention", "the state after step k has time k*dt"}});
+    print_json(j);
     return;
   }
   fmt::print("task {} on '{}' with MuJoCo {} (the file as it is: contacts on, its Euler at dt = {:g})\n",

@@ -5,6 +5,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "apps/cli/output_flags.hpp"
+
 namespace whip::cli {
 namespace {
 
@@ -125,7 +127,7 @@ void print_work_precision_json(const studies::WorkPrecisionStudyOptions& o,
   for (const WorkPrecisionRun& run : r.runs) j["runs"].push_back(run_json(run));
   j["baseline"] = r.baseline >= 0 ? run_json(r.runs[static_cast<std::size_t>(r.baseline)]) : nlohmann::json(nullptr);
   j["best"] = r.best >= 0 ? nlohmann::json(r.runs[static_cast<std::size_t>(r.best)].config.label) : nlohmann::json(nullptr);
-  fmt::print("{}\n", j.dump());
+  print_json(j);
 }
 
 }  // namespace whip::cli

@@ -5,75 +5,14 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "apps/cli/output_flags.hpp"
+#include "apps/studies/study_json.hpp"
+
 namespace whip::cli {
-namespace {
-
-std::vector<double> as_vector(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
-
-nlohmann::json polish_json(const studies::TaskOptimizationOptions& o, const PolishedResult& pr) {
-  if (o.polish.algorithm.empty()) return nullptr;
-  nlohmann::json polish = {
-      {"algorithm", o.polish.algorithm}, {"evaluations", pr.local_evaluations()}, {"starts", nlohmann::json::array()}};
-  for (std::size_t k = 0; k < pr.local.size(); ++k)
-    polish["starts"].push_back({{"from", as_vector(pr.starts[k])},
-                                {"L_star", pr.local[k].best_value},
-                                {"evaluations", pr.local[k].evaluations},
-                                {"stop_reason", pr.local[k].stop_reason}});
-  return polish;
-}
-
-}  // namespace
 
 void print_optimization_json(const WhipTask& task, const studies::TaskOptimizationOptions& o,
                              const studies::TaskOptimization& opt) {
-  const PolishedResult& pr = opt.result;
-  const OptimizerResult& res = pr.global;
-  const int evaluations = pr.evaluations();
-  const double wall = pr.wall_s();
-  const bool speed = task.options().objective == TaskObjectiveKind::tip_speed;  // best_value is -speed then
-  // else best_value is not L*: the tip speed, the hit measure, or the robust statistic
-  const bool l_star = task.options().objective == TaskObjectiveKind::L_star && !o.robust;
-  nlohmann::json j = {{"L_star", l_star ? pr.best_value : opt.best.L_star},
-                      {"t_star", opt.best.t_star},
-                      {"L_star_continuous", opt.best.L_star_continuous},
-                      {"t_star_continuous", opt.best.t_star_continuous},
-                      {"params", as_vector(pr.best_params)},
-                      {"names", task.parameter_names()},
-                      {"movement", to_string(task.space().family)},
-                      {"evaluations", evaluations},
-                      {"global_evaluations", res.evaluations},
-                      {"polish_evaluations", pr.local_evaluations()},
-                      {"best_phase", pr.best_phase},
-                      {"global_L_star", res.best_value},
-                      {"polish", polish_json(o, pr)},
-                      {"failed_evaluations", opt.failed},
-                      {"replayed_evaluations", opt.replayed},
-                      {"simulated_evaluations", opt.simulated},
-                      {"wall_s", wall},
-                      {"seconds_per_evaluation", wall / std::max(1, evaluations)},
-                      {"algorithm", res.algorithm},
-                      {"seed", o.optimizer.seed},
-                      {"threads", opt.threads},
-                      {"task", to_string(task.kind())},
-                      {"stop_reason", res.stop_reason}};
-  j["objective"] = to_string(task.options().objective);
-  if (speed) {  // the best point re-evaluated: it passed the divergence policy
-    j["tip_speed_max"] = opt.best.tip_speed_max;
-    j["t_tip_speed_max"] = opt.best.t_tip_speed_max;
-  }
-  if (opt.best.hit_measured) {  // the best point re-evaluated
-    j["hit"] = opt.best.hit;
-    j["hit_distance"] = opt.best.hit_distance;
-    j["t_hit_distance"] = opt.best.t_hit_distance;
-  }
-  if (opt.robust)
-    j["robust"] = {{"statistic", to_string(opt.robust->statistic)}, {"value", opt.robust->value},
-                   {"draws", opt.robust->values}, {"failed", opt.robust->failed},
-                   {"noise_rad", o.robust->noise.angles}, {"noise_s", o.robust->noise.durations},
-                   {"seed", o.robust->seed}};
-  if (o.engine) j["engine"] = "mujoco";
-  j["provenance"] = to_json(opt.provenance);
-  fmt::print("{}\n", j.dump());
+  print_json(studies::to_json(opt, task, o));
 }
 
 void print_optimization_text(const ResolvedTask& r, const studies::TaskOptimizationOptions& o,

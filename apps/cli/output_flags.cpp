@@ -2,8 +2,10 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "core/io/parallel.hpp"
+#include "core/io/provenance.hpp"
 
 namespace whip::cli {
 
@@ -15,6 +17,8 @@ CLI::Option* add_quiet_flag(CLI::App& app, bool& quiet) {
   return app.add_flag("--quiet", quiet, "No progress line on stderr (errors and warnings are still printed)")
       ->group("Output");
 }
+
+void print_json(const nlohmann::json& j, int indent) { fmt::print("{}\n", with_schema_version(j).dump(indent)); }
 
 void warn_if_fewer_threads(int requested, int used) {
   if (requested > used)

@@ -6,6 +6,8 @@
 #pragma once
 #include <string>
 
+#include <nlohmann/json_fwd.hpp>
+
 namespace CLI {
 class App;
 class Option;
@@ -16,6 +18,9 @@ namespace whip::cli {
 // "Print one JSON object <shape> instead of the text".
 CLI::Option* add_json_flag(CLI::App& app, bool& json, const std::string& shape);
 CLI::Option* add_quiet_flag(CLI::App& app, bool& quiet);
+// The --json output: `j` with its schema_version (core/io/provenance.hpp) on
+// one line (indent < 0) or indented, and a newline.
+void print_json(const nlohmann::json& j, int indent = -1);
 // One warning line when a run used fewer threads than --threads asked for
 // (core/io/parallel.hpp: one per work item, max_worker_threads in all).
 void warn_if_fewer_threads(int requested, int used);

@@ -124,7 +124,7 @@ void run_plot_script(const std::string& script, std::vector<std::string> args, c
 
 std::string draw_plot(const PlotTarget& target, const PlotKind& kind, const nlohmann::json& data) {
   const std::string path = target.data("_data.json").string();
-  write_file(path, data.dump() + '\n');
+  write_file(path, with_schema_version(data).dump() + '\n');
   run_plot_script(kind.script, {path, "--out", target.image.string()}, {target.image.string()});
   return target.image.string();
 }

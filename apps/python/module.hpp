@@ -36,8 +36,12 @@ void check_state_values(const Eigen::VectorXd& v, const char* what);
 // A whip.Result (result.cpp) named `kind` holding `items`, in their order.
 py::object make_result(const std::string& kind, py::dict items);
 
-// A Result of the library's own serialisation (its to_json) of a result.
+// A Result of the library's own serialisation (its to_json) of a result, and
+// the same items as a dict (to add what only Python has, e.g. numpy columns).
+// One converter for every result: objects as dicts, arrays of numbers as numpy
+// arrays (integers as lists), NaN as NaN.
 py::object json_result(const std::string& kind, const nlohmann::json& j);
+py::dict json_items(const nlohmann::json& j);
 // The provenance of a result (core/io/provenance.hpp), as the CLI's JSON gives it.
 py::object provenance_result(const Provenance& p);
 

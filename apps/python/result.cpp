@@ -3,9 +3,14 @@
 // `in`, dict(r)) that also reads as attributes (r.L_star) and has a short repr
 // (arrays by shape, numbers in full). The keys are the library's names, the
 // same as the CLI's --json (docs/python.md has the table where they differ).
-// Where the library serialises a result itself (to_json: the provenance so
-// far), the Result is built from that JSON.
+// The library serialises each result once (optimize/result_json.hpp,
+// apps/studies/study_json.hpp); the Result is built from that JSON by one
+// generic converter, so Python and --json share their keys.
+#include <algorithm>
+#include <vector>
+
 #include <fmt/format.h>
+#include <pybind11/eigen.h>
 
 #include "apps/python/module.hpp"
 
@@ -38,13 +43,43 @@ std::string repr(const Result& r) {
   return out + ")";
 }
 
+// One JSON value as Python: an object as a dict, an array of numbers (not all
+// integers) as a numpy array, any other array as a list; NaN stays NaN.
+py::object to_python(const nlohmann::json& j) {
+  using T = nlohmann::json::value_t;
+  switch (j.type()) {
+    case T::object: {
+      py::dict d;
+      for (const auto& [key, value] : j.items()) d[py::str(key)] = to_python(value);
+      return std::move(d);
+    }
+    case T::array: {
+      const bool numbers = !j.empty() && std::all_of(j.begin(), j.end(), [](const auto& v) { return v.is_number(); });
+      const bool integers = std::all_of(j.begin(), j.end(), [](const auto& v) { return v.is_number_integer(); });
+      if (numbers && !integers) {
+        const std::vector<double> v = j.get<std::vector<double>>();
+        return py::cast(Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()))));
+      }
+      py::list l;
+      for (const auto& v : j) l.append(to_python(v));
+      return std::move(l);
+    }
+    case T::string: return py::str(j.get<std::string>());
+    case T::boolean: return py::bool_(j.get<bool>());
+    case T::number_integer: return py::int_(j.get<long long>());
+    case T::number_unsigned: return py::int_(j.get<unsigned long long>());
+    case T::number_float: return py::float_(j.get<double>());
+    default: return py::none();
+  }
+}
+
 }  // namespace
 
 py::object make_result(const std::string& kind, py::dict items) { return py::cast(Result{kind, std::move(items)}); }
 
-py::object json_result(const std::string& kind, const nlohmann::json& j) {
-  return make_result(kind, py::module_::import("json").attr("loads")(j.dump()).cast<py::dict>());
-}
+py::dict json_items(const nlohmann::json& j) { return to_python(j).cast<py::dict>(); }
+
+py::object json_result(const std::string& kind, const nlohmann::json& j) { return make_result(kind, json_items(j)); }
 
 py::object provenance_result(const Provenance& p) { return json_result("Provenance", to_json(p)); }
 

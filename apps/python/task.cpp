@@ -12,9 +12,11 @@
 
 #include "apps/python/module.hpp"
 #include "apps/python/task.hpp"
+#include "optimize/result_json.hpp"
 #include "optimize/task_settings.hpp"
 #include "optimize/thesis_data.hpp"
 #include "apps/studies/landscape_study.hpp"
+#include "apps/studies/study_json.hpp"
 #include "apps/studies/task_study.hpp"
 
 namespace whip::python {
@@ -44,21 +46,6 @@ std::shared_ptr<PyTask> make(const std::string& kind_name, const std::shared_ptr
   return t;
 }
 
-py::dict evaluation_dict(const TaskEvaluation& e) {
-  py::dict d;
-  d["ok"] = e.ok;
-  d["message"] = e.message;
-  d["cause"] = e.cause;  // empty when ok
-  d["failure_time"] = e.failure_time;  // -1 when ok
-  d["L_star"] = e.L_star;
-  d["t_star"] = e.t_star;
-  d["L_star_continuous"] = e.L_star_continuous;
-  d["t_star_continuous"] = e.t_star_continuous;
-  d["tip_at_min"] = Eigen::VectorXd(e.tip_at_min);
-  d["steps"] = e.steps;
-  return d;
-}
-
 // The trajectory of evaluate_task (its CSV's columns): column name -> numpy array, one entry per sample.
 py::object trajectory_result(const studies::TaskTrajectory& tr) {
   const auto cols = static_cast<Eigen::Index>(tr.columns.size());
@@ -77,8 +64,9 @@ py::object evaluate(const PyTask& t, const Eigen::VectorXd& params, bool traject
     py::gil_scoped_release release;
     e = trajectory ? studies::evaluate_task(t.task(), params, tr, trajectory_rate).evaluation : t.task().evaluate(params);
   }
-  py::dict d = evaluation_dict(e);
-  d["provenance"] = provenance_result(make_provenance(task_settings_text(t.task())));  // as `whip evaluate --json`
+  nlohmann::json j = to_json(e);  // the keys of `whip evaluate --json`
+  j["provenance"] = to_json(make_provenance(task_settings_text(t.task())));
+  py::dict d = json_items(j);
   if (trajectory) d["trajectory"] = trajectory_result(tr);
   return make_result("TaskEvaluation", d);
 }
@@ -137,25 +125,9 @@ py::object optimize(const PyTask& t, int evaluations, const std::string& algorit
     r = studies::optimize_task(t.task(), o, report);
   }
   if (callback_error) std::rethrow_exception(callback_error);
-  py::dict d;
-  d["L_star"] = r.robust ? r.best.L_star : r.result.best_value;  // the nominal movement's, not the statistic
-  if (r.robust) {
-    py::dict rd;
-    rd["statistic"] = to_string(r.robust->statistic);
-    rd["value"] = r.robust->value;
-    rd["draws"] = r.robust->values;
-    rd["failed"] = r.robust->failed;
-    d["robust"] = rd;
-  }
-  d["params"] = r.result.best_params;
-  d["names"] = t.task().parameter_names();
-  d["evaluations"] = r.result.evaluations();
-  d["failed"] = r.failed;
-  d["best_phase"] = r.result.best_phase;
-  d["wall_s"] = r.result.wall_s();
-  d["threads"] = r.threads;
-  d["best"] = make_result("TaskEvaluation", evaluation_dict(r.best));
-  d["provenance"] = provenance_result(r.provenance);  // as best.json's
+  py::dict d = json_items(studies::to_json(r, t.task(), o));  // as `whip optimize --json`
+  d["failed"] = r.failed;  // its failed_evaluations, by the name Python gave it first
+  d["best"] = json_result("TaskEvaluation", to_json(r.best));
   return make_result("TaskOptimization", d);
 }
 
@@ -255,12 +227,7 @@ void bind_task(py::module_& m) {
   m.def(
       "thesis_optimum",
       [](const std::string& task, const std::string& whip, int target) {
-        const ThesisOptimum o = thesis_optimum(task, whip, target);
-        py::dict d;
-        d["params"] = o.params_vector();
-        d["L_star"] = o.L_star;
-        d["table"] = o.table;
-        return make_result("ThesisOptimum", d);
+        return json_result("ThesisOptimum", to_json(thesis_optimum(task, whip, target)));
       },
       py::arg("task") = "planar", py::arg("whip") = "fitted", py::arg("target") = 1,
       "An optimum the thesis reports (tables 7.3, 7.5, 8.2): params and its L_star.");

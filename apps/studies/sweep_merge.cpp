@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "core/io/output_file.hpp"
 #include "core/io/provenance.hpp"
+#include "optimize/result_json.hpp"
 
 namespace whip::studies {
 namespace {
@@ -27,10 +28,7 @@ bool has_tip_speed(const SweepSpec& spec) { return spec.task.objective == TaskOb
 std::string csv_row(const json& r, bool optimize, bool speed) {
   std::vector<std::string> cells = {std::to_string(r.at("index").get<long>())};
   for (const json& v : r.at("values")) cells.push_back(number(v));
-  for (const char* k : {"L_star", "t_star", "L_star_continuous"}) cells.push_back(number(r.at(k)));
-  cells.emplace_back(r.at("ok").get<bool>() ? "1" : "0");
-  if (speed)  // a failed evaluation reports no speed: empty cells
-    for (const char* k : {"tip_speed_max", "t_tip_speed_max"}) cells.push_back(r.contains(k) ? number(r.at(k)) : "");
+  for (std::string& c : evaluation_cells(r, speed)) cells.push_back(std::move(c));
   if (optimize) {
     cells.push_back(std::to_string(r.at("evaluations").get<long>()));
     cells.push_back(std::to_string(r.at("failed_evaluations").get<long>()));
@@ -43,9 +41,7 @@ std::string csv_row(const json& r, bool optimize, bool speed) {
 std::string csv_header(const SweepSpec& spec, bool optimize) {
   std::vector<std::string> cells = {"index"};
   for (const SweepParameter& p : spec.parameters) cells.push_back(p.name);
-  for (const char* k : {"L_star", "t_star", "L_star_continuous", "ok"}) cells.emplace_back(k);
-  if (has_tip_speed(spec))
-    for (const char* k : {"tip_speed_max", "t_tip_speed_max"}) cells.emplace_back(k);
+  for (std::string& c : evaluation_columns(has_tip_speed(spec))) cells.push_back(std::move(c));
   if (optimize) {
     cells.emplace_back("evaluations");
     cells.emplace_back("failed_evaluations");
@@ -65,7 +61,7 @@ SweepSummary summarise(const SweepRecords& recs, long points, const SweepPlan& p
       ++s.failed;
       continue;
     }
-    const double L = r.at("L_star").get<double>();
+    const double L = evaluation_from_json(r).L_star;
     if (s.ok == 0 || L < s.L_min) {
       s.L_min = L;
       s.argmin = index;
@@ -123,11 +119,12 @@ SweepSummary merge_sweep(const std::string& dir) {
   std::vector<std::string> names;
   for (const SweepParameter& p : spec.parameters) names.push_back(p.name);
   write_file(fs::path(dir) / "table.json",
-             json{{"names", names}, {"settings_hash", provenance.settings_hash}, {"rows", rows}}.dump() + "\n");
+             with_schema_version({{"names", names}, {"settings_hash", provenance.settings_hash}, {"rows", rows}}).dump() +
+                 "\n");
   const SweepSummary s = summarise(recs, plan.size(), plan);
   json summary = s.to_json(spec.parameters);
   summary["provenance"] = to_json(provenance);
-  write_file(fs::path(dir) / "summary.json", summary.dump(2) + "\n");
+  write_file(fs::path(dir) / "summary.json", with_schema_version(summary).dump(2) + "\n");
   return s;
 }
 

@@ -16,6 +16,7 @@
 #include "core/io/interrupt.hpp"
 #include "core/io/output_file.hpp"
 #include "core/io/provenance.hpp"
+#include "optimize/result_json.hpp"
 #include "optimize/motor_noise.hpp"
 #include "core/io/parallel.hpp"
 
@@ -75,17 +76,7 @@ Eigen::VectorXd sweep_point_movement(const SweepSpec& s, const SweepPlan& plan, 
 
 namespace {
 
-void put_evaluation(json& rec, const TaskEvaluation& e) {
-  rec["ok"] = e.ok;
-  rec["L_star"] = e.L_star;
-  rec["t_star"] = e.t_star;
-  rec["L_star_continuous"] = e.L_star_continuous;
-  if (e.ok && e.tip_speed_measured) {
-    rec["tip_speed_max"] = e.tip_speed_max;
-    rec["t_tip_speed_max"] = e.t_tip_speed_max;
-  }
-  if (!e.ok) rec["message"] = e.message;
-}
+void put_evaluation(json& rec, const TaskEvaluation& e) { rec.update(to_json(e)); }
 
 }  // namespace
 

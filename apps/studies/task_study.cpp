@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/studies/evaluation_log.hpp"
+#include "apps/studies/study_json.hpp"
 #include "core/error.hpp"
 #include "core/io/interrupt.hpp"
 #include "core/io/folder_lock.hpp"
@@ -225,52 +226,6 @@ Objective study_objective(const WhipTask& task, const TaskOptimizationOptions& o
   };
 }
 
-nlohmann::json best_json(const TaskOptimization& r, const std::vector<std::string>& names, const char* movement,
-                         TaskObjectiveKind objective) {
-  const Eigen::VectorXd& p = r.result.best_params;
-  const bool speed = objective == TaskObjectiveKind::tip_speed;
-  const bool value_is_L = objective == TaskObjectiveKind::L_star && !r.robust;
-  nlohmann::json j = {{"L_star", value_is_L ? r.result.best_value : r.best.L_star},
-                      {"L_star_continuous", r.best.L_star_continuous},
-                      {"params", std::vector<double>(p.data(), p.data() + p.size())},
-                      {"names", names},
-                      {"movement", movement},
-                      {"evaluations", r.result.evaluations()},
-                      {"provenance", to_json(r.provenance)}};
-  if (speed) {  // the best point re-evaluated: its speed passed the divergence policy
-    j["objective"] = to_string(objective);
-    j["tip_speed_max"] = r.best.tip_speed_max;
-    j["t_tip_speed_max"] = r.best.t_tip_speed_max;
-  }
-  if (r.best.hit_measured) {
-    j["objective"] = to_string(objective);
-    j["hit"] = r.best.hit;
-    j["hit_distance"] = r.best.hit_distance;
-  }
-  if (r.robust) j["robust"] = {{"statistic", to_string(r.robust->statistic)}, {"value", r.robust->value}, {"draws", r.robust->values}, {"failed", r.robust->failed}};
-  return j;
-}
-
-// The best point so far of an interrupted optimisation, marked partial.
-nlohmann::json partial_best_json(const Eigen::VectorXd& p, double value, int evaluations,
-                                 const std::vector<std::string>& names, const char* movement, const Provenance& prov,
-                                 TaskObjectiveKind objective, bool robust) {
-  const bool speed = objective == TaskObjectiveKind::tip_speed;
-  nlohmann::json j = {{"partial", true},
-          {"L_star", objective == TaskObjectiveKind::L_star && !robust ? nlohmann::json(value) : nlohmann::json()},
-          {"L_star_continuous", nullptr},
-          {"params", std::vector<double>(p.data(), p.data() + p.size())},
-          {"names", names},
-          {"movement", movement},
-          {"evaluations", evaluations},
-          {"provenance", to_json(prov)}};
-  if (speed) {
-    j["objective"] = to_string(objective);
-    j["tip_speed_max"] = value < failed_evaluation_penalty ? nlohmann::json(-value) : nlohmann::json();
-  }
-  return j;
-}
-
 }  // namespace
 
 ModelConfig preset_task_model(const std::string& name, TaskKind kind) {
@@ -478,8 +433,8 @@ TaskOptimization optimize_task(const WhipTask& task, const TaskOptimizationOptio
     if (!log) throw;
     log->commit();
     write_file(std::filesystem::path(o.out_dir) / "best.json",
-               partial_best_json(best_params, best, logged, space.names, to_string(space.family), r.provenance,
-                                 task.options().objective, o.robust.has_value())
+               with_schema_version(partial_optimum_json(best_params, best, logged, task, r.provenance,
+                                                        o.robust.has_value()))
                        .dump(2) +
                    "\n");
     throw Interrupted(fmt::format("{}: {} evaluations kept in '{}' (resume with the same command and its resume "
@@ -492,7 +447,7 @@ TaskOptimization optimize_task(const WhipTask& task, const TaskOptimizationOptio
   if (log) {
     log->commit();
     write_file(std::filesystem::path(o.out_dir) / "best.json",
-               best_json(r, space.names, to_string(space.family), task.options().objective).dump(2) + "\n");
+               with_schema_version(optimum_json(r, task, o.robust.has_value())).dump(2) + "\n");
   }
   return r;
 }

@@ -54,7 +54,13 @@ Provenance make_provenance(std::string_view settings) {
 }
 
 std::string csv_provenance_line(const Provenance& p) {
-  return fmt::format("# whip {} {} settings={}\n", p.version, p.describe, p.settings_hash);
+  return fmt::format("# whip {} {} schema_version={} settings={}\n", p.version, p.describe, schema_version,
+                     p.settings_hash);
+}
+
+nlohmann::json with_schema_version(nlohmann::json j) {
+  j["schema_version"] = schema_version;
+  return j;
 }
 
 nlohmann::json to_json(const Provenance& p) {

@@ -38,6 +38,10 @@ Outputs a later issue may change on purpose (re-record them with --update in tha
   - issue 34 (the converged task): evaluate gained the key accuracy ("thesis" in every record);
     the evaluate_* records were re-recorded for that key alone (every other value, settings_hash
     included, unchanged: the thesis accuracy adds nothing to the settings text).
+  - issue 32 (one serialisation per result): every JSON output gained the top-level key
+    schema_version (core/io/provenance.hpp). It is not part of the records: this script checks it
+    apart, on every output of a command that succeeds (present, and equal to SCHEMA_VERSION below),
+    and strips it before the comparison and before --update writes a record.
   - issue 36 (batch-parallel search): optimize gained the key threads (1 in every record); the two
     optimize_* records were re-recorded for that key alone (every other value, settings_hash
     included, unchanged: an NLopt algorithm's settings text is as before).
@@ -67,6 +71,8 @@ TIMING_KEYS = {
 # build's git describe and the command line (which holds the binary's path).
 # Its version and settings_hash are compared.
 RUN_KEYS = {"date", "git_describe", "command"}
+# The outputs' layout version (core/io/provenance.hpp: schema_version), checked apart from the records.
+SCHEMA_VERSION = 1
 TIMING_PATTERNS = [re.compile(p) for p in (r".*_us$", r"^us_.*", r"^step_us.*", r".*_us_.*")]
 
 
@@ -103,6 +109,13 @@ def compare(expected, actual, path, diffs):
         same = expected == actual
     if not same:
         diffs.append(f"{path}: {json.dumps(actual)[:100]}, recorded {json.dumps(expected)[:100]}")
+
+
+def take_schema_version(out, diffs):
+    """The output without its top-level schema_version, which must be SCHEMA_VERSION (issue 32)."""
+    if out.get("schema_version") != SCHEMA_VERSION:
+        diffs.append(f"$.schema_version: {json.dumps(out.get('schema_version'))}, expected {SCHEMA_VERSION}")
+    return {k: v for k, v in out.items() if k != "schema_version"}
 
 
 def unroot(value, root):
@@ -161,6 +174,9 @@ def main():
             print(f"FAILED  {name}: {line}: {e}")
             failures += 1
             continue
+        schema_diffs = []
+        if c.get("expect_exit", 0) == 0:  # a command expected to fail gives its exit code and message, no JSON
+            out = take_schema_version(out, schema_diffs)
         if update:
             with open(record_path, "w") as f:
                 json.dump({"command": line, "doc": c.get("doc", ""), "cut": c.get("cut", ""), "output": out}, f,
@@ -174,7 +190,7 @@ def main():
             continue
         with open(record_path) as f:
             record = json.load(f)
-        diffs = []
+        diffs = schema_diffs
         if record["command"] != line:
             diffs.append(f"command line changed: recorded '{record['command']}'")
         compare(record["output"], out, "$", diffs)
