@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "core/checked_number.hpp"
 #include "core/error.hpp"
 
 namespace whip {
@@ -26,15 +27,13 @@ ZeroTorqueTrajectory::ZeroTorqueTrajectory(Eigen::VectorXd initial, std::vector<
   for (const Submovement& s : submovements_) {
     if (s.displacement.size() != initial_.size())
       throw InputError(fmt::format("submovement has {} coordinates: expected {}", s.displacement.size(), initial_.size()));
-    if (!(s.duration > 0.0) || !std::isfinite(s.duration))
-      throw InputError(fmt::format("submovement duration D = {}: expected a finite number > 0", s.duration));
+    check_positive(s.duration, "submovement duration D =");
     if (!std::isfinite(s.start)) throw InputError(fmt::format("submovement start = {}: expected a finite time", s.start));
   }
   for (const WindowedOscillation& o : oscillations_) {
     if (o.amplitude.size() != initial_.size())
       throw InputError(fmt::format("oscillation has {} amplitudes: expected {}", o.amplitude.size(), initial_.size()));
-    if (!(o.duration > 0.0) || !std::isfinite(o.duration))
-      throw InputError(fmt::format("oscillation window = {} s: expected a finite number > 0", o.duration));
+    check_positive(o.duration, "oscillation window =");
     if (!std::isfinite(o.start) || !std::isfinite(o.frequency) || !std::isfinite(o.phase) || !o.amplitude.allFinite())
       throw InputError("an oscillation parameter is not finite: expected finite numbers");
   }

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "core/checked_number.hpp"
 #include "core/error.hpp"
 
 namespace whip {
@@ -18,7 +19,7 @@ TaperStiffness parse_taper_stiffness(const std::string& name) {
 const char* to_string(TaperStiffness rule) { return rule == TaperStiffness::uniform ? "uniform" : "mass-scaled"; }
 
 WhipSpec tapered_whip(const WhipSpec& base, double taper, TaperStiffness rule) {
-  if (!(std::isfinite(taper) && taper > 0.0)) throw InputError(fmt::format("taper {}: expected a finite number > 0", taper));
+  check_positive(taper, "taper");
   base.validate();
   WhipSpec w = base;
   const std::size_t n = base.mass.size();

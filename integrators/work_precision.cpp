@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "core/builders.hpp"
+#include "core/checked_number.hpp"
 #include "core/error.hpp"
 #include "core/size_budget.hpp"
 #include "dynamics/energy.hpp"
@@ -20,10 +21,8 @@ void WorkPrecisionCase::validate() const {
   if (nodes < 1) throw InputError(fmt::format("nodes = {}: expected an integer >= 1", nodes));
   if (!(std::abs(angle) <= max_state_value))
     throw InputError(fmt::format("angle = {}: expected a finite angle |A| <= {:g} rad", angle, max_state_value));
-  if (!(duration > 0.0) || !std::isfinite(duration))
-    throw InputError(fmt::format("duration = {}: expected a finite number > 0", duration));
-  if (!(sample_rate > 0.0) || !std::isfinite(sample_rate))
-    throw InputError(fmt::format("sample rate = {}: expected a finite number > 0", sample_rate));
+  check_positive(duration, "duration =");
+  check_positive(sample_rate, "sample rate =");
 }
 
 WorkPrecisionConfig work_precision_config(const std::string& label, double h, double rtol, double atol) {

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "core/checked_number.hpp"
 #include "core/error.hpp"
 #include "dynamics/kinematics.hpp"
 
@@ -12,8 +13,7 @@ namespace whip {
 
 void validate(const HitCriterion& c) {
   if (c.nodes < 1) throw InputError(fmt::format("hit nodes {}: expected at least 1 whip node", c.nodes));
-  if (!(c.radius >= 0.0) || !std::isfinite(c.radius))
-    throw InputError(fmt::format("hit radius {}: expected a finite distance >= 0", c.radius));
+  check_non_negative(c.radius, "hit radius");
 }
 
 NodeDistanceMinimum::NodeDistanceMinimum(const Model& model, const Vec3& target, double h, const HitCriterion& c)

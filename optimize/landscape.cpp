@@ -10,6 +10,7 @@
 #include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
+#include "core/checked_number.hpp"
 #include "core/error.hpp"
 #include "core/size_budget.hpp"
 #include "optimize/thesis_data.hpp"
@@ -17,7 +18,7 @@
 namespace whip {
 
 SampleStatistics sample_statistics(const EvaluationLog& log, double threshold) {
-  if (!std::isfinite(threshold)) throw InputError(fmt::format("threshold {}: expected a finite number", threshold));
+  check_finite(threshold, "threshold");
   std::vector<std::size_t> kept;
   for (std::size_t i = 0; i < log.size(); ++i)
     if (log.ok[i] && log.values[i] < threshold) kept.push_back(i);
@@ -96,7 +97,7 @@ SampleStatistics parse_statistics_json(const std::string& text, const std::strin
 SampleStatistics thesis_table_7_4() { return parse_statistics_json(thesis_data("table_7_4"), "thesis table 7.4"); }
 
 std::vector<double> grid_axis(double min, double max, double step) {
-  if (!(step > 0.0) || !std::isfinite(step)) throw InputError(fmt::format("grid step {}: expected a number > 0", step));
+  check_positive(step, "grid step");
   if (!(min <= max) || !std::isfinite(min) || !std::isfinite(max))
     throw InputError(fmt::format("grid range [{}, {}]: expected finite min <= max", min, max));
   const double steps = (max - min) / step;
@@ -154,8 +155,7 @@ LandscapeGrid make_slice_grid(const Eigen::VectorXd& centre, int axis_a, int axi
   const auto n = static_cast<int>(centre.size());
   if (axis_a < 0 || axis_b >= n || axis_a >= axis_b)
     throw InputError(fmt::format("slice axes {}, {}: expected two different parameters of {}", axis_a, axis_b, n));
-  if (!(half_width > 0.0) || !std::isfinite(half_width))
-    throw InputError(fmt::format("slice half-width {}: expected a number > 0", half_width));
+  check_positive(half_width, "slice half-width");
   auto axis = [&](int i) {
     const double lo = std::max(lower[i], centre[i] - half_width), hi = std::min(upper[i], centre[i] + half_width);
     if (!(lo <= hi))

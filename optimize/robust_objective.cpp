@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "core/checked_number.hpp"
 #include "core/error.hpp"
 #include "core/io/parallel.hpp"
 
@@ -28,12 +29,8 @@ RobustStatistic parse_robust_statistic(const std::string& text) {
 void RobustOptions::validate() const {
   if (draws < 1 || draws > kMaxDraws)
     throw InputError(fmt::format("robust draws {}: expected 1 to {}", draws, kMaxDraws));
-  const auto check = [](double v, const char* what) {
-    if (!std::isfinite(v) || v < 0.0 || v > 1.0)
-      throw InputError(fmt::format("robust {} {}: expected a finite value in [0, 1]", what, v));
-  };
-  check(noise.angles, "angle noise");
-  check(noise.durations, "duration noise");
+  check_in_range(noise.angles, 0.0, 1.0, "robust angle noise");
+  check_in_range(noise.durations, 0.0, 1.0, "robust duration noise");
   if (noise.angles == 0.0 && noise.durations == 0.0)
     throw InputError("robust angle noise 0 with the duration noise 0: expected at least one of them positive");
 }

@@ -9,6 +9,7 @@
 
 #include "apps/cli/commands.hpp"
 #include "apps/cli/compare_report.hpp"
+#include "apps/cli/number_option.hpp"
 #include "apps/cli/output_flags.hpp"
 #include "apps/cli/progress.hpp"
 #include "apps/cli/task_options.hpp"
@@ -73,10 +74,10 @@ void register_compare_optimizers(CLI::App& app) {
   sub->add_option("--algorithms", s.algorithms, "Algorithms (default esch,direct-l,ags,isres)")
       ->delimiter(',')
       ->type_name("LIST");
-  sub->add_option("--evals", s.evaluations, "Evaluations per run (default 600)");
-  sub->add_option("--seeds", s.seeds, "Seeds per stochastic algorithm (default 5)");
-  sub->add_option("--first-seed", s.first_seed, "First seed; the runs use first .. first + seeds - 1 (default 0)");
-  sub->add_option("--threads", s.threads, "Worker threads, one run each (default 0: all cores)");
+  sub->add_option("--evals", s.evaluations, "Evaluations per run " + default_note(s.evaluations));
+  sub->add_option("--seeds", s.seeds, "Seeds per stochastic algorithm " + default_note(s.seeds));
+  sub->add_option("--first-seed", s.first_seed, "First seed; the runs use first .. first + seeds - 1 " + default_note(s.first_seed));
+  sub->add_option("--threads", s.threads, "Worker threads, one run each " + default_note(s.threads) + "; 0: all cores");
   sub->add_option("--out", o->out_dir, "Directory for convergence.csv, runs.csv and table.md")->type_name("DIR");
   add_json_flag(*sub, o->json, "{table, runs, wall_s, ...}");
   add_quiet_flag(*sub, o->quiet);

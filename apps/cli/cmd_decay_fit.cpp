@@ -10,7 +10,6 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/cli/commands.hpp"
-#include "apps/cli/damped_sine_json.hpp"
 #include "apps/cli/flag_names.hpp"
 #include "apps/cli/integrator_options.hpp"
 #include "apps/cli/list_parse.hpp"
@@ -20,6 +19,7 @@
 #include "apps/cli/plot_script.hpp"
 #include "apps/studies/decay_study.hpp"
 #include "core/error.hpp"
+#include "optimize/signal/signal_json.hpp"
 
 namespace whip::cli {
 namespace {
@@ -56,7 +56,8 @@ std::string plot_decay(const std::string& arg, const nlohmann::json& summary, co
 nlohmann::json decay_json(const std::string& description, const IntegratorOptions& io, const studies::DecayStudyResult& d) {
   const DecayExperimentResult& r = d.result;
   const DampedSine& c = r.fit.fit;
-  nlohmann::json j = {{"description", description},
+  nlohmann::json j = to_json(c);  // frequency_hz, decay_time_s, amplitude, phase
+  j.update({{"description", description},
                       {"integrator", to_string(io.kind)},
                       {"dt", io.dt},
                       {"angle", d.angle},
@@ -64,15 +65,11 @@ nlohmann::json decay_json(const std::string& description, const IntegratorOption
                       {"duration", d.duration},
                       {"sample_rate", d.sample_rate},
                       {"fft_peak_hz", r.fft_peak_hz},
-                      {"frequency_hz", c.frequency_hz},
-                      {"decay_time_s", finite_or_null(c.decay_time())},
-                      {"amplitude", c.amplitude},
-                      {"phase", c.phase},
-                      {"linear", {{"frequency_hz", r.linear_frequency_hz}, {"decay_time_s", finite_or_null(r.linear_decay_time_s)}}},
+                      {"linear", mode_json(r.linear_frequency_hz, r.linear_decay_time_s)},
                       {"frequency_minus_linear_hz", c.frequency_hz - r.linear_frequency_hz},
-                      {"damped_sine_fit", damped_sine_fit_json(r.fit)},
+                      {"damped_sine_fit", to_json(r.fit)},
                       {"steps", r.stats.steps},
-                      {"wall_s", r.wall_s}};
+                      {"wall_s", r.wall_s}});
   if (std::isfinite(c.decay_time()) && std::isfinite(r.linear_decay_time_s))
     j["decay_time_relative_error"] = c.decay_time() / r.linear_decay_time_s - 1.0;
   return j;
@@ -126,13 +123,13 @@ void register_decay_fit(CLI::App& app) {
       "decay-fit", "Fit eq. 6.1 to the released fitted whip's tip x(t) against its lowest linear mode (figure 6-5)");
   add_model_options(*sub, o->model);
   add_integrator_options(*sub, o->integrator);
-  const auto number = [&](const char* name, auto& out, const char* help) {
+  const auto number = [&](const char* name, auto& out, const std::string& help) {
     add_number_option(*sub, name, out, help)->group("Experiment");
   };
   number("--tip-offset", o->tip_offset, "Release the straight whip with its tip this far out in x [m] (default 0.2)");
   number("--angle", o->angle, "Release angle of the straight whip [rad] (instead of --tip-offset)");
-  number("--duration", o->experiment.duration, "Record length [s] (default 20)");
-  number("--sample-rate", o->experiment.sample_rate, "Samples per second [Hz] (default 500)");
+  number("--duration", o->experiment.duration, "Record length [s] " + default_note(o->experiment.duration));
+  number("--sample-rate", o->experiment.sample_rate, "Samples per second [Hz] " + default_note(o->experiment.sample_rate));
   sub->add_option_function<std::string>(
          "--pad-to", [o](const std::string& v) { o->experiment.padded_length = parse_integer(v, "--pad-to"); },
          "FFT length of the starting frequency's spectrum (default 1048576 = 2^20)")

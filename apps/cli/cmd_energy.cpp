@@ -114,12 +114,14 @@ void register_energy(CLI::App& app) {
   sub->add_option("--method", o->method, "release (method 1) or excite (method 2, eq. 4.1)")->required();
   sub->add_option("--node-counts", o->node_counts, "Node counts N, one run each: LIST of N or A:B (e.g. 1,5,10 or 1:20)")
       ->type_name("LIST");
-  const auto number = [&](const char* name, auto& out, const char* help) { add_number_option(*sub, name, out, help); };
+  const auto number = [&](const char* name, auto& out, const std::string& help) {
+    add_number_option(*sub, name, out, help);
+  };
   add_model_options(*sub, o->model);
-  number("--angle", s.angle, "release: initial angle of the straight chain [rad] (default 0.3)");
-  number("--amplitude", s.amplitude, "excite: A [m] (default 0.02)");
-  number("--start", s.start, "excite: t0 [s] (default 1.5)");
-  number("--width", s.width, "excite: w [s] (default 0.1)");
+  number("--angle", s.angle, "release: initial angle of the straight chain [rad] " + default_note(s.angle));
+  number("--amplitude", s.amplitude, "excite: A [m] " + default_note(s.amplitude));
+  number("--start", s.start, "excite: t0 [s] " + default_note(s.start));
+  number("--width", s.width, "excite: w [s] " + default_note(s.width));
   number("--duration", s.duration, "Simulated time [s] (default 60 release, 300 excite)");
   add_integrator_options(*sub, o->integrator);
   sub->add_option("--out", s.series_dir, "Write each energy series as DIR/energy_<method>_N<N>.csv, and its summary as "

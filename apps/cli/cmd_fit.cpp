@@ -16,6 +16,7 @@
 #include "apps/studies/identification.hpp"
 #include "core/error.hpp"
 #include "core/size_budget.hpp"
+#include "optimize/signal/signal_json.hpp"
 
 namespace whip::cli {
 namespace {
@@ -27,25 +28,8 @@ struct FitOptions {
 };
 
 nlohmann::json result_json(int nodes, const ModalFitResult& r) {
-  nlohmann::json j = {{"nodes", nodes},
-                      {"converged", r.converged},
-                      {"feasible", r.feasible},
-                      {"zero_stiffness_frequency_hz", r.zero_stiffness_frequency_hz}};
-  if (r.converged) {
-    j["stiffness"] = r.stiffness;
-    j["damping"] = r.damping;
-    j["frequency_hz"] = r.frequency_hz;
-    j["decay_time_s"] = r.decay_time_s;
-    j["start"] = {{"stiffness", r.start_stiffness}, {"damping", r.start_damping}};
-    j["evaluations"] = r.evaluations;
-  } else {
-    // Never a negative or NaN parameter: no values when there is no solution.
-    j["stiffness"] = nullptr;
-    j["damping"] = nullptr;
-    j["frequency_hz"] = nullptr;
-    j["decay_time_s"] = nullptr;
-    j["message"] = r.message;
-  }
+  nlohmann::json j = to_json(r);
+  j["nodes"] = nodes;
   return j;
 }
 

@@ -114,24 +114,28 @@ void register_integrators(CLI::App& app) {
   studies::WorkPrecisionStudyOptions& s = o->study;
   CLI::App* sub = app.add_subcommand(
       "integrators", "Work-precision study: every integrator on the release case (N = 10, T = 3 s by default)");
-  const auto number = [&](const char* name, double& out, const char* help) { add_number_option(*sub, name, out, help); };
-  const auto integer = [&](const char* name, int& out, const char* help) { add_integer_option(*sub, name, out, help); };
+  const auto number = [&](const char* name, double& out, const std::string& help) {
+    add_number_option(*sub, name, out, help);
+  };
+  const auto integer = [&](const char* name, int& out, const std::string& help) {
+    add_integer_option(*sub, name, out, help);
+  };
   add_model_options(*sub, o->model);
-  number("--angle", s.c.angle, "Initial angle of the straight chain [rad] (default 0.3)");
-  number("--duration", s.c.duration, "Simulated time T [s] (default 3)");
-  number("--sample-rate", s.c.sample_rate, "Energy samples per second [Hz] (default 100)");
+  number("--angle", s.c.angle, "Initial angle of the straight chain [rad] " + default_note(s.c.angle));
+  number("--duration", s.c.duration, "Simulated time T [s] " + default_note(s.c.duration));
+  number("--sample-rate", s.c.sample_rate, "Energy samples per second [Hz] " + default_note(s.c.sample_rate));
   sub->add_option("--integrators", o->labels,
                   "LIST of semi-implicit-euler, symplectic, rk4, cvode-bdf, cvode-adams (default all)")
       ->type_name("LIST");
   sub->add_option("--dts", o->dts, "Steps h [s] for every fixed-step scheme, LIST (default: per scheme, 2e-2 .. 1e-6)")
       ->type_name("LIST");
   sub->add_option("--rtols", o->rtols, "CVODE relative tolerances, LIST (default 1e-3 .. 1e-12)")->type_name("LIST");
-  number("--atol-ratio", s.atol_ratio, "CVODE atol = this x rtol (default 1e-2)");
-  number("--reference-dt", s.reference_dt, "The reference: RK4 at this step [s] (default 1e-5)");
-  number("--reference-rtol", s.reference_rtol, "Its cross-check: CVODE Adams at this rtol (default 1e-13)");
-  number("--tip-accuracy", s.target, "Tip accuracy [m] the summary asks of each scheme (default 1e-6)");
-  number("--baseline-dt", s.baseline_dt, "The semi-implicit Euler step compared against (default 1e-4)");
-  integer("--repeats", s.repeats, "Timed runs per configuration, best taken (default 3, fewer past 1 s)");
+  number("--atol-ratio", s.atol_ratio, "CVODE atol = this x rtol " + default_note(s.atol_ratio));
+  number("--reference-dt", s.reference_dt, "The reference: RK4 at this step [s] " + default_note(s.reference_dt));
+  number("--reference-rtol", s.reference_rtol, "Its cross-check: CVODE Adams at this rtol " + default_note(s.reference_rtol));
+  number("--tip-accuracy", s.target, "Tip accuracy [m] the summary asks of each scheme " + default_note(s.target));
+  number("--baseline-dt", s.baseline_dt, "The semi-implicit Euler step compared against " + default_note(s.baseline_dt));
+  integer("--repeats", s.repeats, "Timed runs per configuration, best taken " + default_note(s.repeats) + ", fewer past 1 s");
   sub->add_option("--out", o->out, "Write one CSV row per run to FILE")->type_name("FILE.csv");
   add_json_flag(*sub, o->json, "{case, reference, runs, cheapest, baseline, best}");
   add_quiet_flag(*sub, o->quiet);

@@ -18,6 +18,7 @@
 #include "apps/cli/plot_script.hpp"
 #include "core/error.hpp"
 #include "dynamics/linearization.hpp"
+#include "optimize/signal/signal_json.hpp"
 
 namespace whip::cli {
 namespace {
@@ -46,15 +47,7 @@ ModalAnalysis analyse(const ModelConfig& config, const std::string& source) {
 
 nlohmann::json modes_json(const std::string& source, int dof, const ModalAnalysis& modal) {
   nlohmann::json modes = nlohmann::json::array();
-  for (const Mode& m : modal.modes) {
-    nlohmann::json jm = {{"frequency_hz", m.frequency_hz},
-                         {"decay_time_s", nullptr},
-                         {"damping_ratio", m.damping_ratio},
-                         {"eigenvalue", {m.eigenvalue.real(), m.eigenvalue.imag()}},
-                         {"shape", std::vector<double>(m.shape.data(), m.shape.data() + m.shape.size())}};
-    if (std::isfinite(m.decay_time_s)) jm["decay_time_s"] = m.decay_time_s;
-    modes.push_back(std::move(jm));
-  }
+  for (const Mode& m : modal.modes) modes.push_back(to_json(m));
   return {{"source", source},
           {"dof", dof},
           {"undamped", modal.undamped},

@@ -97,20 +97,21 @@ void register_optimize(CLI::App& app) {
   sub->add_option("--algorithm", opt.algorithm,
                   "direct-l (default, GN_DIRECT_L), direct, direct-l-rand, esch, ags, isres, crs2, nelder-mead, sbplx, "
                   "bobyqa; batch-parallel: cmaes, pso, gaco (see --threads)");
-  sub->add_option("--evals", opt.max_evaluations, "Evaluation budget (default 600)");
-  sub->add_option("--seed", opt.seed, "Seed of the stochastic algorithms (default 0)");
+  sub->add_option("--evals", opt.max_evaluations, "Evaluation budget " + default_note(opt.max_evaluations));
+  sub->add_option("--seed", opt.seed, "Seed of the stochastic algorithms " + default_note(opt.seed));
   add_integer_option(*sub, "--population", opt.population,
                      "Batch algorithms: points per generation (default cmaes 4 + 3 ln n, pso 20, gaco 63)");
   add_integer_option(*sub, "--threads", o->study.threads,
                      "Batch algorithms: threads evaluating each generation; with --robust and the others: threads "
-                     "evaluating the draws (default 1; 0: all cores); the result does not depend on it");
+                     "evaluating the draws " + default_note(o->study.threads) +
+                         "; 0: all cores; the result does not depend on it");
   sub->add_option("--x0", o->x0, "Start point (default: the midpoint of the bounds)")->type_name("LIST");
   sub->add_option("--polish", polish.algorithm,
                   "After the global run, polish with a local method: bobyqa, sbplx or nelder-mead");
   sub->add_option("--polish-evals", polish.evaluations, "Local evaluation budget, split over the starts");
   sub->add_option("--polish-starts", polish.starts,
-                  "Polish from the K best distinct global points (default 1; distinct: some coordinate differs by "
-                  "more than 5% of its bound's width)");
+                  "Polish from the K best distinct global points " + default_note(polish.starts) +
+                      "; distinct: some coordinate differs by more than 5% of its bound's width");
   sub->add_option("--out", o->study.out_dir, "Directory for evaluations.csv and best.json")->type_name("DIR");
   sub->add_flag("--resume", o->study.resume,
                 "Continue the killed or finished run in --out DIR: replay its evaluations.csv (checked point by point), "

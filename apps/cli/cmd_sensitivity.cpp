@@ -95,9 +95,9 @@ void register_sensitivity(CLI::App& app) {
       ->type_name("LIST|authors|thesis")
       ->required();
   sub->add_option("--vary", o->vary, "Only these parameters, e.g. phi_4f,D (default: every one)")->type_name("A,B,...");
-  add_number_option(*sub, "--step", o->study.step, "Offset per step [rad or s] (default 0.001)")->type_name("FLOAT");
-  sub->add_option("--max-steps", o->study.max_steps, "Steps per direction at most (default 500: +-0.5)");
-  sub->add_option("--threads", o->study.threads, "Worker threads (default 0: all cores)");
+  add_number_option(*sub, "--step", o->study.step, "Offset per step [rad or s] " + default_note(o->study.step))->type_name("FLOAT");
+  sub->add_option("--max-steps", o->study.max_steps, "Steps per direction at most " + default_note(o->study.max_steps));
+  sub->add_option("--threads", o->study.threads, "Worker threads " + default_note(o->study.threads) + "; 0: all cores");
   sub->add_option("--out", o->out, "Directory for sensitivity.csv and sensitivity.png (default out/sensitivity)")
       ->type_name("DIR");
   sub->add_flag("--no-plot", o->no_plot, "Write the table only, no figure");

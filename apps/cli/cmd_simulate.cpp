@@ -17,6 +17,7 @@
 #include "apps/cli/number_option.hpp"
 #include "apps/cli/output_flags.hpp"
 #include "apps/cli/simulate_setup.hpp"
+#include "core/checked_number.hpp"
 #include "core/direction_node.hpp"
 #include "core/error.hpp"
 #include "core/size_budget.hpp"
@@ -37,8 +38,7 @@ void run_simulate(const SimulateOptions& o) {
   SimulationOptions so;
   so.duration = o.duration;
   so.sample_rate = o.sample_rate;
-  if (!(o.duration > 0.0) || !std::isfinite(o.duration))
-    throw InputError(fmt::format("--duration {}: expected a finite number > 0", o.duration));
+  check_positive(o.duration, "--duration");
   so.validate();
   Inputs inputs;
   inputs.base = pivot_excitation(o);

@@ -18,19 +18,20 @@ void add_integrator_options(CLI::App& app, IntegratorCliOptions& o) {
                  "semi-implicit-euler (default, MuJoCo's Euler), symplectic, rk4, cvode, imex (ARS(2,3,3), the "
                  "dampers implicit)")
       ->group(group);
-  const auto number = [&](const char* name, std::optional<double>& out, const char* help) {
+  const auto number = [&](const char* name, std::optional<double>& out, const std::string& help) {
     add_number_option(app, name, out, help)->group(group);
   };
-  number("--dt", o.dt, "Step h [s] (default 1e-4); CVODE: its maximum step");
-  number("--rtol", o.rtol, "CVODE relative tolerance (default 1e-8)");
-  number("--atol", o.atol, "CVODE absolute tolerance (default 1e-10)");
+  const IntegratorOptions defaults;
+  number("--dt", o.dt, "Step h [s] " + default_note(defaults.dt) + "; CVODE: its maximum step");
+  number("--rtol", o.rtol, "CVODE relative tolerance " + default_note(defaults.rtol));
+  number("--atol", o.atol, "CVODE absolute tolerance " + default_note(defaults.atol));
   app.add_flag("--adams", o.adams, "CVODE: Adams-Moulton instead of BDF")->group(group);
   app.add_flag("--explicit-damping", o.explicit_damping,
                "semi-implicit-euler ablation: integrate joint damping explicitly")
       ->group(group);
   number("--energy-tolerance", o.energy_tolerance,
-         "Divergence when |E - E0 - work| exceeds this times the energy scale (default 0.05; 0: off; "
-         "docs/conventions.md)");
+         "Divergence when |E - E0 - work| exceeds this times the energy scale " +
+             default_note(DivergencePolicy{}.energy_tolerance) + "; 0: off; docs/conventions.md");
 }
 
 IntegratorOptions resolve_integrator(const IntegratorCliOptions& o, double grid_dt) {

@@ -4,10 +4,18 @@
 #include <string>
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 
 #include "apps/cli/list_parse.hpp"
 
 namespace whip::cli {
+
+// "(default V)" for a help text, V read from the library's option struct
+// (issue 32: the CLI copies no default), e.g. default_note(IntegratorOptions{}.dt).
+template <class T>
+std::string default_note(const T& value) {
+  return fmt::format("(default {})", value);
+}
 
 // `out` is a double or a std::optional<double>; `name` must outlive the app (a literal).
 template <class T>

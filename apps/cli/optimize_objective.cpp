@@ -17,14 +17,17 @@ void add_optimize_objective_options(CLI::App& app, ObjectiveCliOptions& o) {
                  "for every candidate (docs/results.md)")
       ->type_name("mean|worst")
       ->group(g);
-  add_integer_option(app, "--robust-draws", o.draws, "Draws per evaluation (default 16)")->group(g);
+  const RobustOptions defaults;
+  add_integer_option(app, "--robust-draws", o.draws, "Draws per evaluation " + default_note(defaults.draws))->group(g);
   add_number_option(app, "--robust-noise", o.noise,
-                    "Standard deviation of the normal added to every joint angle [rad] (default 0.01)")
+                    "Standard deviation of the normal added to every joint angle [rad] " +
+                        default_note(defaults.noise.angles))
       ->group(g);
   add_number_option(app, "--robust-noise-duration", o.noise_duration,
-                    "Standard deviation of the normal added to every duration [s] (default 0.01)")
+                    "Standard deviation of the normal added to every duration [s] " +
+                        default_note(defaults.noise.durations))
       ->group(g);
-  add_integer_option(app, "--robust-seed", o.seed, "Seed of the draws (default 0)")->group(g);
+  add_integer_option(app, "--robust-seed", o.seed, "Seed of the draws " + default_note(defaults.seed))->group(g);
 }
 
 void prepare_task_options(const ObjectiveCliOptions& o, TaskCliOptions& task) {

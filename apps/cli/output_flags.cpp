@@ -6,6 +6,7 @@
 
 #include "core/io/parallel.hpp"
 #include "core/io/provenance.hpp"
+#include "core/io/schema_version.hpp"
 
 namespace whip::cli {
 

@@ -14,6 +14,7 @@
 #include "core/error.hpp"
 #include "core/io/output_file.hpp"
 #include "core/io/provenance.hpp"
+#include "core/io/schema_version.hpp"
 
 
 namespace whip::cli {

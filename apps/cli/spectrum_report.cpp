@@ -4,8 +4,8 @@
 
 #include <fmt/format.h>
 
-#include "apps/cli/damped_sine_json.hpp"
 #include "apps/cli/plot_script.hpp"
+#include "optimize/signal/signal_json.hpp"
 
 namespace whip::cli {
 namespace {
@@ -15,10 +15,9 @@ constexpr PlotKind kSpectrumPlot{"out/spectrum", "spectrum", "plot_spectrum.py"}
 // `reference`: the dominant peak's amplitude, for relative_amplitude.
 nlohmann::json peak_json(const std::optional<SpectralPeak>& p, double reference) {
   if (!p) return nullptr;
-  return {{"frequency_hz", p->frequency_hz},
-          {"bin_frequency_hz", p->bin_frequency_hz},
-          {"amplitude", p->magnitude},
-          {"relative_amplitude", reference > 0.0 ? p->magnitude / reference : 0.0}};
+  nlohmann::json j = to_json(*p);
+  j["relative_amplitude"] = reference > 0.0 ? p->magnitude / reference : 0.0;
+  return j;
 }
 
 }  // namespace
@@ -42,7 +41,7 @@ nlohmann::json spectrum_run_json(const studies::SpectrumRun& run) {
                       {"evaluations", r.stats.evaluations},
                       {"wall_s", r.wall_s}};
   if (a.dominant && !r.theory_hz.empty()) j["dominant_minus_theory_hz"] = a.dominant->frequency_hz - r.theory_hz[0];
-  if (a.fit) j["damped_sine_fit"] = damped_sine_fit_json(*a.fit);
+  if (a.fit) j["damped_sine_fit"] = to_json(*a.fit);
   return j;
 }
 

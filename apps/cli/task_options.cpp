@@ -23,9 +23,13 @@ void add_task_options(CLI::App& app, TaskCliOptions& o) {
          "Spatial target 1, 2 or 3 (table 8.2), or the authors' later 4, 5, 6 (at full reach)")
       ->type_name("INT")
       ->group("Task");
-  add_number_option(app, "--duration", o.duration, "Simulated time T [s] (default 3)")->type_name("FLOAT")->group("Task");
+  const studies::TaskSetupOptions defaults;
+  add_number_option(app, "--duration", o.duration, "Simulated time T [s] " + default_note(defaults.duration))
+      ->type_name("FLOAT")
+      ->group("Task");
   add_number_option(app, "--t0", o.activation_time,
-                    "Movement start t0 [s]; before it only gravity compensation acts (default 0.1)")
+                    "Movement start t0 [s]; before it only gravity compensation acts " +
+                        default_note(defaults.activation_time))
       ->type_name("FLOAT")
       ->group("Task");
   app.add_option("--movement", o.movement,

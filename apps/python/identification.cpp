@@ -13,6 +13,7 @@
 #include "apps/studies/decay_study.hpp"
 #include "apps/studies/identification.hpp"
 #include "apps/studies/spectrum_study.hpp"
+#include "optimize/signal/signal_json.hpp"
 
 namespace whip::python {
 namespace {
@@ -33,28 +34,20 @@ py::list identify(double frequency_hz, double decay_time_s, const std::vector<in
   }
   py::list out;
   for (const studies::Identification& f : fits) {
-    py::dict d;
-    d["nodes"] = f.nodes;
-    d["stiffness"] = f.fit.stiffness;
-    d["damping"] = f.fit.damping;
-    d["frequency_hz"] = f.fit.frequency_hz;
-    d["decay_time_s"] = f.fit.decay_time_s;
-    d["feasible"] = f.fit.feasible;
-    d["converged"] = f.fit.converged;
-    d["message"] = f.fit.message;
-    out.append(make_result("Identification", d));
+    nlohmann::json j = to_json(f.fit);  // as `whip fit --json`
+    j["nodes"] = f.nodes;
+    j["message"] = f.fit.message;  // empty when converged
+    out.append(json_result("Identification", j));
   }
   return out;
 }
 
+// As `whip decay-fit --json`'s, with the decay rate, and an undamped decay time inf (not None).
 py::object damped_sine(const DampedSine& d) {
-  py::dict out;
-  out["amplitude"] = d.amplitude;
-  out["decay_rate"] = d.decay_rate;
-  out["decay_time_s"] = d.decay_time();
-  out["frequency_hz"] = d.frequency_hz;
-  out["phase"] = d.phase;
-  return make_result("DampedSine", out);
+  nlohmann::json j = to_json(d);
+  j["decay_rate"] = d.decay_rate;
+  if (j["decay_time_s"].is_null()) j["decay_time_s"] = d.decay_time();
+  return json_result("DampedSine", j);
 }
 
 py::object decay_study(const std::shared_ptr<PyModel>& model, std::optional<double> tip_offset,
@@ -92,11 +85,9 @@ py::object decay_study(const std::shared_ptr<PyModel>& model, std::optional<doub
 
 py::object peak(const std::optional<SpectralPeak>& p) {
   if (!p) return py::none();
-  py::dict d;
-  d["frequency_hz"] = p->frequency_hz;
-  d["bin_frequency_hz"] = p->bin_frequency_hz;
-  d["magnitude"] = p->magnitude;
-  return make_result("SpectralPeak", d);
+  nlohmann::json j = to_json(*p);  // as `whip spectrum --json`'s, its amplitude also as magnitude
+  j["magnitude"] = p->magnitude;
+  return json_result("SpectralPeak", j);
 }
 
 py::list spectrum_study(const std::shared_ptr<PyModel>& model, const std::vector<double>& dampings, double duration,

@@ -8,6 +8,7 @@
 #include <pybind11/stl.h>
 
 #include "apps/python/module.hpp"
+#include "core/checked_number.hpp"
 #include "core/error.hpp"
 #include "dynamics/configuration.hpp"
 #include "integrators/inputs.hpp"
@@ -51,8 +52,7 @@ py::object simulate(const PyModel& p, const SimulateArgs& a) {
   check_configuration(model, q0, "q0");  // nq numbers, unit quaternions
   if (qd0.size() != model.nv)
     throw InputError(fmt::format("qd0 has size {}: expected nv = {}", qd0.size(), model.nv));
-  if (!(a.duration > 0.0) || !std::isfinite(a.duration))
-    throw InputError(fmt::format("duration {}: expected a finite number > 0", a.duration));
+  check_positive(a.duration, "duration");
   SimulationOptions so;
   so.duration = a.duration;
   so.sample_rate = a.sample_rate;

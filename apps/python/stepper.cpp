@@ -19,6 +19,7 @@
 
 #include "apps/python/module.hpp"
 #include "apps/python/task.hpp"
+#include "core/checked_number.hpp"
 #include "core/error.hpp"
 #include "dynamics/configuration.hpp"
 #include "integrators/inputs.hpp"
@@ -87,7 +88,7 @@ class Stepper {
     const Vector qd0 = qd ? *qd : Vector::Zero(m.nv);
     check_configuration(m, q0, "q");
     check_size(qd0, m.nv, "qd", "nv");
-    if (!std::isfinite(t)) throw InputError(fmt::format("t = {}: expected a finite time", t));
+    check_finite(t, "t");
     held_ = false;
     start(t, q0, qd0);
   }
@@ -105,8 +106,7 @@ class Stepper {
   }
 
   void run(double duration) {
-    if (!(duration >= 0.0) || !std::isfinite(duration))
-      throw InputError(fmt::format("duration {}: expected a finite number >= 0", duration));
+    check_non_negative(duration, "duration");
     ready();
     if (held_ && !integrator_->fixed_step()) start(integrator_->time(), integrator_->q(), integrator_->qd());
     held_ = false;

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "apps/studies/chain_record.hpp"
+#include "core/checked_number.hpp"
 #include "optimize/signal/spectrum.hpp"
 #include "core/error.hpp"
 #include "dynamics/linearization.hpp"
@@ -15,10 +16,8 @@ namespace whip {
 void DecayExperimentOptions::validate() const {
   if (!std::isfinite(angle) || angle == 0.0 || std::abs(angle) >= 1.5707963267948966)
     throw InputError(fmt::format("release angle {} rad: expected a finite nonzero angle below pi/2 in size", angle));
-  if (!(duration > 0.0) || !std::isfinite(duration))
-    throw InputError(fmt::format("duration {} s: expected a finite number > 0", duration));
-  if (!(sample_rate > 0.0) || !std::isfinite(sample_rate))
-    throw InputError(fmt::format("sample rate {} Hz: expected a finite number > 0", sample_rate));
+  check_positive(duration, "duration");
+  check_positive(sample_rate, "sample rate");
   const double samples = std::floor(duration * sample_rate + 1e-9) + 1.0;
   if (samples < 16 || samples > max_record_samples)
     throw InputError(fmt::format("{} s at {} Hz is {} samples: expected 16 to {:g}", duration, sample_rate, samples,

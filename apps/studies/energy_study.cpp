@@ -9,6 +9,7 @@
 
 #include "apps/studies/energy_records.hpp"
 #include "core/builders.hpp"
+#include "core/checked_number.hpp"
 #include "core/io/folder_lock.hpp"
 #include "core/error.hpp"
 #include "core/io/output_file.hpp"
@@ -72,7 +73,7 @@ void check_options(const EnergyStudyOptions& o, double T, double t0, double w) {
     throw InputError("pulse amplitude/start/width with the release method: expected them only for excite");
   for (int N : o.node_counts)
     if (N < 1) throw InputError(fmt::format("node count {}: expected an integer N >= 1", N));
-  if (!(T > 0.0) || !std::isfinite(T)) throw InputError(fmt::format("duration {}: expected a finite number > 0", T));
+  check_positive(T, "duration");
   if (excite && !(t0 + w < T))
     throw InputError(fmt::format("pulse start {} + width {}: expected to end before the duration {}", t0, w, T));
   // The study's whole work before it starts: N x steps summed over the node counts (CVODE counted at h = 1e-4).

@@ -6,15 +6,14 @@
 #include <fmt/format.h>
 
 #include "apps/studies/chain_record.hpp"
+#include "core/checked_number.hpp"
 #include "core/error.hpp"
 #include "dynamics/linearization.hpp"
 
 namespace whip {
 namespace {
 
-void require_finite(double v, const char* what) {
-  if (!std::isfinite(v)) throw InputError(fmt::format("{} {}: expected a finite number", what, v));
-}
+void require_finite(double v, const char* what) { check_finite(v, what); }
 
 }  // namespace
 
@@ -25,12 +24,9 @@ int SpectrumExperimentOptions::segment_samples() const {
 void SpectrumExperimentOptions::validate() const {
   require_finite(amplitude, "excitation amplitude");
   require_finite(start, "excitation start");
-  if (!(width > 0.0) || !std::isfinite(width))
-    throw InputError(fmt::format("excitation width {} s: expected a finite number > 0", width));
-  if (!(duration > 0.0) || !std::isfinite(duration))
-    throw InputError(fmt::format("duration {} s: expected a finite number > 0", duration));
-  if (!(sample_rate > 0.0) || !std::isfinite(sample_rate))
-    throw InputError(fmt::format("sample rate {} Hz: expected a finite number > 0", sample_rate));
+  check_positive(width, "excitation width");
+  check_positive(duration, "duration");
+  check_positive(sample_rate, "sample rate");
   if (duration * sample_rate > max_record_samples)
     throw InputError(fmt::format("{} s at {} Hz is {:g} samples: expected at most {:g}", duration, sample_rate,
                                  duration * sample_rate, max_record_samples));

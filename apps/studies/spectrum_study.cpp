@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "apps/studies/chain_record.hpp"
+#include "core/checked_number.hpp"
 #include "core/error.hpp"
 
 namespace whip::studies {
@@ -15,8 +16,7 @@ std::vector<DampingRun> damping_runs(const ModelConfig& base, const std::vector<
   std::vector<DampingRun> runs;
   if (!dampings.empty()) {
     for (double b : dampings) {
-      if (!(b >= 0.0) || !std::isfinite(b))
-        throw InputError(fmt::format("damping {}: expected a finite number >= 0", b));
+      check_non_negative(b, "damping");
       DampingRun r{b, base};
       r.config.whip.damping.assign(r.config.whip.damping.size(), b);
       runs.push_back(std::move(r));

@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "core/io/output_file.hpp"
 #include "core/io/provenance.hpp"
+#include "core/io/schema_version.hpp"
 #include "optimize/result_json.hpp"
 
 namespace whip::studies {

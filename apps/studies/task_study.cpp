@@ -14,10 +14,12 @@
 
 #include "apps/studies/evaluation_log.hpp"
 #include "apps/studies/study_json.hpp"
+#include "core/checked_number.hpp"
 #include "core/error.hpp"
 #include "core/io/interrupt.hpp"
 #include "core/io/folder_lock.hpp"
 #include "core/io/output_file.hpp"
+#include "core/io/schema_version.hpp"
 #include "core/size_budget.hpp"
 #include "core/text.hpp"
 #include "optimize/task_settings.hpp"
@@ -131,8 +133,7 @@ class TrajectoryCsv {
 };
 
 int sample_every(const WhipTask& task, double trajectory_rate) {
-  if (!(trajectory_rate > 0.0) || !std::isfinite(trajectory_rate))
-    throw InputError(fmt::format("trajectory rate {}: expected a finite rate > 0 [Hz]", trajectory_rate));
+  check_positive(trajectory_rate, "trajectory rate");
   checked_samples(task.options().duration, trajectory_rate, "trajectory rows (duration x rate)", max_samples);
   return std::max(1, static_cast<int>(std::lround(1.0 / (trajectory_rate * task.options().integrator.dt))));
 }
@@ -246,10 +247,8 @@ TaskSetup make_task(const TaskSetupOptions& o) {
   TaskSetup r;
   r.model_description = o.model.description;
   r.model = std::make_unique<Model>(o.model.build());
-  if (!(o.duration > 0.0) || !std::isfinite(o.duration))
-    throw InputError(fmt::format("duration {}: expected a finite time > 0", o.duration));
-  if (!(o.activation_time >= 0.0) || !std::isfinite(o.activation_time))
-    throw InputError(fmt::format("activation time {}: expected a finite time >= 0", o.activation_time));
+  check_positive(o.duration, "duration");
+  check_non_negative(o.activation_time, "activation time");
   if (!(o.activation_time < o.duration))
     throw InputError(fmt::format("activation time {} with the duration {}: expected t0 < T (the movement starts "
                                  "within the run)",
@@ -268,8 +267,7 @@ TaskSetup make_task(const TaskSetupOptions& o) {
   for (const auto& [what, scale] : {std::pair<const char*, double>{"gains scale", o.gains_scale},
                                     {"stiffness scale", o.stiffness_scale},
                                     {"damping scale", o.damping_scale}})
-    if (!(scale > 0.0) || !std::isfinite(scale))
-      throw InputError(fmt::format("{} {}: expected a finite number > 0", what, scale));
+    check_positive(scale, what);
   to.gains.K *= o.gains_scale * o.stiffness_scale;  // make_task_options gave the kind's gains
   to.gains.B *= o.gains_scale * o.damping_scale;
   if (o.target)

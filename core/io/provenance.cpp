@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "core/io/schema_version.hpp"
+
 namespace whip {
 
 namespace detail {

@@ -2,8 +2,7 @@
 // source it was built from (embedded at build time; "unknown" outside git),
 // the command line, a hash of the resolved settings, and the date. Every JSON
 // result carries it as a "provenance" object, every CSV as its first line
-// "# whip <version> <describe> schema_version=<N> settings=<hash>" (CSV
-// readers skip '#' lines).
+// "# whip <version> <describe> settings=<hash>" (CSV readers skip '#' lines).
 #pragma once
 #include <string>
 #include <string_view>
@@ -30,13 +29,5 @@ struct Provenance {
 Provenance make_provenance(std::string_view settings);
 std::string csv_provenance_line(const Provenance& p);  // with its '\n'
 nlohmann::json to_json(const Provenance& p);
-
-// The version of the outputs' layout (their keys and columns), raised when a
-// key or column changes meaning or goes (issue 32). Every JSON output carries
-// it as its top-level "schema_version", every CSV in its provenance line. A
-// reader accepts a file without it as version 0 (written before issue 32).
-constexpr int schema_version = 1;
-// `j` (a JSON object: one output's top level) with its "schema_version".
-nlohmann::json with_schema_version(nlohmann::json j);
 
 }  // namespace whip

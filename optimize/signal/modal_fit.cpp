@@ -12,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include "core/checked_number.hpp"
 #include "core/error.hpp"
 #include "core/size_budget.hpp"
 #include "dynamics/linearization.hpp"
@@ -19,11 +20,6 @@
 namespace whip {
 
 namespace {
-
-
-void check_positive(double v, const char* what) {
-  if (!(v > 0.0) || !std::isfinite(v)) throw InputError(std::string(what) + " must be finite and > 0, got " + std::to_string(v));
-}
 
 // Undamped lowest mode: omega_1^2 and its shape phi (M-orthonormal) for b = 0.
 double lowest_omega2(int n, double l, double m, double k, double g, Eigen::VectorXd* phi, Eigen::MatrixXd* M) {

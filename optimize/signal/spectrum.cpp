@@ -1,5 +1,6 @@
 #include "optimize/signal/spectrum.hpp"
 
+#include "core/checked_number.hpp"
 #include "core/constants.hpp"
 
 #include <cmath>
@@ -26,8 +27,7 @@ Spectrum amplitude_spectrum(const Eigen::VectorXd& signal, double sample_rate, W
   const Eigen::Index n = signal.size();
   if (n < 4) throw InputError(fmt::format("spectrum of {} samples: expected at least 4", n));
   if (!signal.allFinite()) throw InputError("spectrum: expected finite samples");
-  if (!(sample_rate > 0.0) || !std::isfinite(sample_rate))
-    throw InputError(fmt::format("sample rate {}: expected a finite number > 0", sample_rate));
+  check_positive(sample_rate, "sample rate");
   if (padded_length != 0 && padded_length < n)
     throw InputError(fmt::format("padded length {}: expected 0 (no padding) or at least the {} samples", padded_length, n));
   const Eigen::Index p = padded_length == 0 ? n : padded_length;
