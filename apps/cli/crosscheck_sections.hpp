@@ -1,6 +1,7 @@
 // The sections of `whip crosscheck --suite` (MuJoCo builds only): each runs
-// its acceptance cases, prints its table unless `json`, and returns its rows;
-// `pass` is cleared when an acceptance case fails.
+// the suite's cases (apps/mujoco/mj_suite.hpp: the cases and their
+// tolerances), prints its table unless `json`, and returns its rows; `pass` is
+// cleared when an acceptance case fails.
 #pragma once
 #if WHIP_WITH_MUJOCO
 #include <string>
@@ -11,10 +12,6 @@
 #include "apps/cli/crosscheck_cli.hpp"
 
 namespace whip::cli {
-
-// Acceptance bounds (docs/mujoco-crosscheck.md).
-constexpr double kDynamicsTol = 1e-9, kEnergySeriesTol = 1e-8, kTipTol = 1e-6, kLStarTol = 1e-5;
-constexpr double kSpeedupAccept = 5.0;
 
 inline void say(bool json, const std::string& line) {
   if (!json) fmt::print("{}\n", line);

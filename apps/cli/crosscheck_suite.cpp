@@ -14,6 +14,7 @@
 #include "apps/cli/crosscheck_sections.hpp"
 #include "apps/cli/machine.hpp"
 #include "apps/cli/progress.hpp"
+#include "apps/mujoco/mj_suite.hpp"
 #include "apps/mujoco/mj_whip.hpp"
 #include "core/builders.hpp"
 #include "core/error.hpp"
@@ -30,10 +31,9 @@ nlohmann::json task_section(const CrosscheckOptions& o, bool& pass) {
   for (const ThesisOptimum& opt : thesis_optima()) {
     const ResolvedTask r = resolve_preset_task(o.task, opt.task, opt.whip, opt.target);
     const mujoco::TaskCheck c = mujoco::check_task(*r.task, opt.params_vector());
-    const bool accepted_case = (opt.task == "planar" && (opt.whip == "fitted" || opt.whip == "short")) ||
-                               (opt.task == "spatial" && opt.target == 1);
+    const bool accepted_case = mujoco::task_acceptance_case(opt);
     const double dL = std::abs(c.L_star_ours - c.L_star_mujoco);
-    if (accepted_case) pass = pass && c.tip_diff_1s_m <= kTipTol && dL <= kLStarTol;
+    if (accepted_case) pass = pass && mujoco::task_accepted(c);
     nlohmann::json row = {{"task", opt.task}, {"whip", opt.whip}, {"target", opt.target}, {"table", opt.table},
                           {"L_star_thesis", opt.L_star}, {"acceptance_case", accepted_case}};
     add_task(row, c);
@@ -42,7 +42,8 @@ nlohmann::json task_section(const CrosscheckOptions& o, bool& pass) {
                             opt.task, opt.whip, opt.target, c.L_star_ours, c.L_star_mujoco, dL, c.t_star_ours,
                             c.t_star_mujoco, c.tip_diff_1s_m, c.tip_diff_end_m, opt.L_star, accepted_case ? " *" : ""));
   }
-  say(o.json, "   * acceptance cases: tip at 1 s within 1e-6 m, L* within 1e-5 m");
+  say(o.json, fmt::format("   * acceptance cases: tip at 1 s within {:g} m, L* within {:g} m",
+                          mujoco::suite_tolerances.tip, mujoco::suite_tolerances.L_star));
   return rows;
 }
 
@@ -52,20 +53,15 @@ nlohmann::json timing_section(const CrosscheckOptions& o, bool& pass, double& wo
                           o.repeats, o.timing_steps));
   say(o.json, fmt::format("   {:<28} {:>4} {:>10} {:>12} {:>14} {:>9}", "case", "DOF", "ours [us]", "MuJoCo [us]",
                           "mj_step [us]", "speed-up"));
-  struct Case {
-    const char* name;
-    const char* task;
-    int target;
-  };
   nlohmann::json rows = nlohmann::json::array();
   worst = std::numeric_limits<double>::infinity();
-  for (const Case& c : {Case{"planar fitted N=25 + arm", "planar", 1}, Case{"spatial fitted N=25 + arm", "spatial", 1}}) {
+  for (const mujoco::TimingCase& c : mujoco::suite_timing_cases()) {
     const ResolvedTask r = resolve_preset_task(o.task, c.task, "fitted", c.target);
     const HeadToHead h = time_task(*r.task, thesis_optimum(c.task, "fitted", c.target).params_vector(), o.repeats,
                                    o.timing_steps);
     const double s = h.speedup().value_or(0.0);
     worst = std::min(worst, s);
-    pass = pass && s >= kSpeedupAccept;
+    pass = pass && s >= mujoco::suite_tolerances.speedup_accept;
     nlohmann::json row = {{"case", c.name}, {"dof", r.model->nv}};
     add_timing(row, h);
     rows.push_back(row);
@@ -103,7 +99,8 @@ void run_crosscheck_suite(const CrosscheckOptions& o) {
                      {"release_energy_1e-8", rel},
                      {"task_tip_1e-6_L_star_1e-5", task},
                      {"speedup_at_least_5", o.timing ? nlohmann::json(speed) : nlohmann::json(nullptr)},
-                     {"speedup_goal_8", o.timing ? nlohmann::json(worst >= 8.0) : nlohmann::json(nullptr)}};
+                     {"speedup_goal_8",
+                      o.timing ? nlohmann::json(worst >= mujoco::suite_tolerances.speedup_goal) : nlohmann::json(nullptr)}};
   const auto verdict = [](bool ok) { return ok ? "met" : "NOT met"; };
   std::string line = fmt::format("acceptance: qacc and M <= 1e-9 {}; release energy <= 1e-8 {}; tip <= 1e-6 m and L* <= 1e-5 m {}",
                                  verdict(dyn), verdict(rel), verdict(task));
