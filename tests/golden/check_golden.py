@@ -41,7 +41,11 @@ Outputs a later issue may change on purpose (re-record them with --update in tha
   - issue 32 (one serialisation per result): every JSON output gained the top-level key
     schema_version (core/io/provenance.hpp). It is not part of the records: this script checks it
     apart, on every output of a command that succeeds (present, and equal to SCHEMA_VERSION below),
-    and strips it before the comparison and before --update writes a record.
+    and strips it before the comparison and before --update writes a record. The evaluation is
+    now serialised once (optimize/result_json.hpp), so evaluate and optimize gained its keys ok,
+    message, cause and failure_time (optimize also tip_at_min and steps): the four evaluate_* and
+    two optimize_* records were re-recorded for those keys alone, after a comparison of the old
+    and new records that found no other difference (every number and settings_hash unchanged).
   - issue 36 (batch-parallel search): optimize gained the key threads (1 in every record); the two
     optimize_* records were re-recorded for that key alone (every other value, settings_hash
     included, unchanged: an NLopt algorithm's settings text is as before).
