@@ -3,7 +3,10 @@
 // the argument: "aba: q has size 3: expected model.nq = 2"); q has nq numbers,
 // qd, qdd and tau nv.
 #include <cmath>
+#include <limits>
+#include <map>
 #include <optional>
+#include <string>
 
 #include <fmt/format.h>
 #include <pybind11/eigen.h>
@@ -18,6 +21,7 @@
 #include "dynamics/kinematics.hpp"
 #include "dynamics/linearization.hpp"
 #include "dynamics/rnea.hpp"
+#include "optimize/signal/signal_json.hpp"
 
 namespace whip::python {
 namespace {
@@ -51,6 +55,8 @@ Vector forward(PyModel& p, const Vector& q, const Vector& qd, const std::optiona
   return p.data.qdd;
 }
 
+// The modes as columns: each number of a mode's JSON (optimize/signal/signal_json.hpp, the keys of `whip modes
+// --json`) as one numpy array over the modes, an undamped decay time (null there) as inf; the shapes as rows.
 py::object modes(const PyModel& p) {
   ModalAnalysis modal;
   {
@@ -58,19 +64,19 @@ py::object modes(const PyModel& p) {
     modal = modal_analysis(linearize_engine(p.model));  // LinearizationError is a NumericalError
   }
   const auto n = static_cast<Eigen::Index>(modal.modes.size());
-  Vector f(n), decay(n), zeta(n);
+  std::map<std::string, Vector> columns;
+  for (const auto& [key, value] : to_json(Mode{}).items())
+    if (value.is_number() || value.is_null()) columns[key] = Vector(n);
   Eigen::MatrixXd shapes(n, p.model.nv);
   for (Eigen::Index i = 0; i < n; ++i) {
     const Mode& mode = modal.modes[static_cast<std::size_t>(i)];
-    f[i] = mode.frequency_hz;
-    decay[i] = mode.decay_time_s;
-    zeta[i] = mode.damping_ratio;
+    const nlohmann::json j = to_json(mode);
+    for (auto& [key, column] : columns)
+      column[i] = j.at(key).is_null() ? std::numeric_limits<double>::infinity() : j.at(key).get<double>();
     shapes.row(i) = mode.shape.transpose();
   }
   py::dict d;
-  d["frequency_hz"] = f;
-  d["decay_time_s"] = decay;  // inf when undamped
-  d["damping_ratio"] = zeta;
+  for (const auto& [key, column] : columns) d[py::str(key)] = column;
   d["shapes"] = shapes;       // one row per mode, largest entry 1
   d["real_eigenvalues"] = modal.real_eigenvalues;
   d["undamped"] = modal.undamped;

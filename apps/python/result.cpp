@@ -1,5 +1,5 @@
 // whip.Result: what every call that returns several quantities gives back. A
-// read-only mapping (collections.abc.Mapping: r["L_star"], keys, items, len,
+// read-only mapping (collections.abc.Mapping: r['L_star'], keys, items, len,
 // `in`, dict(r)) that also reads as attributes (r.L_star) and has a short repr
 // (arrays by shape, numbers in full). The keys are the library's names, the
 // same as the CLI's --json (docs/python.md has the table where they differ).
