@@ -132,7 +132,7 @@ void register_decay_fit(CLI::App& app) {
   number("--sample-rate", o->experiment.sample_rate, "Samples per second [Hz] " + default_note(o->experiment.sample_rate));
   sub->add_option_function<std::string>(
          "--pad-to", [o](const std::string& v) { o->experiment.padded_length = parse_integer(v, "--pad-to"); },
-         "FFT length of the starting frequency's spectrum (default 1048576 = 2^20)")
+         "FFT length of the starting frequency's spectrum " + default_note(o->experiment.padded_length))
       ->type_name("N")
       ->group("Experiment");
   add_plot_option(*sub, o->plot, "figure 6-5 (tip x, fit, envelope)", kDecayPlot);

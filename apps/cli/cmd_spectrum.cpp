@@ -99,19 +99,19 @@ void register_spectrum(CLI::App& app) {
   add_model_options(*sub, o->model);
   add_integrator_options(*sub, o->integrator);
   SpectrumExperimentOptions& e = o->experiment;
-  const auto number = [&](const char* name, double& out, const char* help) {
+  const auto number = [&](const char* name, double& out, const std::string& help) {
     add_number_option(*sub, name, out, help)->group("Experiment");
   };
-  number("--amplitude", e.amplitude, "Eq. 4.1 pivot displacement A [m] along x (default 0.02)");
-  number("--start", e.start, "Eq. 4.1 start t0 [s] (default 1.5)");
-  number("--width", e.width, "Eq. 4.1 duration w [s] (default 0.1)");
-  number("--duration", e.duration, "Record length [s] (default 300)");
-  number("--sample-rate", e.sample_rate, "Samples per second [Hz] (default 500)");
-  number("--segment-start", e.segment_start, "Analysed segment's start [s] (default 20)");
-  number("--segment-end", e.segment_end, "Analysed segment's end [s], excluded, inside the record (default 60)");
+  number("--amplitude", e.amplitude, "Eq. 4.1 pivot displacement A [m] along x " + default_note(e.amplitude));
+  number("--start", e.start, "Eq. 4.1 start t0 [s] " + default_note(e.start));
+  number("--width", e.width, "Eq. 4.1 duration w [s] " + default_note(e.width));
+  number("--duration", e.duration, "Record length [s] " + default_note(e.duration));
+  number("--sample-rate", e.sample_rate, "Samples per second [Hz] " + default_note(e.sample_rate));
+  number("--segment-start", e.segment_start, "Analysed segment's start [s] " + default_note(e.segment_start));
+  number("--segment-end", e.segment_end, "Analysed segment's end [s], excluded, inside the record " + default_note(e.segment_end));
   sub->add_option_function<std::string>(
          "--pad-to", [&e](const std::string& v) { e.padded_length = parse_integer(v, "--pad-to"); },
-         "FFT length after zero-padding, at least the segment's samples (default 1048576 = 2^20)")
+         "FFT length after zero-padding, at least the segment's samples " + default_note(e.padded_length))
       ->type_name("N")
       ->group("Experiment");
   sub->add_flag("--fit", e.fit_damped_sine, "Also fit eq. 6.1 (a damped sinusoid) to the segment by Nelder-Mead")

@@ -10,6 +10,7 @@
 
 #include "apps/cli/commands.hpp"
 #include "apps/cli/flag_names.hpp"
+#include "apps/cli/number_option.hpp"
 #include "apps/cli/output_flags.hpp"
 #include "apps/cli/progress.hpp"
 #include "apps/studies/sweep_study.hpp"
@@ -110,7 +111,7 @@ void register_sweep(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("sweep", "Run a sweep spec: every point an evaluation or an optimisation (docs/sweeps.md)");
   sub->add_option("spec", o->spec, "The sweep spec (JSON; examples in data/sweeps/)")->type_name("SPEC.json");
   sub->add_option("--out", o->run.out_dir, "Folder of the records, the table and the summary")->type_name("DIR");
-  sub->add_option("--threads", o->run.threads, "Worker threads per process (default 1; 0: all cores)");
+  sub->add_option("--threads", o->run.threads, "Worker threads per process " + default_note(o->run.threads) + "; 0: all cores");
   sub->add_flag("--resume", o->run.resume, "Skip the points with a complete record in DIR");
   sub->add_option("--limit", o->run.limit,
                   "Run at most N of the points without a record, the first in point order (a trial, or one chunk "
