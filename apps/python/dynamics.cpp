@@ -65,7 +65,8 @@ py::object modes(const PyModel& p) {
   }
   const auto n = static_cast<Eigen::Index>(modal.modes.size());
   std::map<std::string, Vector> columns;
-  for (const auto& [key, value] : to_json(Mode{}).items())
+  const nlohmann::json keys = to_json(Mode{});  // named: items() refers to it
+  for (const auto& [key, value] : keys.items())
     if (value.is_number() || value.is_null()) columns[key] = Vector(n);
   Eigen::MatrixXd shapes(n, p.model.nv);
   for (Eigen::Index i = 0; i < n; ++i) {

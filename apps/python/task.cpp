@@ -64,9 +64,8 @@ py::object evaluate(const PyTask& t, const Eigen::VectorXd& params, bool traject
     py::gil_scoped_release release;
     e = trajectory ? studies::evaluate_task(t.task(), params, tr, trajectory_rate).evaluation : t.task().evaluate(params);
   }
-  nlohmann::json j = to_json(e);  // the keys of `whip evaluate --json`
-  j["provenance"] = to_json(make_provenance(task_settings_text(t.task())));
-  py::dict d = json_items(j);
+  py::dict d = json_items(to_json(e));  // the keys of `whip evaluate --json`'s evaluation
+  d["provenance"] = provenance_result(make_provenance(task_settings_text(t.task())));
   if (trajectory) d["trajectory"] = trajectory_result(tr);
   return make_result("TaskEvaluation", d);
 }
@@ -128,6 +127,7 @@ py::object optimize(const PyTask& t, int evaluations, const std::string& algorit
   py::dict d = json_items(studies::to_json(r, t.task(), o));  // as `whip optimize --json`
   d["failed"] = r.failed;  // its failed_evaluations, by the name Python gave it first
   d["best"] = json_result("TaskEvaluation", to_json(r.best));
+  d["provenance"] = provenance_result(r.provenance);  // a Result, as best.json's
   return make_result("TaskOptimization", d);
 }
 

@@ -55,7 +55,8 @@ def test_results_are_mappings_with_a_repr():
     assert e.kind == "TaskEvaluation" and e.L_star == e["L_star"] and "L_star" in e and len(e) == len(list(e))
     assert dict(e)["steps"] == e.steps == 10000 and e.get("absent", 3) == 3
     text = repr(e)
-    assert text.startswith("TaskEvaluation(ok=True, ") and f"L_star={e.L_star!r}" in text
+    # The keys in the library's JSON order (alphabetical, issue 32), each as key=value.
+    assert text.startswith("TaskEvaluation(L_star=") and ", ok=True, " in text and f"L_star={e.L_star!r}" in text
     with pytest.raises(AttributeError, match="has no 'L_sta'"):
         e.L_sta
     with pytest.raises(KeyError):
