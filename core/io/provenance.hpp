@@ -2,7 +2,8 @@
 // source it was built from (embedded at build time; "unknown" outside git),
 // the command line, a hash of the resolved settings, and the date. Every JSON
 // result carries it as a "provenance" object, every CSV as its first line
-// "# whip <version> <describe> settings=<hash>" (CSV readers skip '#' lines).
+// "# whip <version> <describe> schema_version=<N> settings=<hash>" (CSV readers
+// skip '#' lines; the schema version: core/io/schema_version.hpp).
 #pragma once
 #include <string>
 #include <string_view>
