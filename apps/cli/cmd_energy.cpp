@@ -42,7 +42,7 @@ void print_run(const studies::EnergyRun& s) {
              s.ok ? "" : "  " + s.message);
 }
 
-void print_json(const studies::EnergyStudyResult& r) {
+void print_energy_json(const studies::EnergyStudyResult& r) {
   nlohmann::json j = {{"method", studies::to_string(r.method)},
                       {"integrator", to_string(r.integrator.kind)},
                       {"dt", r.integrator.dt},
@@ -59,7 +59,7 @@ void print_json(const studies::EnergyStudyResult& r) {
     if (!s.message.empty()) run["message"] = s.message;
     j["runs"].push_back(run);
   }
-  fmt::print("{}\n", j.dump());
+  print_json(j);
 }
 
 void run_energy(EnergyOptions o) {
@@ -101,7 +101,7 @@ void run_energy(EnergyOptions o) {
     });
   });
   progress.finish();
-  if (o.json) print_json(r);
+  if (o.json) print_energy_json(r);
   if (!r.all_ok()) throw NumericalError("a run diverged (see its message above)");
 }
 
@@ -114,7 +114,9 @@ void register_energy(CLI::App& app) {
   sub->add_option("--method", o->method, "release (method 1) or excite (method 2, eq. 4.1)")->required();
   sub->add_option("--node-counts", o->node_counts, "Node counts N, one run each: LIST of N or A:B (e.g. 1,5,10 or 1:20)")
       ->type_name("LIST");
-  const auto number = [&](const char* name, auto& out, const char* help) { add_number_option(*sub, name, out, help); };
+  const auto number = [&](const char* name, auto& out, const std::string& help) {
+    add_number_option(*sub, name, out, help);
+  };
   add_model_options(*sub, o->model);
   number("--angle", s.angle, "release: initial angle of the straight chain [rad] (default 0.3)");
   number("--amplitude", s.amplitude, "excite: A [m] (default 0.02)");

@@ -18,6 +18,7 @@
 #include "apps/cli/plot_script.hpp"
 #include "core/error.hpp"
 #include "dynamics/linearization.hpp"
+#include "optimize/signal/signal_json.hpp"
 
 namespace whip::cli {
 namespace {
@@ -46,15 +47,7 @@ ModalAnalysis analyse(const ModelConfig& config, const std::string& source) {
 
 nlohmann::json modes_json(const std::string& source, int dof, const ModalAnalysis& modal) {
   nlohmann::json modes = nlohmann::json::array();
-  for (const Mode& m : modal.modes) {
-    nlohmann::json jm = {{"frequency_hz", m.frequency_hz},
-                         {"decay_time_s", nullptr},
-                         {"damping_ratio", m.damping_ratio},
-                         {"eigenvalue", {m.eigenvalue.real(), m.eigenvalue.imag()}},
-                         {"shape", std::vector<double>(m.shape.data(), m.shape.data() + m.shape.size())}};
-    if (std::isfinite(m.decay_time_s)) jm["decay_time_s"] = m.decay_time_s;
-    modes.push_back(std::move(jm));
-  }
+  for (const Mode& m : modal.modes) modes.push_back(to_json(m));
   return {{"source", source},
           {"dof", dof},
           {"undamped", modal.undamped},
@@ -118,7 +111,7 @@ void run_modes(const ModesOptions& o) {
     nlohmann::json j = listed ? nlohmann::json{{"runs", results}} : results[own];
     if (!listed) j.erase("damping");
     if (o.plot) j["plot"] = plot_modes(*o.plot, config, results);
-    fmt::print("{}\n", j.dump());
+    print_json(j);
     return;
   }
   for (std::size_t i = listed ? 0 : own; i < runs.size(); ++i) {

@@ -17,6 +17,7 @@
 #include "apps/cli/number_option.hpp"
 #include "apps/cli/output_flags.hpp"
 #include "apps/cli/simulate_setup.hpp"
+#include "core/checked_number.hpp"
 #include "core/direction_node.hpp"
 #include "core/error.hpp"
 #include "core/size_budget.hpp"
@@ -37,8 +38,7 @@ void run_simulate(const SimulateOptions& o) {
   SimulationOptions so;
   so.duration = o.duration;
   so.sample_rate = o.sample_rate;
-  if (!(o.duration > 0.0) || !std::isfinite(o.duration))
-    throw InputError(fmt::format("--duration {}: expected a finite number > 0", o.duration));
+  check_positive(o.duration, "--duration");
   so.validate();
   Inputs inputs;
   inputs.base = pivot_excitation(o);
@@ -78,7 +78,7 @@ void run_simulate(const SimulateOptions& o) {
     if (any) j["tip_end"] = {tr.samples(tr.rows - 1, tr.col_tip()), tr.samples(tr.rows - 1, tr.col_tip() + 1),
                              tr.samples(tr.rows - 1, tr.col_tip() + 2)};
     if (!r.ok()) j.update({{"message", r.failure->message}, {"cause", cause}, {"failure_time", r.failure->time}});
-    fmt::print("{}\n", j.dump());
+    print_json(j);
   } else if (r.ok()) {
     fmt::print("{} samples to t = {:.6g} s with {} ({} steps, {} evaluations, {:.3f} s)\n", tr.rows,
                tr.t(tr.rows - 1), to_string(io.kind), r.stats.steps, r.stats.evaluations, r.wall_s);
