@@ -4,6 +4,14 @@
 
 namespace whip {
 
+const char* to_string(Stage stage) {
+  switch (stage) {
+    case Stage::position: return "position";
+    case Stage::velocity: return "velocity";
+    default: return "none";
+  }
+}
+
 Data::Data(const Model& model) : nv(model.nv) {
   check_memory(model.nv, model.nv, sizeof(double), "the mass matrix (CRBA)");  // the largest array: checked first
   const auto n = static_cast<std::size_t>(model.nv);

@@ -6,7 +6,18 @@
 // kind the model has (zero when none): body6 for spatial models, body3 for
 // planar ones, general_rotation one per general hinge, direction one per
 // direction node, ball one per ball joint.
+//
+// Stages (issue 32 item 4; MuJoCo's mj_fwdPosition -> mj_fwdVelocity, Pinocchio's
+// forwardKinematics then algorithms on the filled Data): position_stage fills
+// the kinematics (X, world_rotation, world_position) of a configuration,
+// velocity_stage then the body velocities v (dynamics/kinematics.hpp). The
+// stamp (stage, state) says which stage is valid and for which state of the
+// caller (an integrator's state_id): a reader asks holds(stage, state), or
+// require_stage, so it never reads a stale one. Every other algorithm writing
+// X, world_* or v (forward_kinematics, body_velocities, energy, ...) marks
+// them as of no particular state (unnamed_state).
 #pragma once
+#include <cstdint>
 #include <vector>
 
 #include <Eigen/Core>
@@ -18,8 +29,21 @@
 
 namespace whip {
 
+enum class Stage : int { none = 0, position = 1, velocity = 2 };
+const char* to_string(Stage stage);  // "none", "position", "velocity"
+
 struct Data {
   explicit Data(const Model& model);
+
+  // The stamp: `stage` and every stage before it hold the kinematics of `state`.
+  static constexpr std::uint64_t unnamed_state = ~std::uint64_t{0};
+  Stage stage = Stage::none;
+  std::uint64_t state = unnamed_state;
+  bool holds(Stage s, std::uint64_t of) const { return state == of && stage >= s; }
+  void stamp(Stage s, std::uint64_t of) {
+    stage = s;
+    state = of;
+  }
 
   int nv = 0;  // the model this Data was sized for (checked by the algorithms)
   // Kinematics (forward_kinematics), every model.

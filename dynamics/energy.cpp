@@ -17,9 +17,10 @@ double spring_energy(const Model& model, const VectorRef& q) {
   return e;
 }
 
-Energy energy(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd, const Vec3& base_velocity) {
-  forward_kinematics(model, data, q);
-  body_velocities(model, data, qd, base_velocity);
+namespace {
+
+// The energies from the filled data.X, world_* and v.
+Energy filled_energy(const Model& model, const Data& data, const VectorRef& q) {
   Energy e;
   for (int i = 0; i < model.nv; ++i) {
     const Inertia& I = model.inertia[i];
@@ -29,6 +30,30 @@ Energy energy(const Model& model, Data& data, const VectorRef& q, const VectorRe
   }
   e.spring = spring_energy(model, q);
   return e;
+}
+
+}  // namespace
+
+Energy stage_energy(const Model& model, const Data& data, const VectorRef& q, std::uint64_t state) {
+  require_stage(data, Stage::velocity, state, "stage_energy");
+  return filled_energy(model, data, q);
+}
+
+Vec3 stage_linear_momentum(const Model& model, const Data& data, std::uint64_t state) {
+  require_stage(data, Stage::velocity, state, "stage_linear_momentum");
+  Vec3 P = Vec3::Zero();
+  for (int i = 0; i < model.nv; ++i) {
+    const Inertia& I = model.inertia[i];
+    const Vec3 v_com = data.v[i].tail<3>() + data.v[i].head<3>().cross(I.com);  // body coordinates
+    P += I.mass * (data.world_rotation[i] * v_com);
+  }
+  return P;
+}
+
+Energy energy(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd, const Vec3& base_velocity) {
+  forward_kinematics(model, data, q);
+  body_velocities(model, data, qd, base_velocity);
+  return filled_energy(model, data, q);
 }
 
 }  // namespace whip

@@ -14,6 +14,13 @@ struct Energy {
   double total() const { return kinetic + gravity + spring; }
 };
 
+// The energies of the state whose velocity stage Data holds (the pivot at rest;
+// q is that state's configuration, for the springs). Throws InputError unless
+// data.holds(Stage::velocity, state) (dynamics/kinematics.hpp: require_stage).
+Energy stage_energy(const Model& model, const Data& data, const VectorRef& q, std::uint64_t state);
+// Linear momentum sum m_i v_com,i in the world, from the velocity stage of `state`.
+Vec3 stage_linear_momentum(const Model& model, const Data& data, std::uint64_t state);
+
 // Runs forward_kinematics and a velocity pass. base_velocity is the pivot's
 // linear velocity in the world: the kinetic energy is measured in the inertial frame.
 Energy energy(const Model& model, Data& data, const VectorRef& q, const VectorRef& qd,

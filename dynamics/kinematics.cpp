@@ -1,5 +1,8 @@
 #include "dynamics/kinematics.hpp"
 
+#include <fmt/format.h>
+
+#include "core/error.hpp"
 #include "dynamics/checks.hpp"
 #include "dynamics/joint_visitor.hpp"
 
@@ -39,10 +42,31 @@ void check(const char* who, const Model& model, const Data& data, const VectorRe
 void update_joint_transforms(const Model& model, Data& data, const VectorRef& q) {
   check("update_joint_transforms", model, data, q);
   update_joint_transforms_prefix(model, data, q, model.nv);
+  data.stamp(Stage::none, Data::unnamed_state);
 }
 
 void forward_kinematics(const Model& model, Data& data, const VectorRef& q) {
   forward_kinematics_prefix(model, data, q, model.nv);
+}
+
+void position_stage(const Model& model, Data& data, const VectorRef& q, std::uint64_t state) {
+  forward_kinematics_prefix(model, data, q, model.nv);
+  data.stamp(Stage::position, state);
+}
+
+void velocity_stage(const Model& model, Data& data, const VectorRef& qd, std::uint64_t state) {
+  require_stage(data, Stage::position, state, "velocity_stage");
+  detail::check_size("velocity_stage", "qd", qd.size(), "model.nv", model.nv);
+  body_velocities(model, data, qd);
+  data.stamp(Stage::velocity, state);
+}
+
+void require_stage(const Data& data, Stage stage, std::uint64_t state, const char* who) {
+  if (data.holds(stage, state)) return;
+  const bool same = data.state == state;
+  throw InputError(fmt::format("{} needs the {} stage of state {}: the Data holds the {} stage of {}", who,
+                               to_string(stage), state, same ? to_string(data.stage) : "(any)",
+                               same ? "that state" : "another state"));
 }
 
 void forward_kinematics_prefix(const Model& model, Data& data, const VectorRef& q, int count) {
@@ -50,6 +74,7 @@ void forward_kinematics_prefix(const Model& model, Data& data, const VectorRef& 
   if (count < 0 || count > model.nv)
     detail::throw_size("forward_kinematics_prefix", "count", count, "at most model.nv", model.nv);
   update_joint_transforms_prefix(model, data, q, count);
+  data.stamp(count == model.nv ? Stage::position : Stage::none, Data::unnamed_state);
   for (int i = 0; i < count; ++i) {
     const int p = model.parent[i];
     if (p < 0) {
@@ -77,6 +102,7 @@ void body_velocities(const Model& model, Data& data, const VectorRef& qd, const 
     vJ.head<3>() = motion_axis(model, data, i) * qd[i];
     data.v[i] = data.X[i].apply_motion(p < 0 ? v0 : data.v[p]) + vJ;
   }
+  data.stamp(data.stage >= Stage::position ? Stage::velocity : Stage::none, Data::unnamed_state);
 }
 
 Vec3 point_position(const Model& model, const VectorRef& q, int body, const Vec3& local) {

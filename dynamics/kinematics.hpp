@@ -9,9 +9,21 @@ namespace whip {
 
 using VectorRef = Eigen::Ref<const Eigen::VectorXd>;
 
+// The stages (core/data.hpp): position_stage fills data.X, world_rotation and
+// world_position for q, and stamps Data {position, state}; velocity_stage then
+// fills data.v for qd with the pivot at rest (RBDA eq. 5.7) and stamps
+// {velocity, state}. It throws InputError unless Data holds the position stage
+// of the same state. `state` names the caller's state (Integrator::state_id).
+void position_stage(const Model& model, Data& data, const VectorRef& q, std::uint64_t state);
+void velocity_stage(const Model& model, Data& data, const VectorRef& qd, std::uint64_t state);
+// Throws InputError naming `who` unless data.holds(stage, state): the checked
+// entry point of every reader of the stages.
+void require_stage(const Data& data, Stage stage, std::uint64_t state, const char* who);
+
 // Fills data.X (parent -> body transforms) for configuration q.
 void update_joint_transforms(const Model& model, Data& data, const VectorRef& q);
-// Fills data.X, data.world_rotation and data.world_position.
+// Fills data.X, data.world_rotation and data.world_position (the position
+// stage of no particular state: Data::unnamed_state).
 void forward_kinematics(const Model& model, Data& data, const VectorRef& q);
 // The same for bodies 0 .. count-1 only (parents precede children), e.g. the arm.
 void forward_kinematics_prefix(const Model& model, Data& data, const VectorRef& q, int count);

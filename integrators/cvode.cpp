@@ -199,6 +199,7 @@ void Cvode::reset(double t0, const VectorRef& q, const VectorRef& qd) {
 }
 
 StepStatus Cvode::advance_to(double t_out) {
+  state_changed();  // the solver's state moves, even on a failure
   Impl& m = *impl_;
   double* y = N_VGetArrayPointer(m.y);
   while (t_ < t_out) {

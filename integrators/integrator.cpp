@@ -83,6 +83,7 @@ void Integrator::reset(double t0, const VectorRef& q, const VectorRef& qd) {
   work_ = work_abs_ = 0.0;
   steps_ = 0;
   system_.reset_evaluations();
+  state_changed();
 }
 
 IntegratorStats Integrator::stats() const {
@@ -107,6 +108,13 @@ StepStatus Integrator::singular_at(double t, int joint) const {
 }
 
 StepStatus Integrator::check_state(double t, const VectorRef& q, const VectorRef& qd) const {
+  // Every step's check in two vectorised reductions: |x - x| is 0 for a finite
+  // x and NaN otherwise, and the maxima propagate a NaN. The failures below are
+  // found again, and named, only when this test fails.
+  if (q.size() == 0 || qd.size() == 0) return {};
+  const double q_bad = (q.array() - q.array()).abs().maxCoeff<Eigen::PropagateNaN>();
+  const double fastest = qd.cwiseAbs().maxCoeff<Eigen::PropagateNaN>();
+  if (q_bad == 0.0 && fastest <= max_velocity_ && fastest - fastest == 0.0) return {};
   if (!q.allFinite() || !qd.allFinite()) return failure(StepCode::nonfinite, t, "non-finite state");
   Eigen::Index i = 0;
   const double v = qd.cwiseAbs().maxCoeff(&i);
@@ -144,6 +152,7 @@ StepStatus FixedStepIntegrator::step_raw() {
 StepStatus FixedStepIntegrator::step() {
   StepStatus s = step_raw();
   sync_state();
+  state_changed();
   return s;
 }
 
@@ -152,6 +161,7 @@ StepStatus FixedStepIntegrator::advance_to(double t_out) {
   StepStatus s;
   while (k_ < k_out && s.ok()) s = step_raw();
   sync_state();
+  state_changed();
   return s;
 }
 

@@ -90,6 +90,10 @@ class Integrator {
   const Eigen::VectorXd& qd() const { return qd_; }
   double work() const { return work_; }
   double work_abs() const { return work_abs_; }
+  // Names the current state (t, q, qd): it changes whenever the state does
+  // (reset, advance_to, step), so Data stages stamped with it (core/data.hpp)
+  // are never read for another state.
+  std::uint64_t state_id() const { return state_id_; }
   virtual IntegratorStats stats() const;
   System& system() { return system_; }
   const Model& model() const { return system_.model(); }
@@ -101,6 +105,7 @@ class Integrator {
   StepStatus singular_at(double t, int joint) const;
   // Non-finite or too fast qd at t: the failure, else ok.
   StepStatus check_state(double t, const VectorRef& q, const VectorRef& qd) const;
+  void state_changed() { ++state_id_; }
   void add_work(double h, double power) { add_work(h, power, std::abs(power)); }
   void add_work(double h, double power, double power_abs) {
     work_ += h * power;
@@ -113,6 +118,7 @@ class Integrator {
   Eigen::VectorXd q_, qd_;
   double work_ = 0.0, work_abs_ = 0.0;
   long steps_ = 0;
+  std::uint64_t state_id_ = 0;
 };
 
 // Steps of h on the grid t = t0 + k h. Subclasses implement one step from

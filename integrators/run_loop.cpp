@@ -30,15 +30,25 @@ OutputGrid OutputGrid::steps(double t0, double h, long steps) {
 }
 
 RunLoop::RunLoop(Integrator& integrator, const DivergencePolicy& policy)
-    : integrator_(&integrator), policy_(policy), data_(integrator.model()) {
+    : integrator_(&integrator), policy_(policy), stages_(integrator.model()) {
   policy_.validate();
   integrator.set_max_velocity(policy_.max_velocity);
   const Model& model = integrator.model();
-  forward_kinematics(model, data_, neutral_configuration(model));
+  forward_kinematics(model, stages_, neutral_configuration(model));
   for (int i = 0; i < model.nv; ++i) {
     const Inertia& I = model.inertia[i];
-    gravity_scale_ += I.mass * model.gravity.norm() * body_point(data_, i, I.com).norm();
+    gravity_scale_ += I.mass * model.gravity.norm() * body_point(stages_, i, I.com).norm();
   }
+}
+
+const Data& RunLoop::stages() {
+  const Integrator& integ = *integrator_;
+  const std::uint64_t id = integ.state_id();
+  if (!stages_.holds(Stage::velocity, id)) {
+    position_stage(integ.model(), stages_, integ.q(), id);
+    velocity_stage(integ.model(), stages_, integ.qd(), id);
+  }
+  return stages_;
 }
 
 bool RunLoop::start(double t0, const VectorRef& q0, const VectorRef& qd0) {
@@ -46,7 +56,6 @@ bool RunLoop::start(double t0, const VectorRef& q0, const VectorRef& qd0) {
   integ.reset(t0, q0, qd0);
   failed_ = false;
   failure_ = {};
-  checked_time_ = std::numeric_limits<double>::quiet_NaN();
   max_balance_ = 0.0;
   last_check_ = t0;
   if (!q0.allFinite() || !qd0.allFinite()) {
@@ -56,8 +65,7 @@ bool RunLoop::start(double t0, const VectorRef& q0, const VectorRef& qd0) {
     s.message = fmt::format("{} at t = {:.6f} s: non-finite initial state", integ.name(), t0);
     return fail(s);
   }
-  const Energy& e = checked_ = energy(integ.model(), data_, integ.q(), integ.qd());
-  checked_time_ = t0;
+  const Energy e = stage_energy(integ.model(), stages(), integ.q(), integ.state_id());
   e0_ = e.total();
   scale0_ = gravity_scale_ + e.kinetic + e.spring;
   return true;
@@ -87,8 +95,7 @@ bool RunLoop::advance_to(double t_out, bool force_check) {
 bool RunLoop::check_balance() {
   const Integrator& integ = *integrator_;
   const double t = integ.time();
-  const Energy& e = checked_ = energy(integ.model(), data_, integ.q(), integ.qd());
-  checked_time_ = t;
+  const Energy e = stage_energy(integ.model(), stages(), integ.q(), integ.state_id());
   const double r = e.total() - e0_ - integ.work();
   const double scale = scale0_ + integ.work_abs();
   if (!std::isfinite(r)) {  // a finite state of infinite energy (a huge q or qd)

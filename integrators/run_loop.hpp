@@ -19,8 +19,6 @@
 // A failure is reported as a NumericalFailure (core/error.hpp) naming the time,
 // the joint when known, and the cause. Nothing here allocates per step.
 #pragma once
-#include <limits>
-
 #include <Eigen/Core>
 
 #include "core/data.hpp"
@@ -68,21 +66,20 @@ class RunLoop {
   double max_balance() const { return max_balance_; }  // max |r| / S over the checks so far
   Integrator& integrator() { return *integrator_; }
   const Integrator& integrator() const { return *integrator_; }
-  // The workspace the balance used (forward kinematics at the last check).
-  Data& data() { return data_; }
-  // The energies of the state at time t when the last check (or the start) was
-  // at t, computed into data(); null otherwise.
-  const Energy* checked_energy(double t) const { return t == checked_time_ ? &checked_ : nullptr; }
+  // The kinematic stages of the integrator's current state (core/data.hpp):
+  // position then velocity, the pivot at rest, stamped with the integrator's
+  // state_id and filled at most once per state: the balance check and every
+  // observer (the recorder's energies and tip) read the same.
+  const Data& stages();
+  std::uint64_t state() const { return integrator_->state_id(); }
 
  private:
   bool fail(const StepStatus& s);
   bool check_balance();
   Integrator* integrator_;
   DivergencePolicy policy_;
-  Data data_;
+  Data stages_;
   double gravity_scale_ = 0.0, e0_ = 0.0, scale0_ = 0.0, last_check_ = 0.0, max_balance_ = 0.0;
-  Energy checked_;
-  double checked_time_ = std::numeric_limits<double>::quiet_NaN();
   bool failed_ = false;
   NumericalFailure failure_;
 };

@@ -43,21 +43,24 @@ Simulator::Simulator(const Model& model, Inputs inputs, const IntegratorOptions&
 namespace {
 
 // The sampled record: inertial energies (the pivot's velocity and height
-// included) and the tip in the world.
+// included) and the tip in the world, read from the run loop's stages (the
+// balance check at this sample filled them already).
 class TrajectoryRecorder final : public RunObserver {
  public:
-  TrajectoryRecorder(const Model& model, const BaseMotion* base, const RunLoop& loop, Data& data, Trajectory& trajectory)
-      : model_(model), base_(base), loop_(loop), data_(data), tr_(trajectory), mass_(total_mass(model)) {}
+  TrajectoryRecorder(const Model& model, const BaseMotion* base, RunLoop& loop, Trajectory& trajectory)
+      : model_(model), base_(base), loop_(loop), tr_(trajectory), mass_(total_mass(model)) {}
   void observe(long /*j*/, const Integrator& integ) override {
     const double t = integ.time();
     const Eigen::VectorXd& q = integ.q();
     const Eigen::VectorXd& qd = integ.qd();
+    const Data& stages = loop_.stages();
+    const std::uint64_t id = integ.state_id();
+    Energy e = stage_energy(model_, stages, q, id);  // the pivot at rest
     const Vec3 pb = base_ ? base_->position(t) : Vec3::Zero();
-    const Vec3 vb = base_ ? base_->velocity(t) : Vec3::Zero();
-    // The balance check computed this sample's energies (and the kinematics of the tip below) into
-    // data_ already, the base at rest; a moving base needs them with its velocity.
-    const Energy* checked = base_ ? nullptr : loop_.checked_energy(t);
-    const Energy e = checked ? *checked : energy(model_, data_, q, qd, vb);
+    if (base_) {  // the inertial frame: T = T_rel + v_b . P_rel + M |v_b|^2 / 2
+      const Vec3 vb = base_->velocity(t);
+      e.kinetic += vb.dot(stage_linear_momentum(model_, stages, id)) + 0.5 * mass_ * vb.squaredNorm();
+    }
     const double gravity = e.gravity - mass_ * model_.gravity.dot(pb);
     auto row = tr_.samples.row(tr_.rows);
     row(0) = t;
@@ -67,7 +70,7 @@ class TrajectoryRecorder final : public RunObserver {
     row(tr_.col_gravity()) = gravity;
     row(tr_.col_spring()) = e.spring;
     row(tr_.col_total()) = e.kinetic + gravity + e.spring;
-    row.segment<3>(tr_.col_tip()) = (pb + tip_position(model_, data_)).transpose();
+    row.segment<3>(tr_.col_tip()) = (pb + tip_position(model_, stages)).transpose();
     ++tr_.rows;
   }
   bool records() const override { return true; }
@@ -75,8 +78,7 @@ class TrajectoryRecorder final : public RunObserver {
  private:
   const Model& model_;
   const BaseMotion* base_;
-  const RunLoop& loop_;
-  Data& data_;
+  RunLoop& loop_;
   Trajectory& tr_;
   double mass_;
 };
@@ -112,7 +114,7 @@ SimulationResult Simulator::run(const VectorRef& q0, const VectorRef& qd0, const
   tr.q_names = configuration_names(model);
   tr.samples.resize(grid.count(), tr.cols());
   RunLoop loop(*integrator_, policy_);
-  TrajectoryRecorder recorder(model, base_.get(), loop, loop.data(), tr);
+  TrajectoryRecorder recorder(model, base_.get(), loop, tr);
   const RunReport report = whip::run(loop, q0, qd0, grid, recorder);
   if (!report.ok) res.failure = report.failure;
   res.max_balance = report.max_balance;

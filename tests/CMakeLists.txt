@@ -16,6 +16,10 @@ catch_discover_tests(whip_tests PROPERTIES ${WHIP_CATCH_ENV})
 # The layout rules (issue 12): a thin apps/cli, no CLI flag in a library
 # message, dependencies one way; and the checker's own self-test.
 add_test(NAME layout_rules COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layout.py ${PROJECT_SOURCE_DIR})
+# The speed smoke check (issue 35 item 3): the controlled step's ratio to the
+# 6-D baseline ABA, in one process, against the figure in data/bench/step_ratio.json.
+add_test(NAME step_speed_ratio COMMAND $<TARGET_FILE:whip_step_ratio> check ${PROJECT_SOURCE_DIR}/data/bench/step_ratio.json)
+set_tests_properties(step_speed_ratio PROPERTIES LABELS bench TIMEOUT 600)
 add_test(NAME layout_rules_selftest COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layout.py --self-test)
 
 # Command-line behaviour of the spatial task (exit codes, one-line errors).

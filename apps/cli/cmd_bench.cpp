@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/cli/bench_accuracy.hpp"
+#include "apps/cli/bench_separate.hpp"
 #include "apps/cli/commands.hpp"
 #include "apps/cli/head_to_head.hpp"
 #include "apps/cli/list_parse.hpp"
@@ -33,6 +34,7 @@ struct BenchOptions {
   std::string nodes = "5,10,25,50,100";
   bool json = false;
   bool quiet = false;
+  std::string engine_alone;  // the child of the separate-process method (bench_separate.hpp)
 };
 
 nlohmann::json number_or_null(const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(nullptr); }
@@ -48,7 +50,7 @@ nlohmann::json step_rows(const BenchOptions& o, ProgressLine& progress, long& do
                     {"step_us_ours", h.us_ours},
                     {"step_us_mujoco", number_or_null(h.us_mujoco)},
                     {"step_us_mj_step_alone", number_or_null(h.us_mj_step)},
-                    {"speedup", number_or_null(h.speedup())}});
+                    {"speedup", number_or_null(h.speedup())}, {"method", "one process, engines alternating"}});
     progress.update(++done, fmt::format("{} step timed", kind));
   }
   return rows;
@@ -87,11 +89,13 @@ void run_bench(const BenchOptions& o) {
   check_total_work(2.0 * 2.0 * 54.0 * static_cast<double>(o.repeats) * static_cast<double>(o.steps),
                    fmt::format("--repeats {} x --steps {}", o.repeats, o.steps));
   if (o.aba_calls < 1) throw InputError(fmt::format("--aba-calls {}: expected >= 1", o.aba_calls));
+  if (!o.engine_alone.empty()) return fmt::print("{}\n", engine_alone_rows(o.engine_alone, o.repeats, o.steps).dump());
   const std::vector<int> counts = parse_node_counts(o.nodes, "--node-counts", 10000);
   ProgressLine progress("bench: row", 3 + static_cast<long>(counts.size()), !o.quiet);
   long done = 0;
   progress.update(0);
   const nlohmann::json steps = step_rows(o, progress, done);
+  const nlohmann::json separate = separate_process_rows(o.repeats, o.steps);
   const nlohmann::json aba = aba_rows(o, counts, progress, done);
   const int accuracy_rounds = std::max(1, std::min(o.repeats, 5));  // whole 3 s evaluations: a few rounds
   const nlohmann::json accuracy = accuracy_cost_rows(accuracy_rounds);
@@ -99,7 +103,8 @@ void run_bench(const BenchOptions& o) {
   progress.finish();
   if (o.json) {
     fmt::print("{}\n", nlohmann::json{{"machine", cpu_model()}, {"build", build_summary()}, {"repeats", o.repeats},
-                                      {"steps", o.steps}, {"controlled_step", steps}, {"aba", aba},
+                                      {"steps", o.steps}, {"controlled_step", steps},
+                                      {"controlled_step_separate_process", separate}, {"aba", aba},
                                       {"accuracy_cost", accuracy}}
                            .dump());
     return;
@@ -113,6 +118,7 @@ void run_bench(const BenchOptions& o) {
     fmt::print("| {} | {} | {:.2f} | {} | {} | {} |\n", r["case"].get<std::string>(), r["dof"].get<int>(),
                r["step_us_ours"].get<double>(), cell(r["step_us_mujoco"], "{:.2f}"),
                cell(r["step_us_mj_step_alone"], "{:.2f}"), cell(r["speedup"], "{:.2f}x"));
+  print_separate_rows(separate);
   fmt::print("\nABA (forward dynamics) with the arm, fitted-whip nodes, ns per DOF\n");
   fmt::print("| N | planar DOF | planar ns/DOF | spatial DOF | spatial ns/DOF |\n|---|---|---|---|---|\n");
   for (const auto& r : aba)
@@ -132,6 +138,7 @@ void register_bench(CLI::App& app) {
   sub->add_option("--node-counts", o->nodes, "Whip node counts N for the ABA table, LIST of N or A:B (default 5,10,25,50,100)")
       ->type_name("LIST");
   sub->add_option("--nodes-list", o->nodes)->group("");  // deprecated spelling of --node-counts, hidden
+  sub->add_option("--engine-alone", o->engine_alone)->group("");  // the separate-process method's child, hidden
   add_json_flag(*sub, o->json, "{machine, build, steps, aba, ...}");
   add_quiet_flag(*sub, o->quiet);
   sub->callback([o] { run_bench(*o); });

@@ -51,6 +51,24 @@ HeadToHead time_task(const WhipTask& task, const Eigen::VectorXd& params, int ro
   return time_all(ours, mujoco, rounds, steps, std::max(horizon, steps));
 }
 
+std::optional<double> time_task_alone(const WhipTask& task, const Eigen::VectorXd& params, bool mujoco, int rounds,
+                                      long steps) {
+  TaskInputs setup = task.inputs(params);
+  const long horizon = std::max(std::lround(task.options().duration / task.options().integrator.dt), steps);
+  std::unique_ptr<Stepper> run;
+  if (!mujoco) {
+    run = std::make_unique<IntegratorRun>(task.model(), setup.inputs, task.options().integrator, setup.q0);
+  } else {
+#if WHIP_WITH_MUJOCO
+    run = std::make_unique<mujoco::MujocoRun>(task.model(), task.options().integrator.dt, setup.q0,
+                                              setup.inputs.torque, task.options().target);
+#else
+    return std::nullopt;
+#endif
+  }
+  return time_alternately({run.get()}, rounds, steps, horizon)[0];
+}
+
 HeadToHead time_free(const Model& model, const Eigen::VectorXd& q0, double h, int rounds, long steps, long horizon) {
   IntegratorOptions io;
   io.dt = h;

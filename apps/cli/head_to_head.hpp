@@ -23,6 +23,11 @@ struct HeadToHead {
 // The task at `params` from t = 0 over its duration T, in `rounds` rounds of
 // `steps` steps (time_alternately with horizon T / h).
 HeadToHead time_task(const WhipTask& task, const Eigen::VectorXd& params, int rounds, long steps);
+// One engine alone (ours, or MuJoCo's controlled step when built in; none
+// otherwise): the per-step cost [us] of the task at `params` when nothing else
+// runs in the process (`whip bench`'s separate-process method).
+std::optional<double> time_task_alone(const WhipTask& task, const Eigen::VectorXd& params, bool mujoco, int rounds,
+                                      long steps);
 // A free run of `model` from (q0, 0) under semi-implicit Euler at h, horizon `horizon` steps.
 HeadToHead time_free(const Model& model, const Eigen::VectorXd& q0, double h, int rounds, long steps, long horizon);
 
