@@ -50,18 +50,6 @@ namespace whip::joints {
 
 using RowMat3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
 
-// cos q and sin q in one call: glibc's sincos runs the code of its sin and cos
-// (bit for bit the same values, checked in tests/test_stages.cpp) for about the
-// price of one. The hinges' calc, hence every pass, uses it.
-WHIP_INLINE void cos_sin(double q, double& c, double& s) {
-#if defined(__GLIBC__)
-  ::sincos(q, &s, &c);
-#else
-  c = std::cos(q);
-  s = std::sin(q);
-#endif
-}
-
 inline Eigen::Map<Vec3> map3(double* p) { return Eigen::Map<Vec3>(p); }
 inline Eigen::Map<const Vec3> map3(const double* p) { return Eigen::Map<const Vec3>(p); }
 inline Eigen::Map<RowMat3> map33(double* p) { return Eigen::Map<RowMat3>(p); }
@@ -95,10 +83,8 @@ struct AxisHinge {
   double sign = joint.sign, offset = joint.offset;
 
   WHIP_INLINE void calc(const double* q) {
-    cos_sin(q[0], c, s);
-    s *= sign;
-    c_out = c;
-    s_out = s;
+    c = c_out = std::cos(q[0]);
+    s = s_out = sign * std::sin(q[0]);
   }
   WHIP_INLINE bool regular() const { return true; }
   WHIP_INLINE double spring(const double* q, double k) const { return -k * q[0]; }
@@ -323,9 +309,8 @@ struct PlanarHinge {
   double rx = joint.origin.x(), rz = joint.origin.z();
 
   WHIP_INLINE void calc(const double* q) {
-    cos_sin(q[0], c, s);
-    c_out = c;
-    s_out = s;
+    c = c_out = std::cos(q[0]);
+    s = s_out = std::sin(q[0]);
   }
   WHIP_INLINE bool regular() const { return true; }
   WHIP_INLINE double spring(const double* q, double k) const { return -k * q[0]; }

@@ -2,16 +2,17 @@
 // kinematics once per state, stamped, so a reader never sees a stale one; the
 // run loop's stages feed the balance check and the recorder.
 #include <cmath>
-#include <cstring>
 #include <random>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
 #include "core/builders.hpp"
 #include "core/error.hpp"
+#include "dynamics/configuration.hpp"
 #include "dynamics/energy.hpp"
-#include "dynamics/joint_traits.hpp"
 #include "dynamics/kinematics.hpp"
+#include "dynamics/point_speed.hpp"
 #include "integrators/run_loop.hpp"
 #include "integrators/simulation.hpp"
 
@@ -110,18 +111,35 @@ TEST_CASE("stages: the recorder's inertial energy from the pivot-frame stages", 
   }
 }
 
-TEST_CASE("stages: cos_sin is std::cos and std::sin to the bit", "[stages]") {
-  std::mt19937_64 rng(11);
-  long mismatches = 0;
-  for (const double range : {1e-3, 1.0, 10.0, 1e5}) {
-    std::uniform_real_distribution<double> u(-range, range);
-    for (int i = 0; i < 200000; ++i) {
-      const double x = u(rng);
-      double c = 0.0, s = 0.0;
-      joints::cos_sin(x, c, s);
-      const double c2 = std::cos(x), s2 = std::sin(x);
-      if (std::memcmp(&c, &c2, sizeof c) != 0 || std::memcmp(&s, &s2, sizeof s) != 0) ++mismatches;
+TEST_CASE("point_speed: one velocity pass gives the tip speed of the world kinematics", "[stages]") {
+  std::vector<Model> models;
+  models.push_back(build_model(WhipSpec::uniform(6, 0.1, 0.05, 0.05, 0.01), ArmKind::planar));
+  models.push_back(spatial_whip());
+  WhipSpec d = WhipSpec::uniform(4, 0.1, 0.05, 0.05, 0.01);
+  d.spatial = true;
+  d.node_joint = NodeJoint::direction;
+  models.push_back(build_model(d, ArmKind::none));
+  ArmSpec ball;
+  ball.shoulder = Shoulder::ball;
+  models.push_back(build_model(d, ArmKind::spatial, ball));
+  for (std::size_t m = 0; m < models.size(); ++m) {
+    const Model& model = models[m];
+    Data data(model), world(model);
+    for (unsigned seed = 0; seed < 20; ++seed) {
+      Eigen::VectorXd q = neutral_configuration(model);
+      integrate_configuration(model, q, random_vector(model.nv, 100 + seed, 0.7), 1.0);
+      const Eigen::VectorXd qd = random_vector(model.nv, 200 + seed, 3.0);
+      forward_kinematics(model, world, q);
+      body_velocities(model, world, qd);
+      const Motion& v = world.v[static_cast<std::size_t>(model.tip_body)];
+      const double want = (v.tail<3>() + v.head<3>().cross(model.tip_offset)).norm();
+      const double got = point_speed(model, data, q, qd, model.tip_body, model.tip_offset);
+      CAPTURE(m, seed, want, got);
+      CHECK(std::abs(got - want) <= 1e-12 * std::max(1.0, want));
     }
   }
-  CHECK(mismatches == 0);
+  Data other(models[1]);  // another model's Data
+  CHECK_THROWS_AS(point_speed(models[0], other, Eigen::VectorXd::Zero(models[0].nq),
+                              Eigen::VectorXd::Zero(models[0].nv), 0, Vec3::Zero()),
+                  InputError);
 }
