@@ -50,6 +50,19 @@ namespace whip::joints {
 
 using RowMat3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
 
+// cos q and sin q in one call: glibc's sincos runs the code of its sin and cos
+// (bit for bit the same values, checked in tests/test_stages.cpp). Not fewer
+// instructions, but one call instead of two in the passes: 7-10 % off the
+// controlled step (docs/performance.md). The hinges' calc, hence every pass, uses it.
+WHIP_INLINE void cos_sin(double q, double& c, double& s) {
+#if defined(__GLIBC__)
+  ::sincos(q, &s, &c);
+#else
+  c = std::cos(q);
+  s = std::sin(q);
+#endif
+}
+
 inline Eigen::Map<Vec3> map3(double* p) { return Eigen::Map<Vec3>(p); }
 inline Eigen::Map<const Vec3> map3(const double* p) { return Eigen::Map<const Vec3>(p); }
 inline Eigen::Map<RowMat3> map33(double* p) { return Eigen::Map<RowMat3>(p); }
@@ -83,8 +96,10 @@ struct AxisHinge {
   double sign = joint.sign, offset = joint.offset;
 
   WHIP_INLINE void calc(const double* q) {
-    c = c_out = std::cos(q[0]);
-    s = s_out = sign * std::sin(q[0]);
+    cos_sin(q[0], c, s);
+    s *= sign;
+    c_out = c;
+    s_out = s;
   }
   WHIP_INLINE bool regular() const { return true; }
   WHIP_INLINE double spring(const double* q, double k) const { return -k * q[0]; }
@@ -309,8 +324,9 @@ struct PlanarHinge {
   double rx = joint.origin.x(), rz = joint.origin.z();
 
   WHIP_INLINE void calc(const double* q) {
-    c = c_out = std::cos(q[0]);
-    s = s_out = std::sin(q[0]);
+    cos_sin(q[0], c, s);
+    c_out = c;
+    s_out = s;
   }
   WHIP_INLINE bool regular() const { return true; }
   WHIP_INLINE double spring(const double* q, double k) const { return -k * q[0]; }

@@ -2,6 +2,7 @@
 // kinematics once per state, stamped, so a reader never sees a stale one; the
 // run loop's stages feed the balance check and the recorder.
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "core/error.hpp"
 #include "dynamics/configuration.hpp"
 #include "dynamics/energy.hpp"
+#include "dynamics/joint_traits.hpp"
 #include "dynamics/kinematics.hpp"
 #include "dynamics/point_speed.hpp"
 #include "integrators/run_loop.hpp"
@@ -142,4 +144,20 @@ TEST_CASE("point_speed: one velocity pass gives the tip speed of the world kinem
   CHECK_THROWS_AS(point_speed(models[0], other, Eigen::VectorXd::Zero(models[0].nq),
                               Eigen::VectorXd::Zero(models[0].nv), 0, Vec3::Zero()),
                   InputError);
+}
+
+TEST_CASE("stages: cos_sin is std::cos and std::sin to the bit", "[stages]") {
+  std::mt19937_64 rng(11);
+  long mismatches = 0;
+  for (const double range : {1e-3, 1.0, 10.0, 1e5}) {
+    std::uniform_real_distribution<double> u(-range, range);
+    for (int i = 0; i < 200000; ++i) {
+      const double x = u(rng);
+      double c = 0.0, s = 0.0;
+      joints::cos_sin(x, c, s);
+      const double c2 = std::cos(x), s2 = std::sin(x);
+      if (std::memcmp(&c, &c2, sizeof c) != 0 || std::memcmp(&s, &s2, sizeof s) != 0) ++mismatches;
+    }
+  }
+  CHECK(mismatches == 0);
 }
