@@ -2,7 +2,6 @@
 
 #include "core/error.hpp"
 #include "dynamics/kinematics.hpp"
-#include "dynamics/point_speed.hpp"
 
 namespace whip {
 
@@ -15,10 +14,14 @@ Vec3 tip_velocity(const Model& model, Data& data, const Eigen::Ref<const Eigen::
   return data.world_rotation[static_cast<std::size_t>(model.tip_body)] * local;
 }
 
-TipSpeedMaximum::TipSpeedMaximum(const Model& model, double h) : model_(model), h_(h), data_(model) {}
+TipSpeedMaximum::TipSpeedMaximum(const Model& model, double h)
+    : model_(model), h_(h), data_(model), J_(PointJacobian::Zero(3, model.nv)) {}
 
 void TipSpeedMaximum::observe(long k, const Integrator& state) {
-  const double s = point_speed(model_, data_, state.q(), state.qd(), model_.tip_body, model_.tip_offset);
+  forward_kinematics(model_, data_, state.q());
+  point_jacobian(model_, data_, model_.tip_body, model_.tip_offset, J_);
+  v_.noalias() = J_ * state.qd();
+  const double s = v_.norm();
   if (k == 0 || s > speed_max) {
     speed_max = s;
     t_max = static_cast<double>(k) * h_;

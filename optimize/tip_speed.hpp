@@ -1,6 +1,6 @@
 // The tip-speed objective (issue 19): the largest |v_tip| over the whip task's
-// steps, and the observer that measures it: |v_tip| from one outward velocity
-// pass in the model's representation (dynamics/point_speed.hpp). The run loop's
+// steps, and the observer that measures it. v_tip = J_tip(q) qd, J_tip the
+// tip's translational Jacobian (dynamics/jacobian.hpp). The run loop's
 // divergence policy (integrators/run_loop.hpp: |qd| bound, energy balance)
 // decides whether a run counts; a speed from a failed run is never reported
 // (WhipTask::evaluate returns the failed evaluation instead).
@@ -16,8 +16,7 @@
 namespace whip {
 
 // The whip tip's world velocity at (q, qd), from the body velocities
-// (RBDA eq. 5.7) and the world kinematics: an independent path from
-// TipSpeedMaximum's pass (and J_tip qd, dynamics/jacobian.hpp, another). Fills `data`.
+// (RBDA eq. 5.7): an independent path from TipSpeedMaximum's Jacobian. Fills `data`.
 Vec3 tip_velocity(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                   const Eigen::Ref<const Eigen::VectorXd>& qd);
 
@@ -32,6 +31,8 @@ class TipSpeedMaximum final : public RunObserver {
   const Model& model_;
   double h_;
   Data data_;
+  PointJacobian J_;
+  Vec3 v_ = Vec3::Zero();
 };
 
 // Forwards each output to two observers (the task's L* and tip speed).

@@ -10,11 +10,9 @@
 
 #include "core/builders.hpp"
 #include "core/error.hpp"
-#include "dynamics/configuration.hpp"
 #include "dynamics/energy.hpp"
 #include "dynamics/joint_traits.hpp"
 #include "dynamics/kinematics.hpp"
-#include "dynamics/point_speed.hpp"
 #include "integrators/run_loop.hpp"
 #include "integrators/simulation.hpp"
 
@@ -111,39 +109,6 @@ TEST_CASE("stages: the recorder's inertial energy from the pivot-frame stages", 
     CAPTURE(row);
     CHECK(std::abs(tr.samples(row, tr.col_kinetic()) - e.kinetic) <= 1e-12 * std::max(1.0, e.kinetic));
   }
-}
-
-TEST_CASE("point_speed: one velocity pass gives the tip speed of the world kinematics", "[stages]") {
-  std::vector<Model> models;
-  models.push_back(build_model(WhipSpec::uniform(6, 0.1, 0.05, 0.05, 0.01), ArmKind::planar));
-  models.push_back(spatial_whip());
-  WhipSpec d = WhipSpec::uniform(4, 0.1, 0.05, 0.05, 0.01);
-  d.spatial = true;
-  d.node_joint = NodeJoint::direction;
-  models.push_back(build_model(d, ArmKind::none));
-  ArmSpec ball;
-  ball.shoulder = Shoulder::ball;
-  models.push_back(build_model(d, ArmKind::spatial, ball));
-  for (std::size_t m = 0; m < models.size(); ++m) {
-    const Model& model = models[m];
-    Data data(model), world(model);
-    for (unsigned seed = 0; seed < 20; ++seed) {
-      Eigen::VectorXd q = neutral_configuration(model);
-      integrate_configuration(model, q, random_vector(model.nv, 100 + seed, 0.7), 1.0);
-      const Eigen::VectorXd qd = random_vector(model.nv, 200 + seed, 3.0);
-      forward_kinematics(model, world, q);
-      body_velocities(model, world, qd);
-      const Motion& v = world.v[static_cast<std::size_t>(model.tip_body)];
-      const double want = (v.tail<3>() + v.head<3>().cross(model.tip_offset)).norm();
-      const double got = point_speed(model, data, q, qd, model.tip_body, model.tip_offset);
-      CAPTURE(m, seed, want, got);
-      CHECK(std::abs(got - want) <= 1e-12 * std::max(1.0, want));
-    }
-  }
-  Data other(models[1]);  // another model's Data
-  CHECK_THROWS_AS(point_speed(models[0], other, Eigen::VectorXd::Zero(models[0].nq),
-                              Eigen::VectorXd::Zero(models[0].nv), 0, Vec3::Zero()),
-                  InputError);
 }
 
 TEST_CASE("stages: cos_sin is std::cos and std::sin to the bit", "[stages]") {
