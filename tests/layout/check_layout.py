@@ -28,7 +28,7 @@ ALLOWED = {
     "control": ["core", "dynamics"],
     "optimize": ["core", "dynamics", "integrators", "control"],
     "apps/studies": ENGINE,
-    "apps/bench": ENGINE,
+    "apps/bench": ENGINE + ["apps/studies"],  # the step-ratio probe times the studies' engine harness
     "apps/mujoco": ENGINE + ["apps/studies"],
     "apps/mpi": ENGINE + ["apps/studies"],
     "apps/python": ENGINE + ["apps/studies"],
