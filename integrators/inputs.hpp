@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "core/contact_geometry.hpp"
 #include "core/spatial.hpp"
 #include "dynamics/kinematics.hpp"
 
@@ -49,6 +50,7 @@ struct Inputs {
   TorqueFn torque;                         // empty: no applied torque
   std::shared_ptr<const BaseMotion> base;  // null: the pivot is fixed
   std::vector<double> breakpoints;         // torque discontinuities (e.g. t0, t0 + D)
+  std::shared_ptr<const ContactModel> contacts;  // null: no contacts (issue 39, docs/contacts.md)
 
   // The torque breakpoints and the base motion's, sorted, duplicates removed.
   std::vector<double> all_breakpoints() const;

@@ -2,12 +2,14 @@
 // preallocated workspace. Nothing here allocates after construction.
 #pragma once
 #include <limits>
+#include <optional>
 
 #include <Eigen/Core>
 
 #include "core/data.hpp"
 #include "core/model.hpp"
 #include "dynamics/aba.hpp"
+#include "dynamics/contact_solver.hpp"
 #include "integrators/inputs.hpp"
 
 namespace whip {
@@ -45,6 +47,9 @@ class System {
   // simulation.hpp): tau.qd - qd^T B qd - a_base . P_rel(q, qd).
   double input_power(double t, const VectorRef& q, const VectorRef& qd, const VectorRef& tau);
 
+  // The contact solver of the last acceleration() (null without inputs().contacts).
+  const ContactSolver* contacts() const { return contacts_ ? &*contacts_ : nullptr; }
+
   long evaluations() const { return evaluations_; }
   void count_evaluation() { ++evaluations_; }
   void reset_evaluations() { evaluations_ = 0; }
@@ -54,6 +59,8 @@ class System {
   Inputs inputs_;
   Data data_;
   Eigen::VectorXd tau_;
+  std::optional<ContactSolver> contacts_;  // issue 39: J^T f joins tau in acceleration()
+  Eigen::VectorXd tau_contact_;
   double lo_ = -std::numeric_limits<double>::infinity(), hi_ = std::numeric_limits<double>::infinity();
   long evaluations_ = 0;
 };

@@ -206,6 +206,7 @@ TaskInputs WhipTask::controlled_inputs(const Eigen::VectorXd& params) const {
     (*c)(t, q, qd, tau);
   };
   s.inputs.breakpoints = c->trajectory().breakpoints();  // single: {t0, t0 + D}
+  s.inputs.contacts = options_.contacts;
   return s;
 }
 

@@ -76,6 +76,7 @@ struct TaskOptions {
   // dampers are stiff; optimize/task_accuracy.hpp): WhipTask replaces the
   // integrator's kind and step, keeping its divergence policy. Hinge models only.
   TaskAccuracy accuracy = TaskAccuracy::thesis;
+  std::shared_ptr<const ContactModel> contacts;  // null: no contacts (issue 39, docs/contacts.md)
 };
 
 // A task evaluation. A failed one (ok false) scores failed_evaluation_penalty:
