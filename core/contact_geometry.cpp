@@ -70,38 +70,46 @@ void ContactModel::finalize(const Model& model) {
     }
 }
 
-ContactModel whip_contact_model(const Model& model, double radius, double link_radius, const Vec3* target,
-                                double target_radius) {
+namespace {
+
+ContactGeom sphere(int body, const Vec3& at, double r, std::string name) {
+  ContactGeom g;
+  g.body = body;
+  g.pos = at;
+  g.radius = r;
+  g.name = std::move(name);
+  return g;
+}
+
+// A capsule from `a` to `b` (body frame); none when they coincide or r = 0.
+void add_capsule(ContactModel& c, int body, const Vec3& a, const Vec3& b, double r, std::string name) {
+  if ((b - a).norm() <= 0.0 || r <= 0.0) return;
+  ContactGeom g = sphere(body, 0.5 * (a + b), r, std::move(name));
+  g.shape = ContactGeom::Shape::capsule;
+  g.axis = (b - a).normalized();
+  g.half_length = 0.5 * (b - a).norm();
+  c.geoms.push_back(g);
+}
+
+}  // namespace
+
+ContactModel whip_contact_model(const Model& model, const WhipGeometry& geometry, const Vec3* target) {
   ContactModel c;
+  if (target && geometry.target_radius > 0.0) c.geoms.push_back(sphere(-1, *target, geometry.target_radius, "target"));
+  const std::vector<int>& arm = model.summary.arm_bodies;
+  for (std::size_t k = 0; k < arm.size() && geometry.arm_radius > 0.0; ++k) {
+    const int b = arm[k];
+    const Vec3 end = k + 1 < arm.size() ? model.joint_origin[static_cast<std::size_t>(arm[k + 1])] : model.summary.hand_offset;
+    c.geoms.push_back(sphere(b, Vec3::Zero(), geometry.arm_radius, fmt::format("arm{}_joint", k + 1)));
+    add_capsule(c, b, Vec3::Zero(), end, 0.5 * geometry.arm_radius, fmt::format("arm{}_limb", k + 1));
+    if (k + 1 == arm.size()) c.geoms.push_back(sphere(b, end, geometry.arm_radius, "hand"));
+  }
   const std::vector<int>& nodes = model.summary.node_bodies;
   for (std::size_t k = 0; k < nodes.size(); ++k) {
     const int b = nodes[k];
     const Vec3 mass_at = model.inertia[static_cast<std::size_t>(b)].com;  // the node mass in its body's frame
-    ContactGeom link;
-    link.shape = ContactGeom::Shape::capsule;
-    link.body = b;
-    link.pos = 0.5 * mass_at;
-    link.half_length = 0.5 * mass_at.norm();
-    if (link.half_length > 0.0 && link_radius > 0.0) {
-      link.axis = mass_at.normalized();
-      link.radius = link_radius;
-      link.name = fmt::format("link{}", k + 1);
-      c.geoms.push_back(link);
-    }
-    ContactGeom node;
-    node.body = b;
-    node.pos = mass_at;
-    node.radius = radius;
-    node.name = fmt::format("node{}", k + 1);
-    c.geoms.push_back(node);
-  }
-  if (target && target_radius > 0.0) {
-    ContactGeom t;
-    t.body = -1;
-    t.pos = *target;
-    t.radius = target_radius;
-    t.name = "target";
-    c.geoms.insert(c.geoms.begin(), t);
+    add_capsule(c, b, Vec3::Zero(), mass_at, geometry.link_radius, fmt::format("link{}", k + 1));
+    if (geometry.node_radius > 0.0) c.geoms.push_back(sphere(b, mass_at, geometry.node_radius, fmt::format("node{}", k + 1)));
   }
   c.finalize(model);
   return c;

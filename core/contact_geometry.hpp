@@ -62,10 +62,14 @@ struct ContactModel {
   void finalize(const Model& model);  // throws InputError on a body index out of range
 };
 
-// Spheres of `radius` at the node masses and capsules of `link_radius` along
-// the links (from each node's joint to its mass) for a model built from a
-// preset (summary.node_bodies); a target sphere of `target_radius` (0: none).
-ContactModel whip_contact_model(const Model& model, double radius, double link_radius, const Vec3* target = nullptr,
-                                double target_radius = 0.0);
+// The authors' planar geometry for a model built from a preset: spheres of
+// `node_radius` at the node masses and capsules of `link_radius` along the
+// links (from each node's joint to its mass); with arm_radius > 0, spheres of
+// it at the shoulder, elbow and hand and capsules of half of it along the
+// limbs; a world sphere of `target_radius` at the target (0: none).
+struct WhipGeometry {
+  double node_radius = 0.02, link_radius = 0.01, arm_radius = 0.0294, target_radius = 0.03;
+};
+ContactModel whip_contact_model(const Model& model, const WhipGeometry& geometry, const Vec3* target = nullptr);
 
 }  // namespace whip

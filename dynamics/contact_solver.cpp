@@ -47,8 +47,8 @@ ContactSolver::ContactSolver(const Model& model, std::shared_ptr<const ContactMo
   Jc_.setZero(3, nv);
   J_.setZero(max_rows, nv);
   H_.setZero(nv, nv);
-  for (Eigen::VectorXd* v : {&aref_, &D_, &jar_, &Jp_, &force_}) v->setZero(max_rows);
-  for (Eigen::VectorXd* v : {&a0_, &qacc_, &qfrc_, &grad_, &p_, &Mp_}) v->setZero(nv);
+  for (Eigen::VectorXd* v : {&aref_, &D_, &jar_, &Jp_}) v->setZero(max_rows);
+  for (Eigen::VectorXd* v : {&a0_, &qacc_, &qfrc_, &grad_, &p_, &Mp_, &diff_}) v->setZero(nv);
   // mj_setConst: body_invweight0 = tr(J_com M^-1 J_com^T) / 3 at qpos0.
   Data d(model);
   const Eigen::VectorXd q0 = neutral_configuration(model);
@@ -81,7 +81,8 @@ void ContactSolver::build_rows(const Model& model, const Data& data, const Vecto
       const std::size_t i = static_cast<std::size_t>(b);
       point_jacobian(model, data, b, data.world_rotation[i].transpose() * (c.pos - data.world_position[i]), *J);
     }
-    Jc_.noalias() = c.frame * (J2_ - J1_);
+    J2_ -= J1_;
+    Jc_.noalias() = c.frame * J2_;
     // mj_diagApprox (pyramidal): tran (1 + mu_0^2); mj_makeImpedance: R = (1 - imp)/imp diagApprox,
     // then Rpy = 2 mu^2 R on every edge, D = 1 / Rpy.
     const double tran = invweight_[c.body1 + 1] + invweight_[c.body2 + 1];
@@ -118,7 +119,8 @@ Status ContactSolver::solve(const Model& model, Data& data, const VectorRef& q, 
   forward_kinematics(model, data, q);
   build_rows(model, data, qd);
   newton(M, a0_);
-  qfrc_.noalias() = M * (qacc_ - a0_);
+  diff_ = qacc_ - a0_;
+  qfrc_.noalias() = M * diff_;
   return Status::ok;
 }
 
@@ -129,13 +131,15 @@ void ContactSolver::newton(const Eigen::MatrixXd& M, const Eigen::VectorXd& a0) 
   const int n = rows_;
   qacc_ = a0;
   for (iterations_ = 1; iterations_ <= max_newton; ++iterations_) {
-    jar_.head(n).noalias() = J_.topRows(n) * qacc_ - aref_.head(n);
+    jar_.head(n).noalias() = J_.topRows(n) * qacc_;
+    jar_.head(n) -= aref_.head(n);
     H_ = M;
-    grad_.noalias() = M * (qacc_ - a0);
+    diff_ = qacc_ - a0;
+    grad_.noalias() = M * diff_;
     for (int i = 0; i < n; ++i) {
       if (!(jar_[i] < 0.0)) continue;
-      H_.noalias() += D_[i] * J_.row(i).transpose() * J_.row(i);
-      grad_.noalias() += (D_[i] * jar_[i]) * J_.row(i).transpose();
+      H_.selfadjointView<Eigen::Lower>().rankUpdate(J_.row(i).transpose(), D_[i]);
+      grad_ += (D_[i] * jar_[i]) * J_.row(i).transpose();
     }
     llt_.compute(H_);
     p_ = -grad_;
@@ -154,7 +158,8 @@ double ContactSolver::line_search(const Eigen::MatrixXd& M, const Eigen::VectorX
   const int n = rows_;
   Jp_.head(n).noalias() = J_.topRows(n) * p_;
   Mp_.noalias() = M * p_;
-  double c = Mp_.dot(qacc_ - a0), s = Mp_.dot(p_);
+  diff_ = qacc_ - a0;
+  double c = Mp_.dot(diff_), s = Mp_.dot(p_);
   breaks_.clear();
   for (int i = 0; i < n; ++i) {
     const bool active = jar_[i] < 0.0 || (jar_[i] == 0.0 && Jp_[i] < 0.0);

@@ -47,7 +47,7 @@ class ContactSolver {
   const ContactModel& model() const { return *model_; }
   // The last solve's constraint rows (first rows() of each).
   int rows() const { return rows_; }
-  const Eigen::MatrixXd& jacobian() const { return J_; }
+  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>& jacobian() const { return J_; }
   const Eigen::VectorXd& aref() const { return aref_; }
   const Eigen::VectorXd& D() const { return D_; }
 
@@ -63,8 +63,9 @@ class ContactSolver {
   Eigen::VectorXd invweight_;
   PointJacobian J1_, J2_;
   Eigen::Matrix<double, 3, Eigen::Dynamic> Jc_;
-  Eigen::MatrixXd J_, H_;
-  Eigen::VectorXd aref_, D_, jar_, Jp_, a0_, qacc_, qfrc_, grad_, p_, Mp_, force_;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> J_;  // rows contiguous
+  Eigen::MatrixXd H_;
+  Eigen::VectorXd aref_, D_, jar_, Jp_, a0_, qacc_, qfrc_, grad_, p_, Mp_, diff_;
   std::vector<std::pair<double, int>> breaks_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
 };

@@ -10,6 +10,8 @@
 
 #include "control/impedance.hpp"
 #include "core/builders.hpp"
+#include "core/io/mjcf_contacts.hpp"
+#include "core/io/mjcf_import.hpp"
 #include "dynamics/aba.hpp"
 #include "dynamics/configuration.hpp"
 #include "dynamics/crba.hpp"
@@ -291,4 +293,30 @@ TEST_CASE("the ball shoulder's task loop allocates nothing per step", "[alloc][t
   arm.shoulder = Shoulder::ball;
   require_task_loop_allocates_nothing(build_model(w, ArmKind::spatial, arm), TaskKind::spatial,
                                       ImpedanceGains::spatial());
+}
+
+// Issue 39: the contact step (detection, rows, Newton) on the authors' N10
+// file folded into 32 contacts, through System::acceleration.
+TEST_CASE("the contact step allocates nothing", "[alloc][contact]") {
+  if (!WHIP_COUNT_ALLOCATIONS) {
+    WARN("allocation counting is off under AddressSanitizer: run the plain build's whip_tests");
+    return;
+  }
+  const std::string path = std::string(WHIP_TEST_DATA_DIR) + "/1_2D_model_w_N10.xml";
+  const MjcfImport imp = load_mjcf_file(path);
+  const Model model = imp.config.build();
+  Inputs inputs;
+  inputs.contacts = std::make_shared<const ContactModel>(load_mjcf_contacts(path, imp, model).contacts);
+  System system(model, inputs);
+  Eigen::VectorXd q = Eigen::VectorXd::Constant(model.nv, 0.9), qd = Eigen::VectorXd::Constant(model.nv, 0.3);
+  Eigen::VectorXd armature = 1e-4 * model.damping;
+  q.head(2).setZero();
+  system.acceleration(0.0, q, qd, &armature);  // warm-up
+  bool all_ok = true;
+  const long allocations = allocations_of([&] {
+    for (int k = 0; k < 10; ++k) all_ok = all_ok && system.acceleration(0.0, q, qd, &armature) == Status::ok;
+  });
+  REQUIRE(all_ok);
+  REQUIRE(system.contacts()->active() > 20);
+  REQUIRE(allocations == 0);
 }
