@@ -38,6 +38,8 @@ void add_task_options(CLI::App& app, TaskCliOptions& o) {
                  "authors' later code)")
       ->type_name("thesis|symmetric")
       ->group("Task");
+  app.add_option("--contacts", o.contacts, "MuJoCo 2.2's soft self-contact (docs/contacts.md): off (default) or on")
+      ->check(CLI::IsMember({"on", "off"}))->group("Task");
   add_model_options(app, o.model);
   add_integrator_options(app, o.integrator);
 }
@@ -111,6 +113,8 @@ studies::TaskSetupOptions timing_options(const TaskCliOptions& o) {
   s.movement = parse_movement_family(o.movement);
   s.objective = parse_task_objective(o.objective);
   s.stiffness_matrix = parse_stiffness_matrix(o.stiffness_matrix);
+  s.contacts = o.contacts == "on";
+  s.model_file = o.model.model_file.value_or("");
   return s;
 }
 

@@ -32,6 +32,7 @@ struct TaskCliOptions {
   std::string objective = "L-star";  // L-star | tip-speed | hit (optimize/tip_speed.hpp, optimize/hit.hpp)
   std::string stiffness_matrix = "thesis";  // thesis | symmetric (optimize/whip_task.hpp)
   std::string accuracy = "thesis";  // thesis | converged (optimize/task_accuracy.hpp)
+  std::string contacts = "off";     // on | off (docs/contacts.md)
 };
 
 void add_task_options(CLI::App& app, TaskCliOptions& options);

@@ -15,6 +15,7 @@
 #include "apps/studies/evaluation_log.hpp"
 #include "core/error.hpp"
 #include "core/io/interrupt.hpp"
+#include "core/io/mjcf_contacts.hpp"
 #include "core/io/folder_lock.hpp"
 #include "core/io/output_file.hpp"
 #include "core/size_budget.hpp"
@@ -325,6 +326,7 @@ TaskSetup make_task(const TaskSetupOptions& o) {
   if (!to.target.allFinite() || to.target.cwiseAbs().maxCoeff() > max_target_distance)
     throw InputError(fmt::format("target {:g},{:g},{:g}: expected finite coordinates within {:g} m of the shoulder",
                                  to.target.x(), to.target.y(), to.target.z(), max_target_distance));
+  if (o.contacts) to.contacts = task_contact_model(*r.model, o.model_file, to.target);
   r.task = std::make_unique<WhipTask>(*r.model, o.kind, to);
   return r;
 }

@@ -43,6 +43,8 @@ struct TaskSetupOptions {
   bool track_tip_speed = false;  // measure the peak tip speed with the L* objective too
   // thesis, or converged: L* in continuous time on RK4 at the model's converged step (optimize/task_accuracy.hpp).
   TaskAccuracy accuracy = TaskAccuracy::thesis;
+  bool contacts = false;   // issue 39: MuJoCo's soft contacts (core/io/mjcf_contacts.hpp task_contact_model)
+  std::string model_file;  // the contacts' geometry: an MJCF file's own (empty: the preset's)
 };
 
 // A preset whip (core/presets.hpp) held by the task's arm: planar, or made

@@ -189,4 +189,19 @@ MjcfContacts load_mjcf_contacts(const std::string& path, const MjcfImport& impor
   return mjcf_contacts(read_model_text(path), path, import, model);
 }
 
+std::shared_ptr<const ContactModel> task_contact_model(const Model& model, const std::string& model_file,
+                                                       const Vec3& target) {
+  if (!model_file.empty() && is_mjcf_file(model_file)) {
+    MjcfContacts c = load_mjcf_contacts(model_file, load_mjcf_file(model_file), model);
+    if (!c.has_contacts) {
+      c.contacts.geoms.clear();
+      c.contacts.finalize(model);
+    }
+    return std::make_shared<const ContactModel>(std::move(c.contacts));
+  }
+  WhipGeometry g;
+  if (model.summary.node_radius > 0.0) g.node_radius = model.summary.node_radius;
+  return std::make_shared<const ContactModel>(whip_contact_model(model, g, &target));
+}
+
 }  // namespace whip

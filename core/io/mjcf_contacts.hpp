@@ -7,6 +7,7 @@
 // priority, solmix, an elliptic cone, a <pair>, a box) is one InputError
 // naming the file, line and element.
 #pragma once
+#include <memory>
 #include <string>
 
 #include "core/contact_geometry.hpp"
@@ -24,5 +25,12 @@ struct MjcfContacts {
 MjcfContacts mjcf_contacts(const std::string& xml, const std::string& source, const MjcfImport& import,
                            const Model& model);
 MjcfContacts load_mjcf_contacts(const std::string& path, const MjcfImport& import, const Model& model);
+
+// A task's contacts (the `contacts` setting on): an MJCF model file's own
+// geoms (none when the file switches contacts off), else the authors' planar
+// geometry (WhipGeometry) with the model's node radius (their 0.02 m when the
+// nodes are points) and a target sphere at `target`. `model` is built from `model_file` when one is given.
+std::shared_ptr<const ContactModel> task_contact_model(const Model& model, const std::string& model_file,
+                                                       const Vec3& target);
 
 }  // namespace whip
