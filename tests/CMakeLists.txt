@@ -42,8 +42,8 @@ if(TARGET whip)
                                         ${PROJECT_SOURCE_DIR}/data/sweeps/small_landscape.json ${WHIP_MPIEXEC})
     set_tests_properties(cli_sweep_mpi PROPERTIES LABELS mpi)
   endif()
-  # The tapered-whip study (issue 19): a tip-speed sweep over the taper and its h/2 check script.
   add_test(NAME cli_contacts COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_contacts.sh $<TARGET_FILE:whip>)  # issue 39
+  # The tapered-whip study (issue 19): a tip-speed sweep over the taper and its h/2 check script.
   add_test(NAME cli_taper COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_taper.sh $<TARGET_FILE:whip>
                                   ${PROJECT_SOURCE_DIR}/scripts/check-tip-speed.py)
   # Every command that writes, on a device that fails writes (issue 13): exit 4, no truncated result.
