@@ -28,6 +28,11 @@ class BaseMotion {
   virtual std::vector<double> breakpoints() const { return {}; }
 };
 
+// The thesis's pivot excitation (section 4.1.2): eq. 4.1's A [m], t0 [s] and w [s] by default.
+struct ExcitationDefaults {
+  static constexpr double amplitude = 0.02, start = 1.5, width = 0.1;
+};
+
 // Eq. 4.1: p(t) = A/2 (1 - cos(2 pi (t - t0) / w)) on [t0, t0 + w], else 0,
 // along `direction` (horizontal x by default). The acceleration jumps at both ends.
 class PivotExcitation final : public BaseMotion {

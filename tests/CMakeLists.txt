@@ -20,8 +20,13 @@ catch_discover_tests(whip_tests PROPERTIES ${WHIP_CATCH_ENV})
 add_test(NAME layout_rules COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layout.py ${PROJECT_SOURCE_DIR})
 # The speed smoke check (issue 35 item 3): the controlled step's ratio to the
 # 6-D baseline ABA, in one process, against the figure in data/bench/step_ratio.json.
-add_test(NAME step_speed_ratio COMMAND $<TARGET_FILE:whip_step_ratio> check ${PROJECT_SOURCE_DIR}/data/bench/step_ratio.json)
-set_tests_properties(step_speed_ratio PROPERTIES LABELS bench TIMEOUT 600)
+if(WHIP_SANITIZE)
+  # An instrumented build's ratio is no speed figure: the Release suite runs it.
+  message(STATUS "step_speed_ratio (label bench) not registered: WHIP_SANITIZE is on")
+else()
+  add_test(NAME step_speed_ratio COMMAND $<TARGET_FILE:whip_step_ratio> check ${PROJECT_SOURCE_DIR}/data/bench/step_ratio.json)
+  set_tests_properties(step_speed_ratio PROPERTIES LABELS bench TIMEOUT 600)
+endif()
 add_test(NAME layout_rules_selftest COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layout.py --self-test)
 
 # Command-line behaviour of the spatial task (exit codes, one-line errors).

@@ -22,23 +22,13 @@
 #include "dynamics/kinematics.hpp"
 #include "optimize/shoulder_posture.hpp"
 #include "optimize/whip_task.hpp"
+#include "arm_helpers.hpp"
 
 using namespace whip;
 
 namespace {
 
-Model spatial_arm(Shoulder shoulder, int nodes) {
-  WhipSpec w = preset("fitted").whip;
-  w.mass.resize(static_cast<std::size_t>(nodes));
-  w.length.resize(static_cast<std::size_t>(nodes));
-  w.stiffness.resize(static_cast<std::size_t>(nodes));
-  w.damping.resize(static_cast<std::size_t>(nodes));
-  w.spatial = true;
-  w.node_radius = default_spatial_node_radius;
-  ArmSpec arm;
-  arm.shoulder = shoulder;
-  return build_model(w, ArmKind::spatial, arm);
-}
+using test::spatial_arm;  // tests/arm_helpers.hpp
 
 // Shoulder angles at least `margin` from the gimbal theta_2 = +-pi/2.
 Eigen::Vector4d random_posture(std::mt19937_64& rng, double margin) {

@@ -16,6 +16,7 @@
 #include "core/direction_node.hpp"
 #include "core/joint_configuration.hpp"
 #include "core/presets.hpp"
+#include "arm_helpers.hpp"
 #include "direction_helpers.hpp"
 #include "dynamics/configuration.hpp"
 #include "dynamics/energy.hpp"
@@ -24,18 +25,7 @@ using namespace whip;
 
 namespace {
 
-Model ball_arm_model(int nodes) {
-  WhipSpec w = preset("fitted").whip;
-  w.mass.resize(static_cast<std::size_t>(nodes));
-  w.length.resize(static_cast<std::size_t>(nodes));
-  w.stiffness.resize(static_cast<std::size_t>(nodes));
-  w.damping.resize(static_cast<std::size_t>(nodes));
-  w.spatial = true;
-  w.node_radius = default_spatial_node_radius;
-  ArmSpec arm;
-  arm.shoulder = Shoulder::ball;
-  return build_model(w, ArmKind::spatial, arm);
-}
+Model ball_arm_model(int nodes) { return test::spatial_arm(Shoulder::ball, nodes); }
 
 struct Case {
   const char* name;

@@ -107,8 +107,8 @@ void register_animate(CLI::App& app) {
   sub->add_option("--out", o->out, "FILE.gif (Pillow), FILE.mp4 (ffmpeg) or FILE.html (one self-contained page)")
       ->required()
       ->type_name("FILE");
-  add_number_option(*sub, "--slow", o->slow, "Slow-motion factor X: the movie lasts X times the simulated time (default 1)");
-  sub->add_option("--fps", o->fps, "Frames per second (default 25): with --steady the movie has round(X T fps) frames");
+  add_number_option(*sub, "--slow", o->slow, "Slow-motion factor X: the movie lasts X times the simulated time " + default_note(o->slow));
+  sub->add_option("--fps", o->fps, "Frames per second " + default_note(o->fps) + ": with --steady the movie has round(X T fps) frames");
   sub->add_flag("--steady", o->steady, "No extra slow motion while the tip moves over 2 % of the view per frame");
   sub->add_flag("--force", o->force, "Overwrite an existing --out or --frame file instead of refusing");
   sub->add_option("--frame", o->frame, "Also write the frame at the tip's closest approach here")->type_name("FILE.png");

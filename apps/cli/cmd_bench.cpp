@@ -14,6 +14,7 @@
 #include "apps/cli/head_to_head.hpp"
 #include "apps/cli/list_parse.hpp"
 #include "apps/cli/machine.hpp"
+#include "apps/cli/number_option.hpp"
 #include "apps/cli/output_flags.hpp"
 #include "apps/cli/progress.hpp"
 #include "apps/cli/task_options.hpp"
@@ -131,10 +132,10 @@ void run_bench(const BenchOptions& o) {
 void register_bench(CLI::App& app) {
   auto o = std::make_shared<BenchOptions>();
   CLI::App* sub = app.add_subcommand("bench", "Performance report: per-step cost against MuJoCo (when built in), ABA ns/DOF");
-  sub->add_option("--repeats", o->repeats, "Timing rounds, engines alternating; the median is reported (default 31)");
-  sub->add_option("--steps", o->steps, "Controlled steps per round; rounds go on along the 3 s task (default 1000)");
-  sub->add_option("--aba-calls", o->aba_calls, "ABA calls per round at N = 25, scaled by 25/N (default 5000)");
-  sub->add_option("--node-counts", o->nodes, "Whip node counts N for the ABA table, LIST of N or A:B (default 5,10,25,50,100)")
+  sub->add_option("--repeats", o->repeats, "Timing rounds, engines alternating; the median is reported " + default_note(o->repeats));
+  sub->add_option("--steps", o->steps, "Controlled steps per round; rounds go on along the 3 s task " + default_note(o->steps));
+  sub->add_option("--aba-calls", o->aba_calls, "ABA calls per round at N = 25, scaled by 25/N " + default_note(o->aba_calls));
+  sub->add_option("--node-counts", o->nodes, "Whip node counts N for the ABA table, LIST of N or A:B " + default_note(o->nodes))
       ->type_name("LIST");
   sub->add_option("--nodes-list", o->nodes)->group("");  // deprecated spelling of --node-counts, hidden
   sub->add_option("--engine-alone", o->engine_alone)->group("");  // the separate-process method's child, hidden

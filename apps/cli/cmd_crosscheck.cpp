@@ -43,7 +43,7 @@ void register_crosscheck(CLI::App& app) {
   sub->add_option("--params", o->params, "Task movement parameters (default: the thesis's optimum for the preset)")
       ->type_name("LIST")
       ->group(g);
-  sub->add_option("--states", o->states, "Random states for qacc, M and energy (default 100)")->group(g);
+  sub->add_option("--states", o->states, "Random states for qacc, M and energy " + default_note(o->states))->group(g);
   sub->add_option_function<std::string>(
          "--seed",
          [o](const std::string& v) {
@@ -51,22 +51,22 @@ void register_crosscheck(CLI::App& app) {
            if (seed < 0) throw InputError(fmt::format("--seed {}: expected an integer >= 0", seed));
            o->seed = static_cast<std::uint64_t>(seed);
          },
-         "Seed of the random states (default 2022)")
+         "Seed of the random states " + default_note(o->seed))
       ->type_name("UINT")
       ->group(g);
-  add_number_option(*sub, "--max-cond", o->max_cond, "Redraw states with cond(M) above this (default 1e8)")
+  add_number_option(*sub, "--max-cond", o->max_cond, "Redraw states with cond(M) above this " + default_note(o->max_cond))
       ->type_name("FLOAT")
       ->group(g);
   CLI::Option* angle = add_number_option(*sub, "--angle", o->angle,
-                                         "Without --task: release angle of the first joint [rad] (default 0.3)");
+                                         "Without --task: release angle of the first joint [rad] " + default_note(o->angle));
   angle->type_name("FLOAT")->group(g);
-  sub->add_option("--repeats", o->repeats, "Timing rounds, engines alternating; the median is reported (default 31)")->group(g);
-  sub->add_option("--timing-steps", o->timing_steps, "Steps per timing round; rounds go on along the run (default 1000)")->group(g);
+  sub->add_option("--repeats", o->repeats, "Timing rounds, engines alternating; the median is reported " + default_note(o->repeats))->group(g);
+  sub->add_option("--timing-steps", o->timing_steps, "Steps per timing round; rounds go on along the run " + default_note(o->timing_steps))->group(g);
   sub->add_flag("--no-timing{false}", o->timing, "Skip the per-step timing")->group(g);
-  add_number_option(*sub, "--tolerance", o->tolerance, "Verdict: largest relative error of qacc and M (default 1e-9)")
+  add_number_option(*sub, "--tolerance", o->tolerance, "Verdict: largest relative error of qacc and M " + default_note(o->tolerance))
       ->type_name("FLOAT")
       ->group(g);
-  add_number_option(*sub, "--tip-tolerance", o->tip_tolerance, "Verdict: largest tip difference at 1 s [m] (default 1e-6)")
+  add_number_option(*sub, "--tip-tolerance", o->tip_tolerance, "Verdict: largest tip difference at 1 s [m] " + default_note(o->tip_tolerance))
       ->type_name("FLOAT")
       ->group(g);
   sub->add_flag("--suite", o->suite, "Every acceptance case (models, release study, thesis optima, timing)")->group(g);

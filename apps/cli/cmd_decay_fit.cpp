@@ -126,7 +126,7 @@ void register_decay_fit(CLI::App& app) {
   const auto number = [&](const char* name, auto& out, const std::string& help) {
     add_number_option(*sub, name, out, help)->group("Experiment");
   };
-  number("--tip-offset", o->tip_offset, "Release the straight whip with its tip this far out in x [m] (default 0.2)");
+  number("--tip-offset", o->tip_offset, "Release the straight whip with its tip this far out in x [m] " + default_note(studies::DecayStudyOptions::default_tip_offset));
   number("--angle", o->angle, "Release angle of the straight whip [rad] (instead of --tip-offset)");
   number("--duration", o->experiment.duration, "Record length [s] " + default_note(o->experiment.duration));
   number("--sample-rate", o->experiment.sample_rate, "Samples per second [Hz] " + default_note(o->experiment.sample_rate));

@@ -21,6 +21,7 @@
 #include "apps/cli/progress.hpp"
 #include "apps/studies/energy_study.hpp"
 #include "core/error.hpp"
+#include "integrators/inputs.hpp"
 
 namespace whip::cli {
 namespace {
@@ -118,11 +119,11 @@ void register_energy(CLI::App& app) {
     add_number_option(*sub, name, out, help);
   };
   add_model_options(*sub, o->model);
-  number("--angle", s.angle, "release: initial angle of the straight chain [rad] (default 0.3)");
-  number("--amplitude", s.amplitude, "excite: A [m] (default 0.02)");
-  number("--start", s.start, "excite: t0 [s] (default 1.5)");
-  number("--width", s.width, "excite: w [s] (default 0.1)");
-  number("--duration", s.duration, "Simulated time [s] (default 60 release, 300 excite)");
+  number("--angle", s.angle, "release: initial angle of the straight chain [rad] " + default_note(s.default_angle));
+  number("--amplitude", s.amplitude, "excite: A [m] " + default_note(ExcitationDefaults::amplitude));
+  number("--start", s.start, "excite: t0 [s] " + default_note(ExcitationDefaults::start));
+  number("--width", s.width, "excite: w [s] " + default_note(ExcitationDefaults::width));
+  number("--duration", s.duration, fmt::format("Simulated time [s] (default {} release, {} excite)", s.default_release_duration, s.default_excite_duration));
   add_integrator_options(*sub, o->integrator);
   sub->add_option("--out", s.series_dir, "Write each energy series as DIR/energy_<method>_N<N>.csv, and its summary as "
                   "DIR/energy_<method>_N<N>.json")->type_name("DIR");

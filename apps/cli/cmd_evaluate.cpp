@@ -25,7 +25,7 @@ struct EvaluateOptions {
   std::string params;
   std::string trajectory;
   std::string engine = "ours";
-  double trajectory_rate = 100.0;
+  double trajectory_rate = studies::default_trajectory_rate;
   bool old_names = false;  // --trajectory or --trajectory-rate given: errors name the options as typed
   bool json = false;
   bool quiet = false;
@@ -107,7 +107,7 @@ void register_evaluate(CLI::App& app) {
       ->required();
   add_engine_option(*sub, o->engine);
   sub->add_option("--out", o->trajectory, "Write the trajectory CSV here (for `whip animate`)")->type_name("FILE.csv");
-  add_number_option(*sub, "--sample-rate", o->trajectory_rate, "Trajectory samples per second [Hz] (default 100)")
+  add_number_option(*sub, "--sample-rate", o->trajectory_rate, "Trajectory samples per second [Hz] " + default_note(o->trajectory_rate))
       ->type_name("FLOAT");
   // The old names of --out and --sample-rate, hidden, until 0.3.0 (CHANGELOG.md).
   sub->add_option("--trajectory", o->trajectory)->group("")->each([o](const std::string&) { o->old_names = true; });

@@ -8,6 +8,7 @@
 #include "apps/cli/commands.hpp"
 #include "apps/cli/list_parse.hpp"
 #include "apps/cli/model_options.hpp"
+#include "apps/cli/number_option.hpp"
 #include "apps/cli/output_flags.hpp"
 #include "core/error.hpp"
 #include "core/io/mjcf.hpp"
@@ -38,7 +39,7 @@ void run_export(const ExportOptions& o) {
   const ModelConfig config = resolve_model(o.model);
   const Model model = config.build();
   MjcfOptions mo;
-  mo.timestep = o.dt.value_or(1e-4);
+  mo.timestep = o.dt.value_or(MjcfOptions{}.timestep);
   if (!(mo.timestep > 0.0 && mo.timestep <= 1.0))
     throw InputError(fmt::format("--dt {}: expected a timestep 0 < h <= 1 s", mo.timestep));
   if (o.target_index && (model.summary.arm_dof != 4 || !o.target.empty()))
@@ -73,7 +74,7 @@ void register_export_mjcf(CLI::App& app) {
   add_model_options(*sub, o->model);
   sub->add_option("--out", o->out, "Write the MJCF here (default: standard output)")->type_name("FILE.xml");
   sub->add_option_function<std::string>(
-         "--dt", [o](const std::string& v) { o->dt = parse_number(v, "--dt"); }, "MuJoCo timestep h [s] (default 1e-4)")
+         "--dt", [o](const std::string& v) { o->dt = parse_number(v, "--dt"); }, "MuJoCo timestep h [s] " + default_note(MjcfOptions{}.timestep))
       ->type_name("H");
   sub->add_option("--target", o->target, "Target site X,Y,Z [m] (default: the task's target, see README)")
       ->type_name("X,Y,Z");

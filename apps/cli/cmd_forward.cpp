@@ -67,7 +67,7 @@ void register_forward(CLI::App& app) {
       ->type_name("LIST")
       ->required();
   sub->add_option("--qd", o->qd, "Joint velocities, LIST of DOF numbers [rad/s]")->type_name("LIST")->required();
-  sub->add_option("--tau", o->tau, "Applied joint torques, LIST of DOF numbers [N m] (default 0)")->type_name("LIST");
+  sub->add_option("--tau", o->tau, "Applied joint torques, LIST of DOF numbers [N m] (default: all zero)")->type_name("LIST");
   add_json_flag(*sub, o->json, "{dof, joints, qdd}");
   add_quiet_flag(*sub, o->quiet);
   sub->callback([o] { run_forward(*o); });

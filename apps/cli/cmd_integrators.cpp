@@ -129,7 +129,7 @@ void register_integrators(CLI::App& app) {
       ->type_name("LIST");
   sub->add_option("--dts", o->dts, "Steps h [s] for every fixed-step scheme, LIST (default: per scheme, 2e-2 .. 1e-6)")
       ->type_name("LIST");
-  sub->add_option("--rtols", o->rtols, "CVODE relative tolerances, LIST (default 1e-3 .. 1e-12)")->type_name("LIST");
+  sub->add_option("--rtols", o->rtols, fmt::format("CVODE relative tolerances, LIST (default {:g} .. {:g})", s.rtols.front(), s.rtols.back()))->type_name("LIST");
   number("--atol-ratio", s.atol_ratio, "CVODE atol = this x rtol " + default_note(s.atol_ratio));
   number("--reference-dt", s.reference_dt, "The reference: RK4 at this step [s] " + default_note(s.reference_dt));
   number("--reference-rtol", s.reference_rtol, "Its cross-check: CVODE Adams at this rtol " + default_note(s.reference_rtol));

@@ -98,13 +98,15 @@ void register_landscape(CLI::App& app) {
       ->type_name("LIST|thesis");
   sub->add_option("--vary", o->vary, "The slice's two parameters, e.g. phi_1f,D (with --around)")->type_name("A,B");
   add_number_option(*sub, "--half-width", o->half_width,
-                    "The slice's half-width about --around [rad or s], clipped to the task's bounds (default 0.1)")
+                    "The slice's half-width about --around [rad or s], clipped to the task's bounds " +
+                        default_note(o->default_half_width))
       ->type_name("FLOAT");
-  add_number_option(*sub, "--threshold", o->threshold, "With --from: keep the evaluations with L below this [m] "
-                    "(default 0.05)")->type_name("FLOAT");
-  add_number_option(*sub, "--step", o->step, "Grid step [rad or s] (default 0.01: 41 x 82 points with table 7.4)")
+  add_number_option(*sub, "--threshold", o->threshold, "With --from: keep the evaluations with L below this [m] " +
+                    default_note(o->default_threshold))->type_name("FLOAT");
+  add_number_option(*sub, "--step", o->step, "Grid step [rad or s] " + default_note(o->step) +
+                                                       ": 41 x 82 points with table 7.4 at 0.01")
       ->type_name("FLOAT");
-  sub->add_option("--threads", o->threads, "Worker threads (default 0: all cores)");
+  sub->add_option("--threads", o->threads, "Worker threads " + default_note(o->threads) + "; 0: all cores");
   sub->add_option("--dampings", o->damping_values,
                   "Run for each joint damping b in LIST (every node; figure 7-13), e.g. 0.005,0.001,0.0005,0.0001")
       ->type_name("LIST");

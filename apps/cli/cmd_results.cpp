@@ -4,7 +4,7 @@
 // evaluations used) and, with --markdown FILE, write it between the
 // <!-- results:begin --> / <!-- results:end --> markers of FILE (docs/results.md).
 // --check fails (CheckNotMet: exit 5, "NOT met") when a rerun L* differs from
-// the stored one by more than --tolerance (default 1e-9 m): the table is a
+// the stored one by more than --tolerance [m]: the table is a
 // regression test. It also fails when an entry tagged converged differs from
 // its stored CVODE L* by more than 0.05 mm (optimize/best_known.hpp). --half-step
 // also reruns each at h / 2. Each row shows the verification columns of
@@ -18,6 +18,7 @@
 
 #include "apps/cli/commands.hpp"
 #include "apps/cli/flag_names.hpp"
+#include "apps/cli/number_option.hpp"
 #include "apps/cli/output_flags.hpp"
 #include "apps/studies/results_table.hpp"
 #include "core/error.hpp"
@@ -107,7 +108,7 @@ void register_results(CLI::App& app) {
   sub->add_option("--markdown", o->markdown, "Write the tables into FILE between its results markers (docs/results.md)")
       ->type_name("FILE");
   sub->add_flag("--check", o->check, "Exit 5 (NOT met) when a rerun L* differs from data/movements/best_known.json");
-  sub->add_option("--tolerance", o->tolerance, "Tolerance of --check [m] (default 1e-9)");
+  sub->add_option("--tolerance", o->tolerance, "Tolerance of --check [m] " + default_note(o->tolerance));
   sub->add_flag("--half-step", o->half_step, "Also rerun each movement at h / 2 (the step sensitivity of L*)");
   add_json_flag(*sub, o->json, "{results: [...], mismatches}");
   add_quiet_flag(*sub, o->quiet);

@@ -20,6 +20,7 @@
 #include "core/checked_number.hpp"
 #include "core/direction_node.hpp"
 #include "core/error.hpp"
+#include "integrators/inputs.hpp"
 #include "core/size_budget.hpp"
 #include "core/io/output_file.hpp"
 #include "core/io/provenance.hpp"
@@ -102,14 +103,14 @@ void register_simulate(CLI::App& app) {
                   "Initial configuration, LIST of nq numbers: joint angles [rad], and a unit quaternion w, x, y, z "
                   "(the node's rotation relative to its parent) per direction node (not with --angle)")
       ->type_name("LIST");
-  sub->add_option("--qd", o->qd, "Initial joint velocities, LIST of DOF numbers [rad/s] (default 0)")
+  sub->add_option("--qd", o->qd, "Initial joint velocities, LIST of DOF numbers [rad/s] (default: all zero)")
       ->type_name("LIST");
   number("--duration", o->duration, "Simulated time T [s]");
   sub->get_option("--duration")->required();
   number("--sample-rate", o->sample_rate, fmt::format("Samples per second [Hz] (default {})", SimulationOptions{}.sample_rate));
   number("--amplitude", o->amplitude, "Pivot excitation eq. 4.1: amplitude A [m] (off unless given)");
-  number("--start", o->start, "Pivot excitation start t0 [s] (default 1.5)");
-  number("--width", o->width, "Pivot excitation duration w [s] (default 0.1)");
+  number("--start", o->start, "Pivot excitation start t0 [s] " + default_note(ExcitationDefaults::start));
+  number("--width", o->width, "Pivot excitation duration w [s] " + default_note(ExcitationDefaults::width));
   sub->add_option("--out", o->out, "Write the samples as CSV to FILE")->type_name("FILE.csv");
   add_json_flag(*sub, o->json, "{status, E0, E_end, drift_rel, steps, wall_s, ...}");
   add_quiet_flag(*sub, o->quiet);

@@ -107,7 +107,7 @@ void register_wrist(CLI::App& app) {
       ->group(g);
   sub->add_flag("--locked", o->locked, "The locked-wrist limit table instead of the shares")->group(g);
   sub->add_option("--wrist-stiffnesses", o->stiffness,
-                  "--locked: one row for each wrist stiffness in LIST [N m/rad] (default 0,1.21,12.1,121)")
+                  "--locked: one row for each wrist stiffness in LIST [N m/rad] " + default_note(o->stiffness))
       ->type_name("LIST")
       ->group(g);
   sub->add_option("--stiffness-list", o->stiffness)->group("");  // deprecated spelling of --wrist-stiffnesses, hidden

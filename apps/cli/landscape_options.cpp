@@ -34,11 +34,11 @@ void set_statistics_or_slice(const LandscapeCliOptions& o, studies::LandscapeStu
   if (!slice) {
     s.statistics = with_flags(landscape_flag_names(), [&] {
       return o.from.empty() ? studies::statistics_from_ranges(o.ranges)
-                            : studies::statistics_from_log(o.from, o.threshold.value_or(0.05));
+                            : studies::statistics_from_log(o.from, o.threshold.value_or(o.default_threshold));
     });
     return;
   }
-  const double half_width = o.half_width.value_or(0.1);
+  const double half_width = o.half_width.value_or(o.default_half_width);
   if (!(half_width > 0.0)) throw InputError(fmt::format("--half-width {}: expected a width > 0", half_width));
   if (!(o.step <= 2.0 * half_width))
     throw InputError(fmt::format("--step {}: expected at most the slice's width 2 x --half-width = {:g}", o.step,

@@ -13,7 +13,8 @@ namespace whip::cli {
 struct LandscapeCliOptions {
   TaskCliOptions task;
   std::string from, ranges, around, vary;  // evaluations.csv; thesis|FILE; slice centre; its two parameters
-  std::optional<double> half_width, threshold;  // defaults 0.1 (with --around) and 0.05 m (with --from)
+  std::optional<double> half_width, threshold;  // defaults below (with --around; with --from)
+  static constexpr double default_half_width = 0.1, default_threshold = 0.05;  // [rad or s], [m]
   double step = 0.01;
   int threads = 0;
   std::string damping_values, out;

@@ -18,7 +18,7 @@ void add_model_options(CLI::App& app, ModelOptions& o) {
         ->group(group);
   };
   // Values are parsed here, not by CLI11, for one-line errors that say what was expected.
-  const auto number = [&](const char* name, std::optional<double>& out, const char* help) {
+  const auto number = [&](const char* name, std::optional<double>& out, const std::string& help) {
     add_number_option(app, name, out, help)->group(group);
   };
   text("--whip", o.preset, "NAME", "Whip preset: short, medium, long (table 7.1) or fitted (table 6.1)");
@@ -35,8 +35,8 @@ void add_model_options(CLI::App& app, ModelOptions& o) {
       ->group(group);
   number("--length", o.length, "Link length l of every node [m]");
   number("--mass", o.mass, "Point mass m of every node [kg]");
-  number("--stiffness", o.stiffness, "Joint spring k of every node [N m/rad] (default 0)");
-  number("--damping", o.damping, "Joint damper b of every node [N m s/rad] (default 0)");
+  number("--stiffness", o.stiffness, "Joint spring k of every node [N m/rad] (default: the preset's; none with --nodes)");
+  number("--damping", o.damping, "Joint damper b of every node [N m s/rad] (default: the preset's; none with --nodes)");
   app.add_flag("--spatial", o.spatial, "Spatial whip: two hinges per node, (1,0,0) then (0,-1,0)")->group(group);
   text("--node-joint", o.node_joint, "KIND",
        "Spatial node: hinge2 (two hinges, default) or direction (a unit quaternion per node, no gimbal singularity; "
@@ -47,7 +47,7 @@ void add_model_options(CLI::App& app, ModelOptions& o) {
   text("--taper-stiffness", o.taper_stiffness, "RULE",
        "With --taper: uniform (k and b kept at every node, default) or mass-scaled (k and b scaled with each "
        "node's mass)");
-  number("--node-radius", o.node_radius, "Node sphere radius [m] (default 0 planar, 0.012 spatial)");
+  number("--node-radius", o.node_radius, fmt::format("Node sphere radius [m] (default 0 planar, {} spatial)", default_spatial_node_radius));
   text("--arm", o.arm, "KIND",
        "none (fixed pivot, first joint sprung; default), planar, planar-wrist (planar + wrist and hand, "
        "docs/wrist.md), or spatial (implies --spatial)");

@@ -33,14 +33,16 @@ std::shared_ptr<BaseMotion> pivot_excitation(const SimulateOptions& o) {
     throw InputError(fmt::format("{} without --amplitude: expected --amplitude A as well (no excitation without it)",
                                  o.start ? "--start" : "--width"));
   if (!o.amplitude) return nullptr;
-  return std::make_shared<PivotExcitation>(*o.amplitude, o.start.value_or(1.5), o.width.value_or(0.1));
+  return std::make_shared<PivotExcitation>(*o.amplitude, o.start.value_or(ExcitationDefaults::start),
+                                           o.width.value_or(ExcitationDefaults::width));
 }
 
 std::string simulate_settings(const SimulateOptions& o, const Model& model, const IntegratorOptions& io,
                               const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0) {
   return model_settings_text(model) + integrator_settings_text(io) +
          fmt::format("T {} rate {} q0 {} qd0 {} pivot {} {} {}\n", o.duration, o.sample_rate, fmt::join(q0, " "),
-                     fmt::join(qd0, " "), o.amplitude.value_or(0.0), o.start.value_or(1.5), o.width.value_or(0.1));
+                     fmt::join(qd0, " "), o.amplitude.value_or(0.0), o.start.value_or(ExcitationDefaults::start),
+                     o.width.value_or(ExcitationDefaults::width));
 }
 
 }  // namespace whip::cli

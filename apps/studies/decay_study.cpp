@@ -14,7 +14,7 @@ DecayStudyResult run_decay_study(const DecayStudyOptions& o) {
   DecayStudyResult r;
   r.whip_length = std::accumulate(o.model.whip.length.begin(), o.model.whip.length.end(), 0.0);
   DecayExperimentOptions e = o.experiment;
-  e.angle = o.angle ? *o.angle : release_angle_for_tip_offset(o.tip_offset.value_or(0.2), r.whip_length);
+  e.angle = o.angle ? *o.angle : release_angle_for_tip_offset(o.tip_offset.value_or(o.default_tip_offset), r.whip_length);
   r.angle = e.angle;
   r.tip_offset = r.whip_length * std::sin(e.angle);
   r.duration = e.duration;

@@ -13,7 +13,8 @@ struct DecayStudyOptions {
   IntegratorOptions integrator;
   DecayExperimentOptions experiment;    // its angle is set from angle or tip_offset
   std::optional<double> angle;          // release angle [rad], or
-  std::optional<double> tip_offset;     // the straight whip's tip this far out in x [m] (default 0.2)
+  std::optional<double> tip_offset;     // the straight whip's tip this far out in x [m] (default below)
+  static constexpr double default_tip_offset = 0.2;
 };
 
 struct DecayStudyResult {

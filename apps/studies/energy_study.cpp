@@ -16,6 +16,7 @@
 #include "core/io/provenance.hpp"
 #include "core/size_budget.hpp"
 #include "dynamics/energy.hpp"
+#include "integrators/inputs.hpp"
 #include "optimize/task_settings.hpp"
 
 namespace whip::studies {
@@ -104,8 +105,9 @@ EnergyStudyResult run_energy_study(const EnergyStudyOptions& o, const std::funct
   const bool excite = o.method == EnergyMethod::excite;
   const double l = o.length.value_or(0.1), m = o.mass.value_or(excite ? 0.02 : 0.1);
   const double k = o.stiffness.value_or(excite ? 0.05 : 0.0), b = o.damping.value_or(0.0);
-  const double T = o.duration.value_or(excite ? 300.0 : 60.0);
-  const double A = o.amplitude.value_or(0.02), t0 = o.start.value_or(1.5), w = o.width.value_or(0.1);
+  const double T = o.duration.value_or(excite ? o.default_excite_duration : o.default_release_duration);
+  const double A = o.amplitude.value_or(ExcitationDefaults::amplitude), t0 = o.start.value_or(ExcitationDefaults::start),
+               w = o.width.value_or(ExcitationDefaults::width);
   check_options(o, T, t0, w);
   if ((o.resume || o.force) && o.series_dir.empty())
     throw InputError("resume or force without an output directory: expected the folder of the study");
@@ -114,7 +116,7 @@ EnergyStudyResult run_energy_study(const EnergyStudyOptions& o, const std::funct
       fmt::format("# setting method {}\n# setting chain l {} m {} k {} b {}\n# setting T {}\n", to_string(o.method), l,
                   m, k, b, T) +
       (excite ? fmt::format("# setting pulse A {} t0 {} w {}\n", A, t0, w)
-              : fmt::format("# setting angle {}\n", o.angle.value_or(0.3))) +
+              : fmt::format("# setting angle {}\n", o.angle.value_or(o.default_angle))) +
       "# setting " + integrator_settings_text(o.integrator);
   std::optional<FolderLock> lock;
   if (!o.series_dir.empty()) {
@@ -139,7 +141,7 @@ EnergyStudyResult run_energy_study(const EnergyStudyOptions& o, const std::funct
     so.duration = T;
     so.sample_rate = kSampleRate;
     Eigen::VectorXd q0 = Eigen::VectorXd::Zero(N);
-    if (!excite) q0[0] = o.angle.value_or(0.3);
+    if (!excite) q0[0] = o.angle.value_or(o.default_angle);
     Simulator sim(model, inputs, o.integrator);
     const SimulationResult r = sim.run(q0, Eigen::VectorXd::Zero(N), so);
     EnergyRun s;

@@ -27,6 +27,8 @@ struct EnergyStudyOptions {
   EnergyMethod method = EnergyMethod::release;
   std::vector<int> node_counts;  // N of each run, 1 <= N
   std::optional<double> length, mass, stiffness, damping, angle, amplitude, start, width, duration;
+  // The defaults of angle and duration (amplitude, start, width: ExcitationDefaults, integrators/inputs.hpp).
+  static constexpr double default_angle = 0.3, default_release_duration = 60.0, default_excite_duration = 300.0;
   IntegratorOptions integrator;
   std::string series_dir;          // when set: DIR/energy_<method>_N<N>.csv per run (apps/studies/energy_records.hpp)
   bool resume = false;             // continue series_dir: the runs with a record are replayed, not simulated

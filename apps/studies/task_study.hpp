@@ -76,8 +76,11 @@ struct TaskRun {
   TaskEvaluation evaluation;
   double wall_s = 0.0;
 };
+// The trajectory's default sample rate [Hz].
+inline constexpr double default_trajectory_rate = 100.0;
+
 TaskRun evaluate_task(const WhipTask& task, const Eigen::VectorXd& params, const std::string& trajectory_csv = {},
-                      double trajectory_rate = 100.0);
+                      double trajectory_rate = default_trajectory_rate);
 // The same trajectory as numbers (what the Python module returns): the CSV's
 // columns and, row-major, one row of them per sample; the rows up to the
 // failure when the evaluation fails.
@@ -87,7 +90,7 @@ struct TaskTrajectory {
   long rows = 0;
 };
 TaskRun evaluate_task(const WhipTask& task, const Eigen::VectorXd& params, TaskTrajectory& trajectory,
-                      double trajectory_rate = 100.0);
+                      double trajectory_rate = default_trajectory_rate);
 
 // One optimisation of the task's parameters within its movement family's
 // bounds (tables 7.2, 8.1, data/movements/bounds.json), from `x0` (empty: the
